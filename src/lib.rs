@@ -1,0 +1,1 @@
+//! SRSPM model: geometry, kinematics, dynamics, control, trajectory, integration. Knows nothing of FMI.
