@@ -1,1 +1,9 @@
 //! SRSPM model: geometry, kinematics, dynamics, control, trajectory, integration. Knows nothing of FMI.
+//!
+//! The specification is Anwar & Bandyopadhyay, "Trajectory-tracking Control of Semi-Regular Stewart
+//! Platform Manipulator"; equation numbers in comments refer to it.
+
+pub mod geometry;
+pub mod kinematics;
+pub mod params;
+pub mod rotation;

@@ -1,0 +1,341 @@
+//! Inverse and forward kinematics of the 6-UPS platform (eqs 1-3), with rates and accelerations.
+//!
+//! The pose is x = (p, c): the platform centre and its Rodrigues parameters. The joint coordinates are
+//! the paper's q = (l_1..l_6, φ_1..φ_6, ψ_1..ψ_6), with leg i along u_i = R_y(φ_i) R_x(ψ_i) e_z.
+
+use crate::params::Mechanism;
+use crate::rotation::{omega_map, omega_map_rate, rodrigues, rotation};
+use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
+
+/// The paper's 18 coordinates (or their rates, or generalized forces on them).
+pub type Vector18 = SVector<f64, 18>;
+
+/// Index of l_i, φ_i, ψ_i in q.
+pub const fn l_index(i: usize) -> usize {
+    i
+}
+pub const fn phi_index(i: usize) -> usize {
+    6 + i
+}
+pub const fn psi_index(i: usize) -> usize {
+    12 + i
+}
+
+/// u = R_y(φ) R_x(ψ) e_z = (sin φ cos ψ, −sin ψ, cos φ cos ψ).
+pub fn leg_direction(phi: f64, psi: f64) -> Vector3<f64> {
+    let (sf, cf) = phi.sin_cos();
+    let (ss, cs) = psi.sin_cos();
+    Vector3::new(sf * cs, -ss, cf * cs)
+}
+
+/// (φ, ψ) of a unit leg vector with u_z > 0.
+pub fn leg_angles(u: &Vector3<f64>) -> (f64, f64) {
+    (u.x.atan2(u.z), (-u.y).asin())
+}
+
+/// Second-order motion of the platform.
+#[derive(Clone, Copy, Debug)]
+pub struct PlatformMotion {
+    pub p: Vector3<f64>,
+    pub p_dot: Vector3<f64>,
+    pub p_ddot: Vector3<f64>,
+    pub rot: Matrix3<f64>,
+    /// Angular velocity in the base frame.
+    pub omega: Vector3<f64>,
+    pub omega_dot: Vector3<f64>,
+}
+
+impl PlatformMotion {
+    pub fn new(x: &Vector6<f64>, x_dot: &Vector6<f64>, x_ddot: &Vector6<f64>) -> Self {
+        let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
+        let c_dot: Vector3<f64> = x_dot.fixed_rows::<3>(3).into();
+        let c_ddot: Vector3<f64> = x_ddot.fixed_rows::<3>(3).into();
+        let h = omega_map(&c);
+        Self {
+            p: x.fixed_rows::<3>(0).into(),
+            p_dot: x_dot.fixed_rows::<3>(0).into(),
+            p_ddot: x_ddot.fixed_rows::<3>(0).into(),
+            rot: rotation(&c),
+            omega: h * c_dot,
+            omega_dot: h * c_ddot + omega_map_rate(&c, &c_dot) * c_dot,
+        }
+    }
+}
+
+/// Second-order motion of one leg.
+#[derive(Clone, Copy, Debug)]
+pub struct LegMotion {
+    /// R a_i: the top joint relative to p, in the base frame.
+    pub r: Vector3<f64>,
+    /// Velocity and acceleration of the top joint.
+    pub v: Vector3<f64>,
+    pub acc: Vector3<f64>,
+    pub l: f64,
+    pub l_dot: f64,
+    pub l_ddot: f64,
+    pub u: Vector3<f64>,
+    pub u_dot: Vector3<f64>,
+    pub u_ddot: Vector3<f64>,
+    pub phi: f64,
+    pub psi: f64,
+    pub phi_dot: f64,
+    pub psi_dot: f64,
+    pub phi_ddot: f64,
+    pub psi_ddot: f64,
+}
+
+impl LegMotion {
+    /// The leg from b to the top joint p + r moving with velocity v and acceleration acc.
+    pub fn new(
+        b: &Vector3<f64>,
+        top: &Vector3<f64>,
+        r: Vector3<f64>,
+        v: Vector3<f64>,
+        acc: Vector3<f64>,
+    ) -> Self {
+        let d = top - b;
+        let l = d.norm();
+        let u = d / l;
+        let l_dot = u.dot(&v);
+        let u_dot = (v - l_dot * u) / l;
+        let l_ddot = u.dot(&acc) + u_dot.dot(&v);
+        let u_ddot = (acc - l_ddot * u - 2.0 * l_dot * u_dot) / l;
+        let (phi, psi) = leg_angles(&u);
+        let (sin_psi, cos_psi) = psi.sin_cos();
+        let rho2 = u.x * u.x + u.z * u.z; // cos²ψ
+        let psi_dot = -u_dot.y / cos_psi;
+        let phi_dot = (u.z * u_dot.x - u.x * u_dot.z) / rho2;
+        let psi_ddot = (-u_ddot.y + sin_psi * psi_dot * psi_dot) / cos_psi;
+        // d/dt(cos²ψ φ̇) = u_z ü_x − u_x ü_z
+        let rho2_dot = -2.0 * cos_psi * sin_psi * psi_dot;
+        let phi_ddot = (u.z * u_ddot.x - u.x * u_ddot.z - rho2_dot * phi_dot) / rho2;
+        Self {
+            r,
+            v,
+            acc,
+            l,
+            l_dot,
+            l_ddot,
+            u,
+            u_dot,
+            u_ddot,
+            phi,
+            psi,
+            phi_dot,
+            psi_dot,
+            phi_ddot,
+            psi_ddot,
+        }
+    }
+}
+
+/// Inverse kinematics to second order: the six legs of the pose x moving with ẋ, ẍ.
+pub fn legs(
+    m: &Mechanism,
+    x: &Vector6<f64>,
+    x_dot: &Vector6<f64>,
+    x_ddot: &Vector6<f64>,
+) -> [LegMotion; 6] {
+    let pm = PlatformMotion::new(x, x_dot, x_ddot);
+    std::array::from_fn(|i| {
+        let r = pm.rot * m.a[i];
+        let v = pm.p_dot + pm.omega.cross(&r);
+        let acc = pm.p_ddot + pm.omega_dot.cross(&r) + pm.omega.cross(&pm.omega.cross(&r));
+        LegMotion::new(&m.b[i], &(pm.p + r), r, v, acc)
+    })
+}
+
+/// (q, q̇, q̈) from the six legs.
+pub fn joint_coordinates(legs: &[LegMotion; 6]) -> (Vector18, Vector18, Vector18) {
+    let mut q = Vector18::zeros();
+    let mut q_dot = Vector18::zeros();
+    let mut q_ddot = Vector18::zeros();
+    for (i, leg) in legs.iter().enumerate() {
+        for (k, (v, d, dd)) in [
+            (leg.l, leg.l_dot, leg.l_ddot),
+            (leg.phi, leg.phi_dot, leg.phi_ddot),
+            (leg.psi, leg.psi_dot, leg.psi_ddot),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            q[6 * k + i] = v;
+            q_dot[6 * k + i] = d;
+            q_ddot[6 * k + i] = dd;
+        }
+    }
+    (q, q_dot, q_ddot)
+}
+
+/// Why a pose has no valid inverse kinematics.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Unreachable {
+    /// The Rodrigues parameters are not finite.
+    Orientation,
+    /// Leg `leg` (1-based) would have zero length or point below the base plane.
+    Leg { leg: usize, length: f64, u_z: f64 },
+}
+
+impl std::fmt::Display for Unreachable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Orientation => write!(f, "the Rodrigues parameters are not finite"),
+            Self::Leg { leg, length, u_z } => write!(
+                f,
+                "leg {leg} cannot reach it (length {length:.6} m, u_z {u_z:.6}): it must have positive length and point upwards"
+            ),
+        }
+    }
+}
+
+/// q at the pose x, checked: every leg has positive length and points upwards (u_z > 0).
+pub fn inverse_position(m: &Mechanism, x: &Vector6<f64>) -> Result<Vector18, Unreachable> {
+    if !x.iter().all(|v| v.is_finite()) {
+        return Err(Unreachable::Orientation);
+    }
+    let zero = Vector6::zeros();
+    let legs = legs(m, x, &zero, &zero);
+    for (i, leg) in legs.iter().enumerate() {
+        if !(leg.l > 1e-9 && leg.u.z > 1e-9) {
+            return Err(Unreachable::Leg {
+                leg: i + 1,
+                length: leg.l,
+                u_z: leg.u.z,
+            });
+        }
+    }
+    Ok(joint_coordinates(&legs).0)
+}
+
+/// Top joint i, b_i + l_i u_i, from the joint coordinates (eq 2).
+pub fn top_point(m: &Mechanism, q: &Vector18, i: usize) -> Vector3<f64> {
+    m.b[i] + q[l_index(i)] * leg_direction(q[phi_index(i)], q[psi_index(i)])
+}
+
+/// Forward kinematics: the pose whose six top joints best fit those of q (exact on the constraint manifold).
+/// p is their centroid (eq 3); R is the orthogonal Procrustes fit of a_i to p_i − p.
+pub fn forward(m: &Mechanism, q: &Vector18) -> Option<Vector6<f64>> {
+    let tops: [Vector3<f64>; 6] = std::array::from_fn(|i| top_point(m, q, i));
+    let p = tops.iter().sum::<Vector3<f64>>() / 6.0;
+    let mut cov = Matrix3::zeros();
+    for (top, a) in tops.iter().zip(&m.a) {
+        cov += (top - p) * a.transpose();
+    }
+    let svd = cov.svd(true, true);
+    let (u, v_t) = (svd.u?, svd.v_t?);
+    let flip = (u * v_t).determinant().signum();
+    let rot = u * Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, flip)) * v_t;
+    let c = rodrigues(&rot)?;
+    Some(Vector6::new(p.x, p.y, p.z, c.x, c.y, c.z))
+}
+
+/// The leg Jacobian: l̇ = J (ṗ, ω), rows [u_iᵀ, (R a_i × u_i)ᵀ].
+pub fn leg_jacobian(m: &Mechanism, x: &Vector6<f64>) -> Matrix6<f64> {
+    let zero = Vector6::zeros();
+    jacobian_of(&legs(m, x, &zero, &zero))
+}
+
+/// The leg Jacobian from already computed legs.
+pub fn jacobian_of(legs: &[LegMotion; 6]) -> Matrix6<f64> {
+    let mut j = Matrix6::zeros();
+    for (i, leg) in legs.iter().enumerate() {
+        let w = leg.r.cross(&leg.u);
+        j.fixed_view_mut::<1, 3>(i, 0).copy_from(&leg.u.transpose());
+        j.fixed_view_mut::<1, 3>(i, 3).copy_from(&w.transpose());
+    }
+    j
+}
+
+/// The paper's start pose.
+pub fn paper_start() -> Vector6<f64> {
+    Vector6::new(0.3520, 0.7040, 1.7040, 0.2056, 0.3408, 0.5760)
+}
+
+/// The paper's end pose.
+pub fn paper_end() -> Vector6<f64> {
+    Vector6::new(0.3520, 0.7040, 1.7040, 0.4, 0.6, 0.9)
+}
+
+/// The verified non-singular end pose: the paper's path stopped half-way (REFERENCE.md).
+pub fn halfway_end() -> Vector6<f64> {
+    Vector6::new(0.3520, 0.7040, 1.7040, 0.3028, 0.4704, 0.7380)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn state() -> (Vector6<f64>, Vector6<f64>, Vector6<f64>) {
+        (
+            paper_start(),
+            Vector6::new(0.1, -0.2, 0.15, 0.3, -0.1, 0.25),
+            Vector6::new(-0.4, 0.3, 0.2, 0.5, 0.7, -0.6),
+        )
+    }
+
+    /// Central difference of f along the curve x(t) = x + t ẋ + t²/2 ẍ, to first and second order.
+    fn along<F: Fn(&Vector6<f64>) -> Vector18>(
+        f: F,
+        x: &Vector6<f64>,
+        xd: &Vector6<f64>,
+        xdd: &Vector6<f64>,
+    ) -> (Vector18, Vector18) {
+        let h = 1e-4;
+        let at = |t: f64| f(&(x + t * xd + 0.5 * t * t * xdd));
+        let d1 = (at(h) - at(-h)) / (2.0 * h);
+        let d2 = (at(h) - 2.0 * at(0.0) + at(-h)) / (h * h);
+        (d1, d2)
+    }
+
+    #[test]
+    fn joint_rates_and_accelerations_match_finite_differences() {
+        let m = Mechanism::default();
+        let (x, xd, xdd) = state();
+        let (_, q_dot, q_ddot) = joint_coordinates(&legs(&m, &x, &xd, &xdd));
+        let (fd1, fd2) = along(|x| inverse_position(&m, x).unwrap(), &x, &xd, &xdd);
+        assert!((q_dot - fd1).amax() < 1e-8, "q̇ {}", (q_dot - fd1).amax());
+        assert!((q_ddot - fd2).amax() < 1e-5, "q̈ {}", (q_ddot - fd2).amax());
+    }
+
+    #[test]
+    fn inverse_then_forward_round_trips() {
+        let m = Mechanism::default();
+        for x in [
+            paper_start(),
+            paper_end(),
+            halfway_end(),
+            Vector6::new(-0.1, 0.05, 1.2, -0.2, 0.1, 0.3),
+        ] {
+            let q = inverse_position(&m, &x).unwrap();
+            let back = forward(&m, &q).unwrap();
+            assert!((back - x).amax() < 1e-13, "{}", (back - x).amax());
+        }
+    }
+
+    #[test]
+    fn leg_jacobian_maps_twist_to_leg_rates() {
+        let m = Mechanism::default();
+        let (x, xd, _) = state();
+        let legs = legs(&m, &x, &xd, &Vector6::zeros());
+        let pm = PlatformMotion::new(&x, &xd, &Vector6::zeros());
+        let twist = Vector6::new(
+            pm.p_dot.x, pm.p_dot.y, pm.p_dot.z, pm.omega.x, pm.omega.y, pm.omega.z,
+        );
+        let l_dot = jacobian_of(&legs) * twist;
+        for (i, leg) in legs.iter().enumerate() {
+            assert!((l_dot[i] - leg.l_dot).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn unreachable_pose_names_the_leg() {
+        let m = Mechanism::default();
+        let below = Vector6::new(0.0, 0.0, -1.0, 0.0, 0.0, 0.0);
+        assert!(matches!(
+            inverse_position(&m, &below),
+            Err(Unreachable::Leg { leg: 1, .. })
+        ));
+        let nan = Vector6::new(0.0, 0.0, 1.0, f64::NAN, 0.0, 0.0);
+        assert_eq!(inverse_position(&m, &nan), Err(Unreachable::Orientation));
+    }
+}
