@@ -6,4 +6,6 @@
 pub mod geometry;
 pub mod kinematics;
 pub mod params;
+pub mod reduced;
 pub mod rotation;
+pub mod trajectory;

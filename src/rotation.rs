@@ -25,6 +25,11 @@ pub fn omega_map(c: &Vector3<f64>) -> Matrix3<f64> {
     2.0 / (1.0 + c.norm_squared()) * (Matrix3::identity() + skew(c))
 }
 
+/// H⁻¹ = ½ (I − [c]× + c cᵀ), so that ċ = H⁻¹ ω.
+pub fn omega_map_inverse(c: &Vector3<f64>) -> Matrix3<f64> {
+    0.5 * (Matrix3::identity() - skew(c) + c * c.transpose())
+}
+
 /// Ḣ, so that ω̇ = H c̈ + Ḣ ċ.
 pub fn omega_map_rate(c: &Vector3<f64>, c_dot: &Vector3<f64>) -> Matrix3<f64> {
     let s = 1.0 + c.norm_squared();
@@ -78,5 +83,11 @@ mod tests {
         let h = 1e-6;
         let fd = (omega_map(&(c + h * c_dot)) - omega_map(&(c - h * c_dot))) / (2.0 * h);
         assert!((fd - omega_map_rate(&c, &c_dot)).norm() < 1e-9);
+    }
+
+    #[test]
+    fn omega_map_inverse_inverts_it() {
+        let e = omega_map_inverse(&c0()) * omega_map(&c0()) - Matrix3::identity();
+        assert!(e.amax() < 1e-15, "{}", e.amax());
     }
 }

@@ -1,0 +1,84 @@
+//! The planned path (Section 5): each pose coordinate follows a cubic with zero end velocities, then holds.
+
+use nalgebra::Vector6;
+
+/// A cubic rest-to-rest path in the six pose coordinates x = (p, c).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Trajectory {
+    pub start: Vector6<f64>,
+    pub end: Vector6<f64>,
+    /// t_f (s).
+    pub duration: f64,
+}
+
+/// The path's pose and its first two time derivatives at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reference {
+    pub x: Vector6<f64>,
+    pub x_dot: Vector6<f64>,
+    pub x_ddot: Vector6<f64>,
+}
+
+impl Trajectory {
+    /// s(τ) = 3τ² − 2τ³ on τ = t / t_f ∈ [0, 1], constant outside.
+    pub fn at(&self, t: f64) -> Reference {
+        let tf = self.duration;
+        let tau = (t / tf).clamp(0.0, 1.0);
+        let inside = t > 0.0 && t < tf;
+        let s = tau * tau * (3.0 - 2.0 * tau);
+        let (s_dot, s_ddot) = if inside {
+            (
+                6.0 * tau * (1.0 - tau) / tf,
+                6.0 * (1.0 - 2.0 * tau) / (tf * tf),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let d = self.end - self.start;
+        Reference {
+            x: self.start + s * d,
+            x_dot: s_dot * d,
+            x_ddot: s_ddot * d,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::{halfway_end, paper_start};
+
+    fn path() -> Trajectory {
+        Trajectory {
+            start: paper_start(),
+            end: halfway_end(),
+            duration: 1.3,
+        }
+    }
+
+    #[test]
+    fn ends_at_rest_at_the_given_poses() {
+        let tr = path();
+        for (t, x) in [
+            (0.0, tr.start),
+            (-1.0, tr.start),
+            (1.3, tr.end),
+            (5.0, tr.end),
+        ] {
+            let r = tr.at(t);
+            assert!((r.x - x).amax() < 1e-15);
+            assert_eq!(r.x_dot, Vector6::zeros());
+        }
+    }
+
+    #[test]
+    fn derivatives_match_finite_differences() {
+        let tr = path();
+        let h = 1e-5;
+        for t in [0.1, 0.5, 0.9, 1.2] {
+            let (a, b, c) = (tr.at(t - h), tr.at(t), tr.at(t + h));
+            assert!(((c.x - a.x) / (2.0 * h) - b.x_dot).amax() < 1e-9);
+            assert!(((c.x_dot - a.x_dot) / (2.0 * h) - b.x_ddot).amax() < 1e-7);
+        }
+    }
+}
