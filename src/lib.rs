@@ -4,8 +4,10 @@
 //! Platform Manipulator"; equation numbers in comments refer to it.
 
 pub mod geometry;
+pub mod integrate;
 pub mod kinematics;
 pub mod params;
 pub mod reduced;
 pub mod rotation;
+pub mod singularity;
 pub mod trajectory;

@@ -1,0 +1,285 @@
+//! An embedded Runge-Kutta 5(4) (Dormand-Prince) with error control, on fixed-size vectors.
+//!
+//! Written by hand: the Rust ODE crates allocate per step or lack fixed-size states, and the whole
+//! integrator state must be a few plain numbers so that an FMU state can be copied and serialized.
+
+use nalgebra::SVector;
+
+/// Step-size control: the local error of each component is kept below `abs + rel·|y|`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerance {
+    pub rel: f64,
+    pub abs: f64,
+}
+
+/// Work done so far.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub evaluations: u64,
+    pub accepted: u64,
+    pub rejected: u64,
+}
+
+/// Why an integration stopped before its end time.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Failure<E> {
+    /// The right-hand side or the step check refused, and smaller steps did not help.
+    Model { time: f64, error: E },
+    /// The step size fell below `h_min` (the problem is too stiff or singular).
+    StepSize { time: f64, h: f64 },
+}
+
+/// The integrator's whole state: the next step size and the work counters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dopri5 {
+    pub tolerance: Tolerance,
+    /// The step size to try next; 0 = choose one.
+    pub h: f64,
+    pub h_min: f64,
+    pub stats: Stats,
+}
+
+const C: [f64; 6] = [0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 6] = [
+    [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+/// The 5th-order weights minus the embedded 4th-order ones.
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+impl Dopri5 {
+    pub fn new(tolerance: Tolerance) -> Self {
+        Self {
+            tolerance,
+            h: 0.0,
+            h_min: 1e-12,
+            stats: Stats::default(),
+        }
+    }
+
+    /// Advances y from t0 to t1. After each accepted step, `accept(t, y)` may correct y (a projection,
+    /// answering `Ok(true)`) or refuse the step's end state; a refusal ends the integration there.
+    pub fn integrate<const N: usize, Err>(
+        &mut self,
+        mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, Err>,
+        mut accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
+        t0: f64,
+        y: &mut SVector<f64, N>,
+        t1: f64,
+    ) -> Result<(), Failure<Err>> {
+        let span = t1 - t0;
+        if span <= 0.0 {
+            return Ok(());
+        }
+        let mut t = t0;
+        if !(self.h > 0.0 && self.h.is_finite()) {
+            self.h = (1e-3f64).min(span);
+        }
+        let mut k1 = match f(t, y) {
+            Ok(k) => k,
+            Err(error) => return Err(Failure::Model { time: t, error }),
+        };
+        self.stats.evaluations += 1;
+        let end_slack = 1e-12 * t1.abs().max(span);
+        loop {
+            let last = t + self.h >= t1 - end_slack;
+            let h = if last { t1 - t } else { self.h };
+            match self.step(&mut f, t, y, &k1, h) {
+                Ok((mut y_new, k7, err)) if err <= 1.0 => {
+                    let t_new = if last { t1 } else { t + h };
+                    let corrected = match accept(t_new, &mut y_new) {
+                        Ok(corrected) => corrected,
+                        Err(error) => return Err(Failure::Model { time: t_new, error }),
+                    };
+                    self.stats.accepted += 1;
+                    *y = y_new;
+                    t = t_new;
+                    let grow = (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0);
+                    if !last || h >= self.h {
+                        self.h = h * grow;
+                    }
+                    if last {
+                        return Ok(());
+                    }
+                    k1 = if corrected {
+                        match f(t, y) {
+                            Ok(k) => k,
+                            Err(error) => return Err(Failure::Model { time: t, error }),
+                        }
+                    } else {
+                        k7
+                    };
+                }
+                Ok((_, _, err)) => {
+                    self.stats.rejected += 1;
+                    let shrink = if err.is_finite() {
+                        (0.9 * err.powf(-0.2)).clamp(0.2, 1.0)
+                    } else {
+                        0.25
+                    };
+                    self.h = h * shrink;
+                }
+                Err(error) => {
+                    self.stats.rejected += 1;
+                    self.h = 0.25 * h;
+                    if self.h < self.h_min {
+                        return Err(Failure::Model { time: t, error });
+                    }
+                }
+            }
+            if self.h < self.h_min {
+                return Err(Failure::StepSize { time: t, h: self.h });
+            }
+        }
+    }
+
+    /// One trial step: the 5th-order solution, its last stage (FSAL) and the scaled error norm.
+    #[allow(clippy::type_complexity)]
+    fn step<const N: usize, Err>(
+        &mut self,
+        f: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, Err>,
+        t: f64,
+        y: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+    ) -> Result<(SVector<f64, N>, SVector<f64, N>, f64), Err> {
+        let mut k = [*k1; 7];
+        for s in 0..6 {
+            let mut y_s = *y;
+            for (j, kj) in k.iter().enumerate().take(s + 1) {
+                if A[s][j] != 0.0 {
+                    y_s += (h * A[s][j]) * kj;
+                }
+            }
+            self.stats.evaluations += 1;
+            k[s + 1] = f(t + C[s] * h, &y_s)?;
+            if s == 5 {
+                let mut err = SVector::<f64, N>::zeros();
+                for (e, kj) in E.iter().zip(&k) {
+                    err += (h * e) * kj;
+                }
+                let tol = self.tolerance;
+                let norm = (0..N)
+                    .map(|i| {
+                        let scale = tol.abs + tol.rel * y[i].abs().max(y_s[i].abs());
+                        (err[i] / scale).powi(2)
+                    })
+                    .sum::<f64>()
+                    / N as f64;
+                let norm = norm.sqrt();
+                let norm = if y_s.iter().all(|v| v.is_finite()) {
+                    norm
+                } else {
+                    f64::INFINITY
+                };
+                return Ok((y_s, k[6], norm));
+            }
+        }
+        unreachable!("the sixth stage returns")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector2;
+
+    fn oscillator(_t: f64, y: &Vector2<f64>) -> Result<Vector2<f64>, &'static str> {
+        Ok(Vector2::new(y[1], -y[0]))
+    }
+
+    #[test]
+    fn harmonic_oscillator_error_follows_the_tolerance() {
+        for tol in [1e-6, 1e-9, 1e-12] {
+            let mut ode = Dopri5::new(Tolerance { rel: tol, abs: tol });
+            let mut y = Vector2::new(1.0, 0.0);
+            let t_end = 20.0;
+            ode.integrate(oscillator, |_, _| Ok(false), 0.0, &mut y, t_end)
+                .unwrap();
+            let exact = Vector2::new(t_end.cos(), -t_end.sin());
+            let err = (y - exact).amax();
+            assert!(err < 200.0 * tol, "tol {tol}: error {err}");
+            assert!(
+                err > 1e-3 * tol,
+                "tol {tol}: error {err} suspiciously small"
+            );
+        }
+    }
+
+    #[test]
+    fn splitting_the_interval_lands_on_each_end_time() {
+        let mut ode = Dopri5::new(Tolerance {
+            rel: 1e-10,
+            abs: 1e-10,
+        });
+        let mut y = Vector2::new(1.0, 0.0);
+        for n in 1..=100 {
+            let t0 = (n - 1) as f64 * 0.01;
+            ode.integrate(oscillator, |_, _| Ok(false), t0, &mut y, n as f64 * 0.01)
+                .unwrap();
+        }
+        assert!((y[0] - 1f64.cos()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_refusing_model_fails_with_its_error_and_time() {
+        let mut ode = Dopri5::new(Tolerance {
+            rel: 1e-8,
+            abs: 1e-8,
+        });
+        let mut y = Vector2::new(1.0, 0.0);
+        let r = ode.integrate(
+            |t, y: &Vector2<f64>| {
+                if t < 0.5 {
+                    oscillator(t, y)
+                } else {
+                    Err("beyond")
+                }
+            },
+            |_, _| Ok(false),
+            0.0,
+            &mut y,
+            1.0,
+        );
+        match r {
+            Err(Failure::Model { time, error }) => {
+                assert_eq!(error, "beyond");
+                assert!((0.49..0.5).contains(&time), "{time}");
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+}
