@@ -3,11 +3,13 @@
 //! The specification is Anwar & Bandyopadhyay, "Trajectory-tracking Control of Semi-Regular Stewart
 //! Platform Manipulator"; equation numbers in comments refer to it.
 
+pub mod control;
 pub mod geometry;
 pub mod integrate;
 pub mod kinematics;
 pub mod params;
 pub mod reduced;
 pub mod rotation;
+pub mod sim;
 pub mod singularity;
 pub mod trajectory;

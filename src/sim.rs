@@ -1,0 +1,403 @@
+//! The closed loop: trajectory → computed-torque controller → platform dynamics, integrated with error control.
+
+use crate::control::{passive_effort, Control, Mode};
+use crate::integrate::{Dopri5, Failure, Tolerance};
+use crate::kinematics::{halfway_end, inverse_position, legs, paper_start, Unreachable, Vector18};
+use crate::params::{positive, Mechanism, ParamError};
+use crate::reduced::Dynamics;
+use crate::rotation::rotation;
+use crate::singularity::{self, condition, Report};
+use crate::trajectory::Trajectory;
+use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
+
+/// Which equations of motion the plant integrates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Formulation {
+    /// Six platform coordinates (`reduced`).
+    Reduced = 1,
+    /// The paper's 18 coordinates with 12 loop closures (`paper`).
+    Paper = 2,
+}
+
+/// Everything a run depends on.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Params {
+    pub mechanism: Mechanism,
+    pub trajectory: Trajectory,
+    /// The actual pose at t = 0 minus the path's start.
+    pub initial_offset: Vector6<f64>,
+    pub control: Control,
+    pub formulation: Formulation,
+    /// Relative and absolute local error per integrator step.
+    pub tolerance: f64,
+}
+
+impl Default for Params {
+    /// The verified half-way path in 1 s (REFERENCE.md), reference mass data, kp = 2000.
+    fn default() -> Self {
+        Self {
+            mechanism: Mechanism::default(),
+            trajectory: Trajectory {
+                start: paper_start(),
+                end: halfway_end(),
+                duration: 1.0,
+            },
+            initial_offset: Vector6::zeros(),
+            control: Control::default(),
+            formulation: Formulation::Reduced,
+            tolerance: 1e-10,
+        }
+    }
+}
+
+fn reachable(m: &Mechanism, name: &'static str, x: &Vector6<f64>) -> Result<(), ParamError> {
+    inverse_position(m, x).map(|_| ()).map_err(|e| ParamError {
+        name,
+        message: format!("the pose {:?} cannot be reached: {e}", x.as_slice()),
+    })
+}
+
+impl Params {
+    /// Checks every parameter; the error names the one at fault.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        self.mechanism.validate()?;
+        positive("trajectory.duration", self.trajectory.duration)?;
+        self.control.validate()?;
+        positive("tolerance", self.tolerance)?;
+        let m = &self.mechanism;
+        reachable(m, "trajectory.start", &self.trajectory.start)?;
+        reachable(m, "trajectory.end", &self.trajectory.end)?;
+        reachable(
+            m,
+            "initial.offset",
+            &(self.trajectory.start + self.initial_offset),
+        )
+    }
+}
+
+/// Why the loop cannot go on.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SimError {
+    /// det J changed sign: the actuated forces are unbounded here.
+    Singular { time: f64, cond: f64 },
+    /// The platform left the workspace.
+    Unreachable { time: f64, why: Unreachable },
+    /// The integrator could not meet the tolerance.
+    StepSize { time: f64, h: f64 },
+}
+
+impl std::fmt::Display for SimError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Singular { time, cond } => write!(
+                f,
+                "platform singularity at t = {time:.6} s (cond J = {cond:.3e}): det J changed sign, so the actuated \
+                 leg forces are unbounded; set control.force_limit, or use control.mode = 2 (paper)"
+            ),
+            Self::Unreachable { time, why } => write!(f, "at t = {time:.6} s the platform left the workspace: {why}"),
+            Self::StepSize { time, h } => {
+                write!(f, "at t = {time:.6} s the integrator's step fell to {h:.3e} s")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SimError {}
+
+/// What the loop shows at the current time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outputs {
+    pub pose: Vector6<f64>,
+    pub reference: Vector6<f64>,
+    pub leg_length: Vector6<f64>,
+    /// N, positive extending.
+    pub leg_force: Vector6<f64>,
+    /// |p − p_ref|.
+    pub error_position: f64,
+    /// The rotation angle of R_refᵀ R.
+    pub error_orientation: f64,
+    /// x error of leg 1's top joint (Fig. 4d).
+    pub error_p1_x: f64,
+    /// |F| on the twelve passive coordinates.
+    pub effort_passive: f64,
+    pub jacobian_condition: f64,
+    /// |η(q)|: zero by construction in the reduced formulation.
+    pub constraint_residual: f64,
+}
+
+/// The rotation angle between two Rodrigues vectors, accurate near zero.
+pub fn angle_between(c_ref: &Vector3<f64>, c: &Vector3<f64>) -> f64 {
+    let q = |c: &Vector3<f64>| UnitQuaternion::from_quaternion(Quaternion::new(1.0, c.x, c.y, c.z));
+    let rel = q(c_ref).inverse() * q(c);
+    2.0 * rel.imag().norm().atan2(rel.w.abs())
+}
+
+type ReducedState = SVector<f64, 12>;
+
+fn split(y: &ReducedState) -> (Vector6<f64>, Vector6<f64>) {
+    (y.fixed_rows::<6>(0).into(), y.fixed_rows::<6>(6).into())
+}
+
+/// The running closed loop.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClosedLoop {
+    params: Params,
+    path: Report,
+    time: f64,
+    y: ReducedState,
+    ode: Dopri5,
+    /// Zero-order hold: the samples taken so far (sample k at k·T_s) and the forces held.
+    samples: u64,
+    held: Vector18,
+    /// sign(det J) at the start; a change stops the actuated loop.
+    det_sign: f64,
+}
+
+impl ClosedLoop {
+    /// Validates the parameters and starts at rest at the path's start plus the offset.
+    pub fn new(params: Params) -> Result<Self, ParamError> {
+        params.validate()?;
+        let m = &params.mechanism;
+        let path =
+            singularity::check(m, &params.trajectory, 1000).map_err(|(t, e)| ParamError {
+                name: "trajectory.end",
+                message: format!("the path leaves the workspace at t = {t:.4} s: {e}"),
+            })?;
+        let x0 = params.trajectory.start + params.initial_offset;
+        let mut y = ReducedState::zeros();
+        y.fixed_rows_mut::<6>(0).copy_from(&x0);
+        let tol = params.tolerance;
+        let mut lp = Self {
+            det_sign: singularity::measure(m, &x0).0.signum(),
+            path,
+            time: 0.0,
+            y,
+            ode: Dopri5::new(Tolerance { rel: tol, abs: tol }),
+            samples: 0,
+            held: Vector18::zeros(),
+            params,
+        };
+        lp.sample();
+        Ok(lp)
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The singularity check of the planned path, done at the start.
+    pub fn path_report(&self) -> &Report {
+        &self.path
+    }
+
+    /// The integrator's work so far.
+    pub fn stats(&self) -> crate::integrate::Stats {
+        self.ode.stats
+    }
+
+    fn sampled(&self) -> bool {
+        self.params.control.sample_period > 0.0
+    }
+
+    /// Takes the next zero-order-hold sample, if sampling.
+    fn sample(&mut self) {
+        if self.sampled() {
+            self.held = self.control_forces(self.time, &self.y, &self.dynamics(&self.y));
+            self.samples += 1;
+        }
+    }
+
+    fn dynamics(&self, y: &ReducedState) -> Dynamics {
+        let (x, x_dot) = split(y);
+        Dynamics::new(&self.params.mechanism, &x, &x_dot)
+    }
+
+    /// The controller's generalized forces at (t, y).
+    fn control_forces(&self, t: f64, y: &ReducedState, d: &Dynamics) -> Vector18 {
+        let (x, x_dot) = split(y);
+        let r = self.params.trajectory.at(t);
+        let x_ddot = self
+            .params
+            .control
+            .pd((&r.x, &r.x_dot, &r.x_ddot), &x, &x_dot);
+        self.params.control.forces(d, &x_ddot)
+    }
+
+    /// ẏ under the held forces, or under the continuous control law.
+    fn rhs(&self, t: f64, y: &ReducedState, held: Option<&Vector18>) -> ReducedState {
+        let (x, x_dot) = split(y);
+        let d = Dynamics::new(&self.params.mechanism, &x, &x_dot);
+        let control = &self.params.control;
+        let wrench = match held {
+            Some(f) => d.wrench_of(f),
+            None => {
+                let r = self.params.trajectory.at(t);
+                let x_ddot = control.pd((&r.x, &r.x_dot, &r.x_ddot), &x, &x_dot);
+                if control.force_limit > 0.0 {
+                    d.wrench_of(&control.forces(&d, &x_ddot))
+                } else {
+                    // Unsaturated, either mode supplies exactly the required wrench (eq 18).
+                    d.required_wrench(&x_ddot)
+                }
+            }
+        };
+        let mut y_dot = ReducedState::zeros();
+        y_dot.fixed_rows_mut::<6>(0).copy_from(&x_dot);
+        y_dot
+            .fixed_rows_mut::<6>(6)
+            .copy_from(&d.acceleration(&wrench));
+        y_dot
+    }
+
+    /// Refuses a state outside the workspace, or past a singularity while the actuated forces are unbounded.
+    fn check(&self, t: f64, y: &ReducedState) -> Result<(), SimError> {
+        let (x, _) = split(y);
+        let m = &self.params.mechanism;
+        let control = &self.params.control;
+        if !y.iter().all(|v| v.is_finite()) {
+            return Err(SimError::Unreachable {
+                time: t,
+                why: Unreachable::Orientation,
+            });
+        }
+        inverse_position(m, &x).map_err(|why| SimError::Unreachable { time: t, why })?;
+        if control.mode == Mode::Actuated && control.force_limit == 0.0 {
+            let (det, cond) = singularity::measure(m, &x);
+            if det.signum() != self.det_sign {
+                return Err(SimError::Singular { time: t, cond });
+            }
+        }
+        Ok(())
+    }
+
+    /// Advances to `t_end`. On failure the loop keeps the last good state and its time.
+    pub fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
+        while self.time < t_end {
+            let segment_end = if self.sampled() {
+                let next = self.samples as f64 * self.params.control.sample_period;
+                if next <= self.time + 1e-12 * next.max(1.0) {
+                    self.sample();
+                    continue;
+                }
+                next.min(t_end)
+            } else {
+                t_end
+            };
+            let held = self.sampled().then_some(self.held);
+            let mut y = self.y;
+            let mut ode = self.ode;
+            let result = ode.integrate(
+                |t, y| Ok::<_, SimError>(self.rhs(t, y, held.as_ref())),
+                |t, y| self.check(t, y).map(|_| false),
+                self.time,
+                &mut y,
+                segment_end,
+            );
+            match result {
+                Ok(()) => {
+                    self.y = y;
+                    self.ode = ode;
+                    self.time = segment_end;
+                }
+                Err(Failure::Model { error, .. }) => return Err(error),
+                Err(Failure::StepSize { time, h }) => return Err(SimError::StepSize { time, h }),
+            }
+        }
+        Ok(())
+    }
+
+    /// The pose x and its rate ẋ.
+    pub fn pose(&self) -> (Vector6<f64>, Vector6<f64>) {
+        split(&self.y)
+    }
+
+    pub fn outputs(&self) -> Outputs {
+        let m = &self.params.mechanism;
+        let (x, x_dot) = split(&self.y);
+        let d = Dynamics::new(m, &x, &x_dot);
+        let f = if self.sampled() {
+            self.held
+        } else {
+            self.control_forces(self.time, &self.y, &d)
+        };
+        let reference = self.params.trajectory.at(self.time).x;
+        let (c, c_ref) = (
+            x.fixed_rows::<3>(3).into(),
+            reference.fixed_rows::<3>(3).into(),
+        );
+        let p1 = |x: &Vector6<f64>, c: &Vector3<f64>| x[0] + (rotation(c) * m.a[0]).x;
+        Outputs {
+            pose: x,
+            reference,
+            leg_length: Vector6::from_fn(|i, _| d.legs[i].l),
+            leg_force: f.fixed_rows::<6>(0).into(),
+            error_position: (x.fixed_rows::<3>(0) - reference.fixed_rows::<3>(0)).norm(),
+            error_orientation: angle_between(&c_ref, &c),
+            error_p1_x: p1(&x, &c) - p1(&reference, &c_ref),
+            effort_passive: passive_effort(&f),
+            jacobian_condition: condition(&d.jacobian),
+            constraint_residual: 0.0,
+        }
+    }
+
+    /// The six top joints' distance from where the reference pose puts them (max over the six).
+    pub fn top_joint_error(&self) -> f64 {
+        let m = &self.params.mechanism;
+        let zero = Vector6::zeros();
+        let (x, _) = split(&self.y);
+        let actual = legs(m, &x, &zero, &zero);
+        let reference = legs(m, &self.params.trajectory.at(self.time).x, &zero, &zero);
+        (0..6)
+            .map(|i| {
+                (m.b[i] + actual[i].l * actual[i].u - m.b[i] - reference[i].l * reference[i].u)
+                    .norm()
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// T + V.
+    pub fn energy(&self) -> f64 {
+        let (x, _) = split(&self.y);
+        let d = self.dynamics(&self.y);
+        d.kinetic_energy() + d.potential_energy(&self.params.mechanism, &x)
+    }
+
+    /// The dynamic state as plain numbers, so that a run can be stored and continued bit-identically.
+    pub fn save(&self) -> Vec<f64> {
+        let mut v = vec![self.time, self.ode.h, self.samples as f64, self.det_sign];
+        let s = self.ode.stats;
+        v.extend([s.evaluations as f64, s.accepted as f64, s.rejected as f64]);
+        v.extend(self.y.iter());
+        v.extend(self.held.iter());
+        v
+    }
+
+    /// A loop with `params`, continued from `save`'s numbers.
+    pub fn restore(params: Params, saved: &[f64]) -> Result<Self, String> {
+        let mut lp = Self::new(params).map_err(|e| e.to_string())?;
+        let expected = 7 + lp.y.len() + lp.held.len();
+        if saved.len() != expected {
+            return Err(format!(
+                "a saved state has {expected} numbers, got {}",
+                saved.len()
+            ));
+        }
+        if !saved.iter().all(|v| v.is_finite()) {
+            return Err("the saved state holds a non-finite number".into());
+        }
+        lp.time = saved[0];
+        lp.ode.h = saved[1];
+        lp.samples = saved[2] as u64;
+        lp.det_sign = saved[3];
+        lp.ode.stats.evaluations = saved[4] as u64;
+        lp.ode.stats.accepted = saved[5] as u64;
+        lp.ode.stats.rejected = saved[6] as u64;
+        lp.y.copy_from_slice(&saved[7..19]);
+        lp.held.copy_from_slice(&saved[19..]);
+        Ok(lp)
+    }
+}
