@@ -98,8 +98,10 @@ fn energy(m: &Mechanism, y: &SVector<f64, 12>) -> f64 {
 
 #[test]
 fn passive_motion_conserves_kinetic_energy() {
-    let mut mass = MassData::default();
-    mass.gravity = 0.0;
+    let mass = MassData {
+        gravity: 0.0,
+        ..Default::default()
+    };
     let m = Mechanism::new(Default::default(), mass);
     let mut y = SVector::<f64, 12>::zeros();
     y.fixed_rows_mut::<6>(0).copy_from(&paper_start());
