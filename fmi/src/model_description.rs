@@ -1,0 +1,206 @@
+//! modelDescription.xml, generated from the same variable table the API serves.
+//! Deterministic: no generationDateAndTime, fixed attribute order, XSD element order.
+
+use std::fmt::Write;
+
+use crate::state::CATEGORIES;
+use crate::variables::{validate, Access, Causality, Dependencies, Slave};
+
+/// XML attribute/text escaping; control characters other than tab/LF/CR become spaces.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for ch in s.chars() {
+        match ch {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\t' | '\n' | '\r' => {
+                let _ = write!(out, "&#{};", ch as u32);
+            }
+            c if c.is_control() => out.push(' '),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// A Real as xs:double: Rust's `{:?}`, the shortest string that reads back bit-identically.
+pub fn real(x: f64) -> String {
+    format!("{x:?}")
+}
+
+/// The `initial` attribute the XML gives a variable, if any.
+pub fn initial(causality: Causality) -> Option<&'static str> {
+    match causality {
+        Causality::Parameter => Some("exact"),
+        Causality::Input => None,
+        Causality::Output | Causality::Local => Some("calculated"),
+    }
+}
+
+/// The whole modelDescription.xml of `S`.
+///
+/// # Panics
+/// If the variable table is inconsistent ([`validate`] fails); the message lists every
+/// problem. [`crate::write_fmu`] reports the same as an `io::Error` instead.
+pub fn model_description<S: Slave>() -> String {
+    if let Err(e) = validate::<S>() {
+        panic!("variable table of {} is invalid:\n{e}", S::MODEL_IDENTIFIER);
+    }
+    let vars = S::variables();
+    let defaults = S::new();
+    let mut x = String::new();
+    let id = escape(S::MODEL_IDENTIFIER);
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{id}\"\n  guid=\"{}\"\n  description=\"{}\"\n  generationTool=\"srspm fmi2\"\n  variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">",
+        escape(S::GUID),
+        escape(S::DESCRIPTION)
+    );
+    let _ = writeln!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{id}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>"
+    );
+    if !S::UNITS.is_empty() {
+        x.push_str("  <UnitDefinitions>\n");
+        for u in S::UNITS {
+            let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(u.name));
+            for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
+                if e != 0 {
+                    let _ = write!(x, " {k}=\"{e}\"");
+                }
+            }
+            x.push_str("/>\n    </Unit>\n");
+        }
+        x.push_str("  </UnitDefinitions>\n");
+    }
+    x.push_str("  <LogCategories>\n");
+    for (name, description) in CATEGORIES {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(description)
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+    let e = S::DEFAULT_EXPERIMENT;
+    let _ = write!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\"",
+        real(e.start),
+        real(e.stop)
+    );
+    if let Some(t) = e.tolerance {
+        let _ = write!(x, " tolerance=\"{}\"", real(t));
+    }
+    let _ = writeln!(x, " stepSize=\"{}\"/>", real(e.step));
+
+    x.push_str("  <ModelVariables>\n");
+    for (vr, v) in vars.iter().enumerate() {
+        let _ = write!(
+            x,
+            "    <!-- index {} -->\n    <ScalarVariable\n      name=\"{}\"\n      valueReference=\"{vr}\"\n      description=\"{}\"\n      causality=\"{}\"\n      variability=\"{}\"",
+            vr + 1,
+            escape(v.name),
+            escape(v.description),
+            v.causality.as_str(),
+            v.variability.as_str()
+        );
+        let init = initial(v.causality);
+        if let Some(i) = init {
+            let _ = write!(x, "\n      initial=\"{i}\"");
+        }
+        x.push_str(">\n      <");
+        x.push_str(v.access.type_name());
+        let with_start = init != Some("calculated");
+        match v.access {
+            Access::Real { get, .. } => {
+                if with_start {
+                    let _ = write!(x, " start=\"{}\"", real(get(&defaults)));
+                }
+                if let Some(u) = v.unit {
+                    let _ = write!(x, " unit=\"{}\"", escape(u));
+                }
+                if let Some(m) = v.min {
+                    let _ = write!(x, " min=\"{}\"", real(m));
+                }
+                if let Some(m) = v.max {
+                    let _ = write!(x, " max=\"{}\"", real(m));
+                }
+            }
+            Access::Integer { get, .. } => {
+                if with_start {
+                    let _ = write!(x, " start=\"{}\"", get(&defaults));
+                }
+                // Integer bounds are xs:int: write them rounded inward.
+                if let Some(m) = v.min {
+                    let _ = write!(x, " min=\"{}\"", m.ceil() as i32);
+                }
+                if let Some(m) = v.max {
+                    let _ = write!(x, " max=\"{}\"", m.floor() as i32);
+                }
+            }
+            Access::Boolean { get, .. } => {
+                if with_start {
+                    let _ = write!(x, " start=\"{}\"", get(&defaults));
+                }
+            }
+        }
+        x.push_str("/>\n    </ScalarVariable>\n");
+    }
+    x.push_str("  </ModelVariables>\n");
+
+    x.push_str("  <ModelStructure>\n");
+    let outputs: Vec<usize> = (0..vars.len())
+        .filter(|&i| vars[i].causality == Causality::Output)
+        .collect();
+    if !outputs.is_empty() {
+        x.push_str("    <Outputs>\n");
+        for &i in &outputs {
+            let _ = write!(x, "      <Unknown index=\"{}\"", i + 1);
+            match vars[i].dependencies {
+                Dependencies::All => {}
+                Dependencies::None => x.push_str(" dependencies=\"\""),
+                Dependencies::On(names) => {
+                    let mut idx: Vec<usize> = names
+                        .iter()
+                        .filter_map(|n| vars.iter().position(|v| v.name == *n))
+                        .map(|j| j + 1)
+                        .collect();
+                    idx.sort_unstable();
+                    idx.dedup();
+                    let list: Vec<String> = idx.iter().map(|j| j.to_string()).collect();
+                    let kinds = vec!["dependent"; idx.len()];
+                    let _ = write!(
+                        x,
+                        " dependencies=\"{}\" dependenciesKind=\"{}\"",
+                        list.join(" "),
+                        kinds.join(" ")
+                    );
+                }
+            }
+            x.push_str("/>\n");
+        }
+        x.push_str("    </Outputs>\n");
+    }
+    // Exactly the outputs with initial="calculated" (all outputs here), in index order;
+    // no dependencies attribute = depends on all knowns.
+    let initial_unknowns: Vec<usize> = outputs
+        .iter()
+        .copied()
+        .filter(|&i| initial(vars[i].causality) == Some("calculated"))
+        .collect();
+    if !initial_unknowns.is_empty() {
+        x.push_str("    <InitialUnknowns>\n");
+        for i in initial_unknowns {
+            let _ = writeln!(x, "      <Unknown index=\"{}\"/>", i + 1);
+        }
+        x.push_str("    </InitialUnknowns>\n");
+    }
+    x.push_str("  </ModelStructure>\n");
+    x.push_str("</fmiModelDescription>\n");
+    x
+}

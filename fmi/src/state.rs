@@ -1,0 +1,437 @@
+//! The per-instance data: the CS state machine, time keeping, logging, and the byte format
+//! of serialized FMU states. Nothing here is global: one `Instance` per fmi2Component.
+
+use std::ffi::CString;
+use std::os::raw::c_char;
+use std::path::PathBuf;
+
+use crate::types::*;
+use crate::variables::{Log, Slave};
+
+/// The states of the FMI 2.0.5 Co-Simulation state machine (§4.2.4). `StepInProgress` and
+/// `StepCanceled` are not reachable: steps are synchronous (canRunAsynchronuously=false).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepInProgress,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl State {
+    pub const fn bit(self) -> u16 {
+        1 << (self as u16)
+    }
+    pub const fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "instantiated",
+            State::InitializationMode => "initializationMode",
+            State::StepComplete => "stepComplete",
+            State::StepInProgress => "stepInProgress",
+            State::StepFailed => "stepFailed",
+            State::StepCanceled => "stepCanceled",
+            State::Terminated => "terminated",
+            State::Error => "error",
+            State::Fatal => "fatal",
+        }
+    }
+    pub const ALL: [State; 9] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepInProgress,
+        State::StepFailed,
+        State::StepCanceled,
+        State::Terminated,
+        State::Error,
+        State::Fatal,
+    ];
+}
+
+/// Which states allow which function: the columns of the table in §4.2.4, one mask per
+/// row. (fmi2GetTypesPlatform/fmi2GetVersion take no instance; fmi2Instantiate creates one.)
+pub mod allowed {
+    use super::State::*;
+    const fn m(states: &[super::State]) -> u16 {
+        let mut bits = 0;
+        let mut i = 0;
+        while i < states.len() {
+            bits |= states[i].bit();
+            i += 1;
+        }
+        bits
+    }
+    pub const SET_DEBUG_LOGGING: u16 = m(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepInProgress,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    /// The table excludes `fatal`, but after fmi2Fatal the master can only free the
+    /// instance, so the layer allows it to release the memory.
+    pub const FREE_INSTANCE: u16 = m(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+        Fatal,
+    ]);
+    pub const SETUP_EXPERIMENT: u16 = m(&[Instantiated]);
+    pub const ENTER_INITIALIZATION_MODE: u16 = m(&[Instantiated]);
+    pub const EXIT_INITIALIZATION_MODE: u16 = m(&[InitializationMode]);
+    pub const TERMINATE: u16 = m(&[StepComplete, StepFailed]);
+    /// Also fmi2Get/Set/FreeFMUstate and the three (de)serialization functions.
+    pub const RESET: u16 = m(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    pub const FMU_STATE: u16 = RESET;
+    /// fmi2GetReal/Integer/Boolean/String; also fmi2GetDirectionalDerivative.
+    pub const GET: u16 = m(&[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    /// fmi2SetReal/...; which variable may be set in which of them is checked per variable.
+    pub const SET: u16 = m(&[Instantiated, InitializationMode, StepComplete]);
+    pub const SET_REAL_INPUT_DERIVATIVES: u16 =
+        m(&[Instantiated, InitializationMode, StepComplete]);
+    pub const GET_REAL_OUTPUT_DERIVATIVES: u16 =
+        m(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+    pub const DO_STEP: u16 = m(&[StepComplete]);
+    pub const CANCEL_STEP: u16 = m(&[StepInProgress]);
+    /// fmi2GetStatus and the four typed variants.
+    pub const GET_STATUS: u16 = m(&[StepComplete, StepInProgress, StepFailed, Terminated]);
+}
+
+/// Everything of an instance that an FMU state captures: the slave, the machine state and
+/// the time keeping. Not the callbacks, the logging settings or the resource path.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Data<S> {
+    pub slave: S,
+    pub state: State,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    /// The current communication point.
+    pub time: f64,
+    /// Drift-free time: `time == origin + steps * step` while the step size stays the same.
+    pub origin: f64,
+    pub step: f64,
+    pub steps: u64,
+    pub terminated: bool,
+    pub last_successful_time: f64,
+}
+
+impl<S: Slave> Data<S> {
+    pub fn fresh() -> Self {
+        Data {
+            slave: S::new(),
+            state: State::Instantiated,
+            start_time: 0.0,
+            stop_time: None,
+            tolerance: None,
+            time: 0.0,
+            origin: 0.0,
+            step: 0.0,
+            steps: 0,
+            terminated: false,
+            last_successful_time: 0.0,
+        }
+    }
+
+    /// Time after a successful step of size `h` from `self.time`.
+    pub fn advance(&mut self, h: f64) {
+        if h.to_bits() == self.step.to_bits() && self.steps < (1 << 52) {
+            self.steps += 1;
+        } else {
+            self.origin = self.time;
+            self.step = h;
+            self.steps = 1;
+        }
+        self.time = self.origin + self.steps as f64 * h;
+        self.last_successful_time = self.time;
+    }
+}
+
+/// Log categories, in the order of modelDescription.xml `LogCategories`.
+pub const CATEGORIES: [(&str, &str); 4] = [
+    (
+        "logStatusError",
+        "Messages with status fmi2Error or fmi2Fatal (always sent)",
+    ),
+    ("logStatusWarning", "Messages with status fmi2Warning"),
+    ("logStatusDiscard", "Messages with status fmi2Discard"),
+    ("logAll", "All messages, including information"),
+];
+const LOG_ERROR: usize = 0;
+const LOG_WARNING: usize = 1;
+const LOG_DISCARD: usize = 2;
+pub const LOG_ALL: usize = 3;
+
+/// The master's logger and the instance's logging settings.
+pub struct Logger {
+    callbacks: fmi2CallbackFunctions,
+    name: CString,
+    pub enabled: [bool; CATEGORIES.len()],
+}
+
+/// Turns `msg` into a C string the logger can use as a printf format: `%` → `%%`, NUL → `?`.
+pub fn format_escape(msg: &str) -> CString {
+    let escaped = msg.replace('%', "%%").replace('\0', "?");
+    CString::new(escaped).unwrap_or_default()
+}
+
+impl Logger {
+    pub fn new(callbacks: fmi2CallbackFunctions, name: &str, logging_on: bool) -> Self {
+        Logger {
+            callbacks,
+            name: CString::new(name.replace('\0', "?")).unwrap_or_default(),
+            enabled: [logging_on; CATEGORIES.len()],
+        }
+    }
+
+    /// Errors always reach the logger; other messages only if their category (or logAll)
+    /// is enabled.
+    pub fn log(&self, status: fmi2Status, msg: &str) {
+        let category = match status {
+            s if s == fmi2Error || s == fmi2Fatal => LOG_ERROR,
+            s if s == fmi2Warning => LOG_WARNING,
+            s if s == fmi2Discard => LOG_DISCARD,
+            _ => LOG_ALL,
+        };
+        if category != LOG_ERROR && !(self.enabled[category] || self.enabled[LOG_ALL]) {
+            return;
+        }
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
+        let cat = CString::new(CATEGORIES[category].0).unwrap_or_default();
+        let text = format_escape(msg);
+        // SAFETY: the master promised a valid logger; all strings are NUL-terminated and live
+        // for the call; no variadic argument is passed because `%` is escaped.
+        unsafe {
+            logger(
+                self.callbacks.componentEnvironment,
+                self.name.as_ptr() as *const c_char,
+                status,
+                cat.as_ptr(),
+                text.as_ptr(),
+            )
+        };
+    }
+
+    pub fn error(&self, msg: &str) {
+        self.log(fmi2Error, msg)
+    }
+}
+
+/// The `Log` handed to the model: forwards to the master and remembers warnings.
+pub struct ModelLog<'a> {
+    pub logger: &'a Logger,
+    pub warned: bool,
+}
+
+impl Log for ModelLog<'_> {
+    fn warning(&mut self, msg: &str) {
+        self.warned = true;
+        self.logger.log(fmi2Warning, msg);
+    }
+    fn info(&mut self, msg: &str) {
+        self.logger.log(fmi2OK, msg);
+    }
+}
+
+pub const INSTANCE_MAGIC: u64 = 0x5352_464d_4932_494e; // "SRFMI2IN"
+pub const SNAPSHOT_MAGIC: u64 = 0x5352_464d_4932_5354; // "SRFMI2ST"
+
+/// What an fmi2Component points to.
+pub struct Instance<S> {
+    pub magic: u64,
+    pub data: Data<S>,
+    pub logger: Logger,
+    /// The path of `fmuResourceLocation`, if the master gave one.
+    pub resource_dir: Option<PathBuf>,
+}
+
+/// What an fmi2FMUstate points to.
+pub struct Snapshot<S> {
+    pub magic: u64,
+    pub guid: &'static str,
+    pub data: Data<S>,
+}
+
+/// FNV-1a, 64 bit: the checksum at the end of a serialized state.
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &b in bytes {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+const SERIAL_MAGIC: &[u8; 8] = b"SRFMI2ST";
+const SERIAL_VERSION: u32 = 1;
+
+fn put_f64(out: &mut Vec<u8>, x: f64) {
+    out.extend_from_slice(&x.to_bits().to_le_bytes());
+}
+fn put_opt(out: &mut Vec<u8>, x: Option<f64>) {
+    out.push(u8::from(x.is_some()));
+    put_f64(out, x.unwrap_or(0.0));
+}
+
+/// Byte format: magic (8) | version u32 | GUID length u32 + bytes | state u8 | start,
+/// stop?, tolerance?, time, origin, step (f64 bits; `?` = flag byte first) | steps u64 |
+/// terminated u8 | last successful time | slave length u64 + `Slave::serialize` bytes |
+/// FNV-1a 64 of all bytes before it. All little-endian.
+pub fn encode<S: Slave>(d: &Data<S>) -> Vec<u8> {
+    let mut out = Vec::new();
+    out.extend_from_slice(SERIAL_MAGIC);
+    out.extend_from_slice(&SERIAL_VERSION.to_le_bytes());
+    out.extend_from_slice(&(S::GUID.len() as u32).to_le_bytes());
+    out.extend_from_slice(S::GUID.as_bytes());
+    out.push(d.state as u8);
+    put_f64(&mut out, d.start_time);
+    put_opt(&mut out, d.stop_time);
+    put_opt(&mut out, d.tolerance);
+    put_f64(&mut out, d.time);
+    put_f64(&mut out, d.origin);
+    put_f64(&mut out, d.step);
+    out.extend_from_slice(&d.steps.to_le_bytes());
+    out.push(u8::from(d.terminated));
+    put_f64(&mut out, d.last_successful_time);
+    let mut payload = Vec::new();
+    d.slave.serialize(&mut payload);
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(&payload);
+    let sum = fnv1a64(&out);
+    out.extend_from_slice(&sum.to_le_bytes());
+    out
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
+        let end = self.pos.checked_add(n).filter(|&e| e <= self.bytes.len());
+        let end = end.ok_or_else(|| format!("serialized state truncated in {what}"))?;
+        let s = &self.bytes[self.pos..end];
+        self.pos = end;
+        Ok(s)
+    }
+    fn u8(&mut self, what: &str) -> Result<u8, String> {
+        Ok(self.take(1, what)?[0])
+    }
+    fn u32(&mut self, what: &str) -> Result<u32, String> {
+        Ok(u32::from_le_bytes(self.take(4, what)?.try_into().unwrap()))
+    }
+    fn u64(&mut self, what: &str) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(self.take(8, what)?.try_into().unwrap()))
+    }
+    fn f64(&mut self, what: &str) -> Result<f64, String> {
+        Ok(f64::from_bits(self.u64(what)?))
+    }
+    fn flag(&mut self, what: &str) -> Result<bool, String> {
+        match self.u8(what)? {
+            0 => Ok(false),
+            1 => Ok(true),
+            b => Err(format!("serialized state: bad flag {b} in {what}")),
+        }
+    }
+    fn opt(&mut self, what: &str) -> Result<Option<f64>, String> {
+        let some = self.flag(what)?;
+        let x = self.f64(what)?;
+        Ok(some.then_some(x))
+    }
+}
+
+/// The inverse of `encode`; checks length, magic, version, GUID and checksum before it
+/// hands the payload to `Slave::deserialize`.
+pub fn decode<S: Slave>(bytes: &[u8]) -> Result<Data<S>, String> {
+    if bytes.len() < SERIAL_MAGIC.len() + 8 {
+        return Err(format!(
+            "serialized state too short ({} bytes)",
+            bytes.len()
+        ));
+    }
+    let (body, sum) = bytes.split_at(bytes.len() - 8);
+    let mut r = Reader {
+        bytes: body,
+        pos: 0,
+    };
+    if r.take(8, "magic")? != SERIAL_MAGIC {
+        return Err("serialized state: wrong magic bytes (not made by this FMU)".into());
+    }
+    let version = r.u32("version")?;
+    if version != SERIAL_VERSION {
+        return Err(format!("serialized state: unsupported version {version}"));
+    }
+    if u64::from_le_bytes(sum.try_into().unwrap()) != fnv1a64(body) {
+        return Err("serialized state: checksum mismatch (corrupted or truncated)".into());
+    }
+    let n = r.u32("GUID length")? as usize;
+    if r.take(n, "GUID")? != S::GUID.as_bytes() {
+        return Err(format!("serialized state: GUID differs from {}", S::GUID));
+    }
+    let state = r.u8("state")?;
+    let state = *State::ALL
+        .get(state as usize)
+        .ok_or_else(|| format!("serialized state: bad state {state}"))?;
+    let start_time = r.f64("start time")?;
+    let stop_time = r.opt("stop time")?;
+    let tolerance = r.opt("tolerance")?;
+    let time = r.f64("time")?;
+    let origin = r.f64("origin")?;
+    let step = r.f64("step")?;
+    let steps = r.u64("step count")?;
+    let terminated = r.flag("terminated")?;
+    let last_successful_time = r.f64("last successful time")?;
+    let n = r.u64("payload length")?;
+    let n = usize::try_from(n).map_err(|_| "serialized state: payload too long".to_string())?;
+    let payload = r.take(n, "payload")?;
+    if r.pos != body.len() {
+        return Err(format!(
+            "serialized state: {} trailing bytes",
+            body.len() - r.pos
+        ));
+    }
+    let slave = S::deserialize(payload).map_err(|e| format!("serialized state: {e}"))?;
+    Ok(Data {
+        slave,
+        state,
+        start_time,
+        stop_time,
+        tolerance,
+        time,
+        origin,
+        step,
+        steps,
+        terminated,
+        last_successful_time,
+    })
+}
