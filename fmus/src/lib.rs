@@ -1,1 +1,47 @@
-//! Binding: one variable table per FMU, the single source of value references, start values, units and modelDescription.xml.
+//! The binding between the SRSPM model (`srspm`) and the generic FMI layer (`fmi2`).
+//!
+//! Each FMU is one type implementing `fmi2::Slave` with one variable table: that table is the single
+//! source of value references, start values (read back from the defaults), units and modelDescription.xml.
+
+pub mod documentation;
+pub mod stewart_platform;
+
+pub use stewart_platform::StewartPlatform;
+
+use fmi2::Unit;
+
+/// The SI units the tables use.
+pub const UNITS: &[Unit] = &[
+    unit("m", 0, 1, 0, 0),
+    unit("rad", 0, 0, 0, 1),
+    unit("s", 0, 0, 1, 0),
+    unit("kg", 1, 0, 0, 0),
+    unit("kg.m2", 1, 2, 0, 0),
+    unit("m/s", 0, 1, -1, 0),
+    unit("m/s2", 0, 1, -2, 0),
+    unit("N", 1, 1, -2, 0),
+    unit("1/s", 0, 0, -1, 0),
+    unit("1/s2", 0, 0, -2, 0),
+];
+
+const fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Unit {
+    Unit { name, kg, m, s, rad }
+}
+
+/// Plain little-endian f64 records, for `Slave::serialize`.
+pub fn put_f64s(out: &mut Vec<u8>, values: impl IntoIterator<Item = f64>) {
+    for v in values {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
+}
+
+/// The inverse of `put_f64s`.
+pub fn get_f64s(bytes: &[u8]) -> Result<Vec<f64>, String> {
+    if bytes.len() % 8 != 0 {
+        return Err(format!("a state of {} bytes is not a whole number of f64 records", bytes.len()));
+    }
+    Ok(bytes
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+        .collect())
+}

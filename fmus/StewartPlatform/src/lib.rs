@@ -1,1 +1,3 @@
-//! The exported FMI 2.0 CS functions of StewartPlatform.fmu.
+//! StewartPlatform.fmu's shared library: the generic FMI 2.0 CS functions over the closed loop.
+
+fmi2::export_fmu!(srspm_fmus::StewartPlatform);
