@@ -5,5 +5,6 @@
 
 pub mod geometry;
 pub mod kinematics;
+pub mod paper;
 pub mod params;
 pub mod rotation;

@@ -1,0 +1,627 @@
+//! The paper's model: constrained-Lagrangian dynamics in the 18 joint coordinates q = (l, φ, ψ) (eqs 4-19).
+//!
+//! Frames. The leg angular velocity ω_li is body-fixed (eq 8), so the leg inertias are used as given, in the
+//! leg frame R_li. The platform angular velocity ω is in the base frame, with I_p rotated by R.
+//!
+//! Platform orientation off the constraint manifold. p is the centroid of the top joints (eq 3); R(q) is the
+//! orthogonal Procrustes fit of the a_i to p_i − p (as `kinematics::forward`), and J_ωq is the exact angular
+//! velocity Jacobian of that R(q) everywhere, so that the Newton-Euler form of C q̇ below is the Lagrangian one.
+//! On the manifold J_ωq equals the least-squares fit of the top-joint velocities.
+//!
+//! Loop closure. η(q) has 12 rows: the three distances among top joints 1, 2, 3, and, for k = 4, 5, 6,
+//! p_k − p_1 − α_k d_2 − β_k d_3 − γ_k d_2 × d_3 (d_j = p_j − p_1), where (α, β, γ)_k are the coordinates of
+//! a_k − a_1 in the basis (a_2 − a_1, a_3 − a_1, their cross product). η is zero exactly when the six
+//! top joints are a rigid image of the a_i; J_η has rank 12 wherever the legs have l > 0 and cos ψ ≠ 0.
+//!
+//! M may be singular (massless legs), so eqs 15-17 are evaluated through N, a basis of null(J_η) (the twists
+//! of the top joints): with M_N = Nᵀ M N, B = M N M_N⁻¹ Nᵀ, which is eq 17's B whenever M is invertible.
+
+use crate::kinematics::{self, l_index, phi_index, psi_index, Vector18};
+use crate::params::Mechanism;
+use crate::rotation::skew;
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
+
+pub type Matrix18 = SMatrix<f64, 18, 18>;
+pub type Vector12 = SVector<f64, 12>;
+pub type Matrix12x18 = SMatrix<f64, 12, 18>;
+pub type Matrix3x18 = SMatrix<f64, 3, 18>;
+pub type Matrix18x6 = SMatrix<f64, 18, 6>;
+
+/// Columns (l_i, φ_i, ψ_i) of leg i in q.
+const fn cols(i: usize) -> [usize; 3] {
+    [l_index(i), phi_index(i), psi_index(i)]
+}
+
+/// One leg at (q, q̇): u and its partials, the top joint p_i (eq 2) and its 3×3 Jacobian block.
+struct Leg {
+    l: f64,
+    c_psi: f64,
+    s_psi: f64,
+    /// (l̇, φ̇, ψ̇).
+    qd: Vector3<f64>,
+    u: Vector3<f64>,
+    u_phi: Vector3<f64>,
+    u_psi: Vector3<f64>,
+    u_dot: Vector3<f64>,
+    u_phi_dot: Vector3<f64>,
+    u_psi_dot: Vector3<f64>,
+    top: Vector3<f64>,
+    /// ṗ_i.
+    v: Vector3<f64>,
+    /// ∂p_i/∂(l_i, φ_i, ψ_i) = [u, l u_φ, l u_ψ] and its time derivative.
+    jt: Matrix3<f64>,
+    jt_dot: Matrix3<f64>,
+}
+
+impl Leg {
+    fn new(b: &Vector3<f64>, q: &Vector18, q_dot: &Vector18, i: usize) -> Self {
+        let [il, ip, is] = cols(i);
+        let l = q[il];
+        let qd = Vector3::new(q_dot[il], q_dot[ip], q_dot[is]);
+        let (sf, cf) = q[ip].sin_cos();
+        let (ss, cs) = q[is].sin_cos();
+        let u = Vector3::new(sf * cs, -ss, cf * cs);
+        let u_phi = Vector3::new(cf * cs, 0.0, -sf * cs);
+        let u_psi = Vector3::new(-sf * ss, -cs, -cf * ss);
+        let u_pp = Vector3::new(-sf * cs, 0.0, -cf * cs);
+        let u_ps = Vector3::new(-cf * ss, 0.0, sf * ss);
+        let (ld, fd, sd) = (qd.x, qd.y, qd.z);
+        let u_dot = u_phi * fd + u_psi * sd;
+        let u_phi_dot = u_pp * fd + u_ps * sd;
+        let u_psi_dot = u_ps * fd - u * sd;
+        Self {
+            l,
+            c_psi: cs,
+            s_psi: ss,
+            qd,
+            u,
+            u_phi,
+            u_psi,
+            u_dot,
+            u_phi_dot,
+            u_psi_dot,
+            top: b + l * u,
+            v: ld * u + l * u_dot,
+            jt: Matrix3::from_columns(&[u, l * u_phi, l * u_psi]),
+            jt_dot: Matrix3::from_columns(&[
+                u_dot,
+                ld * u_phi + l * u_phi_dot,
+                ld * u_psi + l * u_psi_dot,
+            ]),
+        }
+    }
+
+    /// J̇ q̇ of the top joint.
+    fn acc(&self) -> Vector3<f64> {
+        self.jt_dot * self.qd
+    }
+
+    /// Lower part's centre of mass at `d` from b_i (eq 5): Jacobian block and its derivative.
+    fn lower(&self, d: f64) -> (Matrix3<f64>, Matrix3<f64>) {
+        let z = Vector3::zeros();
+        (
+            Matrix3::from_columns(&[z, d * self.u_phi, d * self.u_psi]),
+            Matrix3::from_columns(&[z, d * self.u_phi_dot, d * self.u_psi_dot]),
+        )
+    }
+
+    /// Upper part's centre of mass at l − `d` from b_i (eq 6).
+    fn upper(&self, d: f64) -> (Matrix3<f64>, Matrix3<f64>) {
+        let e = self.l - d;
+        let ld = self.qd.x;
+        (
+            Matrix3::from_columns(&[self.u, e * self.u_phi, e * self.u_psi]),
+            Matrix3::from_columns(&[
+                self.u_dot,
+                ld * self.u_phi + e * self.u_phi_dot,
+                ld * self.u_psi + e * self.u_psi_dot,
+            ]),
+        )
+    }
+
+    /// Body-fixed ω_li of R_y(φ)R_x(ψ) (eqs 8-9): (ψ̇, cos ψ φ̇, −sin ψ φ̇).
+    fn omega(&self) -> (Matrix3<f64>, Matrix3<f64>) {
+        let (c, s, sd) = (self.c_psi, self.s_psi, self.qd.z);
+        let z = Vector3::zeros();
+        (
+            Matrix3::from_columns(&[z, Vector3::new(0.0, c, -s), Vector3::x()]),
+            Matrix3::from_columns(&[z, Vector3::new(0.0, -s * sd, -c * sd), z]),
+        )
+    }
+
+    /// J_top⁻¹ w; the columns of J_top are orthogonal with norms 1, l cos ψ, l.
+    fn jt_inv(&self, w: &Vector3<f64>) -> Vector3<f64> {
+        Vector3::new(
+            self.u.dot(w),
+            self.u_phi.dot(w) / (self.l * self.c_psi * self.c_psi),
+            self.u_psi.dot(w) / self.l,
+        )
+    }
+}
+
+fn legs_of(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> [Leg; 6] {
+    std::array::from_fn(|i| Leg::new(&m.b[i], q, q_dot, i))
+}
+
+/// The platform at (q, q̇): eq 3 and the Procrustes orientation, with the leg blocks of J_pq, J_ωq (eqs 4, 10).
+struct Platform {
+    p: Vector3<f64>,
+    rot: Matrix3<f64>,
+    p_dot: Vector3<f64>,
+    omega: Vector3<f64>,
+    /// J_ωq block of leg i, and its time derivative (J_pq's is J_top/6).
+    jw: [Matrix3<f64>; 6],
+    jw_dot: [Matrix3<f64>; 6],
+}
+
+impl Platform {
+    fn new(m: &Mechanism, legs: &[Leg; 6]) -> Self {
+        let p = legs.iter().map(|l| l.top).sum::<Vector3<f64>>() / 6.0;
+        let p_dot = legs.iter().map(|l| l.v).sum::<Vector3<f64>>() / 6.0;
+        let mut h = Matrix3::zeros();
+        for (leg, a) in legs.iter().zip(&m.a) {
+            h += (leg.top - p) * a.transpose();
+        }
+        let rot = procrustes(&h);
+        let rho: [Vector3<f64>; 6] = std::array::from_fn(|i| rot * m.a[i]);
+        let rho_bar = rho.iter().sum::<Vector3<f64>>() / 6.0;
+        // R(q) maximises Σ r_iᵀ R a_i, so S = Σ r_i (R a_i)ᵀ is symmetric; differentiating that condition,
+        // (tr S I − S) ω = Σ (R a_i − R ā) × ṗ_i.
+        let mut s = Matrix3::zeros();
+        for (leg, r) in legs.iter().zip(&rho) {
+            s += (leg.top - p) * r.transpose();
+        }
+        let s = 0.5 * (s + s.transpose());
+        let a_mat = s.trace() * Matrix3::identity() - s;
+        let a_inv = a_mat
+            .try_inverse()
+            .unwrap_or_else(|| Matrix3::from_element(f64::NAN));
+        let sigma: [Vector3<f64>; 6] = std::array::from_fn(|i| rho[i] - rho_bar);
+        let jw: [Matrix3<f64>; 6] = std::array::from_fn(|i| a_inv * skew(&sigma[i]) * legs[i].jt);
+        let omega = jw
+            .iter()
+            .zip(legs)
+            .map(|(j, leg)| j * leg.qd)
+            .sum::<Vector3<f64>>();
+        let mut s_dot = Matrix3::zeros();
+        for (leg, r) in legs.iter().zip(&rho) {
+            s_dot += (leg.v - p_dot) * r.transpose() + (leg.top - p) * omega.cross(r).transpose();
+        }
+        let s_dot = 0.5 * (s_dot + s_dot.transpose());
+        let a_dot = s_dot.trace() * Matrix3::identity() - s_dot;
+        let jw_dot = std::array::from_fn(|i| {
+            let leg = &legs[i];
+            a_inv
+                * (skew(&omega.cross(&sigma[i])) * leg.jt + skew(&sigma[i]) * leg.jt_dot
+                    - a_dot * jw[i])
+        });
+        Self {
+            p,
+            rot,
+            p_dot,
+            omega,
+            jw,
+            jw_dot,
+        }
+    }
+}
+
+/// The rotation nearest to H (polar factor, proper).
+fn procrustes(h: &Matrix3<f64>) -> Matrix3<f64> {
+    let svd = h.svd(true, true);
+    match (svd.u, svd.v_t) {
+        (Some(u), Some(v_t)) => {
+            let flip = (u * v_t).determinant().signum();
+            u * Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, flip)) * v_t
+        }
+        _ => Matrix3::from_element(f64::NAN),
+    }
+}
+
+/// The platform orientation R(q) (Procrustes fit; exact on the constraint manifold).
+pub fn platform_rotation(m: &Mechanism, q: &Vector18) -> Matrix3<f64> {
+    Platform::new(m, &legs_of(m, q, &Vector18::zeros())).rot
+}
+
+/// The analytic Jacobians of eqs 4-10 at q (3×18 each) and their time derivatives at (q, q̇).
+/// `j_paq` is the lower leg part (eq 5), `j_pbq` the upper (eq 6); `j_omega_lq` is body-fixed (eq 9),
+/// `j_omega_q` in the base frame (eq 10).
+#[derive(Clone, Debug)]
+pub struct Jacobians {
+    pub j_pq: Matrix3x18,
+    pub j_omega_q: Matrix3x18,
+    pub j_paq: [Matrix3x18; 6],
+    pub j_pbq: [Matrix3x18; 6],
+    pub j_omega_lq: [Matrix3x18; 6],
+    pub j_pq_dot: Matrix3x18,
+    pub j_omega_q_dot: Matrix3x18,
+    pub j_paq_dot: [Matrix3x18; 6],
+    pub j_pbq_dot: [Matrix3x18; 6],
+    pub j_omega_lq_dot: [Matrix3x18; 6],
+}
+
+fn scatter(i: usize, block: &Matrix3<f64>) -> Matrix3x18 {
+    let mut out = Matrix3x18::zeros();
+    for (k, c) in cols(i).into_iter().enumerate() {
+        out.set_column(c, &block.column(k));
+    }
+    out
+}
+
+pub fn jacobians(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Jacobians {
+    let legs = legs_of(m, q, q_dot);
+    let pl = Platform::new(m, &legs);
+    let (da, db) = (m.mass.lower.com, m.mass.upper.com);
+    let sum = |f: &dyn Fn(usize) -> Matrix3x18| (0..6).map(f).sum::<Matrix3x18>();
+    Jacobians {
+        j_pq: sum(&|i| scatter(i, &(legs[i].jt / 6.0))),
+        j_omega_q: sum(&|i| scatter(i, &pl.jw[i])),
+        j_paq: std::array::from_fn(|i| scatter(i, &legs[i].lower(da).0)),
+        j_pbq: std::array::from_fn(|i| scatter(i, &legs[i].upper(db).0)),
+        j_omega_lq: std::array::from_fn(|i| scatter(i, &legs[i].omega().0)),
+        j_pq_dot: sum(&|i| scatter(i, &(legs[i].jt_dot / 6.0))),
+        j_omega_q_dot: sum(&|i| scatter(i, &pl.jw_dot[i])),
+        j_paq_dot: std::array::from_fn(|i| scatter(i, &legs[i].lower(da).1)),
+        j_pbq_dot: std::array::from_fn(|i| scatter(i, &legs[i].upper(db).1)),
+        j_omega_lq_dot: std::array::from_fn(|i| scatter(i, &legs[i].omega().1)),
+    }
+}
+
+/// Constant data of η: the side lengths |a_j − a_i| of triangle 1-2-3 and (α, β, γ)_k of points 4-6.
+struct Closure {
+    len: [f64; 3],
+    coef: [Vector3<f64>; 3],
+}
+
+const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 2), (1, 2)];
+
+impl Closure {
+    fn new(m: &Mechanism) -> Self {
+        let a = &m.a;
+        let (e2, e3) = (a[1] - a[0], a[2] - a[0]);
+        let basis = Matrix3::from_columns(&[e2, e3, e2.cross(&e3)]);
+        let inv = basis
+            .try_inverse()
+            .unwrap_or_else(|| Matrix3::from_element(f64::NAN));
+        Self {
+            len: PAIRS.map(|(i, j)| (a[j] - a[i]).norm()),
+            coef: std::array::from_fn(|k| inv * (a[k + 3] - a[0])),
+        }
+    }
+}
+
+/// η, J_η and J̇_η q̇ from the top joints.
+fn closure(m: &Mechanism, legs: &[Leg; 6]) -> (Vector12, Matrix12x18, Vector12) {
+    let cl = Closure::new(m);
+    let mut eta = Vector12::zeros();
+    let mut j = Matrix12x18::zeros();
+    let mut jdq = Vector12::zeros();
+    // Row blocks ∂η/∂p_i (1×3 or 3×3) times J_top of leg i.
+    let mut put = |row: usize, i: usize, e: &SMatrix<f64, 1, 3>| {
+        let jr = e * legs[i].jt;
+        for (k, c) in cols(i).into_iter().enumerate() {
+            j[(row, c)] += jr[k];
+        }
+    };
+    for (r, ((i, jj), len)) in PAIRS.iter().zip(cl.len).enumerate() {
+        let d = legs[*jj].top - legs[*i].top;
+        let dd = legs[*jj].v - legs[*i].v;
+        eta[r] = (d.norm_squared() - len * len) / (2.0 * len);
+        let g = d.transpose() / len;
+        put(r, *jj, &g);
+        put(r, *i, &-g);
+        jdq[r] = (dd.norm_squared() + d.dot(&(legs[*jj].acc() - legs[*i].acc()))) / len;
+    }
+    let (p1, v1, a1) = (legs[0].top, legs[0].v, legs[0].acc());
+    let (d2, d3) = (legs[1].top - p1, legs[2].top - p1);
+    let (dd2, dd3) = (legs[1].v - v1, legs[2].v - v1);
+    let (ad2, ad3) = (legs[1].acc() - a1, legs[2].acc() - a1);
+    let n = d2.cross(&d3);
+    for (k, c) in cl.coef.iter().enumerate() {
+        let (al, be, ga) = (c.x, c.y, c.z);
+        let row = 3 + 3 * k;
+        let leg = &legs[k + 3];
+        eta.fixed_rows_mut::<3>(row)
+            .copy_from(&(leg.top - p1 - al * d2 - be * d3 - ga * n));
+        let e2 = -al * Matrix3::identity() + ga * skew(&d3);
+        let e3 = -be * Matrix3::identity() - ga * skew(&d2);
+        let e1 = -Matrix3::identity() - e2 - e3;
+        for (i, e) in [(k + 3, Matrix3::identity()), (0, e1), (1, e2), (2, e3)] {
+            let jb = e * legs[i].jt;
+            for (kk, cc) in cols(i).into_iter().enumerate() {
+                j.fixed_view_mut::<3, 1>(row, cc).copy_from(&jb.column(kk));
+            }
+        }
+        let acc = leg.acc()
+            - a1
+            - al * ad2
+            - be * ad3
+            - ga * (ad2.cross(&d3) + 2.0 * dd2.cross(&dd3) + d2.cross(&ad3));
+        jdq.fixed_rows_mut::<3>(row).copy_from(&acc);
+    }
+    (eta, j, jdq)
+}
+
+/// N: 18×6 basis of null(J_η), columns the translations and rotations of the top joints, exact off the manifold
+/// too (η is equivariant under rigid motions).
+fn null_basis(m: &Mechanism, legs: &[Leg; 6]) -> Matrix18x6 {
+    let cl = Closure::new(m);
+    let p1 = legs[0].top;
+    let (d2, d3) = (legs[1].top - p1, legs[2].top - p1);
+    let n = d2.cross(&d3);
+    let s: [Vector3<f64>; 6] = std::array::from_fn(|i| match i {
+        0 => Vector3::zeros(),
+        1 => d2,
+        2 => d3,
+        k => cl.coef[k - 3].x * d2 + cl.coef[k - 3].y * d3 + cl.coef[k - 3].z * n,
+    });
+    let mut out = Matrix18x6::zeros();
+    for (i, (leg, si)) in legs.iter().zip(&s).enumerate() {
+        for k in 0..3 {
+            let e = Vector3::ith(k, 1.0);
+            let qt = leg.jt_inv(&e);
+            let qr = leg.jt_inv(&e.cross(si));
+            for (r, c) in cols(i).into_iter().enumerate() {
+                out[(c, k)] = qt[r];
+                out[(c, 3 + k)] = qr[r];
+            }
+        }
+    }
+    out
+}
+
+/// η(q): 12 independent loop-closure constraints, zero on the manifold.
+pub fn constraints(m: &Mechanism, q: &Vector18) -> Vector12 {
+    closure(m, &legs_of(m, q, &Vector18::zeros())).0
+}
+
+/// J_η(q).
+pub fn constraint_jacobian(m: &Mechanism, q: &Vector18) -> Matrix12x18 {
+    closure(m, &legs_of(m, q, &Vector18::zeros())).1
+}
+
+/// Everything eqs 14-19 need at one state.
+#[derive(Clone, Debug)]
+pub struct Terms {
+    /// M, eqs 11-12.
+    pub mass: Matrix18,
+    /// C q̇.
+    pub coriolis: Vector18,
+    /// G = ∂V/∂q.
+    pub gravity: Vector18,
+    pub j_eta: Matrix12x18,
+    pub j_eta_dot_q_dot: Vector12,
+    /// N, a basis of null(J_η) (not in the paper: it replaces M⁻¹ in eqs 15-17).
+    pub null: Matrix18x6,
+}
+
+fn add_block(mass: &mut Matrix18, i: usize, block: &Matrix3<f64>) {
+    for (r, ri) in cols(i).into_iter().enumerate() {
+        for (c, ci) in cols(i).into_iter().enumerate() {
+            mass[(ri, ci)] += block[(r, c)];
+        }
+    }
+}
+
+fn add_vec(v: &mut Vector18, i: usize, block: &Vector3<f64>) {
+    for (r, ri) in cols(i).into_iter().enumerate() {
+        v[ri] += block[r];
+    }
+}
+
+pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
+    let legs = legs_of(m, q, q_dot);
+    let pl = Platform::new(m, &legs);
+    let md = &m.mass;
+    let g = md.gravity;
+    let (ma, mb) = (md.lower.body.mass, md.upper.body.mass);
+    let i_leg = Matrix3::from_diagonal(&(md.lower.body.inertia + md.upper.body.inertia));
+    let mut mass = Matrix18::zeros();
+    let mut coriolis = Vector18::zeros();
+    let mut gravity = Vector18::zeros();
+    // C q̇ in Newton-Euler form, Σ J_vᵀ m J̇_v q̇ + J_ωᵀ (I J̇_ω q̇ + ω × I ω): the same as Ṁ q̇ − ½ ∂(q̇ᵀMq̇)/∂q,
+    // since every J_ω is the exact angular-velocity Jacobian of its body's rotation.
+    for (i, leg) in legs.iter().enumerate() {
+        let (ja, ja_d) = leg.lower(md.lower.com);
+        let (jb, jb_d) = leg.upper(md.upper.com);
+        let (jw, jw_d) = leg.omega();
+        let w = jw * leg.qd;
+        let iw = i_leg * w;
+        let block =
+            ma * ja.transpose() * ja + mb * jb.transpose() * jb + jw.transpose() * i_leg * jw; // eq 12
+        add_block(&mut mass, i, &block);
+        let c = ma * ja.transpose() * (ja_d * leg.qd)
+            + mb * jb.transpose() * (jb_d * leg.qd)
+            + jw.transpose() * (i_leg * (jw_d * leg.qd) + w.cross(&iw));
+        add_vec(&mut coriolis, i, &c);
+        let gz = g * (ma * ja.row(2) + mb * jb.row(2)).transpose();
+        add_vec(&mut gravity, i, &gz);
+    }
+    let mut jp = Matrix3x18::zeros();
+    let mut jw = Matrix3x18::zeros();
+    let mut acc_p = Vector3::zeros();
+    let mut acc_w = Vector3::zeros();
+    for (i, leg) in legs.iter().enumerate() {
+        for (k, c) in cols(i).into_iter().enumerate() {
+            jp.set_column(c, &(leg.jt.column(k) / 6.0));
+            jw.set_column(c, &pl.jw[i].column(k));
+        }
+        acc_p += leg.acc() / 6.0;
+        acc_w += pl.jw_dot[i] * leg.qd;
+    }
+    let mp = md.platform.mass;
+    let i_p = pl.rot * Matrix3::from_diagonal(&md.platform.inertia) * pl.rot.transpose();
+    mass += mp * jp.transpose() * jp + jw.transpose() * i_p * jw; // eq 11
+    let iw = i_p * pl.omega;
+    coriolis += mp * jp.transpose() * acc_p + jw.transpose() * (i_p * acc_w + pl.omega.cross(&iw));
+    gravity += g * mp * jp.row(2).transpose();
+    let (_, j_eta, j_eta_dot_q_dot) = closure(m, &legs);
+    Terms {
+        mass,
+        coriolis,
+        gravity,
+        j_eta,
+        j_eta_dot_q_dot,
+        null: null_basis(m, &legs),
+    }
+}
+
+/// Kinetic and potential energy (T, V) from the body velocities (independent of `terms`).
+pub fn energy(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> (f64, f64) {
+    let legs = legs_of(m, q, q_dot);
+    let pl = Platform::new(m, &legs);
+    let md = &m.mass;
+    let (lo, up) = (&md.lower, &md.upper);
+    let i_leg = md.lower.body.inertia + md.upper.body.inertia;
+    let mut t = 0.0;
+    let mut v = 0.0;
+    for (b, leg) in m.b.iter().zip(&legs) {
+        let (ld, u, ud) = (leg.qd.x, leg.u, leg.u_dot);
+        let w = leg.omega().0 * leg.qd;
+        let va = lo.com * ud;
+        let vb = ld * u + (leg.l - up.com) * ud;
+        t += 0.5 * (lo.body.mass * va.norm_squared() + up.body.mass * vb.norm_squared());
+        t += 0.5 * w.dot(&i_leg.component_mul(&w));
+        let za = b.z + lo.com * u.z;
+        let zb = b.z + (leg.l - up.com) * u.z;
+        v += md.gravity * (lo.body.mass * za + up.body.mass * zb);
+    }
+    let wb = pl.rot.transpose() * pl.omega;
+    t += 0.5 * md.platform.mass * pl.p_dot.norm_squared();
+    t += 0.5 * wb.dot(&md.platform.inertia.component_mul(&wb));
+    v += md.gravity * md.platform.mass * pl.p.z;
+    (t, v)
+}
+
+/// M_N = Nᵀ M N and M N.
+fn reduced(t: &Terms) -> (SMatrix<f64, 6, 6>, Matrix18x6) {
+    let mn = t.mass * t.null;
+    (t.null.transpose() * mn, mn)
+}
+
+fn solve6(a: &SMatrix<f64, 6, 6>, b: &Vector6<f64>) -> Vector6<f64> {
+    match a.cholesky() {
+        Some(ch) => ch.solve(b),
+        None => a
+            .lu()
+            .solve(b)
+            .unwrap_or_else(|| Vector6::from_element(f64::NAN)),
+    }
+}
+
+/// A particular q̈ with J_η q̈ = −J̇_η q̇ (minimum norm).
+fn particular(t: &Terms) -> Vector18 {
+    let jjt = t.j_eta * t.j_eta.transpose();
+    let y = match jjt.cholesky() {
+        Some(ch) => ch.solve(&t.j_eta_dot_q_dot),
+        None => Vector12::from_element(f64::NAN),
+    };
+    -t.j_eta.transpose() * y
+}
+
+/// Forward dynamics, eqs 15-16: q̈ for a generalized force F. Solved as q̈ = q̈_0 + N a with
+/// M_N a = Nᵀ (f − M q̈_0), f = F − C q̇ − G: the same q̈ as eq 16 when M is invertible.
+pub fn forward_dynamics(t: &Terms, f: &Vector18) -> Vector18 {
+    let q0 = particular(t);
+    let (m_n, _) = reduced(t);
+    let rhs = t.null.transpose() * (f - t.coriolis - t.gravity - t.mass * q0);
+    q0 + t.null * solve6(&m_n, &rhs)
+}
+
+/// B y = M N M_N⁻¹ Nᵀ y (eq 17's B = I − J_ηᵀ A⁻¹ J_η M⁻¹).
+fn b_apply(t: &Terms, y: &Vector18) -> Vector18 {
+    let (m_n, mn) = reduced(t);
+    mn * solve6(&m_n, &(t.null.transpose() * y))
+}
+
+/// B of eq 17.
+pub fn b_matrix(t: &Terms) -> Matrix18 {
+    let (m_n, mn) = reduced(t);
+    let inv = m_n
+        .try_inverse()
+        .unwrap_or_else(|| SMatrix::from_element(f64::NAN));
+    mn * inv * t.null.transpose()
+}
+
+/// Least-squares solution of the full-column-rank system A x = y.
+fn lstsq(a: &Matrix18x6, y: &Vector18) -> Vector6<f64> {
+    let qr = a.qr();
+    qr.r()
+        .solve_upper_triangular(&(qr.q().transpose() * y))
+        .unwrap_or_else(|| Vector6::from_element(f64::NAN))
+}
+
+/// B^# y = N (B N)^+ y: the row space of B is null(J_η) = range(N).
+pub fn b_pinv(t: &Terms, y: &Vector18) -> Vector18 {
+    let (m_n, mn) = reduced(t);
+    let ntn = t.null.transpose() * t.null;
+    let Some(k) = m_n.cholesky().map(|c| c.solve(&ntn)) else {
+        return Vector18::from_element(f64::NAN);
+    };
+    t.null * lstsq(&(mn * k), y)
+}
+
+/// The right-hand side of eq 18: M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G),
+/// with J_ηᵀ A⁻¹ J̇_η q̇ = −(I − B) M q̈_0 for any q̈_0 with J_η q̈_0 = −J̇_η q̇.
+fn eq18_rhs(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
+    let m_q0 = t.mass * particular(t);
+    t.mass * q_ddot_cmd - m_q0 + b_apply(t, &(m_q0 + t.coriolis + t.gravity))
+}
+
+/// Paper mode, eqs 18-19: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G)), the minimum-norm vector over
+/// all 18 generalized forces.
+pub fn control_min_norm(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
+    b_pinv(t, &eq18_rhs(t, q_ddot_cmd))
+}
+
+/// Actuated mode: leg forces τ solving B S τ = rhs (eq 18) in least squares, S selecting the leg lengths.
+pub fn control_actuated(t: &Terms, q_ddot_cmd: &Vector18) -> Vector6<f64> {
+    let (m_n, mn) = reduced(t);
+    let ns = SMatrix::<f64, 6, 6>::from_fn(|r, c| t.null[(l_index(c), r)]);
+    let Some(k) = m_n.cholesky().map(|ch| ch.solve(&ns)) else {
+        return Vector6::from_element(f64::NAN);
+    };
+    lstsq(&(mn * k), &eq18_rhs(t, q_ddot_cmd))
+}
+
+/// S τ: the leg forces as a generalized force.
+pub fn leg_forces(tau: &Vector6<f64>) -> Vector18 {
+    let mut f = Vector18::zeros();
+    for (i, v) in tau.iter().enumerate() {
+        f[l_index(i)] = *v;
+    }
+    f
+}
+
+/// Drift control: project (q, q̇) back onto η = 0, J_η q̇ = 0 (Gauss-Newton minimum-norm steps).
+pub fn project(m: &Mechanism, q: &mut Vector18, q_dot: &mut Vector18) {
+    let min_norm = |j: &Matrix12x18, r: &Vector12| -> Vector18 {
+        match (j * j.transpose()).cholesky() {
+            Some(ch) => j.transpose() * ch.solve(r),
+            None => Vector18::zeros(),
+        }
+    };
+    for _ in 0..8 {
+        let (eta, j, _) = closure(m, &legs_of(m, q, &Vector18::zeros()));
+        *q -= min_norm(&j, &eta);
+        if eta.amax() < 1e-15 {
+            break;
+        }
+    }
+    let j = constraint_jacobian(m, q);
+    for _ in 0..2 {
+        let r = j * *q_dot;
+        *q_dot -= min_norm(&j, &r);
+    }
+}
+
+/// (q, q̇) of the pose x = (p, c) with rate ẋ.
+pub fn state_of_pose(
+    m: &Mechanism,
+    x: &Vector6<f64>,
+    x_dot: &Vector6<f64>,
+) -> (Vector18, Vector18) {
+    let (q, q_dot, _) =
+        kinematics::joint_coordinates(&kinematics::legs(m, x, x_dot, &Vector6::zeros()));
+    (q, q_dot)
+}
