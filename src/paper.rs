@@ -528,7 +528,8 @@ pub fn forward_dynamics(t: &Terms, f: &Vector18) -> Vector18 {
     q0 + t.null * solve6(&m_n, &rhs)
 }
 
-/// B y = M N M_N⁻¹ Nᵀ y (eq 17's B = I − J_ηᵀ A⁻¹ J_η M⁻¹).
+/// B y = M N M_N⁻¹ Nᵀ y. Eq 17's B = I − J_ηᵀ A⁻¹ J_η M⁻¹ is Pᵀ, P = N M_N⁻¹ Nᵀ M being the M-orthogonal
+/// projector onto null(J_η).
 fn b_apply(t: &Terms, y: &Vector18) -> Vector18 {
     let (m_n, mn) = reduced(t);
     mn * solve6(&m_n, &(t.null.transpose() * y))

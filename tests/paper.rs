@@ -345,10 +345,12 @@ fn min_norm_force_loads_the_passive_joints_at_the_paper_start() {
         f.norm()
     );
     assert!(passive > 1e-2 * f.norm(), "passive {passive}");
-    // It is orthogonal to range(J_ηᵀ), unlike the actuated one.
-    assert!((t.null.transpose() * t.null).try_inverse().is_some());
+    // It lies in null(J_η), the row space of B; the actuated force differs from it by a constraint force
+    // J_ηᵀ λ' (zero work on null(J_η)), and is longer.
+    assert!((t.j_eta * f).norm() < 1e-12 * f.norm());
     let fa = paper::leg_forces(&paper::control_actuated(&t, &Vector18::zeros()));
-    assert!(f.norm() <= fa.norm());
+    assert!((t.null.transpose() * (fa - f)).norm() < 1e-12 * fa.norm());
+    assert!(f.norm() < fa.norm());
 }
 
 #[test]
@@ -444,7 +446,7 @@ fn power_balance_along_forward_dynamics() {
         let (x, xd) = random_pose(&mut rng);
         let (q, qd) = paper::state_of_pose(&m, &x, &xd);
         let f = rng.v18(200.0);
-        let h = 1e-4;
+        let h = 2e-5;
         let e = |(q, qd): (Vector18, Vector18)| {
             let (t, v) = paper::energy(&m, &q, &qd);
             t + v
@@ -538,4 +540,37 @@ fn cost_of_terms_and_forward_dynamics() {
         "control_actuated + control_min_norm: median {:.2} µs [{sink:e}]",
         s2[100] * 1e6
     );
+}
+
+#[test]
+fn near_the_paper_path_singularity_only_the_actuated_forces_blow_up() {
+    let m = Mechanism::default();
+    let (x0, x1) = (kinematics::paper_start(), kinematics::paper_end());
+    let det = |s: f64| kinematics::leg_jacobian(&m, &(x0 + s * (x1 - x0))).determinant();
+    let (mut lo, mut hi) = (0.5, 1.0);
+    assert!(det(lo) * det(hi) < 0.0, "det J keeps its sign");
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if det(lo) * det(mid) <= 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let statics = |s: f64| {
+        let (q, qd) = paper::state_of_pose(&m, &(x0 + s * (x1 - x0)), &Vector6::zeros());
+        let t = paper::terms(&m, &q, &qd);
+        let zero = Vector18::zeros();
+        (
+            paper::control_actuated(&t, &zero).norm(),
+            paper::control_min_norm(&t, &zero).norm(),
+        )
+    };
+    let (tau0, f0) = statics(0.0);
+    let (tau1, f1) = statics(lo - 1e-6);
+    println!(
+        "singularity at s = {lo:.6}: |τ| {tau0:.1} → {tau1:.3e}, |F_min-norm| {f0:.1} → {f1:.1}"
+    );
+    assert!(tau1 > 1e3 * tau0);
+    assert!(f1 < 3.0 * f0);
 }
