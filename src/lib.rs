@@ -7,6 +7,7 @@ pub mod control;
 pub mod geometry;
 pub mod integrate;
 pub mod kinematics;
+pub mod paper;
 pub mod params;
 pub mod reduced;
 pub mod rotation;
