@@ -45,3 +45,23 @@ pub fn get_f64s(bytes: &[u8]) -> Result<Vec<f64>, String> {
         .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
         .collect())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The committed modelDescription/ is what the code generates (refresh: scripts/build-fmu).
+    #[test]
+    fn committed_model_descriptions_match_the_tables() {
+        let committed = include_str!("../../modelDescription/StewartPlatform.xml");
+        assert!(
+            committed == fmi2::model_description::<StewartPlatform>(),
+            "modelDescription/StewartPlatform.xml is stale: run scripts/build-fmu"
+        );
+    }
+
+    #[test]
+    fn the_tables_are_valid() {
+        fmi2::validate::<StewartPlatform>().unwrap();
+    }
+}
