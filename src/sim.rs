@@ -2,10 +2,14 @@
 
 use crate::control::{passive_effort, Control, Mode};
 use crate::integrate::{Dopri5, Failure, Tolerance};
-use crate::kinematics::{halfway_end, inverse_position, legs, paper_start, Unreachable, Vector18};
+use crate::kinematics::{
+    forward, halfway_end, inverse_position, joint_coordinates, leg_jacobian, legs, paper_start,
+    Unreachable, Vector18,
+};
+use crate::paper;
 use crate::params::{positive, Mechanism, ParamError};
 use crate::reduced::Dynamics;
-use crate::rotation::rotation;
+use crate::rotation::{omega_map_inverse, rotation};
 use crate::singularity::{self, condition, Report};
 use crate::trajectory::Trajectory;
 use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
@@ -132,10 +136,190 @@ pub fn angle_between(c_ref: &Vector3<f64>, c: &Vector3<f64>) -> f64 {
     2.0 * rel.imag().norm().atan2(rel.w.abs())
 }
 
-type ReducedState = SVector<f64, 12>;
+/// One formulation's state vector and equations, behind the common loop.
+trait Plant<const N: usize> {
+    /// At rest at the pose x.
+    fn start(m: &Mechanism, x: &Vector6<f64>) -> SVector<f64, N>;
+    /// The pose x and its rate ẋ.
+    fn pose(m: &Mechanism, y: &SVector<f64, N>) -> Option<(Vector6<f64>, Vector6<f64>)>;
+    /// The controller's generalized forces at (t, y).
+    fn control(p: &Params, t: f64, y: &SVector<f64, N>) -> Vector18;
+    /// ẏ under the held forces, or under the continuous control law.
+    fn rhs(p: &Params, t: f64, y: &SVector<f64, N>, held: Option<&Vector18>) -> SVector<f64, N>;
+    /// Corrects constraint drift after an accepted step; true if y changed.
+    fn project(m: &Mechanism, y: &mut SVector<f64, N>) -> bool;
+    fn leg_lengths(m: &Mechanism, y: &SVector<f64, N>) -> Vector6<f64>;
+    /// |η(q)|.
+    fn residual(m: &Mechanism, y: &SVector<f64, N>) -> f64;
+}
 
-fn split(y: &ReducedState) -> (Vector6<f64>, Vector6<f64>) {
-    (y.fixed_rows::<6>(0).into(), y.fixed_rows::<6>(6).into())
+fn halves<const H: usize, const N: usize>(
+    y: &SVector<f64, N>,
+) -> (SVector<f64, H>, SVector<f64, H>) {
+    (y.fixed_rows::<H>(0).into(), y.fixed_rows::<H>(H).into())
+}
+
+fn join<const H: usize, const N: usize>(
+    a: &SVector<f64, H>,
+    b: &SVector<f64, H>,
+) -> SVector<f64, N> {
+    let mut y = SVector::<f64, N>::zeros();
+    y.fixed_rows_mut::<H>(0).copy_from(a);
+    y.fixed_rows_mut::<H>(H).copy_from(b);
+    y
+}
+
+/// y = (x, ẋ), the six pose coordinates: `reduced`.
+struct ReducedPlant;
+
+impl ReducedPlant {
+    fn command(p: &Params, t: f64, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> Vector6<f64> {
+        let r = p.trajectory.at(t);
+        p.control.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot)
+    }
+}
+
+impl Plant<12> for ReducedPlant {
+    fn start(_: &Mechanism, x: &Vector6<f64>) -> SVector<f64, 12> {
+        join(x, &Vector6::zeros())
+    }
+
+    fn pose(_: &Mechanism, y: &SVector<f64, 12>) -> Option<(Vector6<f64>, Vector6<f64>)> {
+        Some(halves(y))
+    }
+
+    fn control(p: &Params, t: f64, y: &SVector<f64, 12>) -> Vector18 {
+        let (x, x_dot) = halves(y);
+        let d = Dynamics::new(&p.mechanism, &x, &x_dot);
+        p.control.forces(&d, &Self::command(p, t, &x, &x_dot))
+    }
+
+    fn rhs(p: &Params, t: f64, y: &SVector<f64, 12>, held: Option<&Vector18>) -> SVector<f64, 12> {
+        let (x, x_dot) = halves(y);
+        let d = Dynamics::new(&p.mechanism, &x, &x_dot);
+        let control = &p.control;
+        let wrench = match held {
+            Some(f) => d.wrench_of(f),
+            None => {
+                let x_ddot = Self::command(p, t, &x, &x_dot);
+                if control.force_limit > 0.0 {
+                    d.wrench_of(&control.forces(&d, &x_ddot))
+                } else {
+                    // Unsaturated, either mode supplies exactly the required wrench (eq 18).
+                    d.required_wrench(&x_ddot)
+                }
+            }
+        };
+        join(&x_dot, &d.acceleration(&wrench))
+    }
+
+    fn project(_: &Mechanism, _: &mut SVector<f64, 12>) -> bool {
+        false
+    }
+
+    fn leg_lengths(m: &Mechanism, y: &SVector<f64, 12>) -> Vector6<f64> {
+        let (x, _) = halves(y);
+        let zero = Vector6::zeros();
+        let legs = legs(m, &x, &zero, &zero);
+        Vector6::from_fn(|i, _| legs[i].l)
+    }
+
+    fn residual(_: &Mechanism, _: &SVector<f64, 12>) -> f64 {
+        0.0
+    }
+}
+
+/// y = (q, q̇), the paper's 18 coordinates: `paper`. The PD acts on q (eq 21).
+struct PaperPlant;
+
+impl PaperPlant {
+    fn forces(
+        p: &Params,
+        t: f64,
+        q: &Vector18,
+        q_dot: &Vector18,
+        terms: &paper::Terms,
+    ) -> Vector18 {
+        let r = p.trajectory.at(t);
+        let (q_d, q_d_dot, q_d_ddot) =
+            joint_coordinates(&legs(&p.mechanism, &r.x, &r.x_dot, &r.x_ddot));
+        let f_prime = p.control.pd((&q_d, &q_d_dot, &q_d_ddot), q, q_dot); // eqs 20-21
+        let mut f = match p.control.mode {
+            Mode::Actuated => paper::leg_forces(&paper::control_actuated(terms, &f_prime)),
+            Mode::Paper => paper::control_min_norm(terms, &f_prime),
+        };
+        p.control.saturate(&mut f);
+        f
+    }
+}
+
+impl Plant<36> for PaperPlant {
+    fn start(m: &Mechanism, x: &Vector6<f64>) -> SVector<f64, 36> {
+        let (q, q_dot) = paper::state_of_pose(m, x, &Vector6::zeros());
+        join(&q, &q_dot)
+    }
+
+    fn pose(m: &Mechanism, y: &SVector<f64, 36>) -> Option<(Vector6<f64>, Vector6<f64>)> {
+        let (q, q_dot) = halves::<18, 36>(y);
+        let x = forward(m, &q)?;
+        let j = paper::jacobians(m, &q, &q_dot);
+        let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
+        let c_dot = omega_map_inverse(&c) * (j.j_omega_q * q_dot);
+        Some((x, join(&(j.j_pq * q_dot), &c_dot)))
+    }
+
+    fn control(p: &Params, t: f64, y: &SVector<f64, 36>) -> Vector18 {
+        let (q, q_dot) = halves(y);
+        Self::forces(p, t, &q, &q_dot, &paper::terms(&p.mechanism, &q, &q_dot))
+    }
+
+    fn rhs(p: &Params, t: f64, y: &SVector<f64, 36>, held: Option<&Vector18>) -> SVector<f64, 36> {
+        let (q, q_dot) = halves(y);
+        let terms = paper::terms(&p.mechanism, &q, &q_dot);
+        let f = match held {
+            Some(f) => *f,
+            None => Self::forces(p, t, &q, &q_dot, &terms),
+        };
+        join(&q_dot, &paper::forward_dynamics(&terms, &f)) // eq 16
+    }
+
+    fn project(m: &Mechanism, y: &mut SVector<f64, 36>) -> bool {
+        let (mut q, mut q_dot) = halves(y);
+        paper::project(m, &mut q, &mut q_dot);
+        *y = join(&q, &q_dot);
+        true
+    }
+
+    fn leg_lengths(_: &Mechanism, y: &SVector<f64, 36>) -> Vector6<f64> {
+        y.fixed_rows::<6>(0).into()
+    }
+
+    fn residual(m: &Mechanism, y: &SVector<f64, 36>) -> f64 {
+        paper::constraints(m, &y.fixed_rows::<18>(0).into()).norm()
+    }
+}
+
+/// The state vector of either formulation.
+#[derive(Clone, Debug, PartialEq)]
+enum State {
+    Reduced(SVector<f64, 12>),
+    Paper(SVector<f64, 36>),
+}
+
+/// Runs `$body` with `$y` bound to the state vector and `$P` to its plant.
+macro_rules! with_plant {
+    ($state:expr, |$y:ident, $P:ident| $body:expr) => {
+        match $state {
+            State::Reduced($y) => {
+                type $P = ReducedPlant;
+                $body
+            }
+            State::Paper($y) => {
+                type $P = PaperPlant;
+                $body
+            }
+        }
+    };
 }
 
 /// The running closed loop.
@@ -144,7 +328,7 @@ pub struct ClosedLoop {
     params: Params,
     path: Report,
     time: f64,
-    y: ReducedState,
+    state: State,
     ode: Dopri5,
     /// Zero-order hold: the samples taken so far (sample k at k·T_s) and the forces held.
     samples: u64,
@@ -164,14 +348,16 @@ impl ClosedLoop {
                 message: format!("the path leaves the workspace at t = {t:.4} s: {e}"),
             })?;
         let x0 = params.trajectory.start + params.initial_offset;
-        let mut y = ReducedState::zeros();
-        y.fixed_rows_mut::<6>(0).copy_from(&x0);
+        let state = match params.formulation {
+            Formulation::Reduced => State::Reduced(ReducedPlant::start(m, &x0)),
+            Formulation::Paper => State::Paper(PaperPlant::start(m, &x0)),
+        };
         let tol = params.tolerance;
         let mut lp = Self {
             det_sign: singularity::measure(m, &x0).0.signum(),
             path,
             time: 0.0,
-            y,
+            state,
             ode: Dopri5::new(Tolerance { rel: tol, abs: tol }),
             samples: 0,
             held: Vector18::zeros(),
@@ -203,67 +389,33 @@ impl ClosedLoop {
         self.params.control.sample_period > 0.0
     }
 
+    /// The controller's forces now: the held sample, or the continuous law.
+    fn forces(&self) -> Vector18 {
+        if self.sampled() {
+            self.held
+        } else {
+            with_plant!(&self.state, |y, P| P::control(&self.params, self.time, y))
+        }
+    }
+
     /// Takes the next zero-order-hold sample, if sampling.
     fn sample(&mut self) {
         if self.sampled() {
-            self.held = self.control_forces(self.time, &self.y, &self.dynamics(&self.y));
+            self.held = with_plant!(&self.state, |y, P| P::control(&self.params, self.time, y));
             self.samples += 1;
         }
     }
 
-    fn dynamics(&self, y: &ReducedState) -> Dynamics {
-        let (x, x_dot) = split(y);
-        Dynamics::new(&self.params.mechanism, &x, &x_dot)
-    }
-
-    /// The controller's generalized forces at (t, y).
-    fn control_forces(&self, t: f64, y: &ReducedState, d: &Dynamics) -> Vector18 {
-        let (x, x_dot) = split(y);
-        let r = self.params.trajectory.at(t);
-        let x_ddot = self
-            .params
-            .control
-            .pd((&r.x, &r.x_dot, &r.x_ddot), &x, &x_dot);
-        self.params.control.forces(d, &x_ddot)
-    }
-
-    /// ẏ under the held forces, or under the continuous control law.
-    fn rhs(&self, t: f64, y: &ReducedState, held: Option<&Vector18>) -> ReducedState {
-        let (x, x_dot) = split(y);
-        let d = Dynamics::new(&self.params.mechanism, &x, &x_dot);
-        let control = &self.params.control;
-        let wrench = match held {
-            Some(f) => d.wrench_of(f),
-            None => {
-                let r = self.params.trajectory.at(t);
-                let x_ddot = control.pd((&r.x, &r.x_dot, &r.x_ddot), &x, &x_dot);
-                if control.force_limit > 0.0 {
-                    d.wrench_of(&control.forces(&d, &x_ddot))
-                } else {
-                    // Unsaturated, either mode supplies exactly the required wrench (eq 18).
-                    d.required_wrench(&x_ddot)
-                }
-            }
-        };
-        let mut y_dot = ReducedState::zeros();
-        y_dot.fixed_rows_mut::<6>(0).copy_from(&x_dot);
-        y_dot
-            .fixed_rows_mut::<6>(6)
-            .copy_from(&d.acceleration(&wrench));
-        y_dot
-    }
-
-    /// Refuses a state outside the workspace, or past a singularity while the actuated forces are unbounded.
-    fn check(&self, t: f64, y: &ReducedState) -> Result<(), SimError> {
-        let (x, _) = split(y);
+    /// Refuses a pose outside the workspace, or past a singularity while the actuated forces are unbounded.
+    fn check(&self, t: f64, x: Option<Vector6<f64>>) -> Result<(), SimError> {
         let m = &self.params.mechanism;
         let control = &self.params.control;
-        if !y.iter().all(|v| v.is_finite()) {
-            return Err(SimError::Unreachable {
+        let x = x
+            .filter(|x| x.iter().all(|v| v.is_finite()))
+            .ok_or(SimError::Unreachable {
                 time: t,
                 why: Unreachable::Orientation,
-            });
-        }
+            })?;
         inverse_position(m, &x).map_err(|why| SimError::Unreachable { time: t, why })?;
         if control.mode == Mode::Actuated && control.force_limit == 0.0 {
             let (det, cond) = singularity::measure(m, &x);
@@ -272,6 +424,37 @@ impl ClosedLoop {
             }
         }
         Ok(())
+    }
+
+    /// Integrates one segment of constant held forces (or continuous control).
+    fn integrate<P: Plant<N>, const N: usize>(
+        &self,
+        y: &mut SVector<f64, N>,
+        ode: &mut Dopri5,
+        t_end: f64,
+    ) -> Result<(), SimError> {
+        let held = self.sampled().then_some(self.held);
+        let m = &self.params.mechanism;
+        let result = ode.integrate(
+            |t, y| Ok::<_, SimError>(P::rhs(&self.params, t, y, held.as_ref())),
+            |t, y| {
+                let corrected = P::project(m, y);
+                let x = if N == 12 {
+                    Some(y.fixed_rows::<6>(0).into())
+                } else {
+                    forward(m, &y.fixed_rows::<18>(0).into())
+                };
+                self.check(t, x).map(|_| corrected)
+            },
+            self.time,
+            y,
+            t_end,
+        );
+        match result {
+            Ok(()) => Ok(()),
+            Err(Failure::Model { error, .. }) => Err(error),
+            Err(Failure::StepSize { time, h }) => Err(SimError::StepSize { time, h }),
+        }
     }
 
     /// Advances to `t_end`. On failure the loop keeps the last good state and its time.
@@ -287,60 +470,52 @@ impl ClosedLoop {
             } else {
                 t_end
             };
-            let held = self.sampled().then_some(self.held);
-            let mut y = self.y;
+            let mut state = self.state.clone();
             let mut ode = self.ode;
-            let result = ode.integrate(
-                |t, y| Ok::<_, SimError>(self.rhs(t, y, held.as_ref())),
-                |t, y| self.check(t, y).map(|_| false),
-                self.time,
-                &mut y,
-                segment_end,
-            );
-            match result {
-                Ok(()) => {
-                    self.y = y;
-                    self.ode = ode;
-                    self.time = segment_end;
-                }
-                Err(Failure::Model { error, .. }) => return Err(error),
-                Err(Failure::StepSize { time, h }) => return Err(SimError::StepSize { time, h }),
-            }
+            with_plant!(&mut state, |y, P| self.integrate::<P, _>(
+                y,
+                &mut ode,
+                segment_end
+            ))?;
+            self.state = state;
+            self.ode = ode;
+            self.time = segment_end;
         }
         Ok(())
     }
 
     /// The pose x and its rate ẋ.
     pub fn pose(&self) -> (Vector6<f64>, Vector6<f64>) {
-        split(&self.y)
+        let m = &self.params.mechanism;
+        with_plant!(&self.state, |y, P| P::pose(m, y))
+            .expect("the loop only keeps states whose pose was recovered")
     }
 
     pub fn outputs(&self) -> Outputs {
         let m = &self.params.mechanism;
-        let (x, x_dot) = split(&self.y);
-        let d = Dynamics::new(m, &x, &x_dot);
-        let f = if self.sampled() {
-            self.held
-        } else {
-            self.control_forces(self.time, &self.y, &d)
-        };
+        let (x, _) = self.pose();
+        let f = self.forces();
         let reference = self.params.trajectory.at(self.time).x;
         let (c, c_ref) = (
             x.fixed_rows::<3>(3).into(),
             reference.fixed_rows::<3>(3).into(),
         );
         let p1 = |x: &Vector6<f64>, c: &Vector3<f64>| x[0] + (rotation(c) * m.a[0]).x;
+        let (leg_length, constraint_residual) = with_plant!(&self.state, |y, P| (
+            P::leg_lengths(m, y),
+            P::residual(m, y)
+        ));
         Outputs {
             pose: x,
             reference,
-            leg_length: Vector6::from_fn(|i, _| d.legs[i].l),
+            leg_length,
             leg_force: f.fixed_rows::<6>(0).into(),
             error_position: (x.fixed_rows::<3>(0) - reference.fixed_rows::<3>(0)).norm(),
             error_orientation: angle_between(&c_ref, &c),
             error_p1_x: p1(&x, &c) - p1(&reference, &c_ref),
             effort_passive: passive_effort(&f),
-            jacobian_condition: condition(&d.jacobian),
-            constraint_residual: 0.0,
+            jacobian_condition: condition(&leg_jacobian(m, &x)),
+            constraint_residual,
         }
     }
 
@@ -348,7 +523,7 @@ impl ClosedLoop {
     pub fn top_joint_error(&self) -> f64 {
         let m = &self.params.mechanism;
         let zero = Vector6::zeros();
-        let (x, _) = split(&self.y);
+        let (x, _) = self.pose();
         let actual = legs(m, &x, &zero, &zero);
         let reference = legs(m, &self.params.trajectory.at(self.time).x, &zero, &zero);
         (0..6)
@@ -361,9 +536,13 @@ impl ClosedLoop {
 
     /// T + V.
     pub fn energy(&self) -> f64 {
-        let (x, _) = split(&self.y);
-        let d = self.dynamics(&self.y);
+        let (x, x_dot) = self.pose();
+        let d = Dynamics::new(&self.params.mechanism, &x, &x_dot);
         d.kinetic_energy() + d.potential_energy(&self.params.mechanism, &x)
+    }
+
+    fn state_slice(&self) -> &[f64] {
+        with_plant!(&self.state, |y, _P| y.as_slice())
     }
 
     /// The dynamic state as plain numbers, so that a run can be stored and continued bit-identically.
@@ -371,7 +550,7 @@ impl ClosedLoop {
         let mut v = vec![self.time, self.ode.h, self.samples as f64, self.det_sign];
         let s = self.ode.stats;
         v.extend([s.evaluations as f64, s.accepted as f64, s.rejected as f64]);
-        v.extend(self.y.iter());
+        v.extend(self.state_slice());
         v.extend(self.held.iter());
         v
     }
@@ -379,7 +558,8 @@ impl ClosedLoop {
     /// A loop with `params`, continued from `save`'s numbers.
     pub fn restore(params: Params, saved: &[f64]) -> Result<Self, String> {
         let mut lp = Self::new(params).map_err(|e| e.to_string())?;
-        let expected = 7 + lp.y.len() + lp.held.len();
+        let n = lp.state_slice().len();
+        let expected = 7 + n + lp.held.len();
         if saved.len() != expected {
             return Err(format!(
                 "a saved state has {expected} numbers, got {}",
@@ -396,8 +576,8 @@ impl ClosedLoop {
         lp.ode.stats.evaluations = saved[4] as u64;
         lp.ode.stats.accepted = saved[5] as u64;
         lp.ode.stats.rejected = saved[6] as u64;
-        lp.y.copy_from_slice(&saved[7..19]);
-        lp.held.copy_from_slice(&saved[19..]);
+        with_plant!(&mut lp.state, |y, _P| y.copy_from_slice(&saved[7..7 + n]));
+        lp.held.copy_from_slice(&saved[7 + n..]);
         Ok(lp)
     }
 }

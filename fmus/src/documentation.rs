@@ -3,7 +3,9 @@
 use fmi2::{Access, Causality, Slave};
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// The page: `intro` (HTML), then every variable with its causality, unit, default and description.

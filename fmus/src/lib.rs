@@ -25,7 +25,13 @@ pub const UNITS: &[Unit] = &[
 ];
 
 const fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Unit {
-    Unit { name, kg, m, s, rad }
+    Unit {
+        name,
+        kg,
+        m,
+        s,
+        rad,
+    }
 }
 
 /// Plain little-endian f64 records, for `Slave::serialize`.
@@ -37,8 +43,11 @@ pub fn put_f64s(out: &mut Vec<u8>, values: impl IntoIterator<Item = f64>) {
 
 /// The inverse of `put_f64s`.
 pub fn get_f64s(bytes: &[u8]) -> Result<Vec<f64>, String> {
-    if bytes.len() % 8 != 0 {
-        return Err(format!("a state of {} bytes is not a whole number of f64 records", bytes.len()));
+    if !bytes.len().is_multiple_of(8) {
+        return Err(format!(
+            "a state of {} bytes is not a whole number of f64 records",
+            bytes.len()
+        ));
     }
     Ok(bytes
         .chunks_exact(8)

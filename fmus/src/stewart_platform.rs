@@ -264,11 +264,13 @@ impl Slave for StewartPlatform {
 
     /// Every parameter through the table, then the loop's dynamic state.
     fn serialize(&self, out: &mut Vec<u8>) {
-        let params = Self::variables().iter().filter_map(|v| match (&v.causality, &v.access) {
-            (Causality::Parameter, Access::Real { get, .. }) => Some(get(self)),
-            (Causality::Parameter, Access::Integer { get, .. }) => Some(get(self) as f64),
-            _ => None,
-        });
+        let params = Self::variables()
+            .iter()
+            .filter_map(|v| match (&v.causality, &v.access) {
+                (Causality::Parameter, Access::Real { get, .. }) => Some(get(self)),
+                (Causality::Parameter, Access::Integer { get, .. }) => Some(get(self) as f64),
+                _ => None,
+            });
         put_f64s(out, params);
         put_f64s(out, [self.params.tolerance, self.start_time]);
         if let Some(run) = &self.run {
@@ -280,10 +282,16 @@ impl Slave for StewartPlatform {
         let values = get_f64s(bytes)?;
         let mut s = Self::new();
         let mut it = values.iter();
-        let mut next = |what: &str| it.next().copied().ok_or_else(|| format!("state ends before {what}"));
+        let mut next = |what: &str| {
+            it.next()
+                .copied()
+                .ok_or_else(|| format!("state ends before {what}"))
+        };
         for v in Self::variables() {
             match (&v.causality, &v.access) {
-                (Causality::Parameter, Access::Real { set: Some(set), .. }) => set(&mut s, next(v.name)?),
+                (Causality::Parameter, Access::Real { set: Some(set), .. }) => {
+                    set(&mut s, next(v.name)?)
+                }
                 (Causality::Parameter, Access::Integer { set: Some(set), .. }) => {
                     set(&mut s, next(v.name)? as i32)
                 }

@@ -17,7 +17,11 @@ fn main() -> ExitCode {
     };
     let lib = PathBuf::from(lib_dir).join("libstewart_platform_fmu.so");
     let html = index_html::<StewartPlatform>(include_str!("../stewart_platform.html"));
-    match fmi2::write_fmu::<StewartPlatform>(&lib, out_dir.as_ref(), &[("index.html", html.as_bytes())]) {
+    match fmi2::write_fmu::<StewartPlatform>(
+        &lib,
+        out_dir.as_ref(),
+        &[("index.html", html.as_bytes())],
+    ) {
         Ok(path) => println!("wrote {}", path.display()),
         Err(e) => {
             eprintln!("StewartPlatform: {e}");
