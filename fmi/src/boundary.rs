@@ -86,10 +86,8 @@ pub unsafe fn with_instance<S: Slave>(
         };
         let state = inst.data.state;
         if state.bit() & mask == 0 {
-            if state != State::Fatal {
-                inst.logger
-                    .error(&format!("{func}: not allowed in state {}", state.name()));
-            }
+            inst.logger
+                .error(&format!("{func}: not allowed in state {}", state.name()));
             return fmi2Error;
         }
         match catch_unwind(AssertUnwindSafe(|| body(inst))) {

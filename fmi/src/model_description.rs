@@ -54,12 +54,15 @@ pub fn model_description<S: Slave>() -> String {
     let mut x = String::new();
     let id = escape(S::MODEL_IDENTIFIER);
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(
+    let _ = write!(
         x,
-        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{id}\"\n  guid=\"{}\"\n  description=\"{}\"\n  generationTool=\"srspm fmi2\"\n  variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">",
-        escape(S::GUID),
-        escape(S::DESCRIPTION)
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{id}\"\n  guid=\"{}\"",
+        escape(S::GUID)
     );
+    if !S::DESCRIPTION.is_empty() {
+        let _ = write!(x, "\n  description=\"{}\"", escape(S::DESCRIPTION));
+    }
+    x.push_str("\n  generationTool=\"srspm fmi2\"\n  variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">\n");
     let _ = writeln!(
         x,
         "  <CoSimulation\n    modelIdentifier=\"{id}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>"
@@ -102,10 +105,16 @@ pub fn model_description<S: Slave>() -> String {
     for (vr, v) in vars.iter().enumerate() {
         let _ = write!(
             x,
-            "    <!-- index {} -->\n    <ScalarVariable\n      name=\"{}\"\n      valueReference=\"{vr}\"\n      description=\"{}\"\n      causality=\"{}\"\n      variability=\"{}\"",
+            "    <!-- index {} -->\n    <ScalarVariable\n      name=\"{}\"\n      valueReference=\"{vr}\"",
             vr + 1,
-            escape(v.name),
-            escape(v.description),
+            escape(v.name)
+        );
+        if !v.description.is_empty() {
+            let _ = write!(x, "\n      description=\"{}\"", escape(v.description));
+        }
+        let _ = write!(
+            x,
+            "\n      causality=\"{}\"\n      variability=\"{}\"",
             v.causality.as_str(),
             v.variability.as_str()
         );

@@ -289,15 +289,11 @@ fn every_function_in_every_state() {
                 assert_ne!(status, fmi2Fatal, "{func} in {state}");
             } else {
                 assert_eq!(status, fmi2Error, "{func} in {state} must be refused");
-                if state == "fatal" {
-                    assert!(texts.is_empty(), "{func} in fatal logged {texts:?}");
-                } else {
-                    let want = format!("{func}: not allowed in state {state}");
-                    assert!(
-                        texts.iter().any(|t| t == &want),
-                        "{func} in {state}: {texts:?}"
-                    );
-                }
+                let want = format!("{func}: not allowed in state {state}");
+                assert!(
+                    texts.iter().any(|t| t == &want),
+                    "{func} in {state}: {texts:?}"
+                );
             }
             checked += 1;
         }
