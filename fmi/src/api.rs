@@ -156,6 +156,8 @@ pub unsafe fn instantiate<S: Slave>(
                 ));
             }
             let guid = unsafe { c_str(fmu_guid) }.ok_or_else(|| null_arg(F, "fmuGUID"))?;
+            crate::variables::validate::<S>()
+                .map_err(|e| format!("{F}: the FMU's variable table is invalid:\n{e}"))?;
             if guid != S::GUID {
                 return Err(format!("{F}: fmuGUID {guid:?} differs from {:?}", S::GUID));
             }
@@ -337,6 +339,9 @@ fn check_settable<S>(
         (Causality::Parameter, Variability::Fixed, State::StepComplete) => Err(format!(
             "{who} is a fixed parameter and cannot be set after initialization"
         )),
+        (Causality::Parameter | Causality::Input, ..) if !v.access.has_setter() => {
+            Err(format!("{who} has no setter in the model's table"))
+        }
         (Causality::Parameter | Causality::Input, ..) => Ok(()),
     }
 }

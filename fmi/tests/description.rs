@@ -428,6 +428,20 @@ fn validate_reports_every_problem_of_a_bad_table() {
     ] {
         assert!(e.contains(needle), "missing {needle:?} in:\n{e}");
     }
+    // fmi2Instantiate refuses such a table with the same list.
+    let journal = Box::new(std::sync::Mutex::new(Vec::new()));
+    let cb = callbacks(&journal);
+    let name = std::ffi::CString::new("bad").unwrap();
+    let guid = std::ffi::CString::new(Bad::GUID).unwrap();
+    let c = unsafe {
+        fmi2::api::instantiate::<Bad>(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0)
+    };
+    assert!(c.is_null());
+    let j = journal.lock().unwrap();
+    assert!(
+        j[0].text.contains("variable table is invalid") && j[0].text.contains("furlong"),
+        "{j:?}"
+    );
     let dir = std::env::temp_dir().join(format!("fmi2-bad-{}", std::process::id()));
     let err =
         fmi2::write_fmu::<Bad>(std::path::Path::new("/nonexistent.so"), &dir, &[]).unwrap_err();
