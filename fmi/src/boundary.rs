@@ -136,7 +136,7 @@ pub unsafe fn slice<'a, T>(
     }
 }
 
-/// Mutable twin of [`slice`].
+/// Mutable twin of [`slice()`].
 ///
 /// # Safety
 /// If `n > 0` and `p` is non-null, `p` points to `n` writable `T`s, not otherwise accessed

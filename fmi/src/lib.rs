@@ -16,11 +16,29 @@
 //!   picks the answer to a panic), NULL/magic/state checks, pointer-to-slice helpers.
 //! - [`api`]: one generic `unsafe fn` per C function (`api::do_step::<S>` for `fmi2DoStep`,
 //!   ...), with the C argument list; the macro forwards to them one line each.
-//! - [`model_description`]: modelDescription.xml from the table.
+//! - [`mod@model_description`]: modelDescription.xml from the table ([`model_description()`]).
 //! - [`package`]: the `.fmu` zip.
 //!
 //! Nothing is global: all data lives in the instance behind `fmi2Component`, so many
 //! instances, in one thread or many, are independent.
+//!
+//! `examples/oscillator.rs` is a complete model crate and cdylib in one file.
+//!
+//! Choices where FMI 2.0.5 leaves room (all covered by the tests in `tests/`):
+//! - Only a model's failure (`exit_initialization` or `do_step` returning `Err`) moves the
+//!   instance to state `error`; a refused call (bad state, bad argument) answers fmi2Error
+//!   and leaves the state as it was. A panic answers fmi2Fatal and moves it to `fatal`,
+//!   where only fmi2FreeInstance is accepted (the table lists none, but memory must go).
+//! - Errors always reach the logger; warnings, discards and infos only when their category
+//!   or `logAll` is enabled. A call during which the model warned returns fmi2Warning.
+//! - `currentCommunicationPoint` must equal the FMU's time within
+//!   `1e-9 · max(1, |t|)`; the model is stepped from the FMU's own time, kept as
+//!   `origin + n·h` while `h` stays bitwise the same. The stop time is stored, not enforced.
+//! - fmi2SerializeFMUstate needs `size` ≥ the answer of fmi2SerializedFMUstateSize;
+//!   fmi2DeSerializeFMUstate needs exactly that many bytes.
+//! - fmi2Instantiate also refuses a variable table that [`validate`] rejects.
+//! - Build the cdylib with `panic = "unwind"` (the default): with `abort` no panic can be
+//!   caught and turned into fmi2Fatal.
 
 pub mod api;
 pub mod boundary;
