@@ -1,0 +1,109 @@
+//! Prints the medians of the model's hot paths and whole closed loops (`cargo bench`).
+
+use nalgebra::Vector6;
+use srspm::control::{Control, Mode};
+use srspm::kinematics::{joint_coordinates, legs, paper_end, paper_start};
+use srspm::paper;
+use srspm::params::Mechanism;
+use srspm::reduced::Dynamics;
+use srspm::sim::{ClosedLoop, Formulation, Params};
+use std::hint::black_box;
+use std::time::Instant;
+
+/// Median over `rounds` of the mean time of `inner` calls, in seconds.
+fn median(rounds: usize, inner: usize, mut f: impl FnMut()) -> f64 {
+    let mut times: Vec<f64> = (0..rounds)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..inner {
+                f();
+            }
+            t.elapsed().as_secs_f64() / inner as f64
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[rounds / 2]
+}
+
+fn main() {
+    let m = Mechanism::default();
+    let x = paper_start() + Vector6::new(0.01, -0.02, 0.03, 0.02, -0.01, 0.03);
+    let x_dot = Vector6::new(0.1, -0.2, 0.15, 0.3, -0.1, 0.25);
+    let x_ddot = Vector6::new(-0.4, 0.3, 0.2, 0.5, 0.7, -0.6);
+    let f = Vector6::new(900.0, 1000.0, 1100.0, 950.0, 1050.0, 1000.0);
+    let (q, q_dot, q_ddot) = joint_coordinates(&legs(&m, &x, &x_dot, &x_ddot));
+    let control = Control::default();
+    println!("one evaluation (median of 51 rounds):");
+    let t = median(51, 20_000, || {
+        let d = Dynamics::new(&m, black_box(&x), black_box(&x_dot));
+        black_box(d.acceleration(&d.wrench_of_leg_forces(&f)));
+    });
+    println!("  forward dynamics, reduced            {:8.3} µs", t * 1e6);
+    let t = median(51, 2_000, || {
+        let terms = paper::terms(&m, black_box(&q), black_box(&q_dot));
+        black_box(paper::forward_dynamics(&terms, &paper::leg_forces(&f)));
+    });
+    println!("  forward dynamics, paper (18 coords)  {:8.3} µs", t * 1e6);
+    let d = Dynamics::new(&m, &x, &x_dot);
+    let t = median(51, 20_000, || {
+        black_box(control.forces(black_box(&d), &control.pd((&x, &x_dot, &x_ddot), &x, &x_dot)));
+    });
+    println!("  control law, reduced, actuated       {:8.3} µs", t * 1e6);
+    let paper_mode = Control { mode: Mode::Paper, ..control };
+    let t = median(51, 20_000, || {
+        black_box(paper_mode.forces(black_box(&d), &x_ddot));
+    });
+    println!("  control law, reduced, paper mode     {:8.3} µs", t * 1e6);
+    let terms = paper::terms(&m, &q, &q_dot);
+    let t = median(51, 2_000, || {
+        black_box(paper::control_actuated(black_box(&terms), &q_ddot));
+    });
+    println!("  control law, paper, actuated         {:8.3} µs", t * 1e6);
+
+    println!("whole closed loops, one advance(t_f) call at tolerance 1e-10 (median of 11):");
+    for (name, end, duration, mode) in [
+        ("half-way, actuated", None, 1.0, Mode::Actuated),
+        ("fast (1 s), paper mode", Some(paper_end()), 1.0, Mode::Paper),
+        ("slow (2 s), paper mode", Some(paper_end()), 2.0, Mode::Paper),
+    ] {
+        for formulation in [Formulation::Reduced, Formulation::Paper] {
+            let mut params = Params::default();
+            if let Some(end) = end {
+                params.trajectory.end = end;
+            }
+            params.trajectory.duration = duration;
+            params.control.mode = mode;
+            params.formulation = formulation;
+            let mut summary = (0, 0.0);
+            let t = median(11, 1, || {
+                let mut lp = ClosedLoop::new(params.clone()).unwrap();
+                lp.advance(duration).unwrap();
+                summary = (lp.stats().evaluations, lp.top_joint_error());
+            });
+            println!(
+                "  {name:24} {formulation:?}: {:8.3} ms, {} evaluations, final top-joint error {:.1e} m",
+                t * 1e3,
+                summary.0,
+                summary.1
+            );
+        }
+    }
+    let mut params = Params::default();
+    let t = median(11, 1, || {
+        let mut lp = ClosedLoop::new(params.clone()).unwrap();
+        for k in 1..=1000 {
+            lp.advance(k as f64 * 1e-3).unwrap();
+        }
+    });
+    println!("  half-way, actuated, 1000 steps of 1 ms, reduced: {:8.3} ms", t * 1e3);
+    params.control.sample_period = 1e-3;
+    let t = median(11, 1, || {
+        let mut lp = ClosedLoop::new(params.clone()).unwrap();
+        lp.advance(1.0).unwrap();
+    });
+    println!("  half-way, actuated, sampled at 1 ms, reduced:    {:8.3} ms", t * 1e3);
+    let t = median(51, 5, || {
+        black_box(ClosedLoop::new(Params::default()).unwrap());
+    });
+    println!("  set-up incl. the 1000-sample path check:         {:8.3} ms", t * 1e3);
+}
