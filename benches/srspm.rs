@@ -46,10 +46,16 @@ fn main() {
     println!("  forward dynamics, paper (18 coords)  {:8.3} µs", t * 1e6);
     let d = Dynamics::new(&m, &x, &x_dot);
     let t = median(51, 20_000, || {
-        black_box(control.forces(black_box(&d), &control.pd((&x, &x_dot, &x_ddot), &x, &x_dot)));
+        black_box(control.forces(
+            black_box(&d),
+            &control.pd((&x, &x_dot, &x_ddot), &x, &x_dot),
+        ));
     });
     println!("  control law, reduced, actuated       {:8.3} µs", t * 1e6);
-    let paper_mode = Control { mode: Mode::Paper, ..control };
+    let paper_mode = Control {
+        mode: Mode::Paper,
+        ..control
+    };
     let t = median(51, 20_000, || {
         black_box(paper_mode.forces(black_box(&d), &x_ddot));
     });
@@ -63,8 +69,18 @@ fn main() {
     println!("whole closed loops, one advance(t_f) call at tolerance 1e-10 (median of 11):");
     for (name, end, duration, mode) in [
         ("half-way, actuated", None, 1.0, Mode::Actuated),
-        ("fast (1 s), paper mode", Some(paper_end()), 1.0, Mode::Paper),
-        ("slow (2 s), paper mode", Some(paper_end()), 2.0, Mode::Paper),
+        (
+            "fast (1 s), paper mode",
+            Some(paper_end()),
+            1.0,
+            Mode::Paper,
+        ),
+        (
+            "slow (2 s), paper mode",
+            Some(paper_end()),
+            2.0,
+            Mode::Paper,
+        ),
     ] {
         for formulation in [Formulation::Reduced, Formulation::Paper] {
             let mut params = Params::default();
@@ -95,15 +111,24 @@ fn main() {
             lp.advance(k as f64 * 1e-3).unwrap();
         }
     });
-    println!("  half-way, actuated, 1000 steps of 1 ms, reduced: {:8.3} ms", t * 1e3);
+    println!(
+        "  half-way, actuated, 1000 steps of 1 ms, reduced: {:8.3} ms",
+        t * 1e3
+    );
     params.control.sample_period = 1e-3;
     let t = median(11, 1, || {
         let mut lp = ClosedLoop::new(params.clone()).unwrap();
         lp.advance(1.0).unwrap();
     });
-    println!("  half-way, actuated, sampled at 1 ms, reduced:    {:8.3} ms", t * 1e3);
+    println!(
+        "  half-way, actuated, sampled at 1 ms, reduced:    {:8.3} ms",
+        t * 1e3
+    );
     let t = median(51, 5, || {
         black_box(ClosedLoop::new(Params::default()).unwrap());
     });
-    println!("  set-up incl. the 1000-sample path check:         {:8.3} ms", t * 1e3);
+    println!(
+        "  set-up incl. the 1000-sample path check:         {:8.3} ms",
+        t * 1e3
+    );
 }

@@ -76,8 +76,6 @@ pub struct LegMotion {
     pub u: Vector3<f64>,
     pub u_dot: Vector3<f64>,
     pub u_ddot: Vector3<f64>,
-    pub phi: f64,
-    pub psi: f64,
     pub phi_dot: f64,
     pub psi_dot: f64,
     pub phi_ddot: f64,
@@ -100,9 +98,8 @@ impl LegMotion {
         let u_dot = (v - l_dot * u) / l;
         let l_ddot = u.dot(&acc) + u_dot.dot(&v);
         let u_ddot = (acc - l_ddot * u - 2.0 * l_dot * u_dot) / l;
-        let (phi, psi) = leg_angles(&u);
-        let (sin_psi, cos_psi) = psi.sin_cos();
         let rho2 = u.x * u.x + u.z * u.z; // cos²ψ
+        let (sin_psi, cos_psi) = (-u.y, rho2.sqrt());
         let psi_dot = -u_dot.y / cos_psi;
         let phi_dot = (u.z * u_dot.x - u.x * u_dot.z) / rho2;
         let psi_ddot = (-u_ddot.y + sin_psi * psi_dot * psi_dot) / cos_psi;
@@ -119,13 +116,18 @@ impl LegMotion {
             u,
             u_dot,
             u_ddot,
-            phi,
-            psi,
             phi_dot,
             psi_dot,
             phi_ddot,
             psi_ddot,
         }
+    }
+}
+
+impl LegMotion {
+    /// (φ, ψ).
+    pub fn angles(&self) -> (f64, f64) {
+        leg_angles(&self.u)
     }
 }
 
@@ -153,8 +155,8 @@ pub fn joint_coordinates(legs: &[LegMotion; 6]) -> (Vector18, Vector18, Vector18
     for (i, leg) in legs.iter().enumerate() {
         for (k, (v, d, dd)) in [
             (leg.l, leg.l_dot, leg.l_ddot),
-            (leg.phi, leg.phi_dot, leg.phi_ddot),
-            (leg.psi, leg.psi_dot, leg.psi_ddot),
+            (leg.angles().0, leg.phi_dot, leg.phi_ddot),
+            (leg.angles().1, leg.psi_dot, leg.psi_ddot),
         ]
         .into_iter()
         .enumerate()
@@ -195,6 +197,12 @@ pub fn inverse_position(m: &Mechanism, x: &Vector6<f64>) -> Result<Vector18, Unr
     }
     let zero = Vector6::zeros();
     let legs = legs(m, x, &zero, &zero);
+    check_legs(&legs)?;
+    Ok(joint_coordinates(&legs).0)
+}
+
+/// Every leg has positive length and points upwards (u_z > 0).
+pub fn check_legs(legs: &[LegMotion; 6]) -> Result<(), Unreachable> {
     for (i, leg) in legs.iter().enumerate() {
         if !(leg.l > 1e-9 && leg.u.z > 1e-9) {
             return Err(Unreachable::Leg {
@@ -204,7 +212,7 @@ pub fn inverse_position(m: &Mechanism, x: &Vector6<f64>) -> Result<Vector18, Unr
             });
         }
     }
-    Ok(joint_coordinates(&legs).0)
+    Ok(())
 }
 
 /// Top joint i, b_i + l_i u_i, from the joint coordinates (eq 2).

@@ -10,7 +10,8 @@
 use crate::kinematics::{jacobian_of, LegMotion, Vector18};
 use crate::params::Mechanism;
 use crate::rotation::{omega_map, omega_map_inverse, omega_map_rate, rotation, skew};
-use nalgebra::{Matrix3, Matrix3x6, Matrix6, SMatrix, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector6};
+use std::ops::AddAssign;
 
 /// ∂q/∂t: 18×6.
 pub type Matrix18x6 = SMatrix<f64, 18, 6>;
@@ -18,55 +19,74 @@ pub type Matrix18x6 = SMatrix<f64, 18, 6>;
 const E_Y: Vector3<f64> = Vector3::new(0.0, 1.0, 0.0);
 const E_Z: Vector3<f64> = Vector3::new(0.0, 0.0, 1.0);
 
-/// One leg's velocities as linear maps of its top joint's velocity v.
+/// One leg as seen from its top joint, whose velocity is v.
 #[derive(Clone, Copy, Debug)]
 struct LegMaps {
-    /// ω_l = W v.
-    w: Matrix3<f64>,
-    /// Velocities of the lower and upper centres of mass.
-    v_lower: Matrix3<f64>,
-    v_upper: Matrix3<f64>,
-    /// φ̇ = g_phi · v, ψ̇ = g_psi · v.
+    /// φ̇ = g_phi · v, ψ̇ = g_psi · v; the leg's angular velocity is ω_l = φ̇ e_y + ψ̇ e_psi.
     g_phi: Vector3<f64>,
     g_psi: Vector3<f64>,
     /// R_y(φ) e_x: the ψ axis.
     e_psi: Vector3<f64>,
     /// R_l diag(I) R_lᵀ of both parts together, in the base frame.
     inertia: Matrix3<f64>,
+    /// The effective 3×3 mass of the leg at its top joint: Σ V_kᵀ m_k V_k + Wᵀ I W.
+    effective: Matrix3<f64>,
 }
 
 impl LegMaps {
     fn new(m: &Mechanism, leg: &LegMotion) -> Self {
-        let u = leg.u;
-        let (sin_phi, cos_phi) = leg.phi.sin_cos();
-        let (sin_psi, cos_psi) = leg.psi.sin_cos();
+        let (u, l) = (leg.u, leg.l);
+        let md = &m.mass;
+        // u = (sin φ cos ψ, −sin ψ, cos φ cos ψ), with cos ψ > 0.
+        let cos_psi = (u.x * u.x + u.z * u.z).sqrt();
+        let (sin_phi, cos_phi, sin_psi) = (u.x / cos_psi, u.z / cos_psi, -u.y);
         let e_psi = Vector3::new(cos_phi, 0.0, -sin_phi);
         let e_2 = Vector3::new(sin_phi * sin_psi, cos_psi, cos_phi * sin_psi);
-        let i = m.mass.lower.body.inertia + m.mass.upper.body.inertia;
+        let i = md.lower.body.inertia + md.upper.body.inertia;
         let inertia =
             i.x * e_psi * e_psi.transpose() + i.y * e_2 * e_2.transpose() + i.z * u * u.transpose();
-        let p_over_l = (Matrix3::identity() - u * u.transpose()) / leg.l;
         // φ̇ = (u_z u̇_x − u_x u̇_z)/cos²ψ and ψ̇ = −u̇_y / cos ψ, with u̇ = (I − uuᵀ) v / l.
-        let g_phi = Vector3::new(u.z, 0.0, -u.x) / (cos_psi * cos_psi * leg.l);
-        let g_psi = p_over_l * Vector3::new(0.0, -1.0 / cos_psi, 0.0);
+        let g_phi = Vector3::new(u.z, 0.0, -u.x) / (cos_psi * cos_psi * l);
+        let g_psi = (u.y * u - E_Y) / (cos_psi * l);
+        // The centres of mass move with V_lower = s_a P / l and V_upper = uuᵀ + (l − s_b) P / l,
+        // P = I − uuᵀ; e_y and e_psi are principal directions of I_w, so Wᵀ I W has two terms.
+        let uu = u * u.transpose();
+        let (s_a, s_b) = (md.lower.com, l - md.upper.com);
+        let k = (md.lower.body.mass * s_a * s_a + md.upper.body.mass * s_b * s_b) / (l * l);
+        let i_yy = i.y * cos_psi * cos_psi + i.z * sin_psi * sin_psi;
+        let effective = md.upper.body.mass * uu
+            + k * (Matrix3::identity() - uu)
+            + i_yy * g_phi * g_phi.transpose()
+            + i.x * g_psi * g_psi.transpose();
         Self {
-            w: E_Y * g_phi.transpose() + e_psi * g_psi.transpose(),
-            v_lower: m.mass.lower.com * p_over_l,
-            v_upper: u * u.transpose() + (leg.l - m.mass.upper.com) * p_over_l,
             g_phi,
             g_psi,
             e_psi,
             inertia,
+            effective,
         }
     }
-}
 
-/// [I, −[r]×]: v = T t for a point at r from p.
-fn point_map(r: &Vector3<f64>) -> Matrix3x6<f64> {
-    let mut t = Matrix3x6::zeros();
-    t.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
-    t.fixed_view_mut::<3, 3>(0, 3).copy_from(&-skew(r));
-    t
+    /// The leg's inertial and gravity forces, reduced to its top joint, at the leg's accelerations.
+    fn force(&self, m: &Mechanism, leg: &LegMotion) -> Vector3<f64> {
+        let md = &m.mass;
+        let (u, l) = (leg.u, leg.l);
+        let gravity = md.gravity * E_Z;
+        let omega_l = leg.phi_dot * E_Y + leg.psi_dot * self.e_psi;
+        let alpha_l = leg.phi_ddot * E_Y
+            + leg.psi_ddot * self.e_psi
+            + leg.phi_dot * leg.psi_dot * E_Y.cross(&self.e_psi);
+        let s_b = l - md.upper.com;
+        let f_lower = md.lower.body.mass * (md.lower.com * leg.u_ddot + gravity);
+        let f_upper = md.upper.body.mass
+            * (leg.l_ddot * u + 2.0 * leg.l_dot * leg.u_dot + s_b * leg.u_ddot + gravity);
+        let h = self.inertia * alpha_l + omega_l.cross(&(self.inertia * omega_l));
+        let perpendicular = |f: Vector3<f64>| f - u.dot(&f) * u;
+        perpendicular(md.lower.com * f_lower + s_b * f_upper) / l
+            + u.dot(&f_upper) * u
+            + E_Y.dot(&h) * self.g_phi
+            + self.e_psi.dot(&h) * self.g_psi
+    }
 }
 
 /// The row [vᵀ, (r × v)ᵀ] = vᵀ T.
@@ -126,26 +146,23 @@ impl Dynamics {
             LegMotion::new(&m.b[i], &(p + r), r, v, acc)
         });
         let maps: [LegMaps; 6] = std::array::from_fn(|i| LegMaps::new(m, &legs[i]));
+        // Each leg adds Tᵀ M_i T and Tᵀ F_i, T = [I, S], S = −[r]×, block by block.
+        let (mut m12, mut m22) = (Matrix3::zeros(), Matrix3::zeros());
         for (leg, map) in legs.iter().zip(&maps) {
-            let u = leg.u;
-            let omega_l = leg.phi_dot * E_Y + leg.psi_dot * map.e_psi;
-            let alpha_l = leg.phi_ddot * E_Y
-                + leg.psi_ddot * map.e_psi
-                + leg.phi_dot * leg.psi_dot * E_Y.cross(&map.e_psi);
-            let acc_lower = md.lower.com * leg.u_ddot;
-            let acc_upper =
-                leg.l_ddot * u + 2.0 * leg.l_dot * leg.u_dot + (leg.l - md.upper.com) * leg.u_ddot;
-            let effective = md.lower.body.mass * map.v_lower.transpose() * map.v_lower
-                + md.upper.body.mass * map.v_upper.transpose() * map.v_upper
-                + map.w.transpose() * map.inertia * map.w;
-            let force = map.v_lower.transpose() * (md.lower.body.mass * (acc_lower + gravity))
-                + map.v_upper.transpose() * (md.upper.body.mass * (acc_upper + gravity))
-                + map.w.transpose()
-                    * (map.inertia * alpha_l + omega_l.cross(&(map.inertia * omega_l)));
-            let t = point_map(&leg.r);
-            mass += t.transpose() * effective * t;
-            bias += t.transpose() * force;
+            let s = -skew(&leg.r);
+            let a = map.effective;
+            let a_s = a * s;
+            mass.fixed_view_mut::<3, 3>(0, 0).add_assign(&a);
+            m12 += a_s;
+            m22 += s.tr_mul(&a_s);
+            let f = map.force(m, leg);
+            bias.fixed_rows_mut::<3>(0).add_assign(&f);
+            bias.fixed_rows_mut::<3>(3).add_assign(&leg.r.cross(&f));
         }
+        mass.fixed_view_mut::<3, 3>(0, 3).copy_from(&m12);
+        mass.fixed_view_mut::<3, 3>(3, 0)
+            .copy_from(&m12.transpose());
+        mass.fixed_view_mut::<3, 3>(3, 3).add_assign(&m22);
         Self {
             jacobian: jacobian_of(&legs),
             legs,
@@ -298,8 +315,8 @@ pub(crate) mod tests {
             // R_l = R_y(φ) R_x(ψ); body angular velocity Ω = R_lᵀ Ṙ_l = (ψ̇, φ̇ cos ψ, −φ̇ sin ψ) (eq 8).
             let body = Vector3::new(
                 leg.psi_dot,
-                leg.phi_dot * leg.psi.cos(),
-                -leg.phi_dot * leg.psi.sin(),
+                leg.phi_dot * leg.angles().1.cos(),
+                -leg.phi_dot * leg.angles().1.sin(),
             );
             let i = md.lower.body.inertia + md.upper.body.inertia;
             t += 0.5 * md.lower.body.mass * v_lower.norm_squared()

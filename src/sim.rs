@@ -3,8 +3,8 @@
 use crate::control::{passive_effort, Control, Mode};
 use crate::integrate::{Dopri5, Failure, Tolerance};
 use crate::kinematics::{
-    forward, halfway_end, inverse_position, joint_coordinates, leg_jacobian, legs, paper_start,
-    Unreachable, Vector18,
+    check_legs, forward, halfway_end, inverse_position, jacobian_of, joint_coordinates,
+    leg_jacobian, legs, paper_start, Unreachable, Vector18,
 };
 use crate::paper;
 use crate::params::{positive, Mechanism, ParamError};
@@ -13,6 +13,9 @@ use crate::rotation::{omega_map_inverse, rotation};
 use crate::singularity::{self, condition, Report};
 use crate::trajectory::Trajectory;
 use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
+
+/// Samples of the planned path's singularity check (sign changes are then bisected to 1e-12 s).
+pub const PATH_SAMPLES: usize = 200;
 
 /// Which equations of motion the plant integrates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -342,11 +345,12 @@ impl ClosedLoop {
     pub fn new(params: Params) -> Result<Self, ParamError> {
         params.validate()?;
         let m = &params.mechanism;
-        let path =
-            singularity::check(m, &params.trajectory, 1000).map_err(|(t, e)| ParamError {
+        let path = singularity::check(m, &params.trajectory, PATH_SAMPLES).map_err(|(t, e)| {
+            ParamError {
                 name: "trajectory.end",
                 message: format!("the path leaves the workspace at t = {t:.4} s: {e}"),
-            })?;
+            }
+        })?;
         let x0 = params.trajectory.start + params.initial_offset;
         let state = match params.formulation {
             Formulation::Reduced => State::Reduced(ReducedPlant::start(m, &x0)),
@@ -416,10 +420,13 @@ impl ClosedLoop {
                 time: t,
                 why: Unreachable::Orientation,
             })?;
-        inverse_position(m, &x).map_err(|why| SimError::Unreachable { time: t, why })?;
+        let zero = Vector6::zeros();
+        let legs = legs(m, &x, &zero, &zero);
+        check_legs(&legs).map_err(|why| SimError::Unreachable { time: t, why })?;
         if control.mode == Mode::Actuated && control.force_limit == 0.0 {
-            let (det, cond) = singularity::measure(m, &x);
-            if det.signum() != self.det_sign {
+            let j = jacobian_of(&legs);
+            if j.determinant().signum() != self.det_sign {
+                let cond = condition(&j);
                 return Err(SimError::Singular { time: t, cond });
             }
         }

@@ -1,6 +1,6 @@
 //! Singularity verification of a planned path (the paper's ref [5]): det J and cond J along it.
 
-use crate::kinematics::{inverse_position, leg_jacobian, Unreachable};
+use crate::kinematics::{check_legs, jacobian_of, leg_jacobian, legs, Unreachable};
 use crate::params::Mechanism;
 use crate::trajectory::Trajectory;
 use nalgebra::{Matrix6, Vector6};
@@ -97,9 +97,11 @@ pub fn check(
     let mut previous: Option<(f64, f64)> = None;
     for k in 0..=samples {
         let t = tf * k as f64 / samples as f64;
-        let x = path.at(t).x;
-        inverse_position(m, &x).map_err(|e| (t, e))?;
-        let (det, cond) = measure(m, &x);
+        let zero = Vector6::zeros();
+        let legs = legs(m, &path.at(t).x, &zero, &zero);
+        check_legs(&legs).map_err(|e| (t, e))?;
+        let j = jacobian_of(&legs);
+        let (det, cond) = (j.determinant(), condition(&j));
         if det.abs() < report.min_abs_det {
             report.min_abs_det = det.abs();
             report.min_abs_det_at = point(t);
