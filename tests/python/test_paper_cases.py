@@ -1,0 +1,110 @@
+"""The paper's path (start → c = (0.4, 0.6, 0.9)) in its fast (1 s) and slow (2 s) forms.
+
+In the paper's mode (min-norm F over all 18 coordinates) the run completes with bounded leg forces and a
+non-zero effort on the passive U-joints. In the actuated mode the path crosses a platform singularity
+(det J changes sign at t ≈ 0.766 s in the fast case): the FMU warns at initialization, the leg forces and
+cond J grow steeply, and the step that crosses it ends in fmi2Discard with fmi2Terminated = true.
+A force limit lets the actuated run complete with saturated forces.
+"""
+
+import re
+
+import numpy as np
+import pytest
+from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime, fmi2OK, fmi2Terminated, fmi2Warning
+
+from conftest import ACTUATED_MODE, FORCES, OUTPUTS, PAPER_END, PAPER_MODE, START_POSE, det_sign_change, forces
+
+PAPER_END_POSE = START_POSE[:3] + (0.4, 0.6, 0.9)
+# Peak |leg force| the paper-mode runs must stay below (they measure about 200 N).
+PAPER_MODE_FORCE_BOUND = 5000.0
+
+
+@pytest.mark.parametrize("duration", [1.0, 2.0], ids=["fast", "slow"])
+def test_paper_mode_completes_with_bounded_forces_and_passive_effort(simulate, duration):
+    r = simulate({**PAPER_END, **PAPER_MODE, "trajectory.duration": duration}, stop_time=duration)
+    assert r["time"][-1] == pytest.approx(duration, abs=1e-12)
+    peak = np.abs(forces(r)).max()
+    assert np.isfinite(forces(r)).all()
+    assert peak < PAPER_MODE_FORCE_BOUND, peak
+    assert (r["effort.passive"] > 0).all()
+    # Tracking is as exact as in actuated mode: the min-norm F gives the same platform wrench.
+    assert r["error.orientation"].max() <= 1e-9
+    # The path still passes close to the singularity: cond J peaks far above its start value.
+    assert r["jacobian.condition"].max() > 1000 * r["jacobian.condition"][0]
+
+
+def test_independent_det_j_crosses_zero_at_86_percent_of_the_path(geometry):
+    t_fast = det_sign_change(geometry, START_POSE, PAPER_END_POSE, 1.0)
+    t_slow = det_sign_change(geometry, START_POSE, PAPER_END_POSE, 2.0)
+    assert t_fast == pytest.approx(0.7662, abs=1e-3)
+    assert t_slow == pytest.approx(2 * t_fast, rel=1e-9)
+    halfway = START_POSE[:3] + (0.3028, 0.4704, 0.7380)
+    assert det_sign_change(geometry, START_POSE, halfway, 1.0) is None
+
+
+def run_until_discard(sp, t_end=1.0):
+    """Steps 1 ms at a time; returns (status, outputs after every good step, condition numbers)."""
+    rows = [sp.get()]
+    status = fmi2OK
+    while sp.time < t_end - 1e-9:
+        status = sp.step()
+        if status != fmi2OK:
+            break
+        rows.append(sp.get())
+    return status, np.array(rows)
+
+
+def test_actuated_paper_case_warns_at_initialization_with_crossing_time(new_slave, geometry):
+    sp = new_slave()
+    status = sp.initialize({**PAPER_END, **ACTUATED_MODE})
+    assert status == fmi2Warning
+    warnings = [m for s, _, m in sp.messages if s == fmi2Warning]
+    assert warnings, sp.messages
+    text = " ".join(warnings)
+    assert "singularity" in text and "det J" in text
+    crossing = float(re.search(r"det J changes sign at t = ([0-9.]+) s", text).group(1))
+    assert crossing == pytest.approx(det_sign_change(geometry, START_POSE, PAPER_END_POSE), abs=1e-5)
+
+
+def test_halfway_path_initializes_without_warning(new_slave):
+    sp = new_slave()
+    assert sp.initialize() == fmi2OK
+    assert [m for s, _, m in sp.messages if s >= fmi2Warning] == []
+
+
+def test_actuated_paper_case_stops_with_discard_at_the_singularity(new_slave, geometry, simulate):
+    sp = new_slave()
+    sp.initialize({**PAPER_END, **ACTUATED_MODE})
+    status, rows = run_until_discard(sp)
+    crossing = det_sign_change(geometry, START_POSE, PAPER_END_POSE)
+
+    assert status == fmi2Discard
+    assert sp.fmu.getBooleanStatus(fmi2Terminated) is True
+    last_good = sp.fmu.getRealStatus(fmi2LastSuccessfulTime)  # raises unless fmi2OK
+    assert last_good == pytest.approx(sp.time, abs=1e-12)
+    assert crossing - 2e-3 < last_good < crossing
+    assert "singularity" in sp.messages[-1][2]
+
+    cond = rows[:, OUTPUTS.index("jacobian.condition")]
+    f = np.abs(rows[:, [OUTPUTS.index(n) for n in FORCES]]).max(axis=1)
+    halfway_peak = np.abs(forces(simulate())).max()
+    assert cond[-1] > 1000 * cond[0]
+    assert f.max() > 100 * halfway_peak
+    # Steeply: the last 10 ms alone multiply the peak force by more than 5.
+    assert f[-1] > 5 * f[-11]
+
+
+def test_simulate_fmu_ends_at_the_last_successful_time(simulate, geometry):
+    r = simulate({**PAPER_END, **ACTUATED_MODE})
+    crossing = det_sign_change(geometry, START_POSE, PAPER_END_POSE)
+    assert crossing - 2e-3 < r["time"][-1] < crossing
+
+
+def test_force_limit_lets_the_actuated_paper_case_complete(simulate):
+    r = simulate({**PAPER_END, **ACTUATED_MODE, "control.force_limit": 5000.0})
+    assert r["time"][-1] == 1.0
+    f = forces(r)
+    assert np.abs(f).max() <= 5000.0
+    assert np.isclose(np.abs(f).max(), 5000.0)  # the limit is reached
+    assert (r["effort.passive"] == 0).all()
