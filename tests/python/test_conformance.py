@@ -27,3 +27,41 @@ def test_fmutool_check_passes(fmu_path, tmp_path):
     assert bad == [], output
     assert "compliant with FMI-2.0" in output, output
     assert "No semantic error" in output, output
+
+
+REFERENCE_DEFAULTS = {
+    "geometry.r_b": 1.0,
+    "geometry.r_t": 0.5803,
+    "geometry.gamma_b": 0.2985,
+    "geometry.gamma_t": 0.6573,
+    "platform.mass": 24.5846,
+    "leg.lower.mass": 1.15719,
+    "leg.upper.mass": 11.3404,
+    "gravity": 9.81,
+    "trajectory.start.x": 0.3520,
+    "trajectory.start.y": 0.7040,
+    "trajectory.start.z": 1.7040,
+    "trajectory.start.c1": 0.2056,
+    "trajectory.start.c2": 0.3408,
+    "trajectory.start.c3": 0.5760,
+    "trajectory.end.c1": 0.3028,
+    "trajectory.end.c2": 0.4704,
+    "trajectory.end.c3": 0.7380,
+    "trajectory.duration": 1.0,
+    "control.kp": 2000.0,
+    "control.kv": 2 * 2000.0**0.5,
+    "control.mode": 1,
+    "model.formulation": 1,
+    "control.force_limit": 0.0,
+}
+
+
+def test_parameter_defaults_are_the_reference_data(variables):
+    """The FMU as it comes is REFERENCE.md's platform on the verified half-way path, actuated, kv = 2√kp."""
+    for name, value in REFERENCE_DEFAULTS.items():
+        assert float(variables[name].start) == value, name
+
+
+def test_default_experiment_is_one_second_at_one_millisecond(model_description):
+    e = model_description.defaultExperiment
+    assert (float(e.startTime), float(e.stopTime), float(e.stepSize)) == (0.0, 1.0, 0.001)

@@ -73,11 +73,12 @@ def test_halfway_path_initializes_without_warning(new_slave):
     assert [m for s, _, m in sp.messages if s >= fmi2Warning] == []
 
 
-def test_actuated_paper_case_stops_with_discard_at_the_singularity(new_slave, geometry, simulate):
+@pytest.mark.parametrize("duration", [1.0, 2.0], ids=["fast", "slow"])
+def test_actuated_paper_case_stops_with_discard_at_the_singularity(new_slave, geometry, simulate, duration):
     sp = new_slave()
-    sp.initialize({**PAPER_END, **ACTUATED_MODE})
-    status, rows = run_until_discard(sp)
-    crossing = det_sign_change(geometry, START_POSE, PAPER_END_POSE)
+    sp.initialize({**PAPER_END, **ACTUATED_MODE, "trajectory.duration": duration})
+    status, rows = run_until_discard(sp, t_end=duration)
+    crossing = det_sign_change(geometry, START_POSE, PAPER_END_POSE, duration)
 
     assert status == fmi2Discard
     assert sp.fmu.getBooleanStatus(fmi2Terminated) is True
