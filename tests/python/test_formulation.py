@@ -1,18 +1,22 @@
-"""model.formulation = 2 integrates the paper's 18 coordinates with 12 loop closures instead of the six
-platform coordinates. It is the same mechanism, so it must give the same motion and forces as the
-reduced formulation (to the integrator's accuracy) while keeping the loop-closure residual small."""
+"""model.formulation = 2 integrates the paper's 18 coordinates with 12 loop closures (PD on q, eq 21,
+projection after each step) instead of the six platform coordinates. On the path it is the same
+mechanism under the same control, so it gives the same motion and forces as the reduced formulation to
+the integrator's accuracy, with a loop-closure residual at rounding level. Off the path the PD acts on q
+rather than on the pose, so the offset decay differs from the reduced one, but only to second order."""
 
 import numpy as np
 import pytest
 
-from conftest import FORCES, PAPER_END, POSE, columns, forces
+from conftest import FORCES, PAPER_END, POSE, REFERENCE, START_POSE, columns, det_sign_change, forces
 
 REDUCED, PAPER18 = {"model.formulation": 1}, {"model.formulation": 2}
-CASES = {
-    "halfway-actuated": {},
-    "paper-path-paper-mode": {**PAPER_END, "control.mode": 2},
-    "offset": {"initial.offset.z": 0.01, "initial.offset.c1": 0.02},
+ON_PATH = {
+    "halfway-actuated": ({}, 1.0),
+    "paper-fast-paper-mode": ({**PAPER_END, "control.mode": 2}, 1.0),
+    "paper-slow-paper-mode": ({**PAPER_END, "control.mode": 2, "trajectory.duration": 2.0}, 2.0),
 }
+OFFSET = np.array([0.01, -0.02, 0.015, 0.02, -0.01, 0.015])
+OFFSET_NAMES = [f"initial.offset.{k}" for k in ("x", "y", "z", "c1", "c2", "c3")]
 
 
 def test_formulation_parameter_is_exposed(variables):
@@ -20,21 +24,25 @@ def test_formulation_parameter_is_exposed(variables):
     assert v.type == "Integer" and v.causality == "parameter" and v.start == "1"
 
 
-@pytest.mark.parametrize("case", CASES, ids=list(CASES))
-def test_paper_formulation_agrees_with_reduced(simulate, case):
-    reduced = simulate({**CASES[case], **REDUCED})
-    paper = simulate({**CASES[case], **PAPER18})
-    assert paper["time"][-1] == 1.0
-    np.testing.assert_allclose(columns(paper, POSE), columns(reduced, POSE), rtol=0, atol=1e-8)
+@pytest.mark.parametrize("case", ON_PATH, ids=list(ON_PATH))
+def test_paper_formulation_agrees_with_reduced_on_the_path(simulate, case):
+    values, stop = ON_PATH[case]
+    reduced = simulate({**values, **REDUCED}, stop_time=stop)
+    paper = simulate({**values, **PAPER18}, stop_time=stop)
+    assert paper["time"][-1] == pytest.approx(stop, abs=1e-12)
+    np.testing.assert_allclose(columns(paper, POSE), columns(reduced, POSE), rtol=0, atol=1e-9)
     scale = np.abs(forces(reduced)).max()
     np.testing.assert_allclose(forces(paper), forces(reduced), rtol=0, atol=1e-6 * scale)
-    np.testing.assert_allclose(paper["effort.passive"], reduced["effort.passive"], rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(paper["effort.passive"], reduced["effort.passive"], rtol=1e-6, atol=1e-9)
+    assert paper["error.orientation"].max() <= 1e-9
 
 
-def test_paper_formulation_keeps_loop_closures(simulate):
-    r = simulate({**PAPER_END, "control.mode": 2, **PAPER18})
+@pytest.mark.parametrize("case", ON_PATH, ids=list(ON_PATH))
+def test_paper_formulation_keeps_the_loops_closed(simulate, case):
+    values, stop = ON_PATH[case]
+    r = simulate({**values, **PAPER18}, stop_time=stop)
     assert np.isfinite(r["constraint.residual"]).all()
-    assert r["constraint.residual"].max() <= 1e-8
+    assert r["constraint.residual"].max() <= 1e-10
 
 
 def test_reduced_formulation_has_zero_residual_by_construction(simulate):
@@ -42,7 +50,6 @@ def test_reduced_formulation_has_zero_residual_by_construction(simulate):
     assert (r["constraint.residual"] == 0.0).all()
 
 
-@pytest.mark.xfail(strict=False, reason="model.formulation = 2 is not yet wired into the simulation (src/sim.rs)")
 def test_paper_formulation_is_a_distinct_integration(simulate):
     """The 18-coordinate run is its own integration: not bit-identical to the reduced one."""
     values = {**PAPER_END, "control.mode": 2}
@@ -50,3 +57,24 @@ def test_paper_formulation_is_a_distinct_integration(simulate):
     paper = simulate({**values, **PAPER18})
     assert not np.array_equal(columns(paper, POSE + FORCES), columns(reduced, POSE + FORCES))
     assert paper["constraint.residual"].max() > 0.0
+
+
+def test_paper_formulation_recovers_an_offset_close_to_the_reduced_decay(simulate):
+    def deviation(scale):
+        values = dict(zip(OFFSET_NAMES, scale * OFFSET))
+        reduced = simulate({**values, **REDUCED})
+        paper = simulate({**values, **PAPER18})
+        end_error = np.abs(columns(paper, REFERENCE)[-1] - columns(paper, POSE)[-1]).max()
+        assert end_error <= 1e-9
+        assert paper["constraint.residual"].max() <= 1e-10
+        return np.abs(columns(paper, POSE) - columns(reduced, POSE)).max() / np.abs(scale * OFFSET).max()
+
+    full, half = deviation(1.0), deviation(0.5)
+    assert full < 0.01
+    assert half < 0.6 * full  # second order in the offset: the relative deviation shrinks with it
+
+
+def test_paper_formulation_also_stops_at_the_singularity_when_actuated(simulate, geometry):
+    r = simulate({**PAPER_END, **PAPER18})
+    crossing = det_sign_change(geometry, START_POSE, START_POSE[:3] + (0.4, 0.6, 0.9))
+    assert crossing - 2e-3 < r["time"][-1] < crossing
