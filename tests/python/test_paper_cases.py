@@ -109,3 +109,5 @@ def test_force_limit_lets_the_actuated_paper_case_complete(simulate):
     assert np.abs(f).max() <= 5000.0
     assert np.isclose(np.abs(f).max(), 5000.0)  # the limit is reached
     assert (r["effort.passive"] == 0).all()
+    # Saturated forces cannot follow the path through the singularity: tracking is lost (≈ 0.2 rad).
+    assert r["error.orientation"].max() > 0.05
