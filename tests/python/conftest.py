@@ -7,6 +7,7 @@ it); set ``SRSPM_FMU_DIR`` to test one elsewhere.
 * ``simulate``      ``simulate({"control.mode": 2}, stop_time=2.0)``: fmpy's simulate_fmu with
                     a 1 ms communication step, returning a structured array of every output
 * ``slave``         ``slave({"platform.mass": 30.0})``: an initialized ``Slave`` to step by hand
+                    (``new_slave()``: one not yet initialized), its log captured
 * ``geometry``      the platform's geometry and leg Jacobian, computed here in numpy from
                     REFERENCE.md (independently of the FMU)
 """

@@ -45,7 +45,7 @@ def test_heavier_platform_raises_static_forces_as_statics_predicts(simulate, geo
         np.testing.assert_allclose(heavy[k] - base[k], expected, rtol=1e-10, atol=1e-9)
 
 
-def test_gravity_parameter_scales_the_platform_weight(simulate, geometry):
+def test_zero_gravity_needs_no_leg_forces_at_rest(simulate):
     zero_g = forces(simulate({**RESTING, "gravity": 0.0}, stop_time=0.01))
     np.testing.assert_allclose(zero_g, 0.0, rtol=0, atol=1e-9)
 
