@@ -128,7 +128,7 @@ fn main() {
         black_box(ClosedLoop::new(Params::default()).unwrap());
     });
     println!(
-        "  set-up incl. the 1000-sample path check:         {:8.3} ms",
+        "  set-up incl. the 200-sample path check:          {:8.3} ms",
         t * 1e3
     );
 }
