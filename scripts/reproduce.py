@@ -57,12 +57,16 @@ PAPER_TRACKING_ERROR_M = 1e-5
 MODE_ACTUATED, MODE_PAPER = 1, 2
 
 CASES = [
-    # name, label, end c, t_f, control.mode
+    # name, label, end c, t_f, control.mode[, control.sample_period (s); default 0 = continuous]
     ("fast_paper", "fast (t_f = 1 s), paper mode", PAPER_END_C, 1.0, MODE_PAPER),
     ("fast_actuated", "fast (t_f = 1 s), actuated mode", PAPER_END_C, 1.0, MODE_ACTUATED),
     ("slow_paper", "slow (t_f = 2 s), paper mode", PAPER_END_C, 2.0, MODE_PAPER),
     ("slow_actuated", "slow (t_f = 2 s), actuated mode", PAPER_END_C, 2.0, MODE_ACTUATED),
     ("halfway_actuated", "half-way path (t_f = 1 s), actuated mode", HALFWAY_END_C, 1.0, MODE_ACTUATED),
+    # Extra: the paper explains its errors by the controller's sampled non-linear terms. The FMU's
+    # control.sample_period (zero-order hold) gives that; 1 ms = the communication step.
+    ("fast_paper_sampled", "fast, paper mode, controller sampled every 1 ms", PAPER_END_C, 1.0, MODE_PAPER, 1e-3),
+    ("slow_paper_sampled", "slow, paper mode, controller sampled every 1 ms", PAPER_END_C, 2.0, MODE_PAPER, 1e-3),
 ]
 
 OUTPUTS = (
@@ -108,7 +112,7 @@ class Fmu:
     def close(self):
         shutil.rmtree(self.dir, ignore_errors=True)
 
-    def run(self, end_c, tf, mode, stop_time=None):
+    def run(self, end_c, tf, mode, sample_period=0.0, stop_time=None):
         """One co-simulation from 0 to stop_time (default t_f) in 1 ms steps.
         Returns the outputs at every good communication point (t = 0 included)."""
         stop_time = tf if stop_time is None else stop_time
@@ -131,6 +135,7 @@ class Fmu:
             "trajectory.duration": tf,
             "control.kp": KP,
             "control.kv": KV,
+            "control.sample_period": sample_period,
         }
         s.setReal([vr[k] for k in reals], list(reals.values()))
         s.setInteger([vr["control.mode"]], [mode])
@@ -273,59 +278,87 @@ COLORS = {"fast": "tab:red", "slow": "tab:blue", "halfway": "tab:green"}
 
 
 def fig4(runs, summary, path):
-    fig, axes = plt.subplots(2, 2, figsize=(13, 9.5))
+    fig, axes = plt.subplots(2, 2, figsize=(14, 12.5), layout="constrained")
     (ax_a, ax_b), (ax_c, ax_d) = axes
     for ax, leg in ((ax_a, 1), (ax_b, 4)):
+        values = []
         for speed in ("fast", "slow"):
             col = COLORS[speed]
             o = runs[f"{speed}_paper"]
+            values.append(o[f"leg[{leg}].force"])
             ax.plot(o["t"], o[f"leg[{leg}].force"], color=col, lw=1.6, label=f"{speed}, paper mode (min-norm)")
             o = runs[f"{speed}_actuated"]
+            values.append(o[f"leg[{leg}].force"])
             ax.plot(o["t"], o[f"leg[{leg}].force"], color=col, lw=1.6, ls="--", label=f"{speed}, actuated mode")
             st = summary[f"{speed}_actuated"]["stopped"]
             if st is not None:
                 ax.plot(o["t"][-1], o[f"leg[{leg}].force"][-1], "x", color=col, ms=10, mew=2.5,
-                        label=f"{speed}, actuated: fmi2Discard (singularity) at t = {st['at_t'] + STEP:.3f} s")
+                        label=f"{speed}, actuated: last good step t = {o['t'][-1]:.3f} s; "
+                              f"fmi2Discard on the next (singularity)")
             for c in summary[f"{speed}_paper"]["singularity"]["numpy_det_sign_changes"]:
                 ax.axvline(c["t_s"], color=col, lw=0.8, ls=":")
-        ax.set_yscale("symlog", linthresh=1e3)
+        ax.set_yscale("symlog", linthresh=1e3, linscale=0.6)
+        v = np.concatenate(values)
+        top = 10 ** np.ceil(np.log10(np.abs(v).max() * 1.5))
+        ax.set_ylim((0, top) if v.min() >= 0 else (-top, 0) if v.max() <= 0 else (-top, top))
         ax.set_xlabel("time t (s)")
-        ax.set_ylabel(f"force in leg {leg} (N, symlog, linear within ±1000 N)")
+        ax.set_ylabel(f"force in leg {leg} (N; symlog: linear within ±1000 N)")
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7.5, loc="lower left")
+        ax.legend(fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
+        # linear zoom on the paper-mode forces, which are small and close for fast and slow
+        ins = ax.inset_axes([0.07, 0.56, 0.25, 0.32] if v.min() >= 0 else [0.07, 0.62, 0.25, 0.28])
+        for speed in ("fast", "slow"):
+            o = runs[f"{speed}_paper"]
+            ins.plot(o["t"], o[f"leg[{leg}].force"], color=COLORS[speed], lw=1.2)
+        ins.set_title("paper mode, linear (N)", fontsize=7.5)
+        ins.tick_params(labelsize=7)
+        ins.grid(True, alpha=0.3)
     ax_a.set_title("(a) Force in the first leg\n(dotted verticals: det J = 0 on the planned path)")
     ax_b.set_title("(b) Force in the fourth leg\n(dotted verticals: det J = 0 on the planned path)")
 
+    # (c) tracking error: the position error (left, m) and the orientation error (right, rad)
     ax_c2 = ax_c.twinx()
+    floor = 1e-16
     for speed in ("fast", "slow"):
         col = COLORS[speed]
+        o = runs[f"{speed}_paper_sampled"]
+        ax_c.semilogy(o["t"], np.maximum(o["error.position"], floor), color=col, lw=1.6,
+                      label=f"{speed}, sampled control: |p − p_ref| (m, left)")
+        ax_c2.semilogy(o["t"], np.maximum(o["error.orientation"], floor), color=col, lw=1.0, ls="-.",
+                       label=f"{speed}, sampled control: orientation error (rad, right)")
         o = runs[f"{speed}_paper"]
-        ax_c.plot(o["t"], o["error.position"], color=col, lw=1.6, label=f"{speed}: position error |p − p_ref| (m, left)")
-        ax_c2.plot(o["t"], o["error.orientation"], color=col, lw=1.0, ls="-.",
-                   label=f"{speed}: orientation error (rad, right)")
+        ax_c2.semilogy(o["t"], np.maximum(o["error.orientation"], floor), color=col, lw=1.0, ls=":",
+                       label=f"{speed}, continuous control: orientation error (rad, right)")
+    ax_c.set_ylim(1e-16, 1e-3)
+    ax_c2.set_ylim(1e-16, 1e-3)
     ax_c.set_xlabel("time t (s)")
-    ax_c.set_ylabel("Cartesian distance |p − p_ref| (m)")
-    ax_c2.set_ylabel("orientation error, angle of R_refᵀR (rad)")
-    ax_c.set_title("(c) Tracking error (Cartesian distance; paper mode)\n"
-                   "the paper's path only rotates (p is constant), so |p − p_ref| is ~0")
-    lo = max(1e-12, np.abs(np.concatenate([runs[f"{s}_paper"]["error.position"] for s in ("fast", "slow")])).max())
-    ax_c.set_ylim(-lo * 0.05, lo * 1.1 if lo > 1e-12 else 1e-12)
+    ax_c.set_ylabel("Cartesian distance |p − p_ref| (m, log)")
+    ax_c2.set_ylabel("orientation error: angle of R_refᵀR (rad, log)")
+    ax_c.set_title("(c) Tracking error (Cartesian distance), paper mode. The path only rotates (p fixed), so |p − p_ref|\n"
+                   "is ~0: exactly 0 with continuous control (not drawable on log), ~1e-8 m with a 1 ms sampled controller",
+                   fontsize=9.5)
     h1, l1 = ax_c.get_legend_handles_labels()
     h2, l2 = ax_c2.get_legend_handles_labels()
-    ax_c.legend(h1 + h2, l1 + l2, fontsize=7.5, loc="upper right")
-    ax_c.grid(True, alpha=0.3)
+    ax_c.legend(h1 + h2, l1 + l2, fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2)
+    ax_c.grid(True, which="both", alpha=0.3)
 
     for speed in ("fast", "slow"):
+        o = runs[f"{speed}_paper_sampled"]
+        ax_d.plot(o["t"], o["error.p1_x"], color=COLORS[speed], lw=1.6, label=f"{speed}, paper mode, controller sampled every 1 ms")
         o = runs[f"{speed}_paper"]
-        ax_d.plot(o["t"], o["error.p1_x"], color=COLORS[speed], lw=1.6, label=f"{speed}, paper mode")
+        ax_d.plot(o["t"], o["error.p1_x"], color=COLORS[speed], lw=1.2, ls=":",
+                  label=f"{speed}, paper mode, continuous control (|e| ≤ {np.abs(o['error.p1_x']).max():.1e} m)")
+    ax_d.set_yscale("symlog", linthresh=1e-10, linscale=0.5)
+    ax_d.axhline(1e-5, color="gray", ls="--", lw=0.8)
+    ax_d.axhline(-1e-5, color="gray", ls="--", lw=0.8)
+    ax_d.text(1.55, 1.3e-5, "±1e-5 m (paper)", fontsize=8, color="gray")
     ax_d.set_xlabel("time t (s)")
-    ax_d.set_ylabel("x error of point p₁ (m)")
-    ax_d.set_title("(d) Error in the x coordinate of point p₁\n(the paper reports errors of order 1e-5 m)")
-    ax_d.legend(fontsize=8)
-    ax_d.grid(True, alpha=0.3)
-    fig.suptitle("Fig. 4 reproduced: paper's path c = (0.2056, 0.3408, 0.5760) → (0.4, 0.6, 0.9), "
+    ax_d.set_ylabel("x error of point p₁ (m; symlog, linear within ±1e-10 m)")
+    ax_d.set_title("(d) Error in the x coordinate of point p₁\n(the paper reports tracking errors of order 1e-5 m)")
+    ax_d.legend(fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2)
+    ax_d.grid(True, which="both", alpha=0.3)
+    fig.suptitle("Fig. 4 reproduced: paper's path c = (0.2056, 0.3408, 0.5760) → (0.4, 0.6, 0.9), p fixed, "
                  "kp = 2000, kv = 2√kp, 1 ms communication step", fontsize=11)
-    fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
 
@@ -431,11 +464,12 @@ def main(argv=None):
     fmu = Fmu(args.fmu)
     runs, summary = {}, {}
     try:
-        for name, label, end_c, tf, mode in CASES:
-            out, info = fmu.run(end_c, tf, mode)
+        for name, label, end_c, tf, mode, *sp in CASES:
+            out, info = fmu.run(end_c, tf, mode, *sp)
             runs[name] = out
             ck = checks["halfway" if name.startswith("halfway") else "paper"]
             summary[name] = case_summary(name, label, end_c, tf, mode, out, info, ck)
+            summary[name]["control_sample_period_s"] = sp[0] if sp else 0.0
     finally:
         fmu.close()
 
