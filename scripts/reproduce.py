@@ -278,8 +278,15 @@ COLORS = {"fast": "tab:red", "slow": "tab:blue", "halfway": "tab:green"}
 
 
 def fig4(runs, summary, path):
-    fig, axes = plt.subplots(2, 2, figsize=(14, 12.5), layout="constrained")
-    (ax_a, ax_b), (ax_c, ax_d) = axes
+    fig = plt.figure(figsize=(14, 13))
+    gs = fig.add_gridspec(4, 2, height_ratios=[1, 0.13, 1, 0.13], hspace=0.35, wspace=0.32,
+                          left=0.07, right=0.93, top=0.93, bottom=0.02)
+    ax_a, ax_b = fig.add_subplot(gs[0, 0]), fig.add_subplot(gs[0, 1])
+    ax_c, ax_d = fig.add_subplot(gs[2, 0]), fig.add_subplot(gs[2, 1])
+    leg_ab = fig.add_subplot(gs[1, :])
+    leg_c, leg_d = fig.add_subplot(gs[3, 0]), fig.add_subplot(gs[3, 1])
+    for la in (leg_ab, leg_c, leg_d):
+        la.axis("off")
     for ax, leg in ((ax_a, 1), (ax_b, 4)):
         values = []
         for speed in ("fast", "slow"):
@@ -293,18 +300,24 @@ def fig4(runs, summary, path):
             st = summary[f"{speed}_actuated"]["stopped"]
             if st is not None:
                 ax.plot(o["t"][-1], o[f"leg[{leg}].force"][-1], "x", color=col, ms=10, mew=2.5,
-                        label=f"{speed}, actuated: last good step t = {o['t'][-1]:.3f} s; "
-                              f"fmi2Discard on the next (singularity)")
+                        label=f"{speed}, actuated: fmi2Discard after t = {o['t'][-1]:.3f} s")
             for c in summary[f"{speed}_paper"]["singularity"]["numpy_det_sign_changes"]:
                 ax.axvline(c["t_s"], color=col, lw=0.8, ls=":")
         ax.set_yscale("symlog", linthresh=1e3, linscale=0.6)
         v = np.concatenate(values)
         top = 10 ** np.ceil(np.log10(np.abs(v).max() * 1.5))
-        ax.set_ylim((0, top) if v.min() >= 0 else (-top, 0) if v.max() <= 0 else (-top, top))
+        lo, hi = (0, top) if v.min() >= 0 else (-top, 0) if v.max() <= 0 else (-top, top)
+        ax.set_ylim(lo, hi)
+        decades = [10.0**k for k in range(3, int(round(np.log10(top))) + 1)]
+        ax.set_yticks(sorted({0.0} | {d for d in decades if d <= hi} | {-d for d in decades if -d >= lo}))
         ax.set_xlabel("time t (s)")
         ax.set_ylabel(f"force in leg {leg} (N; symlog: linear within ±1000 N)")
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
+        if leg == 1:
+            h, lab = ax.get_legend_handles_labels()
+            leg_ab.legend(h, lab, fontsize=8.5, loc="center", ncol=3,
+                          title="(a) and (b): lines (dotted verticals: det J = 0 on the planned path, numpy)",
+                          title_fontsize=8.5)
         # linear zoom on the paper-mode forces, which are small and close for fast and slow
         ins = ax.inset_axes([0.07, 0.56, 0.25, 0.32] if v.min() >= 0 else [0.07, 0.62, 0.25, 0.28])
         for speed in ("fast", "slow"):
@@ -313,8 +326,8 @@ def fig4(runs, summary, path):
         ins.set_title("paper mode, linear (N)", fontsize=7.5)
         ins.tick_params(labelsize=7)
         ins.grid(True, alpha=0.3)
-    ax_a.set_title("(a) Force in the first leg\n(dotted verticals: det J = 0 on the planned path)")
-    ax_b.set_title("(b) Force in the fourth leg\n(dotted verticals: det J = 0 on the planned path)")
+    ax_a.set_title("(a) Force in the first leg")
+    ax_b.set_title("(b) Force in the fourth leg")
 
     # (c) tracking error: the position error (left, m) and the orientation error (right, rad)
     ax_c2 = ax_c.twinx()
@@ -339,7 +352,7 @@ def fig4(runs, summary, path):
                    fontsize=9.5)
     h1, l1 = ax_c.get_legend_handles_labels()
     h2, l2 = ax_c2.get_legend_handles_labels()
-    ax_c.legend(h1 + h2, l1 + l2, fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2)
+    leg_c.legend(h1 + h2, l1 + l2, fontsize=8, loc="center", ncol=2)
     ax_c.grid(True, which="both", alpha=0.3)
 
     for speed in ("fast", "slow"):
@@ -355,10 +368,11 @@ def fig4(runs, summary, path):
     ax_d.set_xlabel("time t (s)")
     ax_d.set_ylabel("x error of point p₁ (m; symlog, linear within ±1e-10 m)")
     ax_d.set_title("(d) Error in the x coordinate of point p₁\n(the paper reports tracking errors of order 1e-5 m)")
-    ax_d.legend(fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2)
+    h, lab = ax_d.get_legend_handles_labels()
+    leg_d.legend(h, lab, fontsize=8, loc="center", ncol=1)
     ax_d.grid(True, which="both", alpha=0.3)
     fig.suptitle("Fig. 4 reproduced: paper's path c = (0.2056, 0.3408, 0.5760) → (0.4, 0.6, 0.9), p fixed, "
-                 "kp = 2000, kv = 2√kp, 1 ms communication step", fontsize=11)
+                 "kp = 2000, kv = 2√kp, 1 ms communication step", fontsize=11, y=0.985)
     fig.savefig(path, dpi=130)
     plt.close(fig)
 
@@ -373,10 +387,11 @@ def singularity_fig(checks, runs, path):
         for c in ch["crossings"]:
             for ax in (ax1, ax2):
                 ax.axvline(c["tau"], color=col, ls=":", lw=1.2)
+            ax1.plot([c["tau"]], [0.0], "o", color=col, ms=7)
             ax1.annotate(f"det J = 0 at τ = {c['tau']:.4f}\n(t = {c['tau']:.3f} s fast, {2 * c['tau']:.3f} s slow;\n"
                          f"{100 * c['path_fraction']:.1f} % of the path)",
-                         xy=(c["tau"], 0), xytext=(c["tau"] - 0.42, 0.45 * np.abs(ch["det"]).max()),
-                         arrowprops=dict(arrowstyle="->", color=col), fontsize=8.5, color=col)
+                         xy=(c["tau"], 0), xytext=(0.45, 0.55), textcoords="axes fraction",
+                         arrowprops=dict(arrowstyle="->", color=col), fontsize=9, color=col)
     styles = {"fast_paper": ("k", "-", 5), "slow_paper": ("tab:purple", "--", 9), "halfway_actuated": ("tab:olive", "--", 5)}
     for name, (col, ls, every) in styles.items():
         o = runs[name]
@@ -388,7 +403,7 @@ def singularity_fig(checks, runs, path):
     ax1.axhline(0, color="gray", lw=0.8)
     ax1.set_ylabel("det J (6×6 leg Jacobian, m³)")
     ax1.set_title("Singularity check along the cubic path: J rows [uᵢ, (R aᵢ) × uᵢ], computed in numpy from REFERENCE.md")
-    ax1.legend(fontsize=8, loc="lower left")
+    ax1.legend(fontsize=8, loc="lower right")
     ax1.grid(True, alpha=0.3)
     ax2.axhline(100, color="gray", lw=0.8, ls="--")
     ax2.text(0.01, 115, "cond J = 100", fontsize=8, color="gray")
@@ -402,50 +417,59 @@ def singularity_fig(checks, runs, path):
 
 
 def motion_fig(run, path, n_frames=5):
-    fig = plt.figure(figsize=(11, 8.5))
-    ax = fig.add_subplot(projection="3d")
+    fig = plt.figure(figsize=(16, 8))
     t = run["t"]
     idx = np.linspace(0, len(t) - 1, n_frames).round().astype(int)
     cmap = plt.get_cmap("viridis")
-    base = np.vstack([B_PTS, B_PTS[:1]])
-    ax.add_collection3d(Poly3DCollection([B_PTS], facecolor="lightgray", edgecolor="k", alpha=0.5))
-    ax.plot(base[:, 0], base[:, 1], base[:, 2], "k-", lw=2, label="base hexagon (z = 0)")
-    for i, (x, y, z) in enumerate(B_PTS):
-        ax.text(x, y, z - 0.08, f"b{i + 1}", fontsize=8)
-    for j, k in enumerate(idx):
-        col = cmap(j / max(1, n_frames - 1))
-        p = np.array([run["pose.x"][k], run["pose.y"][k], run["pose.z"][k]])
-        c = np.array([run["pose.c1"][k], run["pose.c2"][k], run["pose.c3"][k]])
-        top = p + A_PTS @ rot(c).T
-        ax.add_collection3d(Poly3DCollection([top], facecolor=col, edgecolor=col, alpha=0.25))
-        loop = np.vstack([top, top[:1]])
-        ax.plot(loop[:, 0], loop[:, 1], loop[:, 2], "-", color=col, lw=2, label=f"platform at t = {t[k]:.2f} s")
-        for i in range(6):
-            ax.plot([B_PTS[i, 0], top[i, 0]], [B_PTS[i, 1], top[i, 1]], [B_PTS[i, 2], top[i, 2]],
-                    "-", color=col, lw=1.0, alpha=0.8)
-            # check the drawing against the FMU's leg lengths
-            l_fmu = run[f"leg[{i + 1}].length"][k]
-            assert abs(np.linalg.norm(top[i] - B_PTS[i]) - l_fmu) < 1e-6, "leg length mismatch vs FMU"
-        if j == n_frames - 1:
+    for view in (0, 1):
+        ax = fig.add_subplot(1, 2, view + 1, projection="3d")
+        base = np.vstack([B_PTS, B_PTS[:1]])
+        ax.add_collection3d(Poly3DCollection([B_PTS], facecolor="lightgray", edgecolor="k", alpha=0.5))
+        ax.plot(base[:, 0], base[:, 1], base[:, 2], "k-", lw=2, label="base hexagon (z = 0)")
+        if view == 0:
+            for i, (x, y, z) in enumerate(B_PTS):
+                ax.text(x, y, z - 0.08, f"b{i + 1}", fontsize=8)
+        for j, k in enumerate(idx):
+            col = cmap(j / max(1, n_frames - 1))
+            p = np.array([run["pose.x"][k], run["pose.y"][k], run["pose.z"][k]])
+            c = np.array([run["pose.c1"][k], run["pose.c2"][k], run["pose.c3"][k]])
+            top = p + A_PTS @ rot(c).T
+            ax.add_collection3d(Poly3DCollection([top], facecolor=col, edgecolor=col, alpha=0.12))
+            loop = np.vstack([top, top[:1]])
+            ax.plot(loop[:, 0], loop[:, 1], loop[:, 2], "-", color=col, lw=2, label=f"platform at t = {t[k]:.2f} s")
             for i in range(6):
-                ax.text(*top[i], f"p{i + 1}", fontsize=8, color=col)
-        # platform x axis, to show the rotation
-        ex = p + rot(c) @ np.array([0.35, 0, 0])
-        ax.plot([p[0], ex[0]], [p[1], ex[1]], [p[2], ex[2]], "-", color=col, lw=3)
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.set_zlabel("z (m)")
-    ax.set_xlim(-1, 1)
-    ax.set_ylim(-0.6, 1.4)
-    ax.set_zlim(0, 2.0)
-    ax.set_box_aspect((1, 1, 1))
-    ax.view_init(elev=18, azim=-60)
-    ax.set_title("Half-way path (actuated mode, t_f = 1 s): base, platform and the six legs at 5 instants\n"
-                 "p fixed at (0.352, 0.704, 1.704) m; c from (0.2056, 0.3408, 0.5760) to (0.3028, 0.4704, 0.7380);"
-                 " thick stroke = platform x axis", fontsize=9.5)
-    ax.legend(fontsize=8, loc="upper left")
+                ax.plot([B_PTS[i, 0], top[i, 0]], [B_PTS[i, 1], top[i, 1]], [B_PTS[i, 2], top[i, 2]],
+                        "-", color=col, lw=1.0, alpha=0.8)
+                # the drawing must agree with the FMU's own leg lengths
+                l_fmu = run[f"leg[{i + 1}].length"][k]
+                assert abs(np.linalg.norm(top[i] - B_PTS[i]) - l_fmu) < 1e-6, "leg length mismatch vs FMU"
+            if j in (0, n_frames - 1):
+                for i in range(6):
+                    ax.text(*top[i], f" p{i + 1}", fontsize=8, color=col)
+            # platform x axis (from p towards its first pair of joints), to show the rotation
+            ex = p + rot(c) @ np.array([0.45, 0, 0])
+            ax.plot([p[0], ex[0]], [p[1], ex[1]], [p[2], ex[2]], "-", color=col, lw=3.5)
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_zlabel("z (m)")
+        if view == 0:
+            ax.set_xlim(-1, 1)
+            ax.set_ylim(-0.6, 1.4)
+            ax.set_zlim(0, 2.0)
+            ax.view_init(elev=18, azim=-60)
+            ax.set_title("whole mechanism (legs drawn b_i → p + R a_i)", fontsize=10)
+            ax.legend(fontsize=8, loc="upper left")
+        else:
+            ax.set_xlim(-0.3, 1.0)
+            ax.set_ylim(0.05, 1.35)
+            ax.set_zlim(1.2, 2.2)
+            ax.view_init(elev=60, azim=-100)
+            ax.set_title("close-up on the platform from above (thick stroke = platform x axis)", fontsize=10)
+        ax.set_box_aspect((1, 1, 1))
+    fig.suptitle("Half-way path (actuated mode, t_f = 1 s) at 5 instants: p fixed at (0.352, 0.704, 1.704) m; "
+                 "c from (0.2056, 0.3408, 0.5760) to (0.3028, 0.4704, 0.7380), a rotation of ~16°", fontsize=11)
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    fig.savefig(path, dpi=120)
     plt.close(fig)
 
 
