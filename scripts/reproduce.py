@@ -423,10 +423,10 @@ def motion_fig(run, path, n_frames=5):
     cmap = plt.get_cmap("viridis")
     for view in (0, 1):
         ax = fig.add_subplot(1, 2, view + 1, projection="3d")
-        base = np.vstack([B_PTS, B_PTS[:1]])
-        ax.add_collection3d(Poly3DCollection([B_PTS], facecolor="lightgray", edgecolor="k", alpha=0.5))
-        ax.plot(base[:, 0], base[:, 1], base[:, 2], "k-", lw=2, label="base hexagon (z = 0)")
         if view == 0:
+            base = np.vstack([B_PTS, B_PTS[:1]])
+            ax.add_collection3d(Poly3DCollection([B_PTS], facecolor="lightgray", edgecolor="k", alpha=0.5))
+            ax.plot(base[:, 0], base[:, 1], base[:, 2], "k-", lw=2, label="base hexagon (z = 0)")
             for i, (x, y, z) in enumerate(B_PTS):
                 ax.text(x, y, z - 0.08, f"b{i + 1}", fontsize=8)
         for j, k in enumerate(idx):
@@ -438,7 +438,9 @@ def motion_fig(run, path, n_frames=5):
             loop = np.vstack([top, top[:1]])
             ax.plot(loop[:, 0], loop[:, 1], loop[:, 2], "-", color=col, lw=2, label=f"platform at t = {t[k]:.2f} s")
             for i in range(6):
-                ax.plot([B_PTS[i, 0], top[i, 0]], [B_PTS[i, 1], top[i, 1]], [B_PTS[i, 2], top[i, 2]],
+                # in the close-up, only the top 0.25 m of each leg (mplot3d does not clip)
+                lo = B_PTS[i] if view == 0 else top[i] - 0.25 * (top[i] - B_PTS[i]) / np.linalg.norm(top[i] - B_PTS[i])
+                ax.plot([lo[0], top[i, 0]], [lo[1], top[i, 1]], [lo[2], top[i, 2]],
                         "-", color=col, lw=1.0, alpha=0.8)
                 # the drawing must agree with the FMU's own leg lengths
                 l_fmu = run[f"leg[{i + 1}].length"][k]
@@ -462,13 +464,14 @@ def motion_fig(run, path, n_frames=5):
         else:
             ax.set_xlim(-0.3, 1.0)
             ax.set_ylim(0.05, 1.35)
-            ax.set_zlim(1.2, 2.2)
-            ax.view_init(elev=60, azim=-100)
-            ax.set_title("close-up on the platform from above (thick stroke = platform x axis)", fontsize=10)
+            ax.set_zlim(1.05, 2.35)
+            ax.view_init(elev=55, azim=-100)
+            ax.set_title("close-up on the platform (top 0.25 m of the legs; thick stroke = platform x axis)",
+                         fontsize=10)
         ax.set_box_aspect((1, 1, 1))
     fig.suptitle("Half-way path (actuated mode, t_f = 1 s) at 5 instants: p fixed at (0.352, 0.704, 1.704) m; "
                  "c from (0.2056, 0.3408, 0.5760) to (0.3028, 0.4704, 0.7380), a rotation of ~16°", fontsize=11)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.02, right=0.98, bottom=0.03, top=0.88, wspace=0.08)
     fig.savefig(path, dpi=120)
     plt.close(fig)
 
