@@ -153,7 +153,8 @@ class Fmu:
                 msgs = [m["message"] for m in self.log[len(init_log):] if m["status"] != "OK"]
                 stopped = {
                     "status": STATUS[e.status] if 0 <= e.status < len(STATUS) else str(e.status),
-                    "at_t": t,
+                    "discarded_step_from_t": t,
+                    "discarded_step_to_t": t + STEP,
                     "last_good_t": rows[-1][0],
                     "message": msgs[-1] if msgs else str(e),
                 }
@@ -540,7 +541,7 @@ def print_table(summary, checks):
         speed = name.split("_")[0]
         cpu = PAPER_CPU_S.get(speed)
         ratio = f"{cpu / s['wall_time_s']:.0f}x" if cpu else "-"
-        st = "completed" if s["completed"] else f"{s['stopped']['status']} at t = {s['stopped']['at_t'] + STEP:.3f} s"
+        st = "completed" if s["completed"] else f"{s['stopped']['status']} at t = {s['stopped']['discarded_step_to_t']:.3f} s"
         print(f"{name:<18}{s['simulated_until_s']:>12.3f}{s['wall_time_s']:>10.4f}{(f'{cpu:.0f}' if cpu else '-'):>14}"
               f"{ratio:>11}{s['max_error_position_m']:>14.2e}{s['max_error_p1_x_m']:>16.2e}"
               f"{(f'{PAPER_TRACKING_ERROR_M:.0e}' if cpu else '-'):>12}{s['peak_abs_leg_force_max_N']:>12.4g}"
