@@ -201,17 +201,14 @@ impl Plant<12> for ReducedPlant {
         let (x, x_dot) = halves(y);
         let d = Dynamics::new(&p.mechanism, &x, &x_dot);
         let control = &p.control;
-        let wrench = match held {
-            Some(f) => d.wrench_of(f),
-            None => {
-                let x_ddot = Self::command(p, t, &x, &x_dot);
-                if control.force_limit > 0.0 {
-                    d.wrench_of(&control.forces(&d, &x_ddot))
-                } else {
-                    // Unsaturated, either mode supplies exactly the required wrench (eq 18).
-                    d.required_wrench(&x_ddot)
-                }
-            }
+        // The plant moves under the forces the controller computed, not under the wrench it wanted.
+        let f = match held {
+            Some(f) => *f,
+            None => control.forces(&d, &Self::command(p, t, &x, &x_dot)),
+        };
+        let wrench = match control.mode {
+            Mode::Actuated => d.wrench_of_leg_forces(&f.fixed_rows::<6>(0).into()),
+            Mode::Paper => d.wrench_of(&f),
         };
         join(&x_dot, &d.acceleration(&wrench))
     }
