@@ -98,7 +98,7 @@ impl std::fmt::Display for SimError {
         match self {
             Self::Singular { time, cond } => write!(
                 f,
-                "platform singularity crossed by t = {time:.6} s (cond J = {cond:.3e} there): det J changed sign, so the actuated \
+                "platform singularity at t = {time:.6} s (cond J = {cond:.3e}): det J changed sign within the step, so the actuated \
                  leg forces are unbounded; set control.force_limit, or use control.mode = 2 (paper)"
             ),
             Self::Unreachable { time, why } => write!(f, "at t = {time:.6} s the platform left the workspace: {why}"),
