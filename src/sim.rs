@@ -33,6 +33,8 @@ pub struct Params {
     pub trajectory: Trajectory,
     /// The actual pose at t = 0 minus the path's start.
     pub initial_offset: Vector6<f64>,
+    /// ẋ at t = 0.
+    pub initial_rate: Vector6<f64>,
     pub control: Control,
     pub formulation: Formulation,
     /// Relative and absolute local error per integrator step.
@@ -50,6 +52,7 @@ impl Default for Params {
                 duration: 1.0,
             },
             initial_offset: Vector6::zeros(),
+            initial_rate: Vector6::zeros(),
             control: Control::default(),
             formulation: Formulation::Reduced,
             tolerance: 1e-10,
@@ -139,10 +142,17 @@ pub fn angle_between(c_ref: &Vector3<f64>, c: &Vector3<f64>) -> f64 {
     2.0 * rel.imag().norm().atan2(rel.w.abs())
 }
 
+/// The computed-torque controller on the measured pose (eqs 18-21 in pose coordinates, reduced model):
+/// the generalized forces it asks for at time t.
+pub fn pose_controller(p: &Params, t: f64, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> Vector18 {
+    let d = Dynamics::new(&p.mechanism, x, x_dot);
+    p.control.forces(&d, &ReducedPlant::command(p, t, x, x_dot))
+}
+
 /// One formulation's state vector and equations, behind the common loop.
 trait Plant<const N: usize> {
-    /// At rest at the pose x.
-    fn start(m: &Mechanism, x: &Vector6<f64>) -> SVector<f64, N>;
+    /// At the pose x moving with ẋ.
+    fn start(m: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> SVector<f64, N>;
     /// The pose x and its rate ẋ.
     fn pose(m: &Mechanism, y: &SVector<f64, N>) -> Option<(Vector6<f64>, Vector6<f64>)>;
     /// The controller's generalized forces at (t, y).
@@ -152,6 +162,7 @@ trait Plant<const N: usize> {
     /// Corrects constraint drift after an accepted step; true if y changed.
     fn project(m: &Mechanism, y: &mut SVector<f64, N>) -> bool;
     fn leg_lengths(m: &Mechanism, y: &SVector<f64, N>) -> Vector6<f64>;
+    fn leg_rates(m: &Mechanism, y: &SVector<f64, N>) -> Vector6<f64>;
     /// |η(q)|.
     fn residual(m: &Mechanism, y: &SVector<f64, N>) -> f64;
 }
@@ -183,8 +194,8 @@ impl ReducedPlant {
 }
 
 impl Plant<12> for ReducedPlant {
-    fn start(_: &Mechanism, x: &Vector6<f64>) -> SVector<f64, 12> {
-        join(x, &Vector6::zeros())
+    fn start(_: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> SVector<f64, 12> {
+        join(x, x_dot)
     }
 
     fn pose(_: &Mechanism, y: &SVector<f64, 12>) -> Option<(Vector6<f64>, Vector6<f64>)> {
@@ -193,8 +204,7 @@ impl Plant<12> for ReducedPlant {
 
     fn control(p: &Params, t: f64, y: &SVector<f64, 12>) -> Vector18 {
         let (x, x_dot) = halves(y);
-        let d = Dynamics::new(&p.mechanism, &x, &x_dot);
-        p.control.forces(&d, &Self::command(p, t, &x, &x_dot))
+        pose_controller(p, t, &x, &x_dot)
     }
 
     fn rhs(p: &Params, t: f64, y: &SVector<f64, 12>, held: Option<&Vector18>) -> SVector<f64, 12> {
@@ -222,6 +232,12 @@ impl Plant<12> for ReducedPlant {
         let zero = Vector6::zeros();
         let legs = legs(m, &x, &zero, &zero);
         Vector6::from_fn(|i, _| legs[i].l)
+    }
+
+    fn leg_rates(m: &Mechanism, y: &SVector<f64, 12>) -> Vector6<f64> {
+        let (x, x_dot) = halves(y);
+        let legs = legs(m, &x, &x_dot, &Vector6::zeros());
+        Vector6::from_fn(|i, _| legs[i].l_dot)
     }
 
     fn residual(_: &Mechanism, _: &SVector<f64, 12>) -> f64 {
@@ -254,8 +270,8 @@ impl PaperPlant {
 }
 
 impl Plant<36> for PaperPlant {
-    fn start(m: &Mechanism, x: &Vector6<f64>) -> SVector<f64, 36> {
-        let (q, q_dot) = paper::state_of_pose(m, x, &Vector6::zeros());
+    fn start(m: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> SVector<f64, 36> {
+        let (q, q_dot) = paper::state_of_pose(m, x, x_dot);
         join(&q, &q_dot)
     }
 
@@ -292,6 +308,10 @@ impl Plant<36> for PaperPlant {
 
     fn leg_lengths(_: &Mechanism, y: &SVector<f64, 36>) -> Vector6<f64> {
         y.fixed_rows::<6>(0).into()
+    }
+
+    fn leg_rates(_: &Mechanism, y: &SVector<f64, 36>) -> Vector6<f64> {
+        y.fixed_rows::<6>(18).into()
     }
 
     fn residual(m: &Mechanism, y: &SVector<f64, 36>) -> f64 {
@@ -335,23 +355,29 @@ pub struct ClosedLoop {
     held: Vector18,
     /// sign(det J) at the start; a change stops the actuated loop.
     det_sign: f64,
+    /// The forces are set from outside (`OpenLoop`) instead of by the controller.
+    external: bool,
 }
 
 impl ClosedLoop {
-    /// Validates the parameters and starts at rest at the path's start plus the offset.
+    /// Validates the parameters and starts at the path's start plus the offset, moving with `initial_rate`.
     pub fn new(params: Params) -> Result<Self, ParamError> {
         params.validate()?;
-        let m = &params.mechanism;
-        let path = singularity::check(m, &params.trajectory, PATH_SAMPLES).map_err(|(t, e)| {
-            ParamError {
+        let path = singularity::check(&params.mechanism, &params.trajectory, PATH_SAMPLES)
+            .map_err(|(t, e)| ParamError {
                 name: "trajectory.end",
                 message: format!("the path leaves the workspace at t = {t:.4} s: {e}"),
-            }
-        })?;
+            })?;
+        Ok(Self::start(params, path, false))
+    }
+
+    fn start(params: Params, path: Report, external: bool) -> Self {
+        let m = &params.mechanism;
         let x0 = params.trajectory.start + params.initial_offset;
+        let v0 = params.initial_rate;
         let state = match params.formulation {
-            Formulation::Reduced => State::Reduced(ReducedPlant::start(m, &x0)),
-            Formulation::Paper => State::Paper(PaperPlant::start(m, &x0)),
+            Formulation::Reduced => State::Reduced(ReducedPlant::start(m, &x0, &v0)),
+            Formulation::Paper => State::Paper(PaperPlant::start(m, &x0, &v0)),
         };
         let tol = params.tolerance;
         let mut lp = Self {
@@ -362,10 +388,11 @@ impl ClosedLoop {
             ode: Dopri5::new(Tolerance { rel: tol, abs: tol }),
             samples: 0,
             held: Vector18::zeros(),
+            external,
             params,
         };
         lp.sample();
-        Ok(lp)
+        lp
     }
 
     pub fn params(&self) -> &Params {
@@ -386,8 +413,9 @@ impl ClosedLoop {
         self.ode.stats
     }
 
+    /// The forces are held over segments: set from outside, or sampled by the controller.
     fn sampled(&self) -> bool {
-        self.params.control.sample_period > 0.0
+        self.external || self.params.control.sample_period > 0.0
     }
 
     /// The controller's forces now: the held sample, or the continuous law.
@@ -401,7 +429,7 @@ impl ClosedLoop {
 
     /// Takes the next zero-order-hold sample, if sampling.
     fn sample(&mut self) {
-        if self.sampled() {
+        if self.params.control.sample_period > 0.0 && !self.external {
             self.held = with_plant!(&self.state, |y, P| P::control(&self.params, self.time, y));
             self.samples += 1;
         }
@@ -420,7 +448,7 @@ impl ClosedLoop {
         let zero = Vector6::zeros();
         let legs = legs(m, &x, &zero, &zero);
         check_legs(&legs).map_err(|why| SimError::Unreachable { time: t, why })?;
-        if control.mode == Mode::Actuated && control.force_limit == 0.0 {
+        if control.mode == Mode::Actuated && control.force_limit == 0.0 && !self.external {
             let j = jacobian_of(&legs);
             if j.determinant().signum() != self.det_sign {
                 let cond = condition(&j);
@@ -464,7 +492,7 @@ impl ClosedLoop {
     /// Advances to `t_end`. On failure the loop keeps the last good state and its time.
     pub fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
         while self.time < t_end {
-            let segment_end = if self.sampled() {
+            let segment_end = if self.sampled() && !self.external {
                 let next = self.samples as f64 * self.params.control.sample_period;
                 if next <= self.time + 1e-12 * next.max(1.0) {
                     self.sample();
@@ -562,8 +590,13 @@ impl ClosedLoop {
     /// A loop with `params`, continued from `save`'s numbers.
     pub fn restore(params: Params, saved: &[f64]) -> Result<Self, String> {
         let mut lp = Self::new(params).map_err(|e| e.to_string())?;
-        let n = lp.state_slice().len();
-        let expected = 7 + n + lp.held.len();
+        lp.load(saved)?;
+        Ok(lp)
+    }
+
+    fn load(&mut self, saved: &[f64]) -> Result<(), String> {
+        let n = self.state_slice().len();
+        let expected = 7 + n + self.held.len();
         if saved.len() != expected {
             return Err(format!(
                 "a saved state has {expected} numbers, got {}",
@@ -573,15 +606,109 @@ impl ClosedLoop {
         if !saved.iter().all(|v| v.is_finite()) {
             return Err("the saved state holds a non-finite number".into());
         }
-        lp.time = saved[0];
-        lp.ode.h = saved[1];
-        lp.samples = saved[2] as u64;
-        lp.det_sign = saved[3];
-        lp.ode.stats.evaluations = saved[4] as u64;
-        lp.ode.stats.accepted = saved[5] as u64;
-        lp.ode.stats.rejected = saved[6] as u64;
-        with_plant!(&mut lp.state, |y, _P| y.copy_from_slice(&saved[7..7 + n]));
-        lp.held.copy_from_slice(&saved[7 + n..]);
+        self.time = saved[0];
+        self.ode.h = saved[1];
+        self.samples = saved[2] as u64;
+        self.det_sign = saved[3];
+        self.ode.stats.evaluations = saved[4] as u64;
+        self.ode.stats.accepted = saved[5] as u64;
+        self.ode.stats.rejected = saved[6] as u64;
+        with_plant!(&mut self.state, |y, _P| y.copy_from_slice(&saved[7..7 + n]));
+        self.held.copy_from_slice(&saved[7 + n..]);
+        Ok(())
+    }
+}
+
+/// What the platform alone shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlantOutputs {
+    pub pose: Vector6<f64>,
+    pub pose_rate: Vector6<f64>,
+    pub leg_length: Vector6<f64>,
+    pub leg_velocity: Vector6<f64>,
+    pub jacobian_condition: f64,
+    pub constraint_residual: f64,
+}
+
+/// The platform alone, moved by leg forces set from outside and held until they are set again.
+/// Its parameters are `Params`' mechanism, formulation and tolerance; it starts at `trajectory.start`
+/// (+ `initial_offset`) moving with `initial_rate`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OpenLoop(ClosedLoop);
+
+impl OpenLoop {
+    pub fn new(mut params: Params) -> Result<Self, ParamError> {
+        params.trajectory.end = params.trajectory.start;
+        params.validate()?;
+        let empty = Report {
+            samples: 0,
+            min_abs_det: f64::NAN,
+            min_abs_det_at: singularity::PathPoint {
+                fraction: 0.0,
+                time: 0.0,
+            },
+            max_cond: f64::NAN,
+            max_cond_at: singularity::PathPoint {
+                fraction: 0.0,
+                time: 0.0,
+            },
+            crossings: Vec::new(),
+        };
+        Ok(Self(ClosedLoop::start(params, empty, true)))
+    }
+
+    /// The leg forces (N, positive extending) from now on.
+    pub fn set_leg_forces(&mut self, f: &Vector6<f64>) {
+        self.0.held = paper::leg_forces(f);
+    }
+
+    pub fn leg_forces(&self) -> Vector6<f64> {
+        self.0.held.fixed_rows::<6>(0).into()
+    }
+
+    pub fn time(&self) -> f64 {
+        self.0.time
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.0.params
+    }
+
+    pub fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
+        self.0.advance(t_end)
+    }
+
+    pub fn outputs(&self) -> PlantOutputs {
+        let lp = &self.0;
+        let m = &lp.params.mechanism;
+        let (pose, pose_rate) = lp.pose();
+        let (leg_length, leg_velocity, constraint_residual) = with_plant!(&lp.state, |y, P| (
+            P::leg_lengths(m, y),
+            P::leg_rates(m, y),
+            P::residual(m, y)
+        ));
+        PlantOutputs {
+            pose,
+            pose_rate,
+            leg_length,
+            leg_velocity,
+            jacobian_condition: condition(&leg_jacobian(m, &pose)),
+            constraint_residual,
+        }
+    }
+
+    /// T + V.
+    pub fn energy(&self) -> f64 {
+        self.0.energy()
+    }
+
+    pub fn save(&self) -> Vec<f64> {
+        self.0.save()
+    }
+
+    pub fn restore(params: Params, saved: &[f64]) -> Result<Self, String> {
+        let mut lp = Self::new(params).map_err(|e| e.to_string())?;
+        lp.0.load(saved)?;
         Ok(lp)
     }
 }
