@@ -502,7 +502,7 @@
     <ScalarVariable
       name="pose.x"
       valueReference="44"
-      description="Platform centre x"
+      description="Platform pose: platform centre x"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -512,7 +512,7 @@
     <ScalarVariable
       name="pose.y"
       valueReference="45"
-      description="Platform centre y"
+      description="Platform pose: platform centre y"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -522,7 +522,7 @@
     <ScalarVariable
       name="pose.z"
       valueReference="46"
-      description="Platform centre z"
+      description="Platform pose: platform centre z"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -532,7 +532,7 @@
     <ScalarVariable
       name="pose.c1"
       valueReference="47"
-      description="Platform Rodrigues parameter c1"
+      description="Platform pose: Rodrigues parameter c1"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -542,7 +542,7 @@
     <ScalarVariable
       name="pose.c2"
       valueReference="48"
-      description="Platform Rodrigues parameter c2"
+      description="Platform pose: Rodrigues parameter c2"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -552,7 +552,7 @@
     <ScalarVariable
       name="pose.c3"
       valueReference="49"
-      description="Platform Rodrigues parameter c3"
+      description="Platform pose: Rodrigues parameter c3"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -562,7 +562,7 @@
     <ScalarVariable
       name="reference.x"
       valueReference="50"
-      description="Planned platform centre x"
+      description="Planned pose: platform centre x"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -572,7 +572,7 @@
     <ScalarVariable
       name="reference.y"
       valueReference="51"
-      description="Planned platform centre y"
+      description="Planned pose: platform centre y"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -582,7 +582,7 @@
     <ScalarVariable
       name="reference.z"
       valueReference="52"
-      description="Planned platform centre z"
+      description="Planned pose: platform centre z"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -592,7 +592,7 @@
     <ScalarVariable
       name="reference.c1"
       valueReference="53"
-      description="Planned Rodrigues parameter c1"
+      description="Planned pose: Rodrigues parameter c1"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -602,7 +602,7 @@
     <ScalarVariable
       name="reference.c2"
       valueReference="54"
-      description="Planned Rodrigues parameter c2"
+      description="Planned pose: Rodrigues parameter c2"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -612,7 +612,7 @@
     <ScalarVariable
       name="reference.c3"
       valueReference="55"
-      description="Planned Rodrigues parameter c3"
+      description="Planned pose: Rodrigues parameter c3"
       causality="output"
       variability="continuous"
       initial="calculated">

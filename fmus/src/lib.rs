@@ -4,6 +4,7 @@
 //! source of value references, start values (read back from the defaults), units and modelDescription.xml.
 
 pub mod documentation;
+pub mod rows;
 pub mod stewart_platform;
 
 pub use stewart_platform::StewartPlatform;
