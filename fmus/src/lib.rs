@@ -3,10 +3,15 @@
 //! Each FMU is one type implementing `fmi2::Slave` with one variable table: that table is the single
 //! source of value references, start values (read back from the defaults), units and modelDescription.xml.
 
+pub mod controller;
 pub mod documentation;
+pub mod plant;
 pub mod rows;
+pub mod ssp;
 pub mod stewart_platform;
 
+pub use controller::StewartPlatformController;
+pub use plant::StewartPlatformPlant;
 pub use stewart_platform::StewartPlatform;
 
 use fmi2::Unit;
@@ -63,15 +68,34 @@ mod tests {
     /// The committed modelDescription/ is what the code generates (refresh: scripts/build-fmu).
     #[test]
     fn committed_model_descriptions_match_the_tables() {
-        let committed = include_str!("../../modelDescription/StewartPlatform.xml");
-        assert!(
-            committed == fmi2::model_description::<StewartPlatform>(),
-            "modelDescription/StewartPlatform.xml is stale: run scripts/build-fmu"
-        );
+        for (file, committed, generated) in [
+            (
+                "StewartPlatform.xml",
+                include_str!("../../modelDescription/StewartPlatform.xml"),
+                fmi2::model_description::<StewartPlatform>(),
+            ),
+            (
+                "StewartPlatformPlant.xml",
+                include_str!("../../modelDescription/StewartPlatformPlant.xml"),
+                fmi2::model_description::<StewartPlatformPlant>(),
+            ),
+            (
+                "StewartPlatformController.xml",
+                include_str!("../../modelDescription/StewartPlatformController.xml"),
+                fmi2::model_description::<StewartPlatformController>(),
+            ),
+        ] {
+            assert!(
+                committed == generated,
+                "modelDescription/{file} is stale: run scripts/build-fmu"
+            );
+        }
     }
 
     #[test]
     fn the_tables_are_valid() {
         fmi2::validate::<StewartPlatform>().unwrap();
+        fmi2::validate::<StewartPlatformPlant>().unwrap();
+        fmi2::validate::<StewartPlatformController>().unwrap();
     }
 }

@@ -1,0 +1,245 @@
+//! StewartPlatformController.fmu: the computed-torque controller alone (actuated mode), on a measured pose.
+
+use crate::rows::{self, HasParams, M, N};
+use crate::{get_f64s, indexed, input, output, put_f64s, UNITS};
+use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
+use nalgebra::Vector6;
+use srspm::kinematics::paper_start;
+use srspm::sim::{pose_controller, Params};
+use std::sync::LazyLock;
+
+/// What the controller answers for the inputs as they are now.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControllerOutputs {
+    pub force: Vector6<f64>,
+    pub reference: Vector6<f64>,
+    pub error_position: f64,
+}
+
+/// Instance data: its own model of the plant (`params.mechanism`), the path and gains, the measured
+/// pose and rate, and its time. The outputs follow the inputs directly (direct feedthrough).
+#[derive(Clone, Debug)]
+pub struct StewartPlatformController {
+    params: Params,
+    pose: Vector6<f64>,
+    pose_rate: Vector6<f64>,
+    start_time: f64,
+    /// Time since the start (s).
+    time: f64,
+    /// The model as set at initialization.
+    model: Option<Params>,
+}
+
+type S = StewartPlatformController;
+
+impl HasParams for StewartPlatformController {
+    fn params(&self) -> &Params {
+        &self.params
+    }
+    fn params_mut(&mut self) -> &mut Params {
+        &mut self.params
+    }
+}
+
+impl StewartPlatformController {
+    /// The control law at the current time and inputs (eqs 18-21; saturated at `control.force_limit`).
+    pub fn outputs(&self) -> ControllerOutputs {
+        let p = self.model.as_ref().unwrap_or(&self.params);
+        let f = pose_controller(p, self.time, &self.pose, &self.pose_rate);
+        let reference = p.trajectory.at(self.time).x;
+        let force = Vector6::from(f.fixed_rows::<6>(0));
+        ControllerOutputs {
+            // Never pass on a NaN: a non-finite law (a singular J) answers zero force.
+            force: if force.iter().all(|v| v.is_finite()) {
+                force
+            } else {
+                Vector6::zeros()
+            },
+            error_position: (self.pose.fixed_rows::<3>(0) - reference.fixed_rows::<3>(0)).norm(),
+            reference,
+        }
+    }
+}
+
+static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
+    let mut v = rows::mechanism::<S>();
+    v.extend(rows::trajectory::<S>());
+    v.extend(rows::gains::<S>());
+    v.push(rows::force_limit::<S>());
+    let pose = rows::pose_names("pose");
+    let pose_rate = rows::pose_names("pose_rate");
+    let rate_units = [
+        Some("m/s"),
+        Some("m/s"),
+        Some("m/s"),
+        Some("1/s"),
+        Some("1/s"),
+        Some("1/s"),
+    ];
+    let pose_get: [fn(&S) -> f64; 6] = [
+        |s| s.pose[0],
+        |s| s.pose[1],
+        |s| s.pose[2],
+        |s| s.pose[3],
+        |s| s.pose[4],
+        |s| s.pose[5],
+    ];
+    let pose_set: [fn(&mut S, f64); 6] = [
+        |s, x| s.pose[0] = x,
+        |s, x| s.pose[1] = x,
+        |s, x| s.pose[2] = x,
+        |s, x| s.pose[3] = x,
+        |s, x| s.pose[4] = x,
+        |s, x| s.pose[5] = x,
+    ];
+    let rate_get: [fn(&S) -> f64; 6] = [
+        |s| s.pose_rate[0],
+        |s| s.pose_rate[1],
+        |s| s.pose_rate[2],
+        |s| s.pose_rate[3],
+        |s| s.pose_rate[4],
+        |s| s.pose_rate[5],
+    ];
+    let rate_set: [fn(&mut S, f64); 6] = [
+        |s, x| s.pose_rate[0] = x,
+        |s, x| s.pose_rate[1] = x,
+        |s, x| s.pose_rate[2] = x,
+        |s, x| s.pose_rate[3] = x,
+        |s, x| s.pose_rate[4] = x,
+        |s, x| s.pose_rate[5] = x,
+    ];
+    let pose_desc = rows::pose_descriptions("Measured pose:");
+    let rate_desc = rows::pose_descriptions("Measured time derivative of the pose:");
+    v.extend((0..6).map(|i| {
+        input!(
+            S,
+            pose[i],
+            rows::POSE_UNITS[i],
+            pose_desc[i],
+            pose_get[i],
+            pose_set[i]
+        )
+    }));
+    v.extend((0..6).map(|i| {
+        input!(
+            S,
+            pose_rate[i],
+            rate_units[i],
+            rate_desc[i],
+            rate_get[i],
+            rate_set[i]
+        )
+    }));
+    let all_inputs = rows::on(pose.iter().chain(&pose_rate).copied().collect());
+    let position = rows::on(pose[..3].to_vec());
+    v.extend(indexed!(
+        S,
+        rows::leg_names("force[#]"),
+        [N; 6],
+        rows::leg_descriptions("Commanded actuator force in leg #, positive extending"),
+        all_inputs,
+        outputs().force
+    ));
+    v.extend(indexed!(
+        S,
+        rows::pose_names("reference"),
+        rows::POSE_UNITS,
+        rows::pose_descriptions("Planned pose:"),
+        Dependencies::None,
+        outputs().reference
+    ));
+    v.push(output!(
+        S,
+        "error.position",
+        M,
+        "Tracking error |p - p_ref| of the measured pose",
+        position,
+        |s: &S| s.outputs().error_position
+    ));
+    v
+});
+
+impl Slave for StewartPlatformController {
+    const MODEL_IDENTIFIER: &'static str = "StewartPlatformController";
+    const GUID: &'static str = "{c3e8a5f1-7b24-4d9e-a6c0-5f2b8d1e7a94}";
+    const DESCRIPTION: &'static str = "Computed-torque trajectory-tracking controller for the semi-regular Stewart platform \
+        (Anwar & Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces";
+    const DEFAULT_EXPERIMENT: Experiment = Experiment {
+        start: 0.0,
+        stop: 1.0,
+        step: 1e-3,
+        tolerance: None,
+    };
+    const UNITS: &'static [Unit] = UNITS;
+
+    fn variables() -> &'static [Variable<Self>] {
+        &VARIABLES
+    }
+
+    fn new() -> Self {
+        Self {
+            params: Params::default(),
+            pose: paper_start(),
+            pose_rate: Vector6::zeros(),
+            start_time: 0.0,
+            time: 0.0,
+            model: None,
+        }
+    }
+
+    fn exit_initialization(
+        &mut self,
+        start_time: f64,
+        _tolerance: Option<f64>,
+        _log: &mut dyn Log,
+    ) -> Result<(), String> {
+        let p = self.prepared_params();
+        // The controller's own model and path must be valid; the measured pose is whatever comes in.
+        p.mechanism.validate().map_err(|e| e.to_string())?;
+        srspm::params::positive("trajectory.duration", p.trajectory.duration)
+            .map_err(|e| e.to_string())?;
+        p.control.validate().map_err(|e| e.to_string())?;
+        self.start_time = start_time;
+        self.time = 0.0;
+        self.model = Some(p);
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), StepError> {
+        self.time = t + h - self.start_time;
+        Ok(())
+    }
+
+    fn serialize(&self, out: &mut Vec<u8>) {
+        put_f64s(out, rows::save_parameters(Self::variables(), self));
+        put_f64s(out, self.pose.iter().chain(&self.pose_rate).copied());
+        put_f64s(
+            out,
+            [
+                self.start_time,
+                self.time,
+                self.model.is_some() as u8 as f64,
+            ],
+        );
+    }
+
+    fn deserialize(bytes: &[u8]) -> Result<Self, String> {
+        let values = get_f64s(bytes)?;
+        let mut s = Self::new();
+        let mut it = values.into_iter();
+        rows::load_parameters(Self::variables(), &mut s, &mut it)?;
+        let mut next = |what: &str| it.next().ok_or_else(|| format!("state ends before {what}"));
+        for i in 0..6 {
+            s.pose[i] = next("the pose")?;
+        }
+        for i in 0..6 {
+            s.pose_rate[i] = next("the pose rate")?;
+        }
+        s.start_time = next("the start time")?;
+        s.time = next("the time")?;
+        if next("the initialization flag")? != 0.0 {
+            s.model = Some(s.prepared_params());
+        }
+        Ok(s)
+    }
+}

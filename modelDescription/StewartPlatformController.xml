@@ -1,0 +1,682 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="StewartPlatformController"
+  guid="{c3e8a5f1-7b24-4d9e-a6c0-5f2b8d1e7a94}"
+  description="Computed-torque trajectory-tracking controller for the semi-regular Stewart platform (Anwar &amp; Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces"
+  generationTool="srspm fmi2"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="StewartPlatformController"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always sent)"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logAll" description="All messages, including information"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable
+      name="geometry.r_b"
+      valueReference="0"
+      description="Base radius r_b"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable
+      name="geometry.r_t"
+      valueReference="1"
+      description="Platform radius r_t"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.5803" unit="m"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable
+      name="geometry.gamma_b"
+      valueReference="2"
+      description="Half the angular separation of a base pair"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.2985" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable
+      name="geometry.gamma_t"
+      valueReference="3"
+      description="Half the angular separation of a platform pair"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.6573" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable
+      name="platform.mass"
+      valueReference="4"
+      description="Platform mass"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="24.5846" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable
+      name="platform.Ixx"
+      valueReference="5"
+      description="Platform inertia about its centre, platform x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.7249" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable
+      name="platform.Iyy"
+      valueReference="6"
+      description="Platform inertia about its centre, platform y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.7249" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable
+      name="platform.Izz"
+      valueReference="7"
+      description="Platform inertia about its centre, platform z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="3.4494" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable
+      name="leg.lower.mass"
+      valueReference="8"
+      description="Mass of the lower leg part (moves with the U-joint)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.15719" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable
+      name="leg.lower.com"
+      valueReference="9"
+      description="Centre of mass of the lower part, from the base joint along the leg"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.25" unit="m"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable
+      name="leg.lower.Ixx"
+      valueReference="10"
+      description="Lower part inertia about its centre, leg x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.024313" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable
+      name="leg.lower.Iyy"
+      valueReference="11"
+      description="Lower part inertia about its centre, leg y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.024313" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable
+      name="leg.lower.Izz"
+      valueReference="12"
+      description="Lower part inertia about its centre, leg axis"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.00040863" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable
+      name="leg.upper.mass"
+      valueReference="13"
+      description="Mass of the upper leg part (slides with the platform joint)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="11.3404" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable
+      name="leg.upper.com"
+      valueReference="14"
+      description="Centre of mass of the upper part, below the top joint along the leg"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.75" unit="m"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable
+      name="leg.upper.Ixx"
+      valueReference="15"
+      description="Upper part inertia about its centre, leg x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="2.12719" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable
+      name="leg.upper.Iyy"
+      valueReference="16"
+      description="Upper part inertia about its centre, leg y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="2.12719" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable
+      name="leg.upper.Izz"
+      valueReference="17"
+      description="Upper part inertia about its centre, leg axis"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0017365" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable
+      name="gravity"
+      valueReference="18"
+      description="Gravity along -z of the base frame"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="9.81" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable
+      name="trajectory.start.x"
+      valueReference="19"
+      description="Start pose: platform centre x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.352" unit="m"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable
+      name="trajectory.start.y"
+      valueReference="20"
+      description="Start pose: platform centre y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.704" unit="m"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable
+      name="trajectory.start.z"
+      valueReference="21"
+      description="Start pose: platform centre z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.704" unit="m"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable
+      name="trajectory.start.c1"
+      valueReference="22"
+      description="Start pose: Rodrigues parameter c1"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.2056"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable
+      name="trajectory.start.c2"
+      valueReference="23"
+      description="Start pose: Rodrigues parameter c2"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.3408"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable
+      name="trajectory.start.c3"
+      valueReference="24"
+      description="Start pose: Rodrigues parameter c3"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.576"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable
+      name="trajectory.end.x"
+      valueReference="25"
+      description="End pose: platform centre x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.352" unit="m"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable
+      name="trajectory.end.y"
+      valueReference="26"
+      description="End pose: platform centre y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.704" unit="m"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable
+      name="trajectory.end.z"
+      valueReference="27"
+      description="End pose: platform centre z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.704" unit="m"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable
+      name="trajectory.end.c1"
+      valueReference="28"
+      description="End pose: Rodrigues parameter c1 (the paper&apos;s end pose: 0.4)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.3028"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable
+      name="trajectory.end.c2"
+      valueReference="29"
+      description="End pose: Rodrigues parameter c2 (the paper&apos;s end pose: 0.6)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.4704"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable
+      name="trajectory.end.c3"
+      valueReference="30"
+      description="End pose: Rodrigues parameter c3 (the paper&apos;s end pose: 0.9)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.738"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable
+      name="trajectory.duration"
+      valueReference="31"
+      description="Duration t_f of the cubic path (1 s fast, 2 s slow)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.0" unit="s"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable
+      name="control.kp"
+      valueReference="32"
+      description="Proportional gain, K_p = kp I (eq 23)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="2000.0" unit="1/s2"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable
+      name="control.kv"
+      valueReference="33"
+      description="Derivative gain, K_v = kv I; critically damped at 2 sqrt(kp)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="89.44271909999159" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable
+      name="control.force_limit"
+      valueReference="34"
+      description="Leg force saturation; 0 = none"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="N" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable
+      name="pose.x"
+      valueReference="35"
+      description="Measured pose: platform centre x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.352" unit="m"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable
+      name="pose.y"
+      valueReference="36"
+      description="Measured pose: platform centre y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.704" unit="m"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable
+      name="pose.z"
+      valueReference="37"
+      description="Measured pose: platform centre z"
+      causality="input"
+      variability="continuous">
+      <Real start="1.704" unit="m"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable
+      name="pose.c1"
+      valueReference="38"
+      description="Measured pose: Rodrigues parameter c1"
+      causality="input"
+      variability="continuous">
+      <Real start="0.2056"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable
+      name="pose.c2"
+      valueReference="39"
+      description="Measured pose: Rodrigues parameter c2"
+      causality="input"
+      variability="continuous">
+      <Real start="0.3408"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable
+      name="pose.c3"
+      valueReference="40"
+      description="Measured pose: Rodrigues parameter c3"
+      causality="input"
+      variability="continuous">
+      <Real start="0.576"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable
+      name="pose_rate.x"
+      valueReference="41"
+      description="Measured time derivative of the pose: platform centre x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable
+      name="pose_rate.y"
+      valueReference="42"
+      description="Measured time derivative of the pose: platform centre y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable
+      name="pose_rate.z"
+      valueReference="43"
+      description="Measured time derivative of the pose: platform centre z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable
+      name="pose_rate.c1"
+      valueReference="44"
+      description="Measured time derivative of the pose: Rodrigues parameter c1"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable
+      name="pose_rate.c2"
+      valueReference="45"
+      description="Measured time derivative of the pose: Rodrigues parameter c2"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable
+      name="pose_rate.c3"
+      valueReference="46"
+      description="Measured time derivative of the pose: Rodrigues parameter c3"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable
+      name="force[1]"
+      valueReference="47"
+      description="Commanded actuator force in leg 1, positive extending"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable
+      name="force[2]"
+      valueReference="48"
+      description="Commanded actuator force in leg 2, positive extending"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable
+      name="force[3]"
+      valueReference="49"
+      description="Commanded actuator force in leg 3, positive extending"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable
+      name="force[4]"
+      valueReference="50"
+      description="Commanded actuator force in leg 4, positive extending"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable
+      name="force[5]"
+      valueReference="51"
+      description="Commanded actuator force in leg 5, positive extending"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable
+      name="force[6]"
+      valueReference="52"
+      description="Commanded actuator force in leg 6, positive extending"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable
+      name="reference.x"
+      valueReference="53"
+      description="Planned pose: platform centre x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable
+      name="reference.y"
+      valueReference="54"
+      description="Planned pose: platform centre y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable
+      name="reference.z"
+      valueReference="55"
+      description="Planned pose: platform centre z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable
+      name="reference.c1"
+      valueReference="56"
+      description="Planned pose: Rodrigues parameter c1"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable
+      name="reference.c2"
+      valueReference="57"
+      description="Planned pose: Rodrigues parameter c2"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable
+      name="reference.c3"
+      valueReference="58"
+      description="Planned pose: Rodrigues parameter c3"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable
+      name="error.position"
+      valueReference="59"
+      description="Tracking error |p - p_ref| of the measured pose"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="48" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies="36 37 38" dependenciesKind="dependent dependent dependent"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

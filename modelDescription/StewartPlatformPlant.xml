@@ -1,0 +1,754 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="StewartPlatformPlant"
+  guid="{9a41c2d7-5e38-4b06-8f1a-2c7d9e4b6a13}"
+  description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
+  generationTool="srspm fmi2"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="StewartPlatformPlant"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always sent)"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logAll" description="All messages, including information"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable
+      name="geometry.r_b"
+      valueReference="0"
+      description="Base radius r_b"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable
+      name="geometry.r_t"
+      valueReference="1"
+      description="Platform radius r_t"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.5803" unit="m"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable
+      name="geometry.gamma_b"
+      valueReference="2"
+      description="Half the angular separation of a base pair"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.2985" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable
+      name="geometry.gamma_t"
+      valueReference="3"
+      description="Half the angular separation of a platform pair"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.6573" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable
+      name="platform.mass"
+      valueReference="4"
+      description="Platform mass"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="24.5846" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable
+      name="platform.Ixx"
+      valueReference="5"
+      description="Platform inertia about its centre, platform x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.7249" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable
+      name="platform.Iyy"
+      valueReference="6"
+      description="Platform inertia about its centre, platform y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.7249" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable
+      name="platform.Izz"
+      valueReference="7"
+      description="Platform inertia about its centre, platform z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="3.4494" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable
+      name="leg.lower.mass"
+      valueReference="8"
+      description="Mass of the lower leg part (moves with the U-joint)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.15719" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable
+      name="leg.lower.com"
+      valueReference="9"
+      description="Centre of mass of the lower part, from the base joint along the leg"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.25" unit="m"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable
+      name="leg.lower.Ixx"
+      valueReference="10"
+      description="Lower part inertia about its centre, leg x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.024313" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable
+      name="leg.lower.Iyy"
+      valueReference="11"
+      description="Lower part inertia about its centre, leg y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.024313" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable
+      name="leg.lower.Izz"
+      valueReference="12"
+      description="Lower part inertia about its centre, leg axis"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.00040863" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable
+      name="leg.upper.mass"
+      valueReference="13"
+      description="Mass of the upper leg part (slides with the platform joint)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="11.3404" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable
+      name="leg.upper.com"
+      valueReference="14"
+      description="Centre of mass of the upper part, below the top joint along the leg"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.75" unit="m"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable
+      name="leg.upper.Ixx"
+      valueReference="15"
+      description="Upper part inertia about its centre, leg x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="2.12719" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable
+      name="leg.upper.Iyy"
+      valueReference="16"
+      description="Upper part inertia about its centre, leg y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="2.12719" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable
+      name="leg.upper.Izz"
+      valueReference="17"
+      description="Upper part inertia about its centre, leg axis"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0017365" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable
+      name="gravity"
+      valueReference="18"
+      description="Gravity along -z of the base frame"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="9.81" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable
+      name="model.formulation"
+      valueReference="19"
+      description="1 = reduced (6 platform coordinates), 2 = the paper&apos;s 18 coordinates with 12 loop closures"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable
+      name="initial.x"
+      valueReference="20"
+      description="Initial pose: platform centre x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.352" unit="m"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable
+      name="initial.y"
+      valueReference="21"
+      description="Initial pose: platform centre y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.704" unit="m"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable
+      name="initial.z"
+      valueReference="22"
+      description="Initial pose: platform centre z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.704" unit="m"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable
+      name="initial.c1"
+      valueReference="23"
+      description="Initial pose: Rodrigues parameter c1"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.2056"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable
+      name="initial.c2"
+      valueReference="24"
+      description="Initial pose: Rodrigues parameter c2"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.3408"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable
+      name="initial.c3"
+      valueReference="25"
+      description="Initial pose: Rodrigues parameter c3"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.576"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable
+      name="initial.rate.x"
+      valueReference="26"
+      description="Initial rate of the platform centre x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable
+      name="initial.rate.y"
+      valueReference="27"
+      description="Initial rate of the platform centre y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable
+      name="initial.rate.z"
+      valueReference="28"
+      description="Initial rate of the platform centre z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable
+      name="initial.rate.c1"
+      valueReference="29"
+      description="Initial rate of c1"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable
+      name="initial.rate.c2"
+      valueReference="30"
+      description="Initial rate of c2"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable
+      name="initial.rate.c3"
+      valueReference="31"
+      description="Initial rate of c3"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable
+      name="force[1]"
+      valueReference="32"
+      description="Actuator force in leg 1, positive extending, held over the step"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable
+      name="force[2]"
+      valueReference="33"
+      description="Actuator force in leg 2, positive extending, held over the step"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable
+      name="force[3]"
+      valueReference="34"
+      description="Actuator force in leg 3, positive extending, held over the step"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable
+      name="force[4]"
+      valueReference="35"
+      description="Actuator force in leg 4, positive extending, held over the step"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable
+      name="force[5]"
+      valueReference="36"
+      description="Actuator force in leg 5, positive extending, held over the step"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable
+      name="force[6]"
+      valueReference="37"
+      description="Actuator force in leg 6, positive extending, held over the step"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable
+      name="pose.x"
+      valueReference="38"
+      description="Platform pose: platform centre x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable
+      name="pose.y"
+      valueReference="39"
+      description="Platform pose: platform centre y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable
+      name="pose.z"
+      valueReference="40"
+      description="Platform pose: platform centre z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable
+      name="pose.c1"
+      valueReference="41"
+      description="Platform pose: Rodrigues parameter c1"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable
+      name="pose.c2"
+      valueReference="42"
+      description="Platform pose: Rodrigues parameter c2"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable
+      name="pose.c3"
+      valueReference="43"
+      description="Platform pose: Rodrigues parameter c3"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable
+      name="pose_rate.x"
+      valueReference="44"
+      description="Time derivative of the pose: platform centre x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable
+      name="pose_rate.y"
+      valueReference="45"
+      description="Time derivative of the pose: platform centre y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable
+      name="pose_rate.z"
+      valueReference="46"
+      description="Time derivative of the pose: platform centre z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable
+      name="pose_rate.c1"
+      valueReference="47"
+      description="Time derivative of the pose: Rodrigues parameter c1"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable
+      name="pose_rate.c2"
+      valueReference="48"
+      description="Time derivative of the pose: Rodrigues parameter c2"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable
+      name="pose_rate.c3"
+      valueReference="49"
+      description="Time derivative of the pose: Rodrigues parameter c3"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable
+      name="leg[1].length"
+      valueReference="50"
+      description="Length of leg 1"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable
+      name="leg[2].length"
+      valueReference="51"
+      description="Length of leg 2"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable
+      name="leg[3].length"
+      valueReference="52"
+      description="Length of leg 3"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable
+      name="leg[4].length"
+      valueReference="53"
+      description="Length of leg 4"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable
+      name="leg[5].length"
+      valueReference="54"
+      description="Length of leg 5"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable
+      name="leg[6].length"
+      valueReference="55"
+      description="Length of leg 6"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable
+      name="leg[1].velocity"
+      valueReference="56"
+      description="Extension rate of leg 1"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable
+      name="leg[2].velocity"
+      valueReference="57"
+      description="Extension rate of leg 2"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable
+      name="leg[3].velocity"
+      valueReference="58"
+      description="Extension rate of leg 3"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable
+      name="leg[4].velocity"
+      valueReference="59"
+      description="Extension rate of leg 4"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable
+      name="leg[5].velocity"
+      valueReference="60"
+      description="Extension rate of leg 5"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable
+      name="leg[6].velocity"
+      valueReference="61"
+      description="Extension rate of leg 6"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable
+      name="jacobian.condition"
+      valueReference="62"
+      description="Condition number of the 6x6 leg Jacobian"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable
+      name="constraint.residual"
+      valueReference="63"
+      description="Norm of the 12 loop-closure residuals (zero by construction in the reduced formulation)"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
