@@ -2,6 +2,9 @@
  * message naming the argument / variable / value reference, never crash, and leave the
  * instance usable where the spec says so. */
 #include <math.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -79,6 +82,10 @@ static void bad_instantiate(void) {
         {"x", fmi2CoSimulation, GUID, "/tmp/plain/path", "fmuResourceLocation"},
         {"x", fmi2CoSimulation, GUID, "file:///tmp/bad%zzescape", "fmuResourceLocation"},
         {"x", fmi2CoSimulation, GUID, "", "fmuResourceLocation"},
+        /* the logger's message is a printf format: '%' in echoed input must arrive escaped,
+         * so the formatted text holds it literally (and nothing reads missing varargs) */
+        {"x", fmi2CoSimulation, "{%s%s%s%s%n%n}", RESOURCE_URI, "{%s%s%s%s%n%n}"},
+        {"x", fmi2CoSimulation, GUID, "http://%s%n%d/", "http://%s%n%d/"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         env_clear(&env);
@@ -191,9 +198,11 @@ static void bad_values(void) {
     /* --- instantiated: logging categories, experiment setup --- */
     fmi2String nullcat[1] = {NULL};
     fmi2String unknowncat[2] = {"logAll", "noSuchCategory"};
+    fmi2String formatcat[1] = {"%s%n%s%n"};
     BAD(in, fmi2Error, "categories", NULL, F.SetDebugLogging(c, fmi2True, 1, NULL));
     BAD(in, fmi2Error, "categories[0]", NULL, F.SetDebugLogging(c, fmi2True, 1, nullcat));
     BAD(in, fmi2Error, "noSuchCategory", NULL, F.SetDebugLogging(c, fmi2True, 2, unknowncat));
+    BAD(in, fmi2Error, "%s%n%s%n", NULL, F.SetDebugLogging(c, fmi2True, 1, formatcat));
     BAD(in, fmi2OK, NULL, NULL, F.SetDebugLogging(c, fmi2False, 0, NULL));
     BAD(in, fmi2Error, "startTime", NULL, F.SetupExperiment(c, fmi2False, 0, NAN, fmi2False, 0));
     BAD(in, fmi2Error, "startTime", NULL,
@@ -461,12 +470,16 @@ static void bad_values(void) {
             inst_new(probe, "probe", 0);
             fmi2Status set = F.SetFMUstate(probe->c, st2);
             fmi2Status after = F.Reset(probe->c);
+            F.FreeFMUstate(c, &st2);
+            int before_free = probe->env.count_error;
+            F.FreeInstance(probe->c);
+            int refused = probe->env.count_error > before_free;
             printf("  doubtful: DeSerialize accepts a (resealed) state with machine state %d (%s); "
-                   "SetFMUstate -> %s, then Reset -> %s\n",
+                   "SetFMUstate -> %s, then Reset -> %s, FreeInstance %s\n",
                    sv2, sv2 == 3 ? "stepInProgress" : "fatal", status_name(set),
-                   status_name(after));
-            F.FreeFMUstate(probe->c, &st2);
-            inst_free(probe);
+                   status_name(after),
+                   refused ? "REFUSED (the instance can never be freed: leak)" : "frees it");
+            probe->c = NULL; /* freed, or (stepInProgress) impossible to free */
             free(probe);
         }
     }
@@ -527,6 +540,41 @@ static void doubtful_payload(void) {
     free(in);
 }
 
+/* A huge but finite step size (no stopTime check in the layer): does DoStep come back? Run
+ * in a child process with a 2 s limit; reported, not failed (the spec does not forbid it). */
+static void doubtful_huge_step(void) {
+    static const double hs[2] = {1e6, 1e300};
+    for (int k = 0; k < 2; k++) {
+        fflush(stdout);
+        pid_t pid = fork();
+        if (pid == 0) {
+            alarm(2);
+            Inst in = {0};
+            if (inst_new(&in, "huge", 0)) _exit(2);
+            F.SetupExperiment(in.c, fmi2False, 0, 0, fmi2True, 1.0);
+            F.EnterInitializationMode(in.c);
+            F.ExitInitializationMode(in.c);
+            fmi2Status s = F.DoStep(in.c, 0.0, hs[k], fmi2True);
+            _exit(s == fmi2Error ? 0 : 1);
+        }
+        int status = 0;
+        waitpid(pid, &status, 0);
+        tried++;
+        if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) {
+            doubtful++;
+            printf("  doubtful: fmi2DoStep(0, h = %g) with stopTime = 1 does not return within 2 s "
+                   "(cost grows with h; the layer does not check stopTime)\n",
+                   hs[k]);
+        } else if (WIFEXITED(status)) {
+            printf("  note: fmi2DoStep(0, h = %g) with stopTime = 1 -> %s\n", hs[k],
+                   WEXITSTATUS(status) == 0 ? "fmi2Error" : "accepted");
+        } else {
+            CHECK(0, "fmi2DoStep(0, h = %g) crashed the process (signal %d)", hs[k],
+                  WIFSIGNALED(status) ? WTERMSIG(status) : -1);
+        }
+    }
+}
+
 int run_bad(long *out) {
     long f0 = g_failures;
     tried = 0;
@@ -535,6 +583,7 @@ int run_bad(long *out) {
     bad_component();
     bad_values();
     doubtful_payload();
+    doubtful_huge_step();
     *out = tried;
     printf("bad inputs: %ld tried, %ld refused wrongly or without a proper message, %ld doubtful\n",
            tried, g_failures - f0, doubtful);

@@ -67,7 +67,7 @@ int main(int argc, char **argv) {
         int identical = 0;
         t0 = now();
         rc |= run_threads(&identical);
-        printf("threads: %s (%.1f s)\n", identical ? "bit-identical" : "DIFFERENT", now() - t0);
+        printf("threads-result: %s (%.1f s)\n", identical ? "bit-identical" : "DIFFERENT", now() - t0);
     }
     if (all || strcmp(mode, "singular") == 0) {
         t0 = now();
