@@ -27,6 +27,8 @@ pub enum Failure<E> {
     Model { time: f64, error: E },
     /// The step size fell below `h_min` (the problem is too stiff or singular).
     StepSize { time: f64, h: f64 },
+    /// One call took more than `max_steps` steps: the interval is far longer than the dynamics allow.
+    TooManySteps { time: f64, steps: u64 },
 }
 
 /// The integrator's whole state: the next step size and the work counters.
@@ -36,6 +38,8 @@ pub struct Dopri5 {
     /// The step size to try next; 0 = choose one.
     pub h: f64,
     pub h_min: f64,
+    /// Trial steps allowed in one `integrate` call.
+    pub max_steps: u64,
     pub stats: Stats,
 }
 
@@ -86,6 +90,7 @@ impl Dopri5 {
             tolerance,
             h: 0.0,
             h_min: 1e-12,
+            max_steps: 100_000,
             stats: Stats::default(),
         }
     }
@@ -114,7 +119,15 @@ impl Dopri5 {
         };
         self.stats.evaluations += 1;
         let end_slack = 1e-12 * t1.abs().max(span);
+        let mut steps = 0u64;
         loop {
+            steps += 1;
+            if steps > self.max_steps {
+                return Err(Failure::TooManySteps {
+                    time: t,
+                    steps: self.max_steps,
+                });
+            }
             let last = t + self.h >= t1 - end_slack;
             let h = if last { t1 - t } else { self.h };
             match self.step(&mut f, t, y, &k1, h) {
@@ -252,6 +265,20 @@ mod tests {
                 .unwrap();
         }
         assert!((y[0] - 1f64.cos()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn an_overlong_interval_is_refused_in_bounded_time() {
+        let mut ode = Dopri5::new(Tolerance {
+            rel: 1e-10,
+            abs: 1e-10,
+        });
+        let mut y = Vector2::new(1.0, 0.0);
+        let r = ode.integrate(oscillator, |_, _| Ok(false), 0.0, &mut y, 1e300);
+        assert!(
+            matches!(r, Err(Failure::TooManySteps { steps: 100_000, .. })),
+            "{r:?}"
+        );
     }
 
     #[test]

@@ -94,6 +94,8 @@ pub enum SimError {
     Unreachable { time: f64, why: Unreachable },
     /// The integrator could not meet the tolerance.
     StepSize { time: f64, h: f64 },
+    /// One call asked for far more integrator steps than a communication step should need.
+    TooLong { time: f64, steps: u64 },
 }
 
 impl std::fmt::Display for SimError {
@@ -108,6 +110,10 @@ impl std::fmt::Display for SimError {
             Self::StepSize { time, h } => {
                 write!(f, "at t = {time:.6} s the integrator's step fell to {h:.3e} s")
             }
+            Self::TooLong { time, steps } => write!(
+                f,
+                "at t = {time:.6} s the step had taken {steps} integrator steps: use a shorter communication step"
+            ),
         }
     }
 }
@@ -486,6 +492,7 @@ impl ClosedLoop {
             Ok(()) => Ok(()),
             Err(Failure::Model { error, .. }) => Err(error),
             Err(Failure::StepSize { time, h }) => Err(SimError::StepSize { time, h }),
+            Err(Failure::TooManySteps { time, steps }) => Err(SimError::TooLong { time, steps }),
         }
     }
 

@@ -826,6 +826,14 @@ pub unsafe fn do_step<S: Slave>(
                 &format!("{F}: currentCommunicationPoint = {t} differs from the FMU's time {now}"),
             );
         }
+        if let Some(stop) = inst.data.stop_time {
+            if t + h > stop + time_tolerance(stop) {
+                return fail(
+                    inst,
+                    &format!("{F}: currentCommunicationPoint + communicationStepSize = {} passes the stopTime {stop} of fmi2SetupExperiment", t + h),
+                );
+            }
+        }
         let mut log = ModelLog {
             logger: &inst.logger,
             warned: false,

@@ -401,6 +401,7 @@ pub fn decode<S: Slave>(bytes: &[u8]) -> Result<Data<S>, String> {
     let state = r.u8("state")?;
     let state = *State::ALL
         .get(state as usize)
+        .filter(|s| s.bit() & allowed::FMU_STATE != 0)
         .ok_or_else(|| format!("serialized state: bad state {state}"))?;
     let start_time = r.f64("start time")?;
     let stop_time = r.opt("stop time")?;

@@ -11,7 +11,6 @@
 #include "harness.h"
 
 static long tried;
-static long doubtful;
 
 /* One bad input: `got` must equal `want`; for fmi2Error with an environment, a new error
  * message must have been logged containing `sub1` and `sub2` (if not NULL). */
@@ -456,32 +455,17 @@ static void bad_values(void) {
                   sealed[k].needle);
         if (st2) F.FreeFMUstate(c, &st2);
     }
-    /* Doubtful, reported rather than failed: a resealed snapshot in a state no snapshot can
-     * be taken in (stepInProgress = 3, fatal = 8) */
+    /* a resealed snapshot in a state no snapshot can be taken in (stepInProgress = 3, fatal = 8)
+     * would leave an instance that can never be freed: it must be refused */
     for (int sv2 = 3; sv2 <= 8; sv2 += 5) {
         memcpy(work, buf, size);
         work[54] = (unsigned char)sv2;
         reseal(work, size);
         fmi2Status got = F.DeSerializeFMUstate(c, (char *)work, size, &st2);
         tried++;
-        if (got == fmi2OK) {
-            doubtful++;
-            Inst *probe = calloc(1, sizeof *probe);
-            inst_new(probe, "probe", 0);
-            fmi2Status set = F.SetFMUstate(probe->c, st2);
-            fmi2Status after = F.Reset(probe->c);
-            F.FreeFMUstate(c, &st2);
-            int before_free = probe->env.count_error;
-            F.FreeInstance(probe->c);
-            int refused = probe->env.count_error > before_free;
-            printf("  doubtful: DeSerialize accepts a (resealed) state with machine state %d (%s); "
-                   "SetFMUstate -> %s, then Reset -> %s, FreeInstance %s\n",
-                   sv2, sv2 == 3 ? "stepInProgress" : "fatal", status_name(set),
-                   status_name(after),
-                   refused ? "REFUSED (the instance can never be freed: leak)" : "frees it");
-            probe->c = NULL; /* freed, or (stepInProgress) impossible to free */
-            free(probe);
-        }
+        CHECK(got == fmi2Error, "DeSerialize accepted a resealed state in machine state %d (%s)", sv2,
+              status_name(got));
+        if (got == fmi2OK && st2) F.FreeFMUstate(c, &st2);
     }
     /* the valid bytes still work: deserialize, set, step */
     CHECK(F.DeSerializeFMUstate(c, (char *)buf, size, &st2) == fmi2OK && st2, "deserialize: %s",
@@ -502,8 +486,9 @@ static void bad_values(void) {
     free(in);
 }
 
-/* A payload holding a NaN parameter behind a valid checksum: accepted or refused? Reported. */
-static void doubtful_payload(void) {
+/* A payload holding a NaN parameter behind a valid checksum: refused like fmi2SetReal would,
+ * with a message naming the parameter. */
+static void nan_payload(void) {
     Inst *in = calloc(1, sizeof *in);
     inst_new(in, "payload", 0);
     fmi2FMUstate st = NULL, st2 = NULL;
@@ -518,31 +503,19 @@ static void doubtful_payload(void) {
     reseal(buf, size);
     fmi2Status got = F.DeSerializeFMUstate(in->c, (char *)buf, size, &st2);
     tried++;
-    if (got == fmi2OK) {
-        doubtful++;
-        fmi2Status set = F.SetFMUstate(in->c, st2);
-        fmi2Status setup = F.SetupExperiment(in->c, fmi2False, 0, 0, fmi2False, 0);
-        fmi2Status enter = F.EnterInitializationMode(in->c);
-        double mass = 0;
-        fmi2ValueReference vr = VR_MASS;
-        fmi2Status get = F.GetReal(in->c, &vr, 1, &mass);
-        fmi2Status exit = F.ExitInitializationMode(in->c);
-        printf("  doubtful: DeSerialize accepts a resealed state whose platform.mass is NaN "
-               "(SetFMUstate %s, setup %s, enter %s, GetReal %s = %g, ExitInitializationMode %s: "
-               "%s)\n",
-               status_name(set), status_name(setup), status_name(enter), status_name(get), mass,
-               status_name(exit), in->env.last);
-        F.FreeFMUstate(in->c, &st2);
-    }
+    CHECK(got == fmi2Error && strstr(in->env.last, "platform.mass"),
+          "DeSerialize of a state with platform.mass = NaN: %s (%s)", status_name(got),
+          in->env.last);
+    if (got == fmi2OK && st2) F.FreeFMUstate(in->c, &st2);
     F.FreeFMUstate(in->c, &st);
     free(buf);
     inst_free(in);
     free(in);
 }
 
-/* A huge but finite step size (no stopTime check in the layer): does DoStep come back? Run
- * in a child process with a 2 s limit; reported, not failed (the spec does not forbid it). */
-static void doubtful_huge_step(void) {
+/* A huge but finite step size past stopTime must be refused, and come back at once (run in a
+ * child process with a 2 s limit, so that a hang fails instead of stalling the harness). */
+static void huge_step(void) {
     static const double hs[2] = {1e6, 1e300};
     for (int k = 0; k < 2; k++) {
         fflush(stdout);
@@ -555,37 +528,29 @@ static void doubtful_huge_step(void) {
             F.EnterInitializationMode(in.c);
             F.ExitInitializationMode(in.c);
             fmi2Status s = F.DoStep(in.c, 0.0, hs[k], fmi2True);
-            _exit(s == fmi2Error ? 0 : 1);
+            _exit(s == fmi2Error && strstr(in.env.last, "stopTime") ? 0 : 1);
         }
         int status = 0;
         waitpid(pid, &status, 0);
         tried++;
-        if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) {
-            doubtful++;
-            printf("  doubtful: fmi2DoStep(0, h = %g) with stopTime = 1 does not return within 2 s "
-                   "(cost grows with h; the layer does not check stopTime)\n",
-                   hs[k]);
-        } else if (WIFEXITED(status)) {
-            printf("  note: fmi2DoStep(0, h = %g) with stopTime = 1 -> %s\n", hs[k],
-                   WEXITSTATUS(status) == 0 ? "fmi2Error" : "accepted");
-        } else {
-            CHECK(0, "fmi2DoStep(0, h = %g) crashed the process (signal %d)", hs[k],
-                  WIFSIGNALED(status) ? WTERMSIG(status) : -1);
-        }
+        CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0,
+              "fmi2DoStep(0, h = %g) with stopTime = 1: not refused with a message naming stopTime "
+              "(%s %d)",
+              hs[k], WIFSIGNALED(status) ? "signal" : "exit",
+              WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
     }
 }
 
 int run_bad(long *out) {
     long f0 = g_failures;
     tried = 0;
-    doubtful = 0;
     bad_instantiate();
     bad_component();
     bad_values();
-    doubtful_payload();
-    doubtful_huge_step();
+    nan_payload();
+    huge_step();
     *out = tried;
-    printf("bad inputs: %ld tried, %ld refused wrongly or without a proper message, %ld doubtful\n",
-           tried, g_failures - f0, doubtful);
+    printf("bad inputs: %ld tried, %ld refused wrongly or without a proper message\n", tried,
+           g_failures - f0);
     return g_failures > f0;
 }
