@@ -232,19 +232,55 @@ impl Dynamics {
         q
     }
 
-    /// Q_tᵀ F: the wrench of any generalized force on the 18 coordinates.
+    /// The rows of Q_t for leg i, as 3-vectors acting on its top joint's velocity: l̇, φ̇, ψ̇ = g · v.
+    fn joint_rows(&self, i: usize) -> [Vector3<f64>; 3] {
+        [self.legs[i].u, self.maps[i].g_phi, self.maps[i].g_psi]
+    }
+
+    /// Q_tᵀ F: the wrench of any generalized force on the 18 coordinates, leg by leg.
     pub fn wrench_of(&self, f: &Vector18) -> Vector6<f64> {
-        self.joint_map().tr_mul(f)
+        let mut w = Vector6::zeros();
+        for i in 0..6 {
+            let [u, g_phi, g_psi] = self.joint_rows(i);
+            let v = f[i] * u + f[6 + i] * g_phi + f[12 + i] * g_psi;
+            w.fixed_rows_mut::<3>(0).add_assign(&v);
+            w.fixed_rows_mut::<3>(3)
+                .add_assign(&self.legs[i].r.cross(&v));
+        }
+        w
     }
 
     /// The minimum-norm 18-vector F with Q_tᵀ F = w: the paper's eq 17 choice, since every F + J_ηᵀ λ
-    /// gives the same motion and null(Q_tᵀ) = range(J_ηᵀ).
+    /// gives the same motion and null(Q_tᵀ) = range(J_ηᵀ). F = Q_t (Q_tᵀ Q_t)⁻¹ w, with Q_tᵀ Q_t
+    /// assembled leg by leg like M_t.
     pub fn min_norm_forces(&self, wrench: &Vector6<f64>) -> Vector18 {
-        let q = self.joint_map();
-        match q.tr_mul(&q).cholesky() {
-            Some(ch) => q * ch.solve(wrench),
-            None => Vector18::repeat(f64::NAN),
+        let mut gram = Matrix6::zeros();
+        let (mut g12, mut g22) = (Matrix3::zeros(), Matrix3::zeros());
+        for i in 0..6 {
+            let [u, g_phi, g_psi] = self.joint_rows(i);
+            let a = u * u.transpose() + g_phi * g_phi.transpose() + g_psi * g_psi.transpose();
+            let s = -skew(&self.legs[i].r);
+            let a_s = a * s;
+            gram.fixed_view_mut::<3, 3>(0, 0).add_assign(&a);
+            g12 += a_s;
+            g22 += s.tr_mul(&a_s);
         }
+        gram.fixed_view_mut::<3, 3>(0, 3).copy_from(&g12);
+        gram.fixed_view_mut::<3, 3>(3, 0)
+            .copy_from(&g12.transpose());
+        gram.fixed_view_mut::<3, 3>(3, 3).copy_from(&g22);
+        let Some(z) = gram.cholesky().map(|ch| ch.solve(wrench)) else {
+            return Vector18::repeat(f64::NAN);
+        };
+        let (z_p, z_omega): (Vector3<f64>, Vector3<f64>) =
+            (z.fixed_rows::<3>(0).into(), z.fixed_rows::<3>(3).into());
+        let mut f = Vector18::zeros();
+        for i in 0..6 {
+            let v = z_p + z_omega.cross(&self.legs[i].r);
+            let [u, g_phi, g_psi] = self.joint_rows(i);
+            (f[i], f[6 + i], f[12 + i]) = (u.dot(&v), g_phi.dot(&v), g_psi.dot(&v));
+        }
+        f
     }
 
     /// T = ½ tᵀ M_t t.

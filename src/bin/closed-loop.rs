@@ -1,7 +1,7 @@
 //! Runs one closed loop and prints its summary; the target of the callgrind count in `scripts/bench`.
 //!
-//! `closed-loop [halfway|fast|slow] [reduced|paper] [actuated|paper] [step]`: step = communication
-//! step in s (0 = the whole run in one call).
+//! `closed-loop [halfway|fast|slow] [reduced|paper] [actuated|paper] [step] [tolerance]`: step =
+//! communication step in s (0 = the whole run in one call).
 
 use srspm::control::Mode;
 use srspm::kinematics::paper_end;
@@ -26,6 +26,9 @@ fn main() {
         params.control.mode = Mode::Paper;
     }
     let step: f64 = arg(3, "0").parse().expect("step in s");
+    params.tolerance = arg(4, &params.tolerance.to_string())
+        .parse()
+        .expect("tolerance");
     let t_end = params.trajectory.duration;
     let mut lp = ClosedLoop::new(params).expect("valid parameters");
     let mut worst: f64 = 0.0;
