@@ -99,11 +99,25 @@ impl Dopri5 {
     /// answering `Ok(true)`) or refuse the step's end state; a refusal ends the integration there.
     pub fn integrate<const N: usize, Err>(
         &mut self,
+        f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, Err>,
+        accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
+        t0: f64,
+        y: &mut SVector<f64, N>,
+        t1: f64,
+    ) -> Result<(), Failure<Err>> {
+        self.integrate_fsal(f, accept, t0, y, t1, &mut None)
+    }
+
+    /// `integrate`, taking ẏ(t0) from `fsal` if it holds it, and leaving ẏ(t1) there (first same as
+    /// last across calls) unless `accept` corrected the end state.
+    pub fn integrate_fsal<const N: usize, Err>(
+        &mut self,
         mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, Err>,
         mut accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
         t0: f64,
         y: &mut SVector<f64, N>,
         t1: f64,
+        fsal: &mut Option<SVector<f64, N>>,
     ) -> Result<(), Failure<Err>> {
         let span = t1 - t0;
         if span <= 0.0 {
@@ -113,11 +127,16 @@ impl Dopri5 {
         if !(self.h > 0.0 && self.h.is_finite()) {
             self.h = (1e-3f64).min(span);
         }
-        let mut k1 = match f(t, y) {
-            Ok(k) => k,
-            Err(error) => return Err(Failure::Model { time: t, error }),
+        let mut k1 = match fsal.take() {
+            Some(k) => k,
+            None => {
+                self.stats.evaluations += 1;
+                match f(t, y) {
+                    Ok(k) => k,
+                    Err(error) => return Err(Failure::Model { time: t, error }),
+                }
+            }
         };
-        self.stats.evaluations += 1;
         let end_slack = 1e-12 * t1.abs().max(span);
         let mut steps = 0u64;
         loop {
@@ -145,6 +164,7 @@ impl Dopri5 {
                         self.h = h * grow;
                     }
                     if last {
+                        *fsal = (!corrected).then_some(k7);
                         return Ok(());
                     }
                     k1 = if corrected {

@@ -332,6 +332,23 @@ enum State {
     Paper(SVector<f64, 36>),
 }
 
+impl State {
+    fn as_slice(&self) -> &[f64] {
+        match self {
+            State::Reduced(y) => y.as_slice(),
+            State::Paper(y) => y.as_slice(),
+        }
+    }
+}
+
+/// A state vector of the same formulation as `like`, holding `values`.
+fn state_like(like: &State, values: &[f64]) -> State {
+    match like {
+        State::Reduced(_) => State::Reduced(SVector::from_column_slice(values)),
+        State::Paper(_) => State::Paper(SVector::from_column_slice(values)),
+    }
+}
+
 /// Runs `$body` with `$y` bound to the state vector and `$P` to its plant.
 macro_rules! with_plant {
     ($state:expr, |$y:ident, $P:ident| $body:expr) => {
@@ -363,6 +380,8 @@ pub struct ClosedLoop {
     det_sign: f64,
     /// The forces are set from outside (`OpenLoop`) instead of by the controller.
     external: bool,
+    /// ẏ at the current state, kept from the last step (first same as last); none after a change.
+    fsal: Option<State>,
 }
 
 impl ClosedLoop {
@@ -395,6 +414,7 @@ impl ClosedLoop {
             samples: 0,
             held: Vector18::zeros(),
             external,
+            fsal: None,
             params,
         };
         lp.sample();
@@ -437,6 +457,7 @@ impl ClosedLoop {
     fn sample(&mut self) {
         if self.params.control.sample_period > 0.0 && !self.external {
             self.held = with_plant!(&self.state, |y, P| P::control(&self.params, self.time, y));
+            self.fsal = None;
             self.samples += 1;
         }
     }
@@ -470,10 +491,11 @@ impl ClosedLoop {
         y: &mut SVector<f64, N>,
         ode: &mut Dopri5,
         t_end: f64,
+        fsal: &mut Option<SVector<f64, N>>,
     ) -> Result<(), SimError> {
         let held = self.sampled().then_some(self.held);
         let m = &self.params.mechanism;
-        let result = ode.integrate(
+        let result = ode.integrate_fsal(
             |t, y| Ok::<_, SimError>(P::rhs(&self.params, t, y, held.as_ref())),
             |t, y| {
                 let corrected = P::project(m, y);
@@ -487,6 +509,7 @@ impl ClosedLoop {
             self.time,
             y,
             t_end,
+            fsal,
         );
         match result {
             Ok(()) => Ok(()),
@@ -511,13 +534,18 @@ impl ClosedLoop {
             };
             let mut state = self.state.clone();
             let mut ode = self.ode;
-            with_plant!(&mut state, |y, P| self.integrate::<P, _>(
-                y,
-                &mut ode,
-                segment_end
-            ))?;
+            let mut fsal = self.fsal.clone();
+            with_plant!(&mut state, |y, P| {
+                let mut k = fsal
+                    .as_ref()
+                    .map(|f| SVector::from_column_slice(f.as_slice()));
+                self.integrate::<P, _>(y, &mut ode, segment_end, &mut k)?;
+                fsal = k.map(|k| state_like(&self.state, k.as_slice()));
+                Ok::<_, SimError>(())
+            })?;
             self.state = state;
             self.ode = ode;
+            self.fsal = fsal;
             self.time = segment_end;
         }
         Ok(())
@@ -580,17 +608,16 @@ impl ClosedLoop {
         d.kinetic_energy() + d.potential_energy(&self.params.mechanism, &x)
     }
 
-    fn state_slice(&self) -> &[f64] {
-        with_plant!(&self.state, |y, _P| y.as_slice())
-    }
-
     /// The dynamic state as plain numbers, so that a run can be stored and continued bit-identically.
     pub fn save(&self) -> Vec<f64> {
         let mut v = vec![self.time, self.ode.h, self.samples as f64, self.det_sign];
         let s = self.ode.stats;
         v.extend([s.evaluations as f64, s.accepted as f64, s.rejected as f64]);
-        v.extend(self.state_slice());
+        v.extend(self.state.as_slice());
         v.extend(self.held.iter());
+        if let Some(k) = &self.fsal {
+            v.extend(k.as_slice());
+        }
         v
     }
 
@@ -602,11 +629,12 @@ impl ClosedLoop {
     }
 
     fn load(&mut self, saved: &[f64]) -> Result<(), String> {
-        let n = self.state_slice().len();
+        let n = self.state.as_slice().len();
         let expected = 7 + n + self.held.len();
-        if saved.len() != expected {
+        if saved.len() != expected && saved.len() != expected + n {
             return Err(format!(
-                "a saved state has {expected} numbers, got {}",
+                "a saved state has {expected} or {} numbers, got {}",
+                expected + n,
                 saved.len()
             ));
         }
@@ -621,7 +649,8 @@ impl ClosedLoop {
         self.ode.stats.accepted = saved[5] as u64;
         self.ode.stats.rejected = saved[6] as u64;
         with_plant!(&mut self.state, |y, _P| y.copy_from_slice(&saved[7..7 + n]));
-        self.held.copy_from_slice(&saved[7 + n..]);
+        self.held.copy_from_slice(&saved[7 + n..expected]);
+        self.fsal = (saved.len() > expected).then(|| state_like(&self.state, &saved[expected..]));
         Ok(())
     }
 }
@@ -666,7 +695,11 @@ impl OpenLoop {
 
     /// The leg forces (N, positive extending) from now on.
     pub fn set_leg_forces(&mut self, f: &Vector6<f64>) {
-        self.0.held = paper::leg_forces(f);
+        let held = paper::leg_forces(f);
+        if held != self.0.held {
+            self.0.held = held;
+            self.0.fsal = None;
+        }
     }
 
     pub fn leg_forces(&self) -> Vector6<f64> {
