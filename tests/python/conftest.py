@@ -10,6 +10,14 @@ it); set ``SRSPM_FMU_DIR`` to test one elsewhere.
                     (``new_slave()``: one not yet initialized), its log captured
 * ``geometry``      the platform's geometry and leg Jacobian, computed here in numpy from
                     REFERENCE.md (independently of the FMU)
+
+The plant and the controller FMUs, and the SSP wiring them (same directory):
+
+* ``plant_fmu``, ``controller_fmu``   a ``Packaged`` FMU (path, model description, variables,
+                    unzipped directory), e.g. ``plant_fmu.vr("pose.x")``
+* ``ssp_path``      StewartPlatformLoop.ssp
+* ``component``     ``component(plant_fmu, {"platform.mass": 30.0})``: an initialized ``Slave`` of
+                    either FMU, freed after the test
 """
 
 import os
@@ -62,17 +70,24 @@ OUTPUTS = (
 )
 
 
-def fmu_file() -> pathlib.Path:
-    directory = pathlib.Path(os.environ.get("SRSPM_FMU_DIR", REPO / "target" / "fmu"))
-    return directory / FMU_NAME
+def fmu_dir() -> pathlib.Path:
+    return pathlib.Path(os.environ.get("SRSPM_FMU_DIR", REPO / "target" / "fmu"))
+
+
+def fmu_file(name=FMU_NAME) -> pathlib.Path:
+    return fmu_dir() / name
+
+
+def existing(name) -> pathlib.Path:
+    path = fmu_file(name)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} not found: run scripts/build-fmu, or set SRSPM_FMU_DIR")
+    return path
 
 
 @pytest.fixture(scope="session")
 def fmu_path() -> str:
-    path = fmu_file()
-    if not path.is_file():
-        raise FileNotFoundError(f"{path} not found: run scripts/build-fmu, or set SRSPM_FMU_DIR")
-    return str(path)
+    return str(existing(FMU_NAME))
 
 
 @pytest.fixture(scope="session")
@@ -237,6 +252,65 @@ def slave(new_slave):
         return s
 
     return make
+
+
+# ---------------------------------------------------------------- the plant and the controller FMUs
+
+PLANT_FMU = "StewartPlatformPlant.fmu"
+CONTROLLER_FMU = "StewartPlatformController.fmu"
+LOOP_SSP = "StewartPlatformLoop.ssp"
+POSE_RATE = ["pose_rate.x", "pose_rate.y", "pose_rate.z", "pose_rate.c1", "pose_rate.c2", "pose_rate.c3"]
+LEG_FORCES = [f"force[{i}]" for i in range(1, 7)]  # the controller's outputs, the plant's inputs
+
+
+class Packaged:
+    """One FMU file, read and unzipped once per session."""
+
+    def __init__(self, name, unzipdir):
+        self.path = str(existing(name))
+        self.md = read_model_description(self.path)
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.unzipdir = unzipdir
+        extract(self.path, unzipdir)
+
+    def vr(self, *names):
+        """The value reference of one name, or the list of them for several (or one list)."""
+        if len(names) == 1 and isinstance(names[0], str):
+            return self.vars[names[0]].valueReference
+        flat = names[0] if len(names) == 1 else names
+        return [self.vars[n].valueReference for n in flat]
+
+
+@pytest.fixture(scope="session")
+def plant_fmu(tmp_path_factory):
+    return Packaged(PLANT_FMU, str(tmp_path_factory.mktemp("plant")))
+
+
+@pytest.fixture(scope="session")
+def controller_fmu(tmp_path_factory):
+    return Packaged(CONTROLLER_FMU, str(tmp_path_factory.mktemp("controller")))
+
+
+@pytest.fixture(scope="session")
+def ssp_path() -> str:
+    return str(existing(LOOP_SSP))
+
+
+@pytest.fixture
+def component():
+    """``component(packaged, start_values, name)``: an initialized Slave; all are freed after the test."""
+    made = []
+
+    def make(packaged, start_values=None, name=None):
+        s = Slave(packaged.unzipdir, packaged.md, packaged.vars, name=name or packaged.md.modelName)
+        made.append(s)
+        status = s.initialize(start_values)
+        assert status in (0, 1), f"exitInitializationMode returned {status}: {s.log_text()}"
+        return s
+
+    yield make
+    for s in made:
+        s.close()
 
 
 # ---------------------------------------------------------------- independent geometry (REFERENCE.md)
