@@ -42,6 +42,7 @@ from conftest import (
 )
 
 MEASURED = POSE + POSE_RATE  # the plant's outputs the controller reads
+PLANT_OUT = MEASURED + LENGTHS + ["constraint.residual"]
 NOMINAL_MASS = 24.5846  # platform.mass of REFERENCE.md (both FMUs' default)
 HALF_WAY_END = (0.3520, 0.7040, 1.7040, 0.3028, 0.4704, 0.7380)  # the controller's default end pose
 # A path that also translates, so that the reference position moves and error.position is a real tracking
@@ -56,7 +57,7 @@ class Run:
 
     def __init__(self, time, plant, controller):
         self.time = np.asarray(time)
-        self.plant = np.asarray(plant)  # MEASURED + LENGTHS
+        self.plant = np.asarray(plant)  # PLANT_OUT
         self.controller = np.asarray(controller)  # LEG_FORCES + REFERENCE + error.position
 
     @property
@@ -68,6 +69,10 @@ class Run:
         return self.plant[:, 12:18]
 
     @property
+    def residual(self):
+        return self.plant[:, 18]
+
+    @property
     def reference(self):
         return self.controller[:, 6:12]
 
@@ -77,26 +82,31 @@ class Run:
         return self.controller[:, 12]
 
 
-def couple(component, plant_fmu, controller_fmu, h, stop_time=1.0, plant=None, controller=None, late=False):
+def couple(
+    component, plant_fmu, controller_fmu, h, stop_time=1.0, plant=None, controller=None,
+    late=False, seen_first=None, first_forces=None,
+):
     """The fixed-step master: read the plant, feed the controller, feed its forces back, step both.
 
     ``late=True`` is libcosim's timing instead (see ``test_libcosim_runs_the_pair_one_pose_late``): the
-    controller at t_k is given the plant's outputs of t_{k-1}; at t_0, its own start values.
+    controller at t_k is given the plant's outputs of t_{k-1}; at t_0, its own start values, or
+    ``seen_first``. ``first_forces`` replaces the forces of the first step (fmpy.ssp's zeros).
     """
     p = component(plant_fmu, plant, "plant")
     c = component(controller_fmu, controller, "controller")
-    p_out = plant_fmu.vr(MEASURED + LENGTHS)
+    p_out = plant_fmu.vr(PLANT_OUT)
     p_in = plant_fmu.vr(LEG_FORCES)
     c_in = controller_fmu.vr(MEASURED)
     c_forces = controller_fmu.vr(LEG_FORCES)
     c_out = controller_fmu.vr(LEG_FORCES + REFERENCE + ["error.position"])
     n = int(round(stop_time / h))
     times, plant_rows, controller_rows = [], [], []
-    previous = c.fmu.getReal(c_in)  # the controller's start values of its inputs
+    previous = c.fmu.getReal(c_in) if seen_first is None else list(seen_first)
     for k in range(n + 1):
         y = p.fmu.getReal(p_out)
         c.fmu.setReal(c_in, (previous if late else y)[:12])
-        p.fmu.setReal(p_in, c.fmu.getReal(c_forces))
+        forces = c.fmu.getReal(c_forces)
+        p.fmu.setReal(p_in, forces if (k > 0 or first_forces is None) else list(first_forces))
         times.append(k * h)
         plant_rows.append(y)
         controller_rows.append(c.fmu.getReal(c_out))
@@ -151,7 +161,7 @@ def test_tracking_error_falls_first_order_in_the_step(component, plant_fmu, cont
         errors.append(e.max())
     orders = np.log10(np.array(errors[:-1]) / np.array(errors[1:]))
     assert np.all(np.abs(orders - 1.0) < ORDER_TOLERANCE), (errors, orders)
-    # Small against the path itself (0.1 rad in c, 0.17 m in p on the translating path).
+    # Small against the path itself (0.1 in c; 0.15 m in p on the translating path).
     assert errors[-1] < 1e-6, errors
 
 
@@ -254,3 +264,94 @@ def test_libcosim_runs_the_pair_one_pose_late(component, plant_fmu, controller_f
     np.testing.assert_allclose(times, late.time, rtol=0, atol=1e-12)
     np.testing.assert_allclose(pose, late.pose, rtol=0, atol=1e-12)
     assert np.abs(pose - on_time.pose).max() > 1e-7
+
+
+# ---------------------------------------------------------------- 4. model mismatch
+
+HEAVY = {"platform.mass": 1.2 * NOMINAL_MASS}  # the plant; the controller keeps 24.5846 kg
+KP, G = 2000.0, 9.81
+# At rest on the end pose the computed-torque law leaves M^ kp e = (G - G^) = dm g e_z (M^ the controller's
+# mass matrix in pose coordinates, which is at least the platform's own, diag(m, m, m, ...)); so the
+# platform sits low, by at most dm g / (kp m) = 0.2 g / kp = 0.98 mm.
+SAG_BOUND = 0.2 * G / KP
+# Measured at 1 ms over 3 s (the path 1 s, then held): max error.position 0.3187 mm half-way (0.3306 mm
+# translating, during the acceleration); at rest the platform sits 0.3160 mm (0.3105 mm) low. Asserted
+# with 2x margin on the max.
+MISMATCH_MAX = {"half-way": 3.187e-4, "translating": 3.306e-4}
+
+
+@pytest.mark.parametrize("path", PATHS, ids=list(PATHS))
+def test_a_heavier_plant_still_tracks_within_the_gravity_sag(component, plant_fmu, controller_fmu, path):
+    values, end = PATHS[path]
+    run = couple(component, plant_fmu, controller_fmu, 1e-3, stop_time=3.0, plant=HEAVY, controller=values)
+    matched = couple(component, plant_fmu, controller_fmu, 1e-3, stop_time=3.0, controller=values)
+    e = position_error(run, end)
+    assert e.max() < 2 * MISMATCH_MAX[path]
+    # The mismatch is what the error is made of: far above the matched pair's.
+    assert e.max() > 30 * position_error(matched, end).max()
+    # Bounded: settled after the path, not drifting; sitting low by less than the bound.
+    held = run.time >= 2.0
+    assert np.ptp(e[held]) < 1e-6
+    sag = run.pose[-1, 2] - end[2]
+    assert -SAG_BOUND < sag < -0.25 * SAG_BOUND
+    assert e[-1] < SAG_BOUND
+
+
+# ---------------------------------------------------------------- 5. the two formulations
+
+
+def test_both_plant_formulations_follow_the_same_trajectory(component, plant_fmu, controller_fmu):
+    """model.formulation = 2 (the paper's 18 coordinates, 12 loop closures) vs 1 (the six pose
+    coordinates), under the same controller at 1 ms on the translating path: pose and leg lengths agree
+    to 1e-9 m at every step (measured: 2.4e-15 m, 4.0e-15 m), and the 18-coordinate run keeps its loops
+    closed while being its own integration."""
+    reduced = couple(component, plant_fmu, controller_fmu, 1e-3, plant={"model.formulation": 1}, controller=TRANSLATING)
+    paper = couple(component, plant_fmu, controller_fmu, 1e-3, plant={"model.formulation": 2}, controller=TRANSLATING)
+    np.testing.assert_allclose(paper.pose[:, :3], reduced.pose[:, :3], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(paper.lengths, reduced.lengths, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(paper.pose[:, 3:], reduced.pose[:, 3:], rtol=0, atol=1e-9)
+    assert (reduced.residual == 0.0).all()
+    assert 0.0 < paper.residual.max() <= 1e-10
+    # The platform moved (0.15 m): agreeing is not trivially both standing still.
+    assert np.linalg.norm(paper.pose[-1, :3] - paper.pose[0, :3]) > 0.149
+
+
+# ---------------------------------------------------------------- both FMUs are valid FMI 2.0
+
+
+@pytest.mark.parametrize("name", [PLANT_FMU, CONTROLLER_FMU])
+def test_fmpy_validate_reports_no_problems(name):
+    assert validate_fmu(str(fmu_file(name))) == []
+
+
+@pytest.mark.parametrize("name", [PLANT_FMU, CONTROLLER_FMU])
+def test_fmutool_check_passes(name, tmp_path):
+    fmutool = pathlib.Path(sys.executable).with_name("fmutool")
+    run = subprocess.run(
+        [str(fmutool), "-input", str(fmu_file(name)), "-check"],
+        cwd=tmp_path, capture_output=True, text=True, timeout=120,
+    )
+    output = run.stdout + run.stderr
+    assert run.returncode == 0, output
+    bad = [line for line in output.splitlines() if line.split("|")[0].strip() in ("ERROR", "WARNING", "CRITICAL")]
+    assert bad == [], output
+    assert "compliant with FMI-2.0" in output, output
+    assert "No semantic error" in output, output
+
+
+# ---------------------------------------------------------------- 6. the README example
+
+
+def test_the_readme_example_prints_the_max_tracking_error(component, plant_fmu, controller_fmu):
+    script = REPO / "scripts" / "couple.py"
+    assert len(script.read_text().splitlines()) <= 40
+    run = subprocess.run(
+        [sys.executable, str(script), str(fmu_dir())], capture_output=True, text=True, timeout=60,
+        env={**os.environ, "PYTHONPATH": ""},
+    )
+    assert run.returncode == 0, run.stdout + run.stderr
+    last = run.stdout.strip().splitlines()[-1]
+    assert last.startswith("max tracking error"), run.stdout
+    printed = float(last.split()[-2])  # "max tracking error 3.6029e-07 m"
+    expected = couple(component, plant_fmu, controller_fmu, 1e-3).error_position.max()
+    assert printed == pytest.approx(expected, rel=1e-4)
