@@ -84,13 +84,15 @@ class Run:
 
 def couple(
     component, plant_fmu, controller_fmu, h, stop_time=1.0, plant=None, controller=None,
-    late=False, seen_first=None, first_forces=None,
+    late=False, zeroed=False,
 ):
     """The fixed-step master: read the plant, feed the controller, feed its forces back, step both.
 
     ``late=True`` is libcosim's timing instead (see ``test_libcosim_runs_the_pair_one_pose_late``): the
-    controller at t_k is given the plant's outputs of t_{k-1}; at t_0, its own start values, or
-    ``seen_first``. ``first_forces`` replaces the forces of the first step (fmpy.ssp's zeros).
+    controller at t_k is given the plant's outputs of t_{k-1}; at t_0, its own start values.
+    ``zeroed=True`` (with late) is fmpy.ssp's start (see test_ssp.py): every connection starts at 0.0 and
+    nothing is exchanged before the first step, so the plant's first step has zero forces and the
+    controller is given zeros in place of the plant's outputs of t_0.
     """
     p = component(plant_fmu, plant, "plant")
     c = component(controller_fmu, controller, "controller")
@@ -101,12 +103,13 @@ def couple(
     c_out = controller_fmu.vr(LEG_FORCES + REFERENCE + ["error.position"])
     n = int(round(stop_time / h))
     times, plant_rows, controller_rows = [], [], []
-    previous = c.fmu.getReal(c_in) if seen_first is None else list(seen_first)
+    zeros = [0.0] * len(PLANT_OUT)
+    previous = zeros if zeroed else c.fmu.getReal(c_in)  # at t_0: the controller's start values
     for k in range(n + 1):
         y = p.fmu.getReal(p_out)
         c.fmu.setReal(c_in, (previous if late else y)[:12])
         forces = c.fmu.getReal(c_forces)
-        p.fmu.setReal(p_in, forces if (k > 0 or first_forces is None) else list(first_forces))
+        p.fmu.setReal(p_in, zeros[:6] if (zeroed and k == 0) else forces)
         times.append(k * h)
         plant_rows.append(y)
         controller_rows.append(c.fmu.getReal(c_out))
@@ -116,7 +119,7 @@ def couple(
         for s in (p, c):
             status = s.step(h)
             assert status == 0, f"{s.md.modelName} doStep at t = {k * h} returned {status}: {s.log_text()}"
-        previous = y
+        previous = zeros if (zeroed and k == 0) else y
     return Run(times, plant_rows, controller_rows)
 
 
