@@ -259,14 +259,32 @@ def test_libcosim_runs_the_pair_one_pose_late(component, plant_fmu, controller_f
     The first step is driven by f(t_0, u0), u0 the controller's own start values of pose.* and
     pose_rate.*: initialization copies every connection once, the forces having been read from the
     controller before y(t_0) reached it (y(t_0) then reaches it for its first step). couple(late=True)
-    reproduces this to rounding; the synchronous master does not (1e-7 to 1e-5 apart)."""
+    reproduces this to rounding; the synchronous master does not (2.5e-4 apart: see the next test)."""
     values, _ = PATHS[path]
     times, pose = libcosim_pair(plant_fmu, controller_fmu, 1e-3, plant=MOVING_START, controller=values)
     late = couple(component, plant_fmu, controller_fmu, 1e-3, plant=MOVING_START, controller=values, late=True)
     on_time = couple(component, plant_fmu, controller_fmu, 1e-3, plant=MOVING_START, controller=values)
     np.testing.assert_allclose(times, late.time, rtol=0, atol=1e-12)
     np.testing.assert_allclose(pose, late.pose, rtol=0, atol=1e-12)
-    assert np.abs(pose - on_time.pose).max() > 1e-7
+    assert np.abs(pose - on_time.pose).max() > 1e-4
+
+
+def test_libcosim_timing_puts_the_platform_one_step_ahead(plant_fmu, controller_fmu):
+    """Fed the pose of t_{k-1} against the reference of t_k, the controller drives the platform to where
+    the reference will be one step later: the tracking error is about the path's speed times h, so peaks
+    at the cubic's top speed 1.5 |dp| / t_f times h (2.25e-4 m on the translating path at 1 ms; measured
+    2.266e-4 m), 30 times the synchronous master's 7.4e-6 m. A master that feeds a direct-feedthrough
+    controller should wire it before stepping (as couple() does), or set its step well below the path's
+    time scale."""
+    times, pose = libcosim_pair(plant_fmu, controller_fmu, 1e-3, controller=TRANSLATING)
+    ref = np.array([cubic_pose(START_POSE, TRANSLATING_END, t)[:3] for t in times])
+    error = np.linalg.norm(pose[:, :3] - ref, axis=1)
+    top_speed = 1.5 * np.linalg.norm(np.subtract(TRANSLATING_END[:3], START_POSE[:3])) / 1.0
+    assert error.max() == pytest.approx(top_speed * 1e-3, rel=0.03)
+    # Ahead, not behind: at the top speed (t = 0.5 s) the platform is past the reference along the path.
+    k = int(np.argmin(np.abs(times - 0.5)))
+    direction = np.subtract(TRANSLATING_END[:3], START_POSE[:3])
+    assert np.dot(pose[k, :3] - ref[k], direction) > 0
 
 
 # ---------------------------------------------------------------- 4. model mismatch

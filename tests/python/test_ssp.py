@@ -72,6 +72,10 @@ def test_fmpy_ssp_runs_the_ssp_from_zeroed_connections(ssp_path, plant_fmu, cont
     np.testing.assert_allclose(pose, emulated.pose[1:], rtol=0, atol=1e-12)
     kick = np.column_stack([result[f"controller.{n}"] for n in LEG_FORCES])[0]
     assert np.abs(kick).max() > 1e4
-    # Tracks despite the kick: on the end pose at t_f.
+    # Tracks despite the kick: it throws the platform 6.35 mm off (measured), which the critically damped
+    # loop (sqrt(kp) = 44.7 /s) takes out; on the end pose at t_f.
+    error = position_error(emulated, HALF_WAY_END)
+    assert 1e-3 < error.max() < 1e-2
+    assert error[emulated.time > 0.5].max() < 1e-5
     np.testing.assert_allclose(pose[-1], HALF_WAY_END, rtol=0, atol=1e-5)
     assert np.abs(pose[0] - START_POSE).max() < 1e-5  # one free-falling millisecond: 5 um
