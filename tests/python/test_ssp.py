@@ -3,6 +3,9 @@ controller into the closed loop. It is schema-valid, its connections match the F
 SSP masters run it: DNV libcosim (CosimExecution.from_ssp_file) and fmpy.ssp.simulate_ssp. Each runs it
 exactly as the same pair wired by hand under that master's connection timing, and the loop tracks."""
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from fmpy.ssp.simulation import simulate_ssp
@@ -79,3 +82,28 @@ def test_fmpy_ssp_runs_the_ssp_from_zeroed_connections(ssp_path, plant_fmu, cont
     assert error[emulated.time > 0.5].max() < 1e-5
     np.testing.assert_allclose(pose[-1], HALF_WAY_END, rtol=0, atol=1e-5)
     assert np.abs(pose[0] - START_POSE).max() < 1e-5  # one free-falling millisecond: 5 um
+
+
+LIBCOSIM_OWN_STEP = """
+import sys
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+log_output_level(CosimLogLevel.ERROR)
+execution = CosimExecution.from_ssp_file(sys.argv[1])
+assert execution.simulate_until(target_time=10_000_000)
+print(execution.status().current_time)
+"""
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="the SSD names no step size: libcosim (libcosimpy 0.0.6) segfaults in from_ssp_file without one. "
+    "An OSP annotation in ssd:DefaultExperiment fixes it (checked by hand): <ssd:Annotations><ssc:Annotation "
+    'type="com.opensimulationplatform"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.001"/>'
+    '</osp:Algorithm></ssc:Annotation></ssd:Annotations>, xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations"',
+)
+def test_libcosim_takes_the_step_size_from_the_ssp(ssp_path):
+    pytest.importorskip("libcosimpy")
+    run = subprocess.run([sys.executable, "-c", LIBCOSIM_OWN_STEP, ssp_path], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, f"exit {run.returncode}: {run.stderr[-2000:]}"
+    assert run.stdout.split()[-1] == "10000000"
