@@ -193,11 +193,9 @@ def test_the_path_is_reached(component, plant_fmu, controller_fmu):
 
 def libcosim_pair(plant_fmu, controller_fmu, h, stop_time=1.0, plant=None, controller=None):
     """The same pair in DNV libcosim (fixed-step algorithm, connections made here); pose at each t_k."""
-    libcosim = pytest.importorskip("libcosimpy")  # noqa: F841
-    from libcosimpy.CosimEnums import CosimVariableType
+    pytest.importorskip("libcosimpy")
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
 
     log_output_level(CosimLogLevel.WARNING)
@@ -376,3 +374,4 @@ def test_the_readme_example_prints_the_max_tracking_error(component, plant_fmu, 
     printed = float(last.split()[-2])  # "max tracking error 3.6029e-07 m"
     expected = couple(component, plant_fmu, controller_fmu, 1e-3).error_position.max()
     assert printed == pytest.approx(expected, rel=1e-4)
+    assert printed == pytest.approx(3.6029e-7, rel=1e-4)  # = StewartPlatform.fmu, control.sample_period 1 ms

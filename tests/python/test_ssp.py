@@ -100,10 +100,13 @@ print(execution.status().current_time)
     reason="the SSD names no step size: libcosim (libcosimpy 0.0.6) segfaults in from_ssp_file without one. "
     "An OSP annotation in ssd:DefaultExperiment fixes it (checked by hand): <ssd:Annotations><ssc:Annotation "
     'type="com.opensimulationplatform"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.001"/>'
-    '</osp:Algorithm></ssc:Annotation></ssd:Annotations>, xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations"',
+    "</osp:Algorithm></ssc:Annotation></ssd:Annotations>, "
+    'xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations"',
 )
 def test_libcosim_takes_the_step_size_from_the_ssp(ssp_path):
     pytest.importorskip("libcosimpy")
-    run = subprocess.run([sys.executable, "-c", LIBCOSIM_OWN_STEP, ssp_path], capture_output=True, text=True, timeout=60)
+    run = subprocess.run(
+        [sys.executable, "-c", LIBCOSIM_OWN_STEP, ssp_path], capture_output=True, text=True, timeout=60
+    )
     assert run.returncode == 0, f"exit {run.returncode}: {run.stderr[-2000:]}"
     assert run.stdout.split()[-1] == "10000000"
