@@ -247,8 +247,9 @@ def run_execution(execution, index, vrs, steps, ns):
 MOVING_START = {"initial.rate.x": 0.01, "initial.rate.c1": 0.05, "initial.z": 1.714}
 
 
+@pytest.mark.parametrize("h", [1e-2, 1e-3], ids=["10ms", "1ms"])
 @pytest.mark.parametrize("path", PATHS, ids=list(PATHS))
-def test_libcosim_runs_the_pair_one_pose_late(component, plant_fmu, controller_fmu, path):
+def test_libcosim_runs_the_pair_one_pose_late(component, plant_fmu, controller_fmu, path, h):
     """libcosim's connection timing, found by matching: its fixed-step algorithm steps every slave, then
     copies outputs to inputs, which reach a slave at its next doStep. The forces the controller gives after
     its step to t_k were computed from the pose it was given before that step, y(t_{k-1}), with its clock
@@ -259,9 +260,9 @@ def test_libcosim_runs_the_pair_one_pose_late(component, plant_fmu, controller_f
     controller before y(t_0) reached it (y(t_0) then reaches it for its first step). couple(late=True)
     reproduces this to rounding; the synchronous master does not (2.5e-4 apart: see the next test)."""
     values, _ = PATHS[path]
-    times, pose = libcosim_pair(plant_fmu, controller_fmu, 1e-3, plant=MOVING_START, controller=values)
-    late = couple(component, plant_fmu, controller_fmu, 1e-3, plant=MOVING_START, controller=values, late=True)
-    on_time = couple(component, plant_fmu, controller_fmu, 1e-3, plant=MOVING_START, controller=values)
+    times, pose = libcosim_pair(plant_fmu, controller_fmu, h, plant=MOVING_START, controller=values)
+    late = couple(component, plant_fmu, controller_fmu, h, plant=MOVING_START, controller=values, late=True)
+    on_time = couple(component, plant_fmu, controller_fmu, h, plant=MOVING_START, controller=values)
     np.testing.assert_allclose(times, late.time, rtol=0, atol=1e-12)
     np.testing.assert_allclose(pose, late.pose, rtol=0, atol=1e-12)
     assert np.abs(pose - on_time.pose).max() > 1e-4
