@@ -24,7 +24,8 @@ impl Trajectory {
     pub fn at(&self, t: f64) -> Reference {
         let tf = self.duration;
         let tau = (t / tf).clamp(0.0, 1.0);
-        let inside = t > 0.0 && t < tf;
+        // Right-continuous: at t = 0 the path already accelerates, at t_f it already holds.
+        let inside = (0.0..tf).contains(&t);
         let s = tau * tau * (3.0 - 2.0 * tau);
         let (s_dot, s_ddot) = if inside {
             (

@@ -1,4 +1,5 @@
 //! StewartPlatformLoop.ssp (SSP 1.0): the plant and the controller FMUs wired into the closed loop.
+//! The OSP annotation gives libcosim its base step (1 ms); other masters ignore it.
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
@@ -32,7 +33,8 @@ pub fn system_structure() -> String {
     format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-  xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="StewartPlatformLoop"
+  xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+  xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations" version="1.0" name="StewartPlatformLoop"
   generationTool="srspm package-fmus">
   <ssd:System name="StewartPlatformLoop" description="StewartPlatformPlant driven by StewartPlatformController on the half-way path">
     <ssd:Elements>
@@ -48,7 +50,13 @@ pub fn system_structure() -> String {
     <ssd:Connections>
 {connections}    </ssd:Connections>
   </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="1"/>
+  <ssd:DefaultExperiment startTime="0" stopTime="1">
+    <ssd:Annotations>
+      <ssc:Annotation type="com.opensimulationplatform">
+        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.001"/></osp:Algorithm>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>
 "#
     )

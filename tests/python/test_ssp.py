@@ -95,15 +95,8 @@ print(execution.status().current_time)
 """
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the SSD names no step size: libcosim (libcosimpy 0.0.6) segfaults in from_ssp_file without one. "
-    "An OSP annotation in ssd:DefaultExperiment fixes it (checked by hand): <ssd:Annotations><ssc:Annotation "
-    'type="com.opensimulationplatform"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.001"/>'
-    "</osp:Algorithm></ssc:Annotation></ssd:Annotations>, "
-    'xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations"',
-)
 def test_libcosim_takes_the_step_size_from_the_ssp(ssp_path):
+    """The SSD's OSP annotation gives libcosim its base step (1 ms), so from_ssp_file needs no step size."""
     pytest.importorskip("libcosimpy")
     run = subprocess.run(
         [sys.executable, "-c", LIBCOSIM_OWN_STEP, ssp_path], capture_output=True, text=True, timeout=60
