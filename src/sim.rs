@@ -88,8 +88,9 @@ impl Params {
 /// Why the loop cannot go on.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SimError {
-    /// det J changed sign: the actuated forces are unbounded here.
-    Singular { time: f64, cond: f64 },
+    /// det J changed sign within the step ending at `step_end`, near `time` (linear in det J between
+    /// the step's ends); cond J at the step's end. The actuated forces are unbounded there.
+    Singular { time: f64, step_end: f64, cond: f64 },
     /// The platform left the workspace.
     Unreachable { time: f64, why: Unreachable },
     /// The integrator could not meet the tolerance.
@@ -101,10 +102,10 @@ pub enum SimError {
 impl std::fmt::Display for SimError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::Singular { time, cond } => write!(
+            Self::Singular { time, step_end, cond } => write!(
                 f,
-                "platform singularity at t = {time:.6} s (cond J = {cond:.3e}): det J changed sign within the step, so the actuated \
-                 leg forces are unbounded; set control.force_limit, or use control.mode = 2 (paper)"
+                "platform singularity at t = {time:.6} s (cond J = {cond:.3e} at t = {step_end:.6} s): det J changed sign, so the \
+                 actuated leg forces are unbounded; set control.force_limit, or use control.mode = 2 (paper)"
             ),
             Self::Unreachable { time, why } => write!(f, "at t = {time:.6} s the platform left the workspace: {why}"),
             Self::StepSize { time, h } => {
@@ -462,10 +463,21 @@ impl ClosedLoop {
         }
     }
 
-    /// Refuses a pose outside the workspace, or past a singularity while the actuated forces are unbounded.
-    fn check(&self, t: f64, x: Option<Vector6<f64>>) -> Result<(), SimError> {
-        let m = &self.params.mechanism;
+    /// Unbounded actuated forces stop the loop at a singularity.
+    fn guards_singularity(&self) -> bool {
         let control = &self.params.control;
+        control.mode == Mode::Actuated && control.force_limit == 0.0 && !self.external
+    }
+
+    /// Refuses a pose outside the workspace, or past a singularity while the actuated forces are
+    /// unbounded; `previous` is (t, det J) at the last accepted state, and becomes this one's.
+    fn check(
+        &self,
+        t: f64,
+        x: Option<Vector6<f64>>,
+        previous: &mut (f64, f64),
+    ) -> Result<(), SimError> {
+        let m = &self.params.mechanism;
         let x = x
             .filter(|x| x.iter().all(|v| v.is_finite()))
             .ok_or(SimError::Unreachable {
@@ -475,12 +487,18 @@ impl ClosedLoop {
         let zero = Vector6::zeros();
         let legs = legs(m, &x, &zero, &zero);
         check_legs(&legs).map_err(|why| SimError::Unreachable { time: t, why })?;
-        if control.mode == Mode::Actuated && control.force_limit == 0.0 && !self.external {
+        if self.guards_singularity() {
             let j = jacobian_of(&legs);
-            if j.determinant().signum() != self.det_sign {
-                let cond = condition(&j);
-                return Err(SimError::Singular { time: t, cond });
+            let det = j.determinant();
+            if det.signum() != self.det_sign {
+                let (t0, det0) = *previous;
+                return Err(SimError::Singular {
+                    time: t0 + (t - t0) * det0 / (det0 - det),
+                    step_end: t,
+                    cond: condition(&j),
+                });
             }
+            *previous = (t, det);
         }
         Ok(())
     }
@@ -495,6 +513,10 @@ impl ClosedLoop {
     ) -> Result<(), SimError> {
         let held = self.sampled().then_some(self.held);
         let m = &self.params.mechanism;
+        let mut previous = (self.time, 0.0);
+        if self.guards_singularity() {
+            previous.1 = leg_jacobian(m, &self.pose().0).determinant();
+        }
         let result = ode.integrate_fsal(
             |t, y| Ok::<_, SimError>(P::rhs(&self.params, t, y, held.as_ref())),
             |t, y| {
@@ -504,7 +526,7 @@ impl ClosedLoop {
                 } else {
                     forward(m, &y.fixed_rows::<18>(0).into())
                 };
-                self.check(t, x).map(|_| corrected)
+                self.check(t, x, &mut previous).map(|_| corrected)
             },
             self.time,
             y,

@@ -198,8 +198,12 @@ fn the_actuated_loop_stops_at_the_papers_singularity() {
         assert!(lp.outputs().leg_force.iter().all(|f| f.is_finite()));
     }
     match err {
-        Some(SimError::Singular { time, cond }) => {
-            assert!((0.76..0.78).contains(&time), "{time}");
+        Some(SimError::Singular { time, cond, .. }) => {
+            let planned = lp.path_report().crossings[0].time;
+            assert!(
+                (time - planned).abs() < 1e-4,
+                "crossing at {time}, planned {planned}"
+            );
             assert!(cond > 100.0, "{cond}");
             assert!(
                 lp.time() < time && lp.time() > 0.76,

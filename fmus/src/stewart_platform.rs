@@ -13,6 +13,8 @@ pub struct StewartPlatform {
     start_time: f64,
     run: Option<ClosedLoop>,
     out: Outputs,
+    /// The saturation warning has been logged.
+    saturation_logged: bool,
 }
 
 type S = StewartPlatform;
@@ -167,6 +169,7 @@ impl Slave for StewartPlatform {
             start_time: 0.0,
             run: None,
             out,
+            saturation_logged: false,
         }
     }
 
@@ -189,23 +192,41 @@ impl Slave for StewartPlatform {
         self.out = run.outputs();
         self.start_time = start_time;
         self.run = Some(run);
+        self.saturation_logged = false;
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), StepError> {
+    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), StepError> {
         let run = self
             .run
             .as_mut()
             .ok_or_else(|| StepError::Error("not initialized".into()))?;
         let result = run.advance(t + h - self.start_time);
         self.out = run.outputs();
+        let limit = self.params.control.force_limit;
+        if limit > 0.0 && !self.saturation_logged && self.out.leg_force.amax() >= limit {
+            self.saturation_logged = true;
+            log.warning(&format!(
+                "control.force_limit = {limit} N saturates the leg forces at t = {:.6} s: the platform no longer \
+                 follows the path exactly (error.orientation = {:.3e} rad)",
+                t + h,
+                self.out.error_orientation
+            ));
+        }
         result.map_err(|e| StepError::Discard(e.to_string()))
     }
 
     /// Every parameter through the table, then the loop's dynamic state.
     fn serialize(&self, out: &mut Vec<u8>) {
         put_f64s(out, rows::save_parameters(Self::variables(), self));
-        put_f64s(out, [self.params.tolerance, self.start_time]);
+        put_f64s(
+            out,
+            [
+                self.params.tolerance,
+                self.start_time,
+                self.saturation_logged as u8 as f64,
+            ],
+        );
         if let Some(run) = &self.run {
             put_f64s(out, run.save());
         }
@@ -219,6 +240,7 @@ impl Slave for StewartPlatform {
         let mut next = |what: &str| it.next().ok_or_else(|| format!("state ends before {what}"));
         s.params.tolerance = next("the tolerance")?;
         s.start_time = next("the start time")?;
+        s.saturation_logged = next("the saturation flag")? != 0.0;
         let rest: Vec<f64> = it.collect();
         if !rest.is_empty() {
             let run = ClosedLoop::restore(s.prepared_params(), &rest)?;

@@ -36,6 +36,7 @@ from fmpy.fmi2 import (
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
     fmi2OK,
+    fmi2Warning,
 )
 from fmpy.fmi2 import calloc, free  # the C allocator fmpy itself hands to FMUs
 
@@ -193,7 +194,7 @@ class Slave:
     def step(self, h=STEP):
         """One fmi2DoStep; returns its status (never raises for discard/error)."""
         status = status_of(self.fmu.doStep, self.time, h)
-        if status == fmi2OK:
+        if status in (fmi2OK, fmi2Warning):
             self.time += h
         return status
 
@@ -206,7 +207,7 @@ class Slave:
         n = int(round((t_end - self.time) / STEP))
         for _ in range(n):
             status = self.step()
-            assert status == fmi2OK, f"doStep at t = {self.time} returned {status}"
+            assert status in (fmi2OK, fmi2Warning), f"doStep at t = {self.time} returned {status}"
             rows.append(self.get(names))
         return np.array(rows)
 

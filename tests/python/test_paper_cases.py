@@ -111,3 +111,11 @@ def test_force_limit_lets_the_actuated_paper_case_complete(simulate):
     assert (r["effort.passive"] == 0).all()
     # Saturated forces cannot follow the path through the singularity: tracking is lost (≈ 0.2 rad).
     assert r["error.orientation"].max() > 0.05
+
+
+def test_force_limit_saturation_is_logged_once_as_a_warning(slave):
+    s = slave({**PAPER_END, **ACTUATED_MODE, "control.force_limit": 5000.0})
+    s.run_to(1.0, ["leg[1].force"])
+    warnings = [m for status, _, m in s.messages if status == fmi2Warning and "saturates" in m]
+    assert len(warnings) == 1
+    assert "control.force_limit = 5000 N saturates the leg forces at t = " in warnings[0]
