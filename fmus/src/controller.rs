@@ -1,7 +1,7 @@
 //! StewartPlatformController.fmu: the computed-torque controller alone (actuated mode), on a measured pose.
 
 use crate::rows::{self, HasParams, M, N};
-use crate::{get_f64s, indexed, input, output, put_f64s, UNITS};
+use crate::{get_f64s, has_params, indexed, inputs, output, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::kinematics::paper_start;
@@ -32,14 +32,7 @@ pub struct StewartPlatformController {
 
 type S = StewartPlatformController;
 
-impl HasParams for StewartPlatformController {
-    fn params(&self) -> &Params {
-        &self.params
-    }
-    fn params_mut(&mut self) -> &mut Params {
-        &mut self.params
-    }
-}
+has_params!(StewartPlatformController);
 
 impl StewartPlatformController {
     /// The control law at the current time and inputs (eqs 18-21; saturated at `control.force_limit`).
@@ -76,60 +69,20 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
         Some("1/s"),
         Some("1/s"),
     ];
-    let pose_get: [fn(&S) -> f64; 6] = [
-        |s| s.pose[0],
-        |s| s.pose[1],
-        |s| s.pose[2],
-        |s| s.pose[3],
-        |s| s.pose[4],
-        |s| s.pose[5],
-    ];
-    let pose_set: [fn(&mut S, f64); 6] = [
-        |s, x| s.pose[0] = x,
-        |s, x| s.pose[1] = x,
-        |s, x| s.pose[2] = x,
-        |s, x| s.pose[3] = x,
-        |s, x| s.pose[4] = x,
-        |s, x| s.pose[5] = x,
-    ];
-    let rate_get: [fn(&S) -> f64; 6] = [
-        |s| s.pose_rate[0],
-        |s| s.pose_rate[1],
-        |s| s.pose_rate[2],
-        |s| s.pose_rate[3],
-        |s| s.pose_rate[4],
-        |s| s.pose_rate[5],
-    ];
-    let rate_set: [fn(&mut S, f64); 6] = [
-        |s, x| s.pose_rate[0] = x,
-        |s, x| s.pose_rate[1] = x,
-        |s, x| s.pose_rate[2] = x,
-        |s, x| s.pose_rate[3] = x,
-        |s, x| s.pose_rate[4] = x,
-        |s, x| s.pose_rate[5] = x,
-    ];
-    let pose_desc = rows::pose_descriptions("Measured pose:");
-    let rate_desc = rows::pose_descriptions("Measured time derivative of the pose:");
-    v.extend((0..6).map(|i| {
-        input!(
-            S,
-            pose[i],
-            rows::POSE_UNITS[i],
-            pose_desc[i],
-            pose_get[i],
-            pose_set[i]
-        )
-    }));
-    v.extend((0..6).map(|i| {
-        input!(
-            S,
-            pose_rate[i],
-            rate_units[i],
-            rate_desc[i],
-            rate_get[i],
-            rate_set[i]
-        )
-    }));
+    v.extend(inputs!(
+        S,
+        pose,
+        rows::POSE_UNITS,
+        rows::pose_descriptions("Measured pose:"),
+        pose
+    ));
+    v.extend(inputs!(
+        S,
+        pose_rate,
+        rate_units,
+        rows::pose_descriptions("Measured time derivative of the pose:"),
+        pose_rate
+    ));
     let all_inputs = rows::on(pose.iter().chain(&pose_rate).copied().collect());
     let position = rows::on(pose[..3].to_vec());
     v.extend(indexed!(
@@ -164,12 +117,7 @@ impl Slave for StewartPlatformController {
     const GUID: &'static str = "{c3e8a5f1-7b24-4d9e-a6c0-5f2b8d1e7a94}";
     const DESCRIPTION: &'static str = "Computed-torque trajectory-tracking controller for the semi-regular Stewart platform \
         (Anwar & Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces";
-    const DEFAULT_EXPERIMENT: Experiment = Experiment {
-        start: 0.0,
-        stop: 1.0,
-        step: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: Experiment = DEFAULT_EXPERIMENT;
     const UNITS: &'static [Unit] = UNITS;
 
     fn variables() -> &'static [Variable<Self>] {

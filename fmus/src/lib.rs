@@ -14,7 +14,15 @@ pub use controller::StewartPlatformController;
 pub use plant::StewartPlatformPlant;
 pub use stewart_platform::StewartPlatform;
 
-use fmi2::Unit;
+use fmi2::{Experiment, Unit};
+
+/// Every FMU's DefaultExperiment: 0 to 1 s in steps of 1 ms.
+pub const DEFAULT_EXPERIMENT: Experiment = Experiment {
+    start: 0.0,
+    stop: 1.0,
+    step: 1e-3,
+    tolerance: None,
+};
 
 /// The SI units the tables use.
 pub const UNITS: &[Unit] = &[

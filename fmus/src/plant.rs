@@ -1,7 +1,9 @@
 //! StewartPlatformPlant.fmu: the platform alone, moved by six actuator forces held over each step.
 
 use crate::rows::{self, HasParams, M, M_S, N, ONE};
-use crate::{get_f64s, indexed, input, output, parameter, put_f64s, UNITS};
+use crate::{
+    get_f64s, has_params, indexed, inputs, output, parameter, put_f64s, DEFAULT_EXPERIMENT, UNITS,
+};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::sim::{OpenLoop, Params, PlantOutputs};
@@ -20,14 +22,7 @@ pub struct StewartPlatformPlant {
 
 type S = StewartPlatformPlant;
 
-impl HasParams for StewartPlatformPlant {
-    fn params(&self) -> &Params {
-        &self.params
-    }
-    fn params_mut(&mut self) -> &mut Params {
-        &mut self.params
-    }
-}
+has_params!(StewartPlatformPlant);
 
 static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
     let mut v = rows::mechanism::<S>();
@@ -118,26 +113,13 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
             initial_rate[5]
         ),
     ]);
-    let names = rows::leg_names("force[#]");
-    let descriptions =
-        rows::leg_descriptions("Actuator force in leg #, positive extending, held over the step");
-    let setters: [fn(&mut S, f64); 6] = [
-        |s, f| s.forces[0] = f,
-        |s, f| s.forces[1] = f,
-        |s, f| s.forces[2] = f,
-        |s, f| s.forces[3] = f,
-        |s, f| s.forces[4] = f,
-        |s, f| s.forces[5] = f,
-    ];
-    let getters: [fn(&S) -> f64; 6] = [
-        |s| s.forces[0],
-        |s| s.forces[1],
-        |s| s.forces[2],
-        |s| s.forces[3],
-        |s| s.forces[4],
-        |s| s.forces[5],
-    ];
-    v.extend((0..6).map(|i| input!(S, names[i], N, descriptions[i], getters[i], setters[i])));
+    v.extend(inputs!(
+        S,
+        rows::leg_names("force[#]"),
+        [N; 6],
+        rows::leg_descriptions("Actuator force in leg #, positive extending, held over the step"),
+        forces
+    ));
     // The forces act through the dynamics only: no output depends directly on them.
     let none = || Dependencies::None;
     let rate_units = [M_S, M_S, M_S, Some("1/s"), Some("1/s"), Some("1/s")];
@@ -186,12 +168,7 @@ impl Slave for StewartPlatformPlant {
     const DESCRIPTION: &'static str =
         "Semi-regular Stewart platform (Anwar & Bandyopadhyay) driven by six leg forces: \
         the paper's constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form";
-    const DEFAULT_EXPERIMENT: Experiment = Experiment {
-        start: 0.0,
-        stop: 1.0,
-        step: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: Experiment = DEFAULT_EXPERIMENT;
     const UNITS: &'static [Unit] = UNITS;
 
     fn variables() -> &'static [Variable<Self>] {

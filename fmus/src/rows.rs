@@ -97,6 +97,46 @@ macro_rules! indexed {
     }};
 }
 
+/// Six continuous Real inputs `$names[i]` stored at `s.<path>[i]`.
+#[macro_export]
+macro_rules! inputs {
+    ($t:ty, $names:expr, $units:expr, $descriptions:expr, $($path:tt)+) => {{
+        let (names, units, descriptions) = ($names, $units, $descriptions);
+        let getters: [fn(&$t) -> f64; 6] = [
+            |s: &$t| s.$($path)+[0],
+            |s: &$t| s.$($path)+[1],
+            |s: &$t| s.$($path)+[2],
+            |s: &$t| s.$($path)+[3],
+            |s: &$t| s.$($path)+[4],
+            |s: &$t| s.$($path)+[5],
+        ];
+        let setters: [fn(&mut $t, f64); 6] = [
+            |s: &mut $t, v: f64| s.$($path)+[0] = v,
+            |s: &mut $t, v: f64| s.$($path)+[1] = v,
+            |s: &mut $t, v: f64| s.$($path)+[2] = v,
+            |s: &mut $t, v: f64| s.$($path)+[3] = v,
+            |s: &mut $t, v: f64| s.$($path)+[4] = v,
+            |s: &mut $t, v: f64| s.$($path)+[5] = v,
+        ];
+        (0..6).map(move |i| $crate::input!($t, names[i], units[i], descriptions[i], getters[i], setters[i]))
+    }};
+}
+
+/// `HasParams` for a type whose parameters are its field `params`.
+#[macro_export]
+macro_rules! has_params {
+    ($t:ty) => {
+        impl $crate::rows::HasParams for $t {
+            fn params(&self) -> &srspm::sim::Params {
+                &self.params
+            }
+            fn params_mut(&mut self) -> &mut srspm::sim::Params {
+                &mut self.params
+            }
+        }
+    };
+}
+
 /// A continuous Real input stored by `$get`/`$set`.
 #[macro_export]
 macro_rules! input {

@@ -1,7 +1,9 @@
 //! StewartPlatform.fmu: the closed loop (trajectory → computed-torque controller → platform dynamics).
 
 use crate::rows::{self, HasParams, M, N, ONE, RAD};
-use crate::{get_f64s, indexed, output, parameter, put_f64s, UNITS};
+use crate::{
+    get_f64s, has_params, indexed, output, parameter, put_f64s, DEFAULT_EXPERIMENT, UNITS,
+};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use srspm::sim::{ClosedLoop, Outputs, Params};
 use std::sync::LazyLock;
@@ -19,14 +21,7 @@ pub struct StewartPlatform {
 
 type S = StewartPlatform;
 
-impl HasParams for StewartPlatform {
-    fn params(&self) -> &Params {
-        &self.params
-    }
-    fn params_mut(&mut self) -> &mut Params {
-        &mut self.params
-    }
-}
+has_params!(StewartPlatform);
 
 static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
     let mut v = rows::mechanism::<S>();
@@ -147,12 +142,7 @@ impl Slave for StewartPlatform {
     const GUID: &'static str = "{5d0f3a8e-2b71-4c59-9e14-7a6b3c2d1f08}";
     const DESCRIPTION: &'static str = "Semi-regular Stewart platform under computed-torque trajectory tracking \
         (Anwar & Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics";
-    const DEFAULT_EXPERIMENT: Experiment = Experiment {
-        start: 0.0,
-        stop: 1.0,
-        step: 1e-3,
-        tolerance: None,
-    };
+    const DEFAULT_EXPERIMENT: Experiment = DEFAULT_EXPERIMENT;
     const UNITS: &'static [Unit] = UNITS;
 
     fn variables() -> &'static [Variable<Self>] {
