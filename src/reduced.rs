@@ -7,92 +7,186 @@
 //!
 //! where q̇ = Q_t t. This is the fast path; the paper's 18-coordinate form is `paper`.
 
-use crate::kinematics::{jacobian_of, LegMotion, Vector18};
+use crate::kinematics::{LegMotion, Vector18};
 use crate::params::Mechanism;
-use crate::rotation::{omega_map, omega_map_inverse, omega_map_rate, rotation, skew};
+use crate::rotation::rotation;
 use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector6};
 use std::ops::AddAssign;
 
 /// ∂q/∂t: 18×6.
 pub type Matrix18x6 = SMatrix<f64, 18, 6>;
 
-const E_Y: Vector3<f64> = Vector3::new(0.0, 1.0, 0.0);
 const E_Z: Vector3<f64> = Vector3::new(0.0, 0.0, 1.0);
-
-/// One leg as seen from its top joint, whose velocity is v.
-#[derive(Clone, Copy, Debug)]
-struct LegMaps {
-    /// φ̇ = g_phi · v, ψ̇ = g_psi · v; the leg's angular velocity is ω_l = φ̇ e_y + ψ̇ e_psi.
-    g_phi: Vector3<f64>,
-    g_psi: Vector3<f64>,
-    /// R_y(φ) e_x: the ψ axis.
-    e_psi: Vector3<f64>,
-    /// R_l diag(I) R_lᵀ of both parts together, in the base frame.
-    inertia: Matrix3<f64>,
-    /// The effective 3×3 mass of the leg at its top joint: Σ V_kᵀ m_k V_k + Wᵀ I W.
-    effective: Matrix3<f64>,
-}
-
-impl LegMaps {
-    fn new(m: &Mechanism, leg: &LegMotion) -> Self {
-        let (u, l) = (leg.u, leg.l);
-        let md = &m.mass;
-        // u = (sin φ cos ψ, −sin ψ, cos φ cos ψ), with cos ψ > 0.
-        let cos_psi = (u.x * u.x + u.z * u.z).sqrt();
-        let (sin_phi, cos_phi, sin_psi) = (u.x / cos_psi, u.z / cos_psi, -u.y);
-        let e_psi = Vector3::new(cos_phi, 0.0, -sin_phi);
-        let e_2 = Vector3::new(sin_phi * sin_psi, cos_psi, cos_phi * sin_psi);
-        let i = md.lower.body.inertia + md.upper.body.inertia;
-        let inertia =
-            i.x * e_psi * e_psi.transpose() + i.y * e_2 * e_2.transpose() + i.z * u * u.transpose();
-        // φ̇ = (u_z u̇_x − u_x u̇_z)/cos²ψ and ψ̇ = −u̇_y / cos ψ, with u̇ = (I − uuᵀ) v / l.
-        let g_phi = Vector3::new(u.z, 0.0, -u.x) / (cos_psi * cos_psi * l);
-        let g_psi = (u.y * u - E_Y) / (cos_psi * l);
-        // The centres of mass move with V_lower = s_a P / l and V_upper = uuᵀ + (l − s_b) P / l,
-        // P = I − uuᵀ; e_y and e_psi are principal directions of I_w, so Wᵀ I W has two terms.
-        let uu = u * u.transpose();
-        let (s_a, s_b) = (md.lower.com, l - md.upper.com);
-        let k = (md.lower.body.mass * s_a * s_a + md.upper.body.mass * s_b * s_b) / (l * l);
-        let i_yy = i.y * cos_psi * cos_psi + i.z * sin_psi * sin_psi;
-        let effective = md.upper.body.mass * uu
-            + k * (Matrix3::identity() - uu)
-            + i_yy * g_phi * g_phi.transpose()
-            + i.x * g_psi * g_psi.transpose();
-        Self {
-            g_phi,
-            g_psi,
-            e_psi,
-            inertia,
-            effective,
-        }
-    }
-
-    /// The leg's inertial and gravity forces, reduced to its top joint, at the leg's accelerations.
-    fn force(&self, m: &Mechanism, leg: &LegMotion) -> Vector3<f64> {
-        let md = &m.mass;
-        let (u, l) = (leg.u, leg.l);
-        let gravity = md.gravity * E_Z;
-        let omega_l = leg.phi_dot * E_Y + leg.psi_dot * self.e_psi;
-        let alpha_l = leg.phi_ddot * E_Y
-            + leg.psi_ddot * self.e_psi
-            + leg.phi_dot * leg.psi_dot * E_Y.cross(&self.e_psi);
-        let s_b = l - md.upper.com;
-        let f_lower = md.lower.body.mass * (md.lower.com * leg.u_ddot + gravity);
-        let f_upper = md.upper.body.mass
-            * (leg.l_ddot * u + 2.0 * leg.l_dot * leg.u_dot + s_b * leg.u_ddot + gravity);
-        let h = self.inertia * alpha_l + omega_l.cross(&(self.inertia * omega_l));
-        let perpendicular = |f: Vector3<f64>| f - u.dot(&f) * u;
-        perpendicular(md.lower.com * f_lower + s_b * f_upper) / l
-            + u.dot(&f_upper) * u
-            + E_Y.dot(&h) * self.g_phi
-            + self.e_psi.dot(&h) * self.g_psi
-    }
-}
 
 /// The row [vᵀ, (r × v)ᵀ] = vᵀ T.
 fn wrench_row(r: &Vector3<f64>, v: &Vector3<f64>) -> Vector6<f64> {
     let w = r.cross(v);
     Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
+}
+
+/// A symmetric 6×6 matrix being summed, lower triangle only, row by row.
+#[derive(Clone, Copy)]
+struct Symmetric([[f64; 6]; 6]);
+
+impl Symmetric {
+    /// Σ_n a_n ŵ_n ŵ_nᵀ + b_n v̂_n v̂_nᵀ over the six legs, ŵ_n = `rows_u[n]`, v̂_n = `rows_phi[n]`.
+    /// Column by column, each from the even row at or above the diagonal (so in pairs of rows); the
+    /// sums stay in locals.
+    fn sum_outer(
+        rows_u: &[Vector6<f64>; 6],
+        rows_phi: &[Vector6<f64>; 6],
+        a: &[f64; 6],
+        b: &[f64; 6],
+    ) -> Self {
+        let mut col = [[0.0; 6]; 6];
+        for n in 0..6 {
+            for (w, c) in [(&rows_u[n], a[n]), (&rows_phi[n], b[n])] {
+                for (j, col) in col.iter_mut().enumerate() {
+                    let s = c * w[j];
+                    for (i, m) in col.iter_mut().enumerate() {
+                        if i >= j & !1 {
+                            *m += s * w[i];
+                        }
+                    }
+                }
+            }
+        }
+        Self(std::array::from_fn(|i| std::array::from_fn(|j| col[j][i])))
+    }
+
+    /// += Σ_i k_i Tᵢᵀ Tᵢ, Tᵢ = [I, S_i], S_i = −[r_i]×, from the sums K = Σ k, KR = Σ k r,
+    /// KR2 = Σ k |r|² and KRR = Σ k r rᵀ (lower triangle: xx, yx, yy, zx, zy, zz).
+    fn add_frames(&mut self, k: f64, kr: &Vector3<f64>, kr2: f64, krr: &[f64; 6]) {
+        let a = &mut self.0;
+        for i in 0..3 {
+            a[i][i] += k;
+            a[3 + i][3 + i] += kr2;
+        }
+        // Rows 3..6, columns 0..3: k Sᵀ = k [r]×.
+        a[3][1] -= kr.z;
+        a[3][2] += kr.y;
+        a[4][0] += kr.z;
+        a[4][2] -= kr.x;
+        a[5][0] -= kr.y;
+        a[5][1] += kr.x;
+        // k SᵀS = k (|r|² I − r rᵀ).
+        a[3][3] -= krr[0];
+        a[4][3] -= krr[1];
+        a[4][4] -= krr[2];
+        a[5][3] -= krr[3];
+        a[5][4] -= krr[4];
+        a[5][5] -= krr[5];
+    }
+
+    fn matrix(&self) -> Matrix6<f64> {
+        Matrix6::from_fn(|i, j| if j <= i { self.0[i][j] } else { self.0[j][i] })
+    }
+}
+
+/// Σ k r rᵀ, lower triangle, += k r rᵀ.
+#[inline(always)]
+fn add_rr(krr: &mut [f64; 6], k: f64, r: &Vector3<f64>) {
+    let (kx, ky, kz) = (k * r.x, k * r.y, k * r.z);
+    krr[0] += kx * r.x;
+    krr[1] += ky * r.x;
+    krr[2] += ky * r.y;
+    krr[3] += kz * r.x;
+    krr[4] += kz * r.y;
+    krr[5] += kz * r.z;
+}
+
+/// x with A x = b for a symmetric positive definite A (its lower triangle is read); `None` if A is
+/// not positive definite. The loops run over all of 0..6 with the triangle as a condition, so that
+/// they unroll completely.
+#[allow(clippy::needless_range_loop)]
+fn cholesky_solve(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
+    let mut l = [[0.0; 6]; 6];
+    let mut inv = [0.0; 6];
+    for j in 0..6 {
+        let mut d = a[(j, j)];
+        for k in 0..6 {
+            if k < j {
+                d -= l[j][k] * l[j][k];
+            }
+        }
+        // Not positive, or NaN.
+        if d.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+            return None;
+        }
+        let s = 1.0 / d.sqrt();
+        inv[j] = s;
+        for i in 0..6 {
+            if i > j {
+                let mut v = a[(i, j)];
+                for k in 0..6 {
+                    if k < j {
+                        v -= l[i][k] * l[j][k];
+                    }
+                }
+                l[i][j] = v * s;
+            }
+        }
+    }
+    let mut y: [f64; 6] = (*b).into();
+    for i in 0..6 {
+        let mut v = y[i];
+        for k in 0..6 {
+            if k < i {
+                v -= l[i][k] * y[k];
+            }
+        }
+        y[i] = v * inv[i];
+    }
+    for n in 0..6 {
+        let i = 5 - n;
+        let mut v = y[i];
+        for k in 0..6 {
+            if k > i {
+                v -= l[k][i] * y[k];
+            }
+        }
+        y[i] = v * inv[i];
+    }
+    Some(Vector6::from(y))
+}
+
+/// x with A x = b, by LU with partial pivoting; `None` at an exactly zero pivot.
+#[allow(clippy::needless_range_loop)]
+fn lu_solve(mut a: [[f64; 6]; 6], b: &Vector6<f64>) -> Option<Vector6<f64>> {
+    let mut x: [f64; 6] = (*b).into();
+    for k in 0..6 {
+        let mut p = k;
+        let mut best = a[k][k].abs();
+        for i in k + 1..6 {
+            if a[i][k].abs() > best {
+                best = a[i][k].abs();
+                p = i;
+            }
+        }
+        if best == 0.0 {
+            return None;
+        }
+        if p != k {
+            a.swap(p, k);
+            x.swap(p, k);
+        }
+        let inv = 1.0 / a[k][k];
+        for i in k + 1..6 {
+            let f = a[i][k] * inv;
+            for j in k + 1..6 {
+                a[i][j] -= f * a[k][j];
+            }
+            x[i] -= f * x[k];
+        }
+    }
+    for i in (0..6).rev() {
+        let mut v = x[i];
+        for j in i + 1..6 {
+            v -= a[i][j] * x[j];
+        }
+        x[i] = v / a[i][i];
+    }
+    Some(Vector6::from(x))
 }
 
 /// The reduced equations of motion at one state (x, ẋ).
@@ -102,15 +196,31 @@ pub struct Dynamics {
     pub legs: [LegMotion; 6],
     /// t = (ṗ, ω).
     pub twist: Vector6<f64>,
-    /// The leg Jacobian, l̇ = J t.
+    /// The leg Jacobian, l̇ = J t: row i is [u_iᵀ, (r_i × u_i)ᵀ], leg i's l̇ row of Q_t.
     pub jacobian: Matrix6<f64>,
     /// M_t.
     pub mass: Matrix6<f64>,
     /// h_t: velocity-dependent inertial forces plus gravity.
     pub bias: Vector6<f64>,
-    maps: [LegMaps; 6],
+    /// The rows of `jacobian`, leg i's l̇ row of Q_t.
+    u_rows: [Vector6<f64>; 6],
+    /// Leg i's φ̇ row of Q_t, [g_φᵀ, (r × g_φ)ᵀ]: φ̇ = g_φ · v; g_φ = e_ψ / (l cos ψ), e_ψ = R_y(φ) e_x.
+    phi_rows: [Vector6<f64>; 6],
+    /// ψ̇ = g_ψ · v; g_ψ = −R_l e_y / l.
+    g_psi: [Vector3<f64>; 6],
     c: Vector3<f64>,
-    c_dot: Vector3<f64>,
+    /// Ḣ ċ, so that ω̇ = H c̈ + Ḣ ċ.
+    omega_rate_bias: Vector3<f64>,
+}
+
+/// ω = H v = 2 (v + c × v) / (1 + cᵀc).
+fn h_times(c: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    (2.0 / (1.0 + c.norm_squared())) * (v + c.cross(v))
+}
+
+/// H⁻¹ v = ½ (v − c × v + c (c · v)).
+fn h_inverse_times(c: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    0.5 * (v - c.cross(v) + c.dot(v) * c)
 }
 
 impl Dynamics {
@@ -120,66 +230,113 @@ impl Dynamics {
         let p_dot: Vector3<f64> = x_dot.fixed_rows::<3>(0).into();
         let c_dot: Vector3<f64> = x_dot.fixed_rows::<3>(3).into();
         let rot = rotation(&c);
-        let omega = omega_map(&c) * c_dot;
-        let mut twist = Vector6::zeros();
-        twist.fixed_rows_mut::<3>(0).copy_from(&p_dot);
-        twist.fixed_rows_mut::<3>(3).copy_from(&omega);
+        let omega = h_times(&c, &c_dot);
+        // Ḣ ċ = −4 (c·ċ)/s² (I + [c]×) ċ + (2/s) ċ × ċ = −2 (c·ċ)/s ω, s = 1 + cᵀc.
+        let omega_rate_bias = (-2.0 * c.dot(&c_dot) / (1.0 + c.norm_squared())) * omega;
+        let twist = Vector6::new(p_dot.x, p_dot.y, p_dot.z, omega.x, omega.y, omega.z);
 
         let md = &m.mass;
+        let (lower, upper) = (&md.lower, &md.upper);
         let gravity = md.gravity * E_Z;
+        let i = lower.body.inertia + upper.body.inertia;
         let platform_inertia = rot * Matrix3::from_diagonal(&md.platform.inertia) * rot.transpose();
-        let mut mass = Matrix6::zeros();
-        mass.fixed_view_mut::<3, 3>(0, 0)
-            .copy_from(&(md.platform.mass * Matrix3::identity()));
-        mass.fixed_view_mut::<3, 3>(3, 3)
-            .copy_from(&platform_inertia);
-        let mut bias = Vector6::zeros();
-        bias.fixed_rows_mut::<3>(0)
-            .copy_from(&(md.platform.mass * gravity));
-        bias.fixed_rows_mut::<3>(3)
-            .copy_from(&omega.cross(&(platform_inertia * omega)));
 
-        let legs: [LegMotion; 6] = std::array::from_fn(|i| {
-            let r = rot * m.a[i];
-            let v = p_dot + omega.cross(&r);
-            let acc = omega.cross(&omega.cross(&r));
-            LegMotion::new(&m.b[i], &(p + r), r, v, acc)
+        // M_t = platform + Σ Tᵀ A_i T with T = [I, S], S = −[r]×, and the leg's effective mass at its
+        // top joint A = m_u uuᵀ + k (I − uuᵀ) + i_yy g_φ g_φᵀ + i_x g_ψ g_ψᵀ (V_lower = s_a P / l,
+        // V_upper = uuᵀ + s_b P / l, P = I − uuᵀ, k = (m_l s_a² + m_u s_b²)/l², i_yy = i_y cos²ψ + i_z sin²ψ).
+        // With u, e_ψ, e_2 orthonormal, g_ψ g_ψᵀ = (I − uuᵀ)/l² − cos²ψ g_φ g_φᵀ, so
+        // A = k' I + (m_u − k') uuᵀ + (i_yy − i_x cos²ψ) g_φ g_φᵀ, k' = k + i_x/l², and
+        // Tᵀ A T = k' TᵀT + (m_u − k') ŵ_u ŵ_uᵀ + (…) ŵ_φ ŵ_φᵀ with ŵ = Tᵀ g = [g; r × g].
+        let (mut coef_u, mut coef_phi) = ([0.0; 6], [0.0; 6]);
+        let (mut k_sum, mut kr, mut kr2, mut krr) = (0.0, Vector3::zeros(), 0.0, [0.0; 6]);
+        let mut bias_f = md.platform.mass * gravity;
+        let mut bias_m = omega.cross(&(platform_inertia * omega));
+        let mut jacobian = Matrix6::zeros();
+        let mut u_rows = [Vector6::zeros(); 6];
+        let mut phi_rows = [Vector6::zeros(); 6];
+        let mut g_psi = [Vector3::zeros(); 6];
+        let legs: [LegMotion; 6] = std::array::from_fn(|n| {
+            let r = rot * m.a[n];
+            let w_r = omega.cross(&r);
+            let v = p_dot + w_r;
+            let acc = omega.cross(&w_r);
+            let leg = LegMotion::new(&m.b[n], &(p + r), r, v, acc);
+            let (u, l) = (leg.u, leg.l);
+            let inv_l = 1.0 / l;
+            // u = (sin φ cos ψ, −sin ψ, cos φ cos ψ), with cos ψ > 0.
+            let cos_psi = (u.x * u.x + u.z * u.z).sqrt();
+            let inv_cos = 1.0 / cos_psi;
+            let (sin_phi, cos_phi, sin_psi) = (u.x * inv_cos, u.z * inv_cos, -u.y);
+            let e_psi = Vector3::new(cos_phi, 0.0, -sin_phi);
+            let e_2 = Vector3::new(sin_phi * sin_psi, cos_psi, cos_phi * sin_psi);
+            let g_phi = (inv_cos * inv_l) * e_psi;
+            g_psi[n] = -inv_l * e_2;
+
+            // The leg's inertial and gravity forces reduced to its top joint. Angular velocity and
+            // acceleration in the leg frame (e_ψ, e_2, u) (eq 8), ω_l = φ̇ e_y + ψ̇ e_ψ:
+            let (pd, sd) = (leg.phi_dot, leg.psi_dot);
+            let w_b = Vector3::new(sd, pd * cos_psi, -pd * sin_psi);
+            let pdsd = pd * sd;
+            let a_b = Vector3::new(
+                leg.psi_ddot,
+                leg.phi_ddot * cos_psi - pdsd * sin_psi,
+                -leg.phi_ddot * sin_psi - pdsd * cos_psi,
+            );
+            // h = I α + ω × I ω in the leg frame; only e_ψ·h and e_y·h = cos ψ h_2 − sin ψ h_3 act.
+            let h_x = i.x * a_b.x + (i.z - i.y) * w_b.y * w_b.z;
+            let h_y = i.y * a_b.y + (i.x - i.z) * w_b.z * w_b.x;
+            let h_z = i.z * a_b.z + (i.y - i.x) * w_b.x * w_b.y;
+            let h_ey = cos_psi * h_y - sin_psi * h_z;
+            let s_b = l - upper.com;
+            let f_lower = lower.body.mass * (lower.com * leg.u_ddot + gravity);
+            let f_upper = upper.body.mass
+                * (leg.l_ddot * u + 2.0 * leg.l_dot * leg.u_dot + s_b * leg.u_ddot + gravity);
+            let y = lower.com * f_lower + s_b * f_upper;
+            let f =
+                (y - u.dot(&y) * u) * inv_l + u.dot(&f_upper) * u + h_ey * g_phi + h_x * g_psi[n];
+            bias_f += f;
+            bias_m += r.cross(&f);
+
+            let row_u = wrench_row(&r, &u);
+            let row_phi = wrench_row(&r, &g_phi);
+            jacobian.set_row(n, &row_u.transpose());
+            u_rows[n] = row_u;
+            phi_rows[n] = row_phi;
+            let k = (lower.body.mass * lower.com * lower.com + upper.body.mass * s_b * s_b + i.x)
+                * (inv_l * inv_l);
+            let cos2 = cos_psi * cos_psi;
+            coef_u[n] = upper.body.mass - k;
+            coef_phi[n] = (i.y - i.x) * cos2 + i.z * sin_psi * sin_psi;
+            k_sum += k;
+            kr += k * r;
+            kr2 += k * r.norm_squared();
+            add_rr(&mut krr, k, &r);
+            leg
         });
-        let maps: [LegMaps; 6] = std::array::from_fn(|i| LegMaps::new(m, &legs[i]));
-        // Each leg adds Tᵀ M_i T and Tᵀ F_i, T = [I, S], S = −[r]×, block by block.
-        let (mut m12, mut m22) = (Matrix3::zeros(), Matrix3::zeros());
-        for (leg, map) in legs.iter().zip(&maps) {
-            let s = -skew(&leg.r);
-            let a = map.effective;
-            let a_s = a * s;
-            mass.fixed_view_mut::<3, 3>(0, 0).add_assign(&a);
-            m12 += a_s;
-            m22 += s.tr_mul(&a_s);
-            let f = map.force(m, leg);
-            bias.fixed_rows_mut::<3>(0).add_assign(&f);
-            bias.fixed_rows_mut::<3>(3).add_assign(&leg.r.cross(&f));
-        }
-        mass.fixed_view_mut::<3, 3>(0, 3).copy_from(&m12);
-        mass.fixed_view_mut::<3, 3>(3, 0)
-            .copy_from(&m12.transpose());
-        mass.fixed_view_mut::<3, 3>(3, 3).add_assign(&m22);
+        let mut mass = Symmetric::sum_outer(&u_rows, &phi_rows, &coef_u, &coef_phi);
+        mass.add_frames(k_sum + md.platform.mass, &kr, kr2, &krr);
+        let mut mass = mass.matrix();
+        mass.fixed_view_mut::<3, 3>(3, 3)
+            .add_assign(&platform_inertia);
+        let bias = Vector6::new(bias_f.x, bias_f.y, bias_f.z, bias_m.x, bias_m.y, bias_m.z);
         Self {
-            jacobian: jacobian_of(&legs),
             legs,
             twist,
+            jacobian,
             mass,
             bias,
-            maps,
+            u_rows,
+            phi_rows,
+            g_psi,
             c,
-            c_dot,
+            omega_rate_bias,
         }
     }
 
     /// ṫ = (p̈, ω̇) of ẍ.
     pub fn twist_rate(&self, x_ddot: &Vector6<f64>) -> Vector6<f64> {
         let c_ddot: Vector3<f64> = x_ddot.fixed_rows::<3>(3).into();
-        let omega_dot =
-            omega_map(&self.c) * c_ddot + omega_map_rate(&self.c, &self.c_dot) * self.c_dot;
+        let omega_dot = h_times(&self.c, &c_ddot) + self.omega_rate_bias;
         let mut t = *x_ddot;
         t.fixed_rows_mut::<3>(3).copy_from(&omega_dot);
         t
@@ -188,8 +345,7 @@ impl Dynamics {
     /// ẍ of ṫ.
     pub fn pose_acceleration(&self, twist_rate: &Vector6<f64>) -> Vector6<f64> {
         let omega_dot: Vector3<f64> = twist_rate.fixed_rows::<3>(3).into();
-        let c_ddot = omega_map_inverse(&self.c)
-            * (omega_dot - omega_map_rate(&self.c, &self.c_dot) * self.c_dot);
+        let c_ddot = h_inverse_times(&self.c, &(omega_dot - self.omega_rate_bias));
         let mut x_ddot = *twist_rate;
         x_ddot.fixed_rows_mut::<3>(3).copy_from(&c_ddot);
         x_ddot
@@ -197,11 +353,8 @@ impl Dynamics {
 
     /// Forward dynamics: ẍ under the wrench w (about p, base frame).
     pub fn acceleration(&self, wrench: &Vector6<f64>) -> Vector6<f64> {
-        let rhs = wrench - self.bias;
-        let twist_rate = match self.mass.cholesky() {
-            Some(ch) => ch.solve(&rhs),
-            None => Vector6::repeat(f64::NAN),
-        };
+        let twist_rate = cholesky_solve(&self.mass, &(wrench - self.bias))
+            .unwrap_or_else(|| Vector6::repeat(f64::NAN));
         self.pose_acceleration(&twist_rate)
     }
 
@@ -217,14 +370,18 @@ impl Dynamics {
 
     /// The leg forces with Jᵀ f = w; `None` at a singular J.
     pub fn leg_forces(&self, wrench: &Vector6<f64>) -> Option<Vector6<f64>> {
-        self.jacobian.transpose().lu().solve(wrench)
+        let j = &self.jacobian;
+        lu_solve(
+            std::array::from_fn(|r| std::array::from_fn(|c| j[(c, r)])),
+            wrench,
+        )
     }
 
     /// Q_t = ∂q/∂t, so that q̇ = Q_t t.
     pub fn joint_map(&self) -> Matrix18x6 {
         let mut q = Matrix18x6::zeros();
-        for (i, (leg, map)) in self.legs.iter().zip(&self.maps).enumerate() {
-            for (k, g) in [leg.u, map.g_phi, map.g_psi].iter().enumerate() {
+        for (i, leg) in self.legs.iter().enumerate() {
+            for (k, g) in self.joint_rows(i).iter().enumerate() {
                 q.fixed_view_mut::<1, 6>(6 * k + i, 0)
                     .copy_from(&wrench_row(&leg.r, g).transpose());
             }
@@ -234,42 +391,47 @@ impl Dynamics {
 
     /// The rows of Q_t for leg i, as 3-vectors acting on its top joint's velocity: l̇, φ̇, ψ̇ = g · v.
     fn joint_rows(&self, i: usize) -> [Vector3<f64>; 3] {
-        [self.legs[i].u, self.maps[i].g_phi, self.maps[i].g_psi]
+        [
+            self.legs[i].u,
+            self.phi_rows[i].fixed_rows::<3>(0).into(),
+            self.g_psi[i],
+        ]
     }
 
     /// Q_tᵀ F: the wrench of any generalized force on the 18 coordinates, leg by leg.
     pub fn wrench_of(&self, f: &Vector18) -> Vector6<f64> {
-        let mut w = Vector6::zeros();
+        let (mut w_f, mut w_m) = (Vector3::zeros(), Vector3::zeros());
         for i in 0..6 {
             let [u, g_phi, g_psi] = self.joint_rows(i);
             let v = f[i] * u + f[6 + i] * g_phi + f[12 + i] * g_psi;
-            w.fixed_rows_mut::<3>(0).add_assign(&v);
-            w.fixed_rows_mut::<3>(3)
-                .add_assign(&self.legs[i].r.cross(&v));
+            w_f += v;
+            w_m += self.legs[i].r.cross(&v);
         }
-        w
+        Vector6::new(w_f.x, w_f.y, w_f.z, w_m.x, w_m.y, w_m.z)
     }
 
     /// The minimum-norm 18-vector F with Q_tᵀ F = w: the paper's eq 17 choice, since every F + J_ηᵀ λ
     /// gives the same motion and null(Q_tᵀ) = range(J_ηᵀ). F = Q_t (Q_tᵀ Q_t)⁻¹ w, with Q_tᵀ Q_t
-    /// assembled leg by leg like M_t.
+    /// assembled leg by leg like M_t: leg i gives Tᵀ (uuᵀ + g_φ g_φᵀ + g_ψ g_ψᵀ) T, and with
+    /// g_ψ g_ψᵀ = (I − uuᵀ)/l² − cos²ψ g_φ g_φᵀ that is
+    /// TᵀT / l² + (1 − 1/l²) ŵ_u ŵ_uᵀ + sin²ψ ŵ_φ ŵ_φᵀ.
     pub fn min_norm_forces(&self, wrench: &Vector6<f64>) -> Vector18 {
-        let mut gram = Matrix6::zeros();
-        let (mut g12, mut g22) = (Matrix3::zeros(), Matrix3::zeros());
-        for i in 0..6 {
-            let [u, g_phi, g_psi] = self.joint_rows(i);
-            let a = u * u.transpose() + g_phi * g_phi.transpose() + g_psi * g_psi.transpose();
-            let s = -skew(&self.legs[i].r);
-            let a_s = a * s;
-            gram.fixed_view_mut::<3, 3>(0, 0).add_assign(&a);
-            g12 += a_s;
-            g22 += s.tr_mul(&a_s);
+        let (mut coef_u, mut coef_phi) = ([0.0; 6], [0.0; 6]);
+        let (mut k_sum, mut kr, mut kr2, mut krr) = (0.0, Vector3::zeros(), 0.0, [0.0; 6]);
+        for (i, leg) in self.legs.iter().enumerate() {
+            let inv_l = 1.0 / leg.l;
+            let k = inv_l * inv_l;
+            coef_u[i] = 1.0 - k;
+            coef_phi[i] = leg.u.y * leg.u.y;
+            let r = &leg.r;
+            k_sum += k;
+            kr += k * r;
+            kr2 += k * r.norm_squared();
+            add_rr(&mut krr, k, r);
         }
-        gram.fixed_view_mut::<3, 3>(0, 3).copy_from(&g12);
-        gram.fixed_view_mut::<3, 3>(3, 0)
-            .copy_from(&g12.transpose());
-        gram.fixed_view_mut::<3, 3>(3, 3).copy_from(&g22);
-        let Some(z) = gram.cholesky().map(|ch| ch.solve(wrench)) else {
+        let mut gram = Symmetric::sum_outer(&self.u_rows, &self.phi_rows, &coef_u, &coef_phi);
+        gram.add_frames(k_sum, &kr, kr2, &krr);
+        let Some(z) = cholesky_solve(&gram.matrix(), wrench) else {
             return Vector18::repeat(f64::NAN);
         };
         let (z_p, z_omega): (Vector3<f64>, Vector3<f64>) =
@@ -314,6 +476,7 @@ pub(crate) mod tests {
     use super::*;
     use crate::kinematics::{joint_coordinates, legs, paper_start, PlatformMotion};
     use crate::params::MassData;
+    use crate::rotation::{omega_map, omega_map_inverse};
 
     /// A deterministic generator for test states (xorshift64*).
     pub struct Rng(pub u64);
