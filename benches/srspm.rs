@@ -66,42 +66,59 @@ fn main() {
     });
     println!("  control law, paper, actuated         {:8.3} µs", t * 1e6);
 
-    println!("whole closed loops, one advance(t_f) call at tolerance 1e-10 (median of 11):");
-    for (name, end, duration, mode) in [
-        ("half-way, actuated", None, 1.0, Mode::Actuated),
-        (
-            "fast (1 s), paper mode",
-            Some(paper_end()),
-            1.0,
-            Mode::Paper,
-        ),
-        (
-            "slow (2 s), paper mode",
-            Some(paper_end()),
-            2.0,
-            Mode::Paper,
-        ),
-    ] {
-        for formulation in [Formulation::Reduced, Formulation::Paper] {
-            let mut params = Params::default();
-            if let Some(end) = end {
-                params.trajectory.end = end;
-            }
-            params.trajectory.duration = duration;
-            params.control.mode = mode;
-            params.formulation = formulation;
-            let mut summary = (0, 0.0);
-            let t = median(11, 1, || {
-                let mut lp = ClosedLoop::new(params.clone()).unwrap();
-                lp.advance(duration).unwrap();
-                summary = (lp.stats().evaluations, lp.top_joint_error());
-            });
-            println!(
-                "  {name:24} {formulation:?}: {:8.3} ms, {} evaluations, final top-joint error {:.1e} m",
+    for (tolerance, step) in [(1e-10, 0.0), (1e-8, 0.01)] {
+        if step > 0.0 {
+            println!("whole closed loops at tolerance {tolerance:e}, checked every {step} s (median of 11):");
+        } else {
+            println!("whole closed loops, one advance(t_f) call at tolerance {tolerance:e} (median of 11):");
+        }
+        for (name, end, duration, mode) in [
+            ("half-way, actuated", None, 1.0, Mode::Actuated),
+            (
+                "fast (1 s), paper mode",
+                Some(paper_end()),
+                1.0,
+                Mode::Paper,
+            ),
+            (
+                "slow (2 s), paper mode",
+                Some(paper_end()),
+                2.0,
+                Mode::Paper,
+            ),
+        ] {
+            for formulation in [Formulation::Reduced, Formulation::Paper] {
+                let mut params = Params::default();
+                if let Some(end) = end {
+                    params.trajectory.end = end;
+                }
+                params.trajectory.duration = duration;
+                params.control.mode = mode;
+                params.formulation = formulation;
+                params.tolerance = tolerance;
+                let mut summary = (0, 0.0);
+                let t = median(11, 1, || {
+                    let mut lp = ClosedLoop::new(params.clone()).unwrap();
+                    let mut worst: f64 = 0.0;
+                    if step > 0.0 {
+                        for k in 1..=(duration / step).round() as usize {
+                            lp.advance(k as f64 * step).unwrap();
+                            worst = worst.max(lp.top_joint_error());
+                        }
+                    } else {
+                        lp.advance(duration).unwrap();
+                        worst = lp.top_joint_error();
+                    }
+                    summary = (lp.stats().evaluations, worst);
+                });
+                println!(
+                "  {name:24} {formulation:?}: {:8.3} ms, {} evaluations, {} top-joint error {:.1e} m",
                 t * 1e3,
                 summary.0,
+                if step > 0.0 { "max" } else { "final" },
                 summary.1
             );
+            }
         }
     }
     let mut params = Params::default();

@@ -7,6 +7,7 @@ use crate::{
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::sim::{OpenLoop, Params, PlantOutputs};
+use std::cell::OnceCell;
 use std::sync::LazyLock;
 
 /// Instance data: parameters (the initial pose lives in `params.trajectory.start`), the forces as
@@ -17,7 +18,8 @@ pub struct StewartPlatformPlant {
     forces: Vector6<f64>,
     start_time: f64,
     run: Option<OpenLoop>,
-    out: PlantOutputs,
+    /// The outputs at the current state, computed when first asked for.
+    out: OnceCell<PlantOutputs>,
 }
 
 type S = StewartPlatformPlant;
@@ -129,7 +131,7 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
         rows::POSE_UNITS,
         rows::pose_descriptions("Platform pose:"),
         none(),
-        out.pose
+        out().pose
     ));
     v.extend(indexed!(
         S,
@@ -137,7 +139,7 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
         rate_units,
         rows::pose_descriptions("Time derivative of the pose:"),
         none(),
-        out.pose_rate
+        out().pose_rate
     ));
     v.extend(indexed!(
         S,
@@ -145,7 +147,7 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
         [M; 6],
         rows::leg_descriptions("Length of leg #"),
         none(),
-        out.leg_length
+        out().leg_length
     ));
     v.extend(indexed!(
         S,
@@ -153,14 +155,26 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
         [M_S; 6],
         rows::leg_descriptions("Extension rate of leg #"),
         none(),
-        out.leg_velocity
+        out().leg_velocity
     ));
     v.extend([
-        output!(S, "jacobian.condition", ONE, "Condition number of the 6x6 leg Jacobian", none(), |s: &S| s.out.jacobian_condition),
-        output!(S, "constraint.residual", ONE, "Norm of the 12 loop-closure residuals (zero by construction in the reduced formulation)", none(), |s: &S| s.out.constraint_residual),
+        output!(S, "jacobian.condition", ONE, "Condition number of the 6x6 leg Jacobian", none(), |s: &S| s.out().jacobian_condition),
+        output!(S, "constraint.residual", ONE, "Norm of the 12 loop-closure residuals (zero by construction in the reduced formulation)", none(), |s: &S| s.out().constraint_residual),
     ]);
     v
 });
+
+impl StewartPlatformPlant {
+    fn out(&self) -> &PlantOutputs {
+        self.out.get_or_init(|| {
+            let run = self
+                .run
+                .as_ref()
+                .expect("the outputs are kept until the model runs");
+            run.outputs()
+        })
+    }
+}
 
 impl Slave for StewartPlatformPlant {
     const MODEL_IDENTIFIER: &'static str = "StewartPlatformPlant";
@@ -185,7 +199,7 @@ impl Slave for StewartPlatformPlant {
             forces: Vector6::zeros(),
             start_time: 0.0,
             run: None,
-            out,
+            out: OnceCell::from(out),
         }
     }
 
@@ -204,7 +218,7 @@ impl Slave for StewartPlatformPlant {
                 .replace("trajectory.start", "initial")
                 .replace("initial.offset", "initial")
         })?;
-        self.out = run.outputs();
+        self.out = OnceCell::new();
         self.start_time = start_time;
         self.run = Some(run);
         Ok(())
@@ -217,7 +231,7 @@ impl Slave for StewartPlatformPlant {
             .ok_or_else(|| StepError::Error("not initialized".into()))?;
         run.set_leg_forces(&self.forces);
         let result = run.advance(t + h - self.start_time);
-        self.out = run.outputs();
+        self.out = OnceCell::new();
         result.map_err(|e| StepError::Discard(e.to_string()))
     }
 
@@ -244,7 +258,7 @@ impl Slave for StewartPlatformPlant {
         let rest: Vec<f64> = it.collect();
         if !rest.is_empty() {
             let run = OpenLoop::restore(s.prepared_params(), &rest)?;
-            s.out = run.outputs();
+            s.out = OnceCell::new();
             s.run = Some(run);
         }
         Ok(s)

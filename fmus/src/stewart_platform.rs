@@ -6,6 +6,7 @@ use crate::{
 };
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use srspm::sim::{ClosedLoop, Outputs, Params};
+use std::cell::OnceCell;
 use std::sync::LazyLock;
 
 /// The FMU's instance data: parameters as set, and the running loop after initialization.
@@ -14,7 +15,8 @@ pub struct StewartPlatform {
     params: Params,
     start_time: f64,
     run: Option<ClosedLoop>,
-    out: Outputs,
+    /// The outputs at the current state, computed when first asked for.
+    out: OnceCell<Outputs>,
     /// The saturation warning has been logged.
     saturation_logged: bool,
 }
@@ -93,7 +95,7 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
         rows::POSE_UNITS,
         rows::pose_descriptions("Platform pose:"),
         none(),
-        out.pose
+        out().pose
     ));
     v.extend(indexed!(
         S,
@@ -101,7 +103,7 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
         rows::POSE_UNITS,
         rows::pose_descriptions("Planned pose:"),
         none(),
-        out.reference
+        out().reference
     ));
     v.extend(indexed!(
         S,
@@ -109,7 +111,7 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
         [M; 6],
         rows::leg_descriptions("Length of leg #"),
         none(),
-        out.leg_length
+        out().leg_length
     ));
     v.extend(indexed!(
         S,
@@ -117,20 +119,30 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
         [N; 6],
         rows::leg_descriptions("Actuator force in leg #, positive extending"),
         none(),
-        out.leg_force
+        out().leg_force
     ));
     v.extend([
-        output!(S, "error.position", M, "Tracking error |p - p_ref|", none(), |s: &S| s.out.error_position),
-        output!(S, "error.orientation", RAD, "Rotation angle of R_ref^T R", none(), |s: &S| s.out.error_orientation),
-        output!(S, "error.p1_x", M, "x error of leg 1's top joint (the paper's Fig. 4d)", none(), |s: &S| s.out.error_p1_x),
-        output!(S, "effort.passive", ONE, "Norm of the generalized force on the 12 passive U-joint coordinates (N.m; zero in actuated mode)", none(), |s: &S| s.out.effort_passive),
-        output!(S, "jacobian.condition", ONE, "Condition number of the 6x6 leg Jacobian", none(), |s: &S| s.out.jacobian_condition),
-        output!(S, "constraint.residual", ONE, "Norm of the 12 loop-closure residuals (zero by construction in the reduced formulation)", none(), |s: &S| s.out.constraint_residual),
+        output!(S, "error.position", M, "Tracking error |p - p_ref|", none(), |s: &S| s.out().error_position),
+        output!(S, "error.orientation", RAD, "Rotation angle of R_ref^T R", none(), |s: &S| s.out().error_orientation),
+        output!(S, "error.p1_x", M, "x error of leg 1's top joint (the paper's Fig. 4d)", none(), |s: &S| s.out().error_p1_x),
+        output!(S, "effort.passive", ONE, "Norm of the generalized force on the 12 passive U-joint coordinates (N.m; zero in actuated mode)", none(), |s: &S| s.out().effort_passive),
+        output!(S, "jacobian.condition", ONE, "Condition number of the 6x6 leg Jacobian", none(), |s: &S| s.out().jacobian_condition),
+        output!(S, "constraint.residual", ONE, "Norm of the 12 loop-closure residuals (zero by construction in the reduced formulation)", none(), |s: &S| s.out().constraint_residual),
     ]);
     v
 });
 
 impl StewartPlatform {
+    fn out(&self) -> &Outputs {
+        self.out.get_or_init(|| {
+            let run = self
+                .run
+                .as_ref()
+                .expect("the outputs are kept until the model runs");
+            run.outputs()
+        })
+    }
+
     /// The running loop (after initialization).
     pub fn closed_loop(&self) -> Option<&ClosedLoop> {
         self.run.as_ref()
@@ -158,7 +170,7 @@ impl Slave for StewartPlatform {
             params,
             start_time: 0.0,
             run: None,
-            out,
+            out: OnceCell::from(out),
             saturation_logged: false,
         }
     }
@@ -179,7 +191,7 @@ impl Slave for StewartPlatform {
         } else {
             log.warning(&format!("planned path: {report}"));
         }
-        self.out = run.outputs();
+        self.out = OnceCell::new();
         self.start_time = start_time;
         self.run = Some(run);
         self.saturation_logged = false;
@@ -192,15 +204,15 @@ impl Slave for StewartPlatform {
             .as_mut()
             .ok_or_else(|| StepError::Error("not initialized".into()))?;
         let result = run.advance(t + h - self.start_time);
-        self.out = run.outputs();
+        self.out = OnceCell::new();
         let limit = self.params.control.force_limit;
-        if limit > 0.0 && !self.saturation_logged && self.out.leg_force.amax() >= limit {
+        if limit > 0.0 && !self.saturation_logged && self.out().leg_force.amax() >= limit {
             self.saturation_logged = true;
             log.warning(&format!(
                 "control.force_limit = {limit} N saturates the leg forces at t = {:.6} s: the platform no longer \
                  follows the path exactly (error.orientation = {:.3e} rad)",
                 t + h,
-                self.out.error_orientation
+                self.out().error_orientation
             ));
         }
         result.map_err(|e| StepError::Discard(e.to_string()))
@@ -234,7 +246,7 @@ impl Slave for StewartPlatform {
         let rest: Vec<f64> = it.collect();
         if !rest.is_empty() {
             let run = ClosedLoop::restore(s.prepared_params(), &rest)?;
-            s.out = run.outputs();
+            s.out = OnceCell::new();
             s.run = Some(run);
         }
         Ok(s)
