@@ -1,7 +1,7 @@
 //! StewartPlatformController.fmu: the computed-torque controller alone (actuated mode), on a measured pose.
 
-use crate::rows::{self, HasParams, M, N};
-use crate::{get_f64s, has_params, indexed, inputs, output, put_f64s, DEFAULT_EXPERIMENT, UNITS};
+use crate::rows::{self, HasParams, Saved, M, N};
+use crate::{has_params, indexed, inputs, output, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::kinematics::paper_start;
@@ -172,20 +172,12 @@ impl Slave for StewartPlatformController {
     }
 
     fn deserialize(bytes: &[u8]) -> Result<Self, String> {
-        let values = get_f64s(bytes)?;
-        let mut s = Self::new();
-        let mut it = values.into_iter();
-        rows::load_parameters(Self::variables(), &mut s, &mut it)?;
-        let mut next = |what: &str| it.next().ok_or_else(|| format!("state ends before {what}"));
-        for i in 0..6 {
-            s.pose[i] = next("the pose")?;
-        }
-        for i in 0..6 {
-            s.pose_rate[i] = next("the pose rate")?;
-        }
-        s.start_time = next("the start time")?;
-        s.time = next("the time")?;
-        if next("the initialization flag")? != 0.0 {
+        let (mut s, mut saved) = Saved::open::<Self>(bytes)?;
+        s.pose = saved.vector6("the pose")?;
+        s.pose_rate = saved.vector6("the pose rate")?;
+        s.start_time = saved.next("the start time")?;
+        s.time = saved.next("the time")?;
+        if saved.next("the initialization flag")? != 0.0 {
             s.model = Some(s.prepared_params());
         }
         Ok(s)

@@ -1,9 +1,7 @@
 //! StewartPlatformPlant.fmu: the platform alone, moved by six actuator forces held over each step.
 
-use crate::rows::{self, HasParams, M, M_S, N, ONE};
-use crate::{
-    get_f64s, has_params, indexed, inputs, output, parameter, put_f64s, DEFAULT_EXPERIMENT, UNITS,
-};
+use crate::rows::{self, HasParams, Saved, M, M_S, N, ONE};
+use crate::{has_params, indexed, inputs, output, parameter, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::sim::{OpenLoop, Params, PlantOutputs};
@@ -245,17 +243,11 @@ impl Slave for StewartPlatformPlant {
     }
 
     fn deserialize(bytes: &[u8]) -> Result<Self, String> {
-        let values = get_f64s(bytes)?;
-        let mut s = Self::new();
-        let mut it = values.into_iter();
-        rows::load_parameters(Self::variables(), &mut s, &mut it)?;
-        let mut next = |what: &str| it.next().ok_or_else(|| format!("state ends before {what}"));
-        for i in 0..6 {
-            s.forces[i] = next("the forces")?;
-        }
-        s.params.tolerance = next("the tolerance")?;
-        s.start_time = next("the start time")?;
-        let rest: Vec<f64> = it.collect();
+        let (mut s, mut saved) = Saved::open::<Self>(bytes)?;
+        s.forces = saved.vector6("the forces")?;
+        s.params.tolerance = saved.next("the tolerance")?;
+        s.start_time = saved.next("the start time")?;
+        let rest = saved.rest();
         if !rest.is_empty() {
             let run = OpenLoop::restore(s.prepared_params(), &rest)?;
             s.out = OnceCell::new();

@@ -551,6 +551,39 @@ pub fn load_parameters<T>(
     Ok(())
 }
 
+/// A state that `Slave::serialize` wrote as the parameters (`save_parameters`) and then plain f64
+/// records, read back in the same order.
+pub struct Saved(std::vec::IntoIter<f64>);
+
+impl Saved {
+    /// A fresh `T::new()` with the saved parameters set, and the records that follow them.
+    pub fn open<T: fmi2::Slave>(bytes: &[u8]) -> Result<(T, Saved), String> {
+        let mut values = crate::get_f64s(bytes)?.into_iter();
+        let mut s = T::new();
+        load_parameters(T::variables(), &mut s, &mut values)?;
+        Ok((s, Saved(values)))
+    }
+
+    pub fn next(&mut self, what: &str) -> Result<f64, String> {
+        self.0
+            .next()
+            .ok_or_else(|| format!("the state ends before {what}"))
+    }
+
+    pub fn vector6(&mut self, what: &str) -> Result<nalgebra::Vector6<f64>, String> {
+        let mut v = nalgebra::Vector6::zeros();
+        for x in v.iter_mut() {
+            *x = self.next(what)?;
+        }
+        Ok(v)
+    }
+
+    /// What is left: the model's own dynamic state, if it was running.
+    pub fn rest(self) -> Vec<f64> {
+        self.0.collect()
+    }
+}
+
 /// `Dependencies::On` over a list built at run time.
 pub fn on(names: Vec<&'static str>) -> Dependencies {
     Dependencies::On(Box::leak(names.into_boxed_slice()))

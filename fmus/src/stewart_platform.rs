@@ -1,9 +1,7 @@
 //! StewartPlatform.fmu: the closed loop (trajectory → computed-torque controller → platform dynamics).
 
-use crate::rows::{self, HasParams, M, N, ONE, RAD};
-use crate::{
-    get_f64s, has_params, indexed, output, parameter, put_f64s, DEFAULT_EXPERIMENT, UNITS,
-};
+use crate::rows::{self, HasParams, Saved, M, N, ONE, RAD};
+use crate::{has_params, indexed, output, parameter, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use srspm::sim::{ClosedLoop, Outputs, Params};
 use std::cell::OnceCell;
@@ -235,15 +233,11 @@ impl Slave for StewartPlatform {
     }
 
     fn deserialize(bytes: &[u8]) -> Result<Self, String> {
-        let values = get_f64s(bytes)?;
-        let mut s = Self::new();
-        let mut it = values.into_iter();
-        rows::load_parameters(Self::variables(), &mut s, &mut it)?;
-        let mut next = |what: &str| it.next().ok_or_else(|| format!("state ends before {what}"));
-        s.params.tolerance = next("the tolerance")?;
-        s.start_time = next("the start time")?;
-        s.saturation_logged = next("the saturation flag")? != 0.0;
-        let rest: Vec<f64> = it.collect();
+        let (mut s, mut saved) = Saved::open::<Self>(bytes)?;
+        s.params.tolerance = saved.next("the tolerance")?;
+        s.start_time = saved.next("the start time")?;
+        s.saturation_logged = saved.next("the saturation flag")? != 0.0;
+        let rest = saved.rest();
         if !rest.is_empty() {
             let run = ClosedLoop::restore(s.prepared_params(), &rest)?;
             s.out = OnceCell::new();
