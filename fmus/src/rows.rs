@@ -78,11 +78,10 @@ macro_rules! output {
     };
 }
 
-/// Six continuous Real outputs `$names[i]` read from `s.<path>[i]`.
+/// The six getters `s.<path>[i]`, as fn pointers.
 #[macro_export]
-macro_rules! indexed {
-    ($t:ty, $names:expr, $units:expr, $descriptions:expr, $dependencies:expr, $($path:tt)+) => {{
-        let (names, units, descriptions) = ($names, $units, $descriptions);
+macro_rules! getters {
+    ($t:ty, $($path:tt)+) => {{
         let getters: [fn(&$t) -> f64; 6] = [
             |s: &$t| s.$($path)+[0],
             |s: &$t| s.$($path)+[1],
@@ -91,6 +90,16 @@ macro_rules! indexed {
             |s: &$t| s.$($path)+[4],
             |s: &$t| s.$($path)+[5],
         ];
+        getters
+    }};
+}
+
+/// Six continuous Real outputs `$names[i]` read from `s.<path>[i]`.
+#[macro_export]
+macro_rules! indexed {
+    ($t:ty, $names:expr, $units:expr, $descriptions:expr, $dependencies:expr, $($path:tt)+) => {{
+        let (names, units, descriptions) = ($names, $units, $descriptions);
+        let getters = $crate::getters!($t, $($path)+);
         (0..6).map(move |i| {
             $crate::output!($t, names[i], units[i], descriptions[i], $dependencies, getters[i])
         })
@@ -102,14 +111,7 @@ macro_rules! indexed {
 macro_rules! inputs {
     ($t:ty, $names:expr, $units:expr, $descriptions:expr, $($path:tt)+) => {{
         let (names, units, descriptions) = ($names, $units, $descriptions);
-        let getters: [fn(&$t) -> f64; 6] = [
-            |s: &$t| s.$($path)+[0],
-            |s: &$t| s.$($path)+[1],
-            |s: &$t| s.$($path)+[2],
-            |s: &$t| s.$($path)+[3],
-            |s: &$t| s.$($path)+[4],
-            |s: &$t| s.$($path)+[5],
-        ];
+        let getters = $crate::getters!($t, $($path)+);
         let setters: [fn(&mut $t, f64); 6] = [
             |s: &mut $t, v: f64| s.$($path)+[0] = v,
             |s: &mut $t, v: f64| s.$($path)+[1] = v,
