@@ -1,0 +1,382 @@
+"""The project's one Python reference module, shared by the tests (tests/python/conftest.py) and by
+scripts/reproduce.py. It lives in scripts/ so that reproduce.py imports it as a sibling, without an
+install step; conftest.py puts scripts/ on sys.path.
+
+Two parts:
+
+* an independent numpy model of the platform (docs/model.md, "Geometry", "Rotation", "Mass data",
+  "Stroke limits", "Cases"): attachment points, R(c), inverse and forward kinematics, the leg
+  Jacobian, the paper's 18 joint coordinates, the cubic path and its det J sign changes, and the
+  stand-in mass data derived from the bodies' dimensions. It shares no code with the Rust model, so
+  the FMU can be checked against it;
+* a thin wrapper of fmpy's FMU2Slave (``Packaged``, ``Slave``) that captures the FMU's log and never
+  raises for fmi2Discard or fmi2Error, so that a caller can look at the status.
+"""
+
+import math
+import shutil
+import tempfile
+from ctypes import byref
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import (
+    FMU2Slave,
+    calloc,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2OK,
+    fmi2Warning,
+    free,
+)
+
+try:  # fmpy's C proxy formats the printf-style message before it reaches the logger
+    from fmpy.logging import addLoggerProxy
+except ImportError:  # pragma: no cover - older fmpy: messages arrive unformatted
+    addLoggerProxy = None
+
+# ----------------------------------------------------------------------------- the paper's cases
+# docs/model.md, "Cases".
+STEP = 1e-3  # communication step (s)
+KP = 2000.0  # eq 23
+KV = 2.0 * math.sqrt(KP)
+START_POSE = (0.3520, 0.7040, 1.7040, 0.2056, 0.3408, 0.5760)
+PAPER_END_C = (0.4, 0.6, 0.9)
+HALFWAY_END_C = (0.3028, 0.4704, 0.7380)
+PAPER_END_POSE = START_POSE[:3] + PAPER_END_C
+HALFWAY_END_POSE = START_POSE[:3] + HALFWAY_END_C
+
+# docs/model.md, "Stroke limits".
+STROKE_MIN_M, STROKE_MAX_M = 1.55, 2.40
+
+# FMU variable names.
+POSE = ["pose.x", "pose.y", "pose.z", "pose.c1", "pose.c2", "pose.c3"]
+REFERENCE = ["reference.x", "reference.y", "reference.z", "reference.c1", "reference.c2", "reference.c3"]
+FORCES = [f"leg[{i}].force" for i in range(1, 7)]
+LENGTHS = [f"leg[{i}].length" for i in range(1, 7)]
+OUTPUTS = (
+    POSE
+    + REFERENCE
+    + LENGTHS
+    + FORCES
+    + ["error.position", "error.orientation", "error.p1_x", "effort.passive", "jacobian.condition", "constraint.residual"]
+)
+STATUS_NAMES = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
+
+
+# ----------------------------------------------------------------------------- geometry and rotation
+
+
+def ring(r, gamma):
+    """Six points at radius r in z = 0, at 60°∓γ, 180°∓γ, 300°∓γ (legs 1..6). docs/model.md, "Geometry"."""
+    centres = np.deg2rad([60.0, 60.0, 180.0, 180.0, 300.0, 300.0])
+    angles = centres + gamma * np.array([-1.0, 1.0, -1.0, 1.0, -1.0, 1.0])
+    return np.stack([r * np.cos(angles), r * np.sin(angles), np.zeros(6)], axis=1)
+
+
+def rotation(c):
+    """R(c) = ((1 − cᵀc) I + 2ccᵀ + 2[c]×) / (1 + cᵀc). docs/model.md, "Rotation"."""
+    c = np.asarray(c, dtype=float)
+    cc = c @ c
+    cross = np.array([[0.0, -c[2], c[1]], [c[2], 0.0, -c[0]], [-c[1], c[0], 0.0]])
+    return ((1.0 - cc) * np.eye(3) + 2.0 * np.outer(c, c) + 2.0 * cross) / (1.0 + cc)
+
+
+def rodrigues(R):
+    """c = tan(θ/2)·axis of a rotation matrix (not at a half-turn)."""
+    w = math.sqrt(max(1.0 + np.trace(R), 0.0)) / 2.0
+    return np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (4.0 * w * w)
+
+
+class Geometry:
+    """The semi-regular platform, in numpy. docs/model.md, "Geometry"."""
+
+    r_b, r_t = 1.0, 0.5803
+    gamma_b, gamma_t = 0.2985, 0.6573
+
+    ring = staticmethod(ring)
+    rotation = staticmethod(rotation)
+
+    def __init__(self):
+        self.b = ring(self.r_b, self.gamma_b)
+        self.a = ring(self.r_t, self.gamma_t)
+
+    def tops(self, pose):
+        """The six top joints p + R a_i, shape (6, 3)."""
+        return np.asarray(pose[:3], dtype=float) + self.a @ rotation(pose[3:]).T
+
+    def legs(self, pose):
+        """Leg vectors (6, 3) from b_i to p + R a_i."""
+        return self.tops(pose) - self.b
+
+    def lengths(self, pose):
+        return np.linalg.norm(self.legs(pose), axis=1)
+
+    def jacobian(self, pose):
+        """Rows [u_i, (R a_i) × u_i]: l̇ = J (ṗ, ω), and the wrench on the platform is Jᵀ f."""
+        legs = self.legs(pose)
+        u = legs / np.linalg.norm(legs, axis=1)[:, None]
+        return np.hstack([u, np.cross(self.a @ rotation(pose[3:]).T, u)])
+
+    def joint_coordinates(self, pose):
+        """The paper's q = (l_1..6, φ_1..6, ψ_1..6), u = R_y(φ) R_x(ψ) e_z. docs/model.md,
+        "Coordinates and constraints"."""
+        legs = self.legs(pose)
+        l = np.linalg.norm(legs, axis=1)
+        u = legs / l[:, None]
+        return np.concatenate([l, np.arctan2(u[:, 0], u[:, 2]), np.arcsin(-u[:, 1])])
+
+    def twist_joint_map(self, pose, h=1e-6):
+        """Q_t (18×6) with q̇ = Q_t (ṗ, ω), by central differences of q along small rigid motions."""
+        pose = np.asarray(pose, dtype=float)
+        R = rotation(pose[3:])
+        cols = []
+        for k in range(6):
+            def moved(s):
+                d = np.zeros(6)
+                d[k] = s
+                p = pose[:3] + d[:3]
+                # A rotation by the small angle vector d[3:] in the base frame, then R.
+                return np.concatenate([p, rodrigues(turn(d[3:]) @ R)])
+            cols.append((self.joint_coordinates(moved(h)) - self.joint_coordinates(moved(-h))) / (2.0 * h))
+        return np.column_stack(cols)
+
+    def forward(self, lengths, guess, tol=1e-14, iterations=50):
+        """The pose whose legs have these lengths, by Newton's method from `guess` (l̇ = J t)."""
+        x = np.asarray(guess, dtype=float).copy()
+        for _ in range(iterations):
+            r = self.lengths(x) - lengths
+            if np.abs(r).max() < tol:
+                break
+            t = np.linalg.solve(self.jacobian(x), -r)
+            x = np.concatenate([x[:3] + t[:3], rodrigues(turn(t[3:]) @ rotation(x[3:]))])
+        return x
+
+
+def turn(theta):
+    """The rotation by the angle |θ| about θ (base frame): c = tan(|θ|/2) θ/|θ|."""
+    n = np.linalg.norm(theta)
+    return rotation(np.tan(0.5 * n) / n * np.asarray(theta)) if n > 0 else np.eye(3)
+
+
+# ----------------------------------------------------------------------------- the path
+
+
+def cubic(tau):
+    """s(τ) = 3τ² − 2τ³ on [0, 1], constant outside: zero end velocities."""
+    tau = np.clip(tau, 0.0, 1.0)
+    return 3.0 * tau**2 - 2.0 * tau**3
+
+
+def cubic_pose(start, end, t, duration=1.0):
+    """The planned pose at time t."""
+    start, end = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
+    return start + cubic(t / duration) * (end - start)
+
+
+def _bisect_det(geometry, start, end, lo, hi, d_lo):
+    det = lambda tau: np.linalg.det(geometry.jacobian(cubic_pose(start, end, tau)))  # noqa: E731
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if np.sign(det(mid)) == np.sign(d_lo):
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def path_check(geometry, start, end, samples=2000):
+    """det J, cond J and the leg lengths along the path, on a grid of τ = t / t_f ∈ [0, 1], and every
+    sign change of det J bisected to rounding: {"tau", "det", "cond", "lengths", "crossings"}, each
+    crossing {"tau", "path_fraction"}."""
+    tau = np.linspace(0.0, 1.0, samples + 1)
+    jac = [geometry.jacobian(cubic_pose(start, end, t)) for t in tau]
+    det = np.array([np.linalg.det(j) for j in jac])
+    cond = np.array([np.linalg.cond(j) for j in jac])
+    lengths = np.array([geometry.lengths(cubic_pose(start, end, t)) for t in tau])
+    crossings = []
+    for k in np.nonzero(np.sign(det[1:]) != np.sign(det[:-1]))[0]:
+        tc = _bisect_det(geometry, start, end, tau[k], tau[k + 1], det[k])
+        crossings.append({"tau": tc, "path_fraction": float(cubic(tc))})
+    return {"tau": tau, "det": det, "cond": cond, "lengths": lengths, "crossings": crossings}
+
+
+def det_sign_change(geometry, start, end, duration=1.0, samples=1000):
+    """The first time det J changes sign along the cubic path (bisected), or None."""
+    c = path_check(geometry, start, end, samples)["crossings"]
+    return c[0]["tau"] * duration if c else None
+
+
+# ----------------------------------------------------------------------------- mass data
+# docs/model.md, "Mass data": each stand-in derived from its dimensions and density.
+STEEL_DENSITY = 7858.0  # kg/m³
+
+
+def tube(r_o, r_i, length, density):
+    """A thick tube about its centre: mass, (I_transverse, I_transverse, I_axial)."""
+    m = density * math.pi * (r_o**2 - r_i**2) * length
+    axial = 0.5 * m * (r_o**2 + r_i**2)
+    transverse = m * (3.0 * (r_o**2 + r_i**2) + length**2) / 12.0
+    return m, (transverse, transverse, axial)
+
+
+def hexagon_plate(mass, circumradius, thickness):
+    """A regular hexagonal plate of given mass about its centre: (I_x, I_y, I_z), z normal."""
+    i_z = 5.0 / 12.0 * mass * circumradius**2
+    i_x = i_z / 2.0 + mass * thickness**2 / 12.0
+    return (i_x, i_x, i_z)
+
+
+def mass_data():
+    """The FMU parameters of the stand-in bodies, derived here: a 1.0 m steel tube (moves with the
+    U-joint), a 1.5 m steel rod (slides with the platform joint), a 10 mm aluminium hexagon plate."""
+    lower_m, lower_i = tube(0.02, 0.0175, 1.0, STEEL_DENSITY)
+    upper_m, upper_i = tube(0.0175, 0.0, 1.5, STEEL_DENSITY)
+    platform_m = 24.5846  # the plate's mass at the density of aluminium; docs/model.md, "Mass data"
+    platform_i = hexagon_plate(platform_m, Geometry.r_t, 0.010)
+    out = {"platform.mass": platform_m, "leg.lower.mass": lower_m, "leg.lower.com": 0.5,
+           "leg.upper.mass": upper_m, "leg.upper.com": 0.75}
+    for body, inertia in (("platform", platform_i), ("leg.lower", lower_i), ("leg.upper", upper_i)):
+        out.update({f"{body}.I{axis}": v for axis, v in zip(("xx", "yy", "zz"), inertia)})
+    return out
+
+
+# ----------------------------------------------------------------------------- the FMU wrapper
+
+
+def status_of(call, *args):
+    """The fmi2Status of an fmpy call, which raises for anything worse than fmi2Warning."""
+    try:
+        status = call(*args)
+    except FMICallException as e:
+        return e.status
+    return fmi2OK if status is None else status
+
+
+class Packaged:
+    """One FMU file, read and unzipped once (into `unzipdir`, or a temporary directory `close` removes)."""
+
+    def __init__(self, path, unzipdir=None):
+        self.path = str(path)
+        self.md = read_model_description(self.path)
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self._own = unzipdir is None
+        self.unzipdir = unzipdir or tempfile.mkdtemp(prefix="srspm-")
+        extract(self.path, self.unzipdir)
+
+    def vr(self, *names):
+        """The value reference of one name, or the list of them for several (or one list)."""
+        if len(names) == 1 and isinstance(names[0], str):
+            return self.vars[names[0]].valueReference
+        flat = names[0] if len(names) == 1 else names
+        return [self.vars[n].valueReference for n in flat]
+
+    def slave(self, name=None):
+        return Slave(self.unzipdir, self.md, self.vars, name=name or self.md.modelName)
+
+    def control_modes(self):
+        return control_modes(self.vars)
+
+    def close(self):
+        if self._own:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+
+def control_modes(variables):
+    """control.mode values by meaning: {"actuated", "eq17", "min_norm"} → value, or None if the FMU
+    lacks that law. docs/model.md, "Control modes": 1 actuated, 2 eq 17 as printed, 3 minimum-norm.
+    An FMU built before eq 17 was implemented declares max = 2, and its 2 is the minimum-norm law."""
+    v = variables["control.mode"]
+    if v.max is not None and int(v.max) >= 3:
+        return {"actuated": 1, "eq17": 2, "min_norm": 3}
+    return {"actuated": 1, "eq17": None, "min_norm": 2}
+
+
+class Slave:
+    """One FMU2Slave instance, with its log captured in ``messages`` as (status, category, text)."""
+
+    def __init__(self, unzipdir, model_description, variables, name="sp"):
+        self.md = model_description
+        self.vars = variables
+        self.messages = []
+        self.fmu = FMU2Slave(
+            guid=model_description.guid,
+            unzipDirectory=unzipdir,
+            modelIdentifier=model_description.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self._callbacks = fmi2CallbackFunctions()
+        self._callbacks.logger = fmi2CallbackLoggerTYPE(self._log)  # kept alive with self
+        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        if addLoggerProxy is not None:
+            addLoggerProxy(byref(self._callbacks))
+        self.fmu.instantiate(callbacks=self._callbacks, loggingOn=True)
+        self.time = 0.0
+
+    def _log(self, env, instance, status, category, message):
+        self.messages.append((status, category.decode(errors="replace"), message.decode(errors="replace")))
+
+    def log_text(self, min_status=0) -> str:
+        return "\n".join(m for s, _, m in self.messages if s >= min_status)
+
+    def set(self, start_values):
+        for name, value in start_values.items():
+            v = self.vars[name]
+            if v.type == "Integer":
+                self.fmu.setInteger([v.valueReference], [int(value)])
+            elif v.type == "Boolean":
+                self.fmu.setBoolean([v.valueReference], [bool(value)])
+            else:
+                self.fmu.setReal([v.valueReference], [float(value)])
+
+    def initialize(self, start_values=None, start_time=0.0, stop_time=None):
+        """setupExperiment, the start values, enter/exitInitializationMode; returns exit's status."""
+        self.fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
+        self.set(start_values or {})
+        self.fmu.enterInitializationMode()
+        self.time = start_time
+        return status_of(self.fmu.exitInitializationMode)
+
+    def step(self, h=STEP):
+        """One fmi2DoStep; returns its status (never raises for discard/error)."""
+        status = status_of(self.fmu.doStep, self.time, h)
+        if status in (fmi2OK, fmi2Warning):
+            self.time += h
+        return status
+
+    def get(self, names=OUTPUTS) -> np.ndarray:
+        return np.array(self.fmu.getReal([self.vars[n].valueReference for n in names]))
+
+    def run_to(self, t_end, names=OUTPUTS):
+        """Steps of 1 ms to t_end; returns the outputs after each step, shape (n, len(names))."""
+        rows = []
+        n = int(round((t_end - self.time) / STEP))
+        for _ in range(n):
+            status = self.step()
+            assert status in (fmi2OK, fmi2Warning), f"doStep at t = {self.time} returned {status}"
+            rows.append(self.get(names))
+        return np.array(rows)
+
+    def run_until_stopped(self, t_end, names=OUTPUTS, h=STEP):
+        """Steps of h to t_end, or until a step is refused. Returns (time, outputs) at t = 0 and after
+        every good step, and the status of the last step."""
+        times, rows = [self.time], [self.get(names)]
+        status = fmi2OK
+        for _ in range(int(round((t_end - self.time) / h))):
+            status = self.step(h)
+            if status not in (fmi2OK, fmi2Warning):
+                break
+            times.append(self.time)
+            rows.append(self.get(names))
+        return np.array(times), np.array(rows), status
+
+    def close(self):
+        try:
+            self.fmu.terminate()
+        except FMICallException:
+            pass  # after a Discard the instance may refuse; it is freed anyway
+        self.fmu.freeInstance()
