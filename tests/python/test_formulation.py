@@ -7,7 +7,7 @@ rather than on the pose, so the offset decay differs from the reduced one, but o
 import numpy as np
 import pytest
 
-from conftest import FORCES, PAPER_END, POSE, REFERENCE, START_POSE, columns, det_sign_change, forces
+from conftest import FORCES, LENGTHS, PAPER_END, POSE, REFERENCE, START_POSE, columns, det_sign_change, forces
 
 REDUCED, PAPER18 = {"model.formulation": 1}, {"model.formulation": 2}
 ON_PATH = {
@@ -45,9 +45,21 @@ def test_paper_formulation_keeps_the_loops_closed(simulate, case):
     assert r["constraint.residual"].max() <= 1e-10
 
 
-def test_reduced_formulation_has_zero_residual_by_construction(simulate):
-    r = simulate(REDUCED)
-    assert (r["constraint.residual"] == 0.0).all()
+# The reduced formulation reports constraint.residual = 0: its six pose coordinates describe closed
+# configurations only, so it has no loop to leave open (structural; docs/model.md, "Reduced
+# formulation"). What can fail in either formulation is the agreement of the pose with the legs:
+
+
+@pytest.mark.parametrize("formulation", [REDUCED, PAPER18], ids=["reduced", "paper18"])
+def test_pose_is_the_forward_kinematics_of_the_leg_lengths(simulate, geometry, formulation):
+    """The FMU's pose against the pose numpy finds from its six leg lengths alone (Newton on the
+    independent inverse kinematics), along the default path and off it, every 50 ms."""
+    offset = dict(zip(OFFSET_NAMES, OFFSET))
+    r = simulate({**offset, **formulation})
+    for k in range(0, len(r), 50):
+        pose, lengths = columns(r, POSE)[k], columns(r, LENGTHS)[k]
+        found = geometry.forward(lengths, guess=columns(r, REFERENCE)[k])
+        np.testing.assert_allclose(found, pose, rtol=0, atol=1e-9)
 
 
 def test_paper_formulation_is_a_distinct_integration(simulate):

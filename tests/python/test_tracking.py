@@ -1,9 +1,14 @@
 """The default path (the paper's start to the verified half-way pose in 1 s) and a translating path are
-tracked in actuated mode to the integrator's accuracy: computed torque cancels the dynamics exactly."""
+tracked in actuated mode to the integrator's accuracy: computed torque cancels the dynamics exactly.
+
+In actuated mode the FMU puts generalized force on the six prismatic joints only, so its effort.passive
+is the norm of twelve zeros: structural, and not tested here (docs/model.md, "Control modes"). What can
+be wrong is the effort of the other modes; it is checked at rest against a numpy computation."""
 
 import numpy as np
+import pytest
 
-from conftest import LENGTHS, POSE, REFERENCE, START_POSE, columns
+from conftest import FORCES, LENGTHS, POSE, REFERENCE, START_POSE, columns, forces
 
 TRANSLATING_END = {
     "trajectory.end.x": START_POSE[0] + 0.1,
@@ -36,9 +41,39 @@ def test_translating_path_tracks_position(simulate):
     assert np.abs(r["error.orientation"]).max() <= 1e-9
 
 
-def test_actuated_mode_puts_no_effort_on_passive_joints(simulate):
-    r = simulate()
-    assert np.abs(r["effort.passive"]).max() == 0.0
+RESTING = dict(zip([f"trajectory.end.{k}" for k in ("x", "y", "z", "c1", "c2", "c3")], START_POSE))
+# Leg masses must be > 0; 1e-9 kg legs change the forces by about 1e-7 N.
+MASSLESS_LEGS = {"leg.lower.mass": 1e-9, "leg.upper.mass": 1e-9}
+PLATFORM_WEIGHT = 24.5846 * 9.81
+
+
+def test_min_norm_forces_at_rest_are_the_pseudo_inverse_of_the_joint_map(simulate, geometry, modes):
+    """At rest with massless legs the platform needs the wrench w = (0, 0, m_p g, 0, 0, 0) about p; the
+    minimum-norm F over all 18 coordinates with Q_tᵀ F = w is pinv(Q_tᵀ) w, with Q_t = ∂q/∂(p, θ)
+    taken here by central differences of the numpy joint coordinates."""
+    r = simulate({**RESTING, **MASSLESS_LEGS, "control.mode": modes["min_norm"]}, stop_time=0.01)
+    q_t = geometry.twist_joint_map(START_POSE)
+    f = np.linalg.pinv(q_t.T) @ np.array([0.0, 0.0, PLATFORM_WEIGHT, 0.0, 0.0, 0.0])
+    np.testing.assert_allclose(forces(r)[0], f[:6], rtol=0, atol=1e-6)
+    assert r["effort.passive"][0] == pytest.approx(np.linalg.norm(f[6:]), abs=1e-6)
+    assert r["effort.passive"][0] > 1.0  # the minimum-norm F does load the passive joints
+
+
+def test_eq17_forces_at_rest_are_the_gravity_term(simulate, geometry, modes):
+    """Eq 17 at rest (q̇ = 0, q̈ = 0) leaves F = G. With massless legs V = m_p g p_z, p the centroid of the
+    top joints (eq 3), so G_j = m_p g ∂p_z/∂q_j whatever the pose's extension off the constraints."""
+    if modes["eq17"] is None:
+        pytest.skip("this FMU has no eq 17 as printed (control.mode max = 2)")
+    r = simulate({**RESTING, **MASSLESS_LEGS, "control.mode": modes["eq17"]}, stop_time=0.01)
+    legs = geometry.legs(START_POSE)
+    l = np.linalg.norm(legs, axis=1)
+    phi, psi = np.arctan2(legs[:, 0], legs[:, 2]), np.arcsin(-legs[:, 1] / l)
+    # top z = l cos φ cos ψ: ∂/∂l, ∂/∂φ, ∂/∂ψ, each over 6 for the centroid
+    g = PLATFORM_WEIGHT / 6.0 * np.concatenate(
+        [np.cos(phi) * np.cos(psi), -l * np.sin(phi) * np.cos(psi), -l * np.cos(phi) * np.sin(psi)]
+    )
+    np.testing.assert_allclose(columns(r, FORCES)[0], g[:6], rtol=0, atol=1e-6)
+    assert r["effort.passive"][0] == pytest.approx(np.linalg.norm(g[6:]), abs=1e-6)
 
 
 def test_leg_lengths_match_independent_inverse_kinematics(simulate, geometry):
