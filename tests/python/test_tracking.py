@@ -8,7 +8,7 @@ be wrong is the effort of the other modes; it is checked at rest against a numpy
 import numpy as np
 import pytest
 
-from conftest import FORCES, LENGTHS, POSE, REFERENCE, START_POSE, columns, forces
+from conftest import FORCES, LENGTHS, POSE, REFERENCE, START_POSE, columns
 
 TRANSLATING_END = {
     "trajectory.end.x": START_POSE[0] + 0.1,
@@ -45,35 +45,49 @@ RESTING = dict(zip([f"trajectory.end.{k}" for k in ("x", "y", "z", "c1", "c2", "
 # Leg masses must be > 0; 1e-9 kg legs change the forces by about 1e-7 N.
 MASSLESS_LEGS = {"leg.lower.mass": 1e-9, "leg.upper.mass": 1e-9}
 PLATFORM_WEIGHT = 24.5846 * 9.81
+FORMULATIONS = pytest.mark.parametrize("formulation", [1, 2], ids=["reduced", "paper18"])
 
 
-def test_min_norm_forces_at_rest_are_the_pseudo_inverse_of_the_joint_map(simulate, geometry, modes):
+def forces_at_rest(new_slave, mode, formulation):
+    """(leg forces, effort.passive) at t = 0 of a platform held at the start pose."""
+    sp = new_slave()
+    values = {**RESTING, **MASSLESS_LEGS, "control.mode": mode, "model.formulation": formulation}
+    if sp.initialize(values) > 1:
+        refusal = sp.log_text(min_status=3)
+        assert "control.mode" in refusal, refusal  # a refused combination must say why
+        pytest.skip(refusal)
+    out = sp.get(FORCES + ["effort.passive"])
+    return out[:6], out[6]
+
+
+@FORMULATIONS
+def test_min_norm_forces_at_rest_are_the_pseudo_inverse_of_the_joint_map(new_slave, geometry, modes, formulation):
     """At rest with massless legs the platform needs the wrench w = (0, 0, m_p g, 0, 0, 0) about p; the
     minimum-norm F over all 18 coordinates with Q_tᵀ F = w is pinv(Q_tᵀ) w, with Q_t = ∂q/∂(p, θ)
     taken here by central differences of the numpy joint coordinates."""
-    r = simulate({**RESTING, **MASSLESS_LEGS, "control.mode": modes["min_norm"]}, stop_time=0.01)
-    q_t = geometry.twist_joint_map(START_POSE)
-    f = np.linalg.pinv(q_t.T) @ np.array([0.0, 0.0, PLATFORM_WEIGHT, 0.0, 0.0, 0.0])
-    np.testing.assert_allclose(forces(r)[0], f[:6], rtol=0, atol=1e-6)
-    assert r["effort.passive"][0] == pytest.approx(np.linalg.norm(f[6:]), abs=1e-6)
-    assert r["effort.passive"][0] > 1.0  # the minimum-norm F does load the passive joints
+    legs, passive = forces_at_rest(new_slave, modes["min_norm"], formulation)
+    f = np.linalg.pinv(geometry.twist_joint_map(START_POSE).T) @ np.array([0.0, 0.0, PLATFORM_WEIGHT, 0.0, 0.0, 0.0])
+    np.testing.assert_allclose(legs, f[:6], rtol=0, atol=1e-6)
+    assert passive == pytest.approx(np.linalg.norm(f[6:]), abs=1e-6)
+    assert passive > 1.0  # the minimum-norm F does load the passive joints
 
 
-def test_eq17_forces_at_rest_are_the_gravity_term(simulate, geometry, modes):
+@FORMULATIONS
+def test_eq17_forces_at_rest_are_the_gravity_term(new_slave, geometry, modes, formulation):
     """Eq 17 at rest (q̇ = 0, q̈ = 0) leaves F = G. With massless legs V = m_p g p_z, p the centroid of the
     top joints (eq 3), so G_j = m_p g ∂p_z/∂q_j whatever the pose's extension off the constraints."""
     if modes["eq17"] is None:
         pytest.skip("this FMU has no eq 17 as printed (control.mode max = 2)")
-    r = simulate({**RESTING, **MASSLESS_LEGS, "control.mode": modes["eq17"]}, stop_time=0.01)
-    legs = geometry.legs(START_POSE)
-    l = np.linalg.norm(legs, axis=1)
-    phi, psi = np.arctan2(legs[:, 0], legs[:, 2]), np.arcsin(-legs[:, 1] / l)
+    legs, passive = forces_at_rest(new_slave, modes["eq17"], formulation)
+    v = geometry.legs(START_POSE)
+    l = np.linalg.norm(v, axis=1)
+    phi, psi = np.arctan2(v[:, 0], v[:, 2]), np.arcsin(-v[:, 1] / l)
     # top z = l cos φ cos ψ: ∂/∂l, ∂/∂φ, ∂/∂ψ, each over 6 for the centroid
     g = PLATFORM_WEIGHT / 6.0 * np.concatenate(
         [np.cos(phi) * np.cos(psi), -l * np.sin(phi) * np.cos(psi), -l * np.cos(phi) * np.sin(psi)]
     )
-    np.testing.assert_allclose(columns(r, FORCES)[0], g[:6], rtol=0, atol=1e-6)
-    assert r["effort.passive"][0] == pytest.approx(np.linalg.norm(g[6:]), abs=1e-6)
+    np.testing.assert_allclose(legs, g[:6], rtol=0, atol=1e-6)
+    assert passive == pytest.approx(np.linalg.norm(g[6:]), abs=1e-6)
 
 
 def test_leg_lengths_match_independent_inverse_kinematics(simulate, geometry):
