@@ -213,6 +213,7 @@ def det_sign_change(geometry, start, end, duration=1.0, samples=1000):
 # ----------------------------------------------------------------------------- mass data
 # docs/model.md, "Mass data": each stand-in derived from its dimensions and density.
 STEEL_DENSITY = 7858.0  # kg/m³
+ALUMINIUM_DENSITY = 2810.0  # kg/m³ (a 7075-type alloy)
 
 
 def tube(r_o, r_i, length, density):
@@ -223,11 +224,12 @@ def tube(r_o, r_i, length, density):
     return m, (transverse, transverse, axial)
 
 
-def hexagon_plate(mass, circumradius, thickness):
-    """A regular hexagonal plate of given mass about its centre: (I_x, I_y, I_z), z normal."""
-    i_z = 5.0 / 12.0 * mass * circumradius**2
-    i_x = i_z / 2.0 + mass * thickness**2 / 12.0
-    return (i_x, i_x, i_z)
+def hexagon_plate(circumradius, thickness, density):
+    """A regular hexagonal plate about its centre: mass, (I_x, I_y, I_z), z normal to the plate."""
+    m = density * 1.5 * math.sqrt(3.0) * circumradius**2 * thickness
+    i_z = 5.0 / 12.0 * m * circumradius**2
+    i_x = i_z / 2.0 + m * thickness**2 / 12.0
+    return m, (i_x, i_x, i_z)
 
 
 def mass_data():
@@ -235,8 +237,7 @@ def mass_data():
     U-joint), a 1.5 m steel rod (slides with the platform joint), a 10 mm aluminium hexagon plate."""
     lower_m, lower_i = tube(0.02, 0.0175, 1.0, STEEL_DENSITY)
     upper_m, upper_i = tube(0.0175, 0.0, 1.5, STEEL_DENSITY)
-    platform_m = 24.5846  # the plate's mass at the density of aluminium; docs/model.md, "Mass data"
-    platform_i = hexagon_plate(platform_m, Geometry.r_t, 0.010)
+    platform_m, platform_i = hexagon_plate(Geometry.r_t, 0.010, ALUMINIUM_DENSITY)
     out = {"platform.mass": platform_m, "leg.lower.mass": lower_m, "leg.lower.com": 0.5,
            "leg.upper.mass": upper_m, "leg.upper.com": 0.75}
     for body, inertia in (("platform", platform_i), ("leg.lower", lower_i), ("leg.upper", upper_i)):
