@@ -456,6 +456,9 @@ def comparison(summary, checks, same_law):
       "integrator's tolerance; without sampling the speed makes no difference")
     w(f"   - start forces (max |leg force| at t = 0): fast {fe['start_force_max_N']:.1f} N, slow "
       f"{se['start_force_max_N']:.1f} N: {'agrees' if fe['start_force_max_N'] > se['start_force_max_N'] else 'differs'}")
+    fa, sa = S["fast_actuated"], S["slow_actuated"]
+    w(f"   - start forces, actuated mode: fast {fa['start_force_max_N']:.1f} N, slow {sa['start_force_max_N']:.1f} N: "
+      f"{'agrees' if fa['start_force_max_N'] > sa['start_force_max_N'] else 'differs (slow is higher)'}")
     w(f"   - peak leg force during the motion (t < t_f): fast {fe['peak_force_during_motion_max_N']:.1f} N, slow "
       f"{se['peak_force_during_motion_max_N']:.1f} N: "
       f"{'agrees' if fe['peak_force_during_motion_max_N'] > se['peak_force_during_motion_max_N'] else 'differs (slow is higher)'}")

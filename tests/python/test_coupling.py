@@ -43,7 +43,7 @@ from conftest import (
 
 MEASURED = POSE + POSE_RATE  # the plant's outputs the controller reads
 PLANT_OUT = MEASURED + LENGTHS + ["constraint.residual"]
-NOMINAL_MASS = 24.5846  # platform.mass of REFERENCE.md (both FMUs' default)
+NOMINAL_MASS = 24.5846  # platform.mass, docs/model.md, "Mass data" (both FMUs' default)
 HALF_WAY_END = (0.3520, 0.7040, 1.7040, 0.3028, 0.4704, 0.7380)  # the controller's default end pose
 # A path that also translates, so that the reference position moves and error.position is a real tracking
 # error (on the default half-way path only the orientation is planned to change).
