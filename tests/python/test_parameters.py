@@ -1,7 +1,7 @@
 """Parameters reach the model: a heavier platform raises the static leg forces exactly as statics
-predicts (checked against a Jacobian computed in numpy from the geometry of docs/model.md, "Geometry"); two instances with
-different parameters live side by side in one process; invalid parameters are refused at
-fmi2ExitInitializationMode with a message naming the parameter."""
+predicts (checked against a Jacobian computed in numpy from the geometry of docs/model.md, "Geometry");
+two instances with different parameters live side by side in one process; invalid parameters are
+refused at fmi2ExitInitializationMode with a message naming the parameter."""
 
 import numpy as np
 import pytest
