@@ -1,7 +1,8 @@
 """The paper's path (start → c = (0.4, 0.6, 0.9)) in its fast (1 s) and slow (2 s) forms.
 
-In the paper's mode (min-norm F over all 18 coordinates) the run completes with bounded leg forces and a
-non-zero effort on the passive U-joints. In the actuated mode the path crosses a platform singularity
+In the paper's mode (control.mode = 2: eq 17 as printed, or in an FMU built before it the minimum-norm F;
+docs/model.md, "Control modes") the run completes with bounded leg forces and a non-zero effort on the
+passive U-joints. In the actuated mode the path crosses a platform singularity
 (det J changes sign at t ≈ 0.766 s in the fast case): the FMU warns at initialization, the leg forces and
 cond J grow steeply, and the step that crosses it ends in fmi2Discard with fmi2Terminated = true.
 A force limit lets the actuated run complete with saturated forces.
@@ -28,7 +29,7 @@ def test_paper_mode_completes_with_bounded_forces_and_passive_effort(simulate, d
     assert np.isfinite(forces(r)).all()
     assert peak < PAPER_MODE_FORCE_BOUND, peak
     assert (r["effort.passive"] > 0).all()
-    # Tracking is as exact as in actuated mode: the min-norm F gives the same platform wrench.
+    # Tracking is as exact as in actuated mode: the paper's F gives the same platform wrench.
     assert r["error.orientation"].max() <= 1e-9
     # The path still passes close to the singularity: cond J peaks far above its start value.
     assert r["jacobian.condition"].max() > 1000 * r["jacobian.condition"][0]
