@@ -454,7 +454,7 @@ def comparison(summary, checks, same_law):
       f"{ss['max_error_p1_x_m']:.2e} m (p1_x): {'agrees' if fs['max_error_p1_x_m'] > ss['max_error_p1_x_m'] else 'differs'}")
     w(f"   - continuous control: fast {fe['max_error_p1_x_m']:.1e} m, slow {se['max_error_p1_x_m']:.1e} m: both at the "
       "integrator's tolerance; without sampling the speed makes no difference")
-    w(f"   - start forces (max |leg force| at t = 0): fast {fe['start_force_max_N']:.1f} N, slow "
+    w(f"   - start forces, paper's law (max |leg force| at t = 0): fast {fe['start_force_max_N']:.1f} N, slow "
       f"{se['start_force_max_N']:.1f} N: {'agrees' if fe['start_force_max_N'] > se['start_force_max_N'] else 'differs'}")
     fa, sa = S["fast_actuated"], S["slow_actuated"]
     w(f"   - start forces, actuated mode: fast {fa['start_force_max_N']:.1f} N, slow {sa['start_force_max_N']:.1f} N: "
@@ -499,7 +499,9 @@ def comparison(summary, checks, same_law):
           f"{fe['peak_force_during_motion_max_N']:.1f} N against {S['fast_min_norm']['peak_force_during_motion_max_N']:.1f} N, "
           f"passive effort {fe['max_effort_passive']:.1f} against {S['fast_min_norm']['max_effort_passive']:.1f}")
     lengths = np.concatenate([checks["paper"]["lengths"].ravel(), checks["halfway"]["lengths"].ravel()])
-    w(f"Leg lengths along the paths: {lengths.min():.4f} to {lengths.max():.4f} m, inside the stroke limits "
+    inside = STROKE_MIN_M <= lengths.min() and lengths.max() <= STROKE_MAX_M
+    w(f"Leg lengths along the paths: {lengths.min():.4f} to {lengths.max():.4f} m, "
+      f"{'inside' if inside else 'OUTSIDE'} the stroke limits "
       f"{STROKE_MIN_M} to {STROKE_MAX_M} m (docs/model.md, \"Stroke limits\")")
     return "\n".join(out)
 
