@@ -49,6 +49,7 @@ fmpy's FMU2Slave (outputs not read in the timed runs). Ratios are peer ÷ this p
 import argparse
 import ctypes
 import math
+import os
 import platform
 import statistics
 import subprocess
@@ -324,6 +325,21 @@ class Fmu:
         return np.array(rows)
 
 
+def cargo_step():
+    """The median wall time of one fmi2DoStep at 1 ms through the Rust binding (no FFI), in seconds, from
+    `cargo bench -p srspm-fmus --bench do_step`; None if it cannot run."""
+    try:
+        out = subprocess.run(["cargo", "bench", "--quiet", "-p", "srspm-fmus", "--bench", "do_step"], cwd=ROOT,
+                             check=True, capture_output=True, text=True).stdout
+    except (OSError, subprocess.CalledProcessError) as e:
+        print(f"cargo bench -p srspm-fmus did not run ({e}); its row is left out", file=sys.stderr)
+        return None
+    for line in out.splitlines():
+        if "one fmi2DoStep at h = 1 ms:" in line:
+            return float(line.split(":")[1].split()[0]) * 1e-6
+    return None
+
+
 def top_error(geometry, pose, reference):
     return max(np.linalg.norm(geometry.tops(p) - geometry.tops(r), axis=1).max() for p, r in zip(pose, reference))
 
@@ -397,9 +413,12 @@ def main():
     ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "StewartPlatform.fmu"))
     ap.add_argument("--repeats", type=int, default=5, help="timed repeats per row (3 at 0.01 ms)")
     ap.add_argument("--scan", action="store_true", help="print the loop-closure settings tried, and stop")
+    ap.add_argument("--no-cargo", action="store_true", help="skip the binding's figure (cargo bench -p srspm-fmus)")
     args = ap.parse_args()
+    args.fmu = str(Path(args.fmu).resolve())
     par, stale = parameters(args.fmu)
     lib = build_library()
+    os.chdir(ROOT / "target" / "peer")  # where MuJoCo writes MUJOCO_LOG.TXT if a scanned setting diverges
     if args.scan:
         scan(lib, par)
         return
@@ -407,11 +426,31 @@ def main():
     steps = int(round(par["trajectory.duration"] / FMU_STEP))
     agree, rest_max, path_max, path = force_checks(lib, par, fmu, steps)
     fmu_error = top_error(Geometry(), path[:, :6], path[:, 6:12])
-    fmu_wall = statistics.median(fmu.timed(steps) for _ in range(args.repeats))
-    per_s = fmu_wall / par["trajectory.duration"]
+    tf = par["trajectory.duration"]
+    binding = None if args.no_cargo else cargo_step()
+    # The FMU is timed before and after the peer's rows, so that both see the same shared machine.
+    fmu_walls = [fmu.timed(steps) for _ in range(args.repeats)]
+    rows = []
+    for h in STEPS:
+        for integrator in INTEGRATORS:
+            peer = Peer(lib, par, h, integrator)
+            n = int(round(tf / h))
+            reps = args.repeats if h >= 1e-4 else min(args.repeats, 3)
+            runs = [peer.run() for _ in range(reps)]
+            wall = statistics.median(r[0] for r in runs)
+            phys = statistics.median(peer.physics_only() for _ in range(reps))
+            rows.append(("MuJoCo, C controller", integrator, h, wall / n, wall / tf, f"{phys / n * 1e6:.2f}",
+                         runs[0][1], f"{runs[0][2]:.1e}"))
+    fmu_walls += [fmu.timed(steps) for _ in range(args.repeats)]
+    fmu_wall = statistics.median(fmu_walls)
+    ours = [("this project: StewartPlatform.fmu through fmpy", "Dormand-Prince 5(4)", FMU_STEP, fmu_wall / steps,
+             fmu_wall / tf, "-", fmu_error, "0 (reduced coordinates)")]
+    if binding:
+        ours.append(("this project: the binding, no FFI (`cargo bench -p srspm-fmus`)", "Dormand-Prince 5(4)",
+                     FMU_STEP, binding, binding / FMU_STEP, "-", fmu_error, "0"))
 
     print(f"MuJoCo {mujoco.__version__} against StewartPlatform.fmu, the half-way path (1 s), "
-          f"{date.today()}, {platform.machine()}, medians of {args.repeats} (3 at 0.01 ms)")
+          f"{date.today()}, {platform.machine()}, medians of {args.repeats} (3 at 0.01 ms; the FMU 2 × {args.repeats})")
     print(f"leg forces against the FMU's leg[i].force (max |Δf| / max |f|; |f| up to {rest_max:.1f} N at rest, "
           f"{path_max:.1f} N along the path, {len(path)} samples):")
     print(f"  the peer's controller (rigid law): at rest {agree[RIGID][0]:.1e}, along the path {agree[RIGID][1]:.1e}")
@@ -422,24 +461,14 @@ def main():
     print(f"loop closure: solref = (2 h, 0.5) (RK4: (2 h, 0.25)), solimp = {SOLIMP}, "
           "Newton, 100 iterations, tolerance 1e-15\n")
     print("| engine | integrator | step | µs per step | ms per simulated s | physics alone, µs per step "
-          "| max top-joint error (m) | max loop-closure violation (m) | cost ratio | error ratio |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    print(f"| this project (FMU, fmpy) | Dormand-Prince 5(4) | 1 ms | {fmu_wall / steps * 1e6:.2f} "
-          f"| {per_s * 1e3:.2f} | - | {fmu_error:.1e} | 0 (reduced coordinates) | 1 | 1 |")
-    for h in STEPS:
-        for integrator in INTEGRATORS:
-            peer = Peer(lib, par, h, integrator)
-            n = int(round(par["trajectory.duration"] / h))
-            reps = args.repeats if h >= 1e-4 else min(args.repeats, 3)
-            runs = [peer.run() for _ in range(reps)]
-            wall = statistics.median(r[0] for r in runs)
-            _, err, viol = runs[0]
-            phys = statistics.median(peer.physics_only() for _ in range(reps))
-            step = f"{h * 1e3:g} ms"
-            print(f"| MuJoCo (C controller) | {integrator} | {step} | {wall / n * 1e6:.2f} "
-                  f"| {wall / par['trajectory.duration'] * 1e3:.1f} | {phys / n * 1e6:.2f} | {err:.1e} | {viol:.1e} "
-                  f"| {wall / par['trajectory.duration'] / per_s:.1f} | {err / fmu_error:.1e} |", flush=True)
-
+          "| max top-joint error (m) | max loop-closure violation (m) | cost ÷ FMU (fmpy) | cost ÷ binding "
+          "| error ÷ FMU's |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    ratio = lambda x: f"{x:.2g}" if x < 10 else f"{x:.0f}"  # noqa: E731
+    for name, integrator, h, per_step, per_s, phys, err, viol in ours + rows:
+        by_binding = ratio(per_s / ours[1][4]) if binding else "-"
+        print(f"| {name} | {integrator} | {h * 1e3:g} ms | {per_step * 1e6:.2f} | {per_s * 1e3:.1f} | {phys} "
+              f"| {err:.1e} | {viol} | {ratio(per_s / ours[0][4])} | {by_binding} | {ratio(err / fmu_error)} |")
 
 if __name__ == "__main__":
     main()
