@@ -17,33 +17,52 @@ off. The state is set from the pose by the inverse kinematics of docs/model.md, 
 constraints" (the loops start closed).
 
 The loop closure. MuJoCo's equality constraints are soft: the constrained acceleration solves a
-regularized problem, with a reference acceleration −b v − k r pulling the violation r back. The bench
-uses the stiffest settings that stay stable (found by scanning them against the violation; the scan is
-`--scan`): solimp = (0.9999, 0.9999, 0.001, 0.5, 2), the largest impedance MuJoCo allows (mjMAXIMP),
-and solref = (2 h, 1), the smallest time constant MuJoCo accepts without disabling its safety clamp
-(`refsafe`), critically damped; the Newton solver with 100 iterations and tolerance 1e-15, so that each
-step's solve is converged to rounding. The violation is printed beside each row.
+regularized problem (impedance d < 1), with a reference acceleration −b v − k r pulling the violation r
+back. The bench uses the stiffest settings that stay stable, found by scanning them against the
+violation along the path (`--scan` prints the scan): solimp = (0.9999, 0.9999, 0.001, 0.5, 2), the
+largest impedance MuJoCo allows (mjMAXIMP); solref = (2 h, 0.5) for Euler and implicitfast and (2 h, 0.25)
+for RK4: the smallest time constant MuJoCo accepts without disabling its safety clamp (`refsafe`), at the
+lowest damping ratio that does not diverge (0.25 diverges with Euler, 0.1 with RK4; direct stiffness and
+damping (−1/h², −1/h) is the same as (2 h, 0.5), and the stiffer or more damped direct settings
+tried diverge with Euler). They are set on each `connect`,
+which is what the global `o_solref`/`o_solimp` override would set. The Newton solver with 100
+iterations, 50 line-search iterations and tolerance 1e-15 converges each step's solve to rounding.
+The violation |top-joint site − platform site| is printed beside each row.
 
 The controller (benches/peer/peer.c, built here into a shared library and called through ctypes on
-the mjModel/mjData that Python's mujoco holds, so that the cost measured is MuJoCo's, not Python's): the
-project's law (docs/model.md, "Control modes", actuated): F' = ẍ_d + K_v ė + K_p e in the pose
-coordinates (p, c) from the cubic path, turned into the platform's twist acceleration (ω̇ = H c̈ + Ḣ ċ),
-and the six leg forces that give the platform exactly that acceleration in MuJoCo's own constrained
-dynamics. With equality constraints only, MuJoCo's forward dynamics is a linear solve, so the
-platform's acceleration is affine in the actuator forces: one mj_forward at zero force and six
-mj_forwardSkip (acceleration stage only) at unit forces give the 6×6 map, and a solve gives the forces.
-The forces are held over each step (MuJoCo's ctrl), as a digital controller would hold them; the FMU
-evaluates its controller inside its integrator, continuously.
+the mjModel/mjData that Python's mujoco holds, one call per run, so that the cost measured is MuJoCo's
+and C's, not Python's). The law is the project's (docs/model.md, "Control modes", actuated):
+F' = ẍ_d + K_v ė + K_p e in the pose coordinates (p, c) from the cubic path, turned into the platform's
+twist acceleration (ω̇ = H c̈ + Ḣ ċ), and the six leg forces that give the platform that acceleration:
 
-The checks. The controller's forces against the FMU's `leg[i].force`: at rest (the start pose held,
+* the rigid law, which the loop runs: the legs' joint accelerations from the loop closures,
+  Jc q̈ = −J̇c q̇ (Jc and J̇c from mj_jacSite and mj_jacDot at the two sites of each connect), then
+  MuJoCo's inverse dynamics M q̈ + c (mj_rne) = B f + Jcᵀ λ, solved for the six leg forces f and the 18
+  constraint forces λ. It needs only the position and velocity stages, so it runs between mj_step1 and
+  mj_step2, as MuJoCo intends for control (RK4 cannot be split: mj_step1, the law, mj_step);
+* the soft law, for comparison only: the forces that give the platform that acceleration in MuJoCo's
+  own soft constrained dynamics. With equality constraints only the constrained dynamics is a linear
+  solve, so the platform's acceleration is affine in the actuator forces: one mj_forward at zero force
+  and six mj_forwardSkip (acceleration stage only) at unit forces give the 6×6 map exactly, and a solve
+  gives the forces. They differ from the rigid ones by about 1 − d = 1e-4, the constraints' softness.
+
+The forces are held over each step (MuJoCo's ctrl), as a digital controller would hold them; the FMU
+evaluates its controller inside its integrator, continuously. So MuJoCo's tracking error is that of a
+controller sampled at its step, on top of its integrator's.
+
+The checks. Each law's forces against the FMU's `leg[i].force`: at rest (the start pose held,
 trajectory.end = start: statics), and along the default half-way path (actuated mode) at every 1 ms
-output, with MuJoCo set to the FMU's pose and the path's rate there. Agreement is max |Δf| / max |f|.
+output, with MuJoCo set to the FMU's pose and the path's rate there (the FMU does not output its rate).
+Agreement is max |Δf| / max |f|.
 
 The figures. Cost: median wall time over the repeats of the whole 1 s path (control and step), per
 simulated second and per step. Error: max over legs and time of |(p + R a_i) − (p_d + R_d a_i)|, the
 actual against the planned top joints, from MuJoCo's state after each step and from the FMU's pose.*
 and reference.* outputs after each fmi2DoStep. The FMU's cost is 1000 fmi2DoStep calls of 1 ms through
-fmpy's FMU2Slave (outputs not read in the timed runs). Ratios are peer ÷ this project.
+fmpy's FMU2Slave (outputs not read in the timed runs), timed before and after the peer's rows; beside
+it the binding's median of `cargo bench -p srspm-fmus` (the same step without FFI; `--no-cargo` skips
+it). "Physics alone" is plain mj_step at fixed forces, MuJoCo without the controller. Ratios are the
+peer's cost per simulated second ÷ this project's, and its error ÷ the FMU's.
 """
 
 import argparse
@@ -370,12 +389,13 @@ def force_checks(lib, par, fmu, steps):
     moving = Peer(lib, par, FMU_STEP, "Euler")
     out = {}
     for law in (RIGID, SOFT):
-        worst = 0.0
+        rel = []
         for k, row in enumerate(path):
             t = k * FMU_STEP
             moving.set_state(row[:6], path_rate(par, t), t)
-            worst = max(worst, relative(moving.forces(law)[0], row[12:]))
-        out[law] = (relative(resting.forces(law)[0], rest_fmu), worst)
+            rel.append(relative(moving.forces(law)[0], row[12:]))
+        # The last sample is t_f, where the path's acceleration drops to zero and the forces jump.
+        out[law] = (relative(resting.forces(law)[0], rest_fmu), max(rel[:-1]), rel[-1])
     return out, np.abs(rest_fmu).max(), np.abs(path[:, 12:]).max(), path
 
 
@@ -453,9 +473,10 @@ def main():
           f"{date.today()}, {platform.machine()}, medians of {args.repeats} (3 at 0.01 ms; the FMU 2 × {args.repeats})")
     print(f"leg forces against the FMU's leg[i].force (max |Δf| / max |f|; |f| up to {rest_max:.1f} N at rest, "
           f"{path_max:.1f} N along the path, {len(path)} samples):")
-    print(f"  the peer's controller (rigid law): at rest {agree[RIGID][0]:.1e}, along the path {agree[RIGID][1]:.1e}")
-    print(f"  the forces MuJoCo's soft loops need for the same platform acceleration: at rest "
-          f"{agree[SOFT][0]:.1e}, along the path {agree[SOFT][1]:.1e}")
+    for law, what in ((RIGID, "the peer's controller (rigid law)"),
+                      (SOFT, "the forces MuJoCo's soft loops need for the same platform acceleration")):
+        print(f"  {what}: at rest {agree[law][0]:.1e}, along the path {agree[law][1]:.1e} "
+              f"(at t_f, where the forces jump: {agree[law][2]:.1e})")
     if stale:
         print("mass data: the FMU's start values, which differ from docs/model.md, \"Mass data\", in: " + "; ".join(stale))
     print(f"loop closure: solref = (2 h, 0.5) (RK4: (2 h, 0.25)), solimp = {SOLIMP}, "
@@ -464,7 +485,7 @@ def main():
           "| max top-joint error (m) | max loop-closure violation (m) | cost ÷ FMU (fmpy) | cost ÷ binding "
           "| error ÷ FMU's |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
-    ratio = lambda x: f"{x:.2g}" if x < 10 else f"{x:.0f}"  # noqa: E731
+    ratio = lambda x: f"{x:.2g}" if x < 10 else f"{x:.0f}" if x < 1e4 else f"{x:.1e}"  # noqa: E731
     for name, integrator, h, per_step, per_s, phys, err, viol in ours + rows:
         by_binding = ratio(per_s / ours[1][4]) if binding else "-"
         print(f"| {name} | {integrator} | {h * 1e3:g} ms | {per_step * 1e6:.2f} | {per_s * 1e3:.1f} | {phys} "
