@@ -20,7 +20,7 @@ The loop closure. MuJoCo's equality constraints are soft: the constrained accele
 regularized problem (impedance d < 1), with a reference acceleration −b v − k r pulling the violation r
 back. The bench uses the stiffest settings that stay stable, found by scanning them against the
 violation along the path (`--scan` prints the scan): solimp = (0.9999, 0.9999, 0.001, 0.5, 2), the
-largest impedance MuJoCo allows (mjMAXIMP); solref = (2 h, 0.5) for Euler and implicitfast and (2 h, 0.25)
+largest impedance MuJoCo allows (mjMAXIMP; with dmin = dmax, width, midpoint and power do not act); solref = (2 h, 0.5) for Euler and implicitfast and (2 h, 0.25)
 for RK4: the smallest time constant MuJoCo accepts without disabling its safety clamp (`refsafe`), at the
 lowest damping ratio that does not diverge (0.25 diverges with Euler, 0.1 with RK4; direct stiffness and
 damping (−1/h², −1/h) is the same as (2 h, 0.5), and the stiffer or more damped direct settings
@@ -77,10 +77,14 @@ import time
 from datetime import date
 from pathlib import Path
 
-import mujoco
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+
+try:
+    import mujoco
+except ImportError:  # pragma: no cover - the peer's package is not in scripts/requirements.txt
+    sys.exit("mujoco is not installed: .venv/bin/pip install -r scripts/requirements-peer.txt (or scripts/bench --peer)")
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from srspm_reference import (  # noqa: E402
@@ -107,6 +111,7 @@ SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)  # mjMAXIMP: the largest impedance Mu
 SOLREF = {"Euler": lambda h: (2 * h, 0.5), "implicitfast": lambda h: (2 * h, 0.5), "RK4": lambda h: (2 * h, 0.25)}
 FMU_STEP = 1e-3
 RIGID, SOFT = 0, 1  # the controller's laws in benches/peer/peer.c
+FORCE_TOLERANCE = 1e-6  # the peer's controller must give the FMU's leg forces to this, relative
 LEG_NAMES = ("lower.mass", "lower.com", "lower.Ixx", "lower.Iyy", "lower.Izz",
              "upper.mass", "upper.com", "upper.Ixx", "upper.Iyy", "upper.Izz")
 
@@ -203,7 +208,10 @@ def build_library():
     src = ROOT / "benches" / "peer" / "peer.c"
     cmd = ["gcc", "-O2", "-shared", "-fPIC", "-std=c99", "-Wall", "-Werror", str(src), f"-I{pkg / 'include'}",
            str(lib), f"-Wl,-rpath,{pkg}", "-lm", "-o", str(out)]
-    subprocess.run(cmd, check=True)
+    try:
+        subprocess.run(cmd, check=True)
+    except (OSError, subprocess.CalledProcessError) as e:
+        sys.exit(f"building {src.relative_to(ROOT)} failed ({e}); the peer bench needs gcc")
     c = ctypes.CDLL(str(out))
     dp, ip, vp = ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int), ctypes.c_void_p
     c.peer_control.argtypes = [vp, vp, dp, ip, ctypes.c_int, dp]
@@ -445,6 +453,9 @@ def main():
     fmu = Fmu(args.fmu)
     steps = int(round(par["trajectory.duration"] / FMU_STEP))
     agree, rest_max, path_max, path = force_checks(lib, par, fmu, steps)
+    if max(agree[RIGID]) > FORCE_TOLERANCE:
+        sys.exit(f"the peer's leg forces differ from the FMU's leg[i].force by {max(agree[RIGID]):.1e} relative "
+                 f"(at rest, along the path, at t_f: {agree[RIGID]}), more than {FORCE_TOLERANCE:g}: not the same law")
     fmu_error = top_error(Geometry(), path[:, :6], path[:, 6:12])
     tf = par["trajectory.duration"]
     binding = None if args.no_cargo else cargo_step()
