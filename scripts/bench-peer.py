@@ -21,13 +21,13 @@ regularized problem (impedance d < 1), with a reference acceleration −b v − 
 back. The bench uses the stiffest settings that stay stable, found by scanning them against the
 violation along the path (`--scan` prints the scan): solimp = (0.9999, 0.9999, 0.001, 0.5, 2), the
 largest impedance MuJoCo allows (mjMAXIMP; with dmin = dmax, width, midpoint and power do not act);
-solref = (2 h, 0.5) for Euler and implicitfast and (2 h, 0.25) for RK4: the smallest time constant MuJoCo accepts without disabling its safety clamp (`refsafe`), at the
-lowest damping ratio that does not diverge (0.25 diverges with Euler, 0.1 with RK4; direct stiffness and
-damping (−1/h², −1/h) is the same as (2 h, 0.5), and the stiffer or more damped direct settings
-tried diverge with Euler). They are set on each `connect`,
-which is what the global `o_solref`/`o_solimp` override would set. The Newton solver with 100
-iterations, 50 line-search iterations and tolerance 1e-15 converges each step's solve to rounding.
-The violation |top-joint site − platform site| is printed beside each row.
+solref = (2 h, 0.5) for Euler and implicitfast and (2 h, 0.25) for RK4: the smallest time constant
+MuJoCo accepts without disabling its safety clamp (`refsafe`), at the lowest damping ratio that does
+not diverge (0.25 diverges with Euler, 0.1 with RK4; direct stiffness and damping (−1/h², −1/h) is the
+same as (2 h, 0.5), and the stiffer or more damped direct settings tried diverge with Euler). They are
+set on each `connect`, which is what the global `o_solref`/`o_solimp` override would set. The Newton
+solver with 100 iterations, 50 line-search iterations and tolerance 1e-15 converges each step's solve
+to rounding. The violation |top-joint site − platform site| is printed beside each row.
 
 The controller (benches/peer/peer.c, built here into a shared library and called through ctypes on
 the mjModel/mjData that Python's mujoco holds, one call per run, so that the cost measured is MuJoCo's
