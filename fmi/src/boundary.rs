@@ -6,11 +6,14 @@
 //! What a function answers on a panic is chosen by the [`OnPanic`] trait of its return type.
 
 use std::any::Any;
+use std::ops::{Deref, DerefMut};
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::Path;
 use std::ptr;
+use std::sync::atomic::{AtomicU32, Ordering};
 
-use crate::state::{Instance, State, INSTANCE_MAGIC};
+use crate::state::{Body, Instance, Logger, State, INSTANCE_MAGIC};
 use crate::types::*;
 use crate::variables::Slave;
 
@@ -52,24 +55,73 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> &str {
     }
 }
 
+/// Why a call failed: the message the logger gets with fmi2Error. Bodies return
+/// `Result<fmi2Status, Error>` and use `?` on anything whose error is a `String`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Error(pub String);
+
+impl From<String> for Error {
+    fn from(msg: String) -> Self {
+        Error(msg)
+    }
+}
+
+impl From<&str> for Error {
+    fn from(msg: &str) -> Self {
+        Error(msg.to_owned())
+    }
+}
+
+/// What a body works on: the instance's mutable part, with the logger and the resource path.
+pub struct Ctx<'a, S> {
+    pub logger: &'a Logger,
+    pub resource_dir: Option<&'a Path>,
+    pub body: &'a mut Body<S>,
+}
+
+impl<S> Deref for Ctx<'_, S> {
+    type Target = Body<S>;
+    fn deref(&self) -> &Body<S> {
+        self.body
+    }
+}
+
+impl<S> DerefMut for Ctx<'_, S> {
+    fn deref_mut(&mut self) -> &mut Body<S> {
+        self.body
+    }
+}
+
 /// `c` as an instance of `S`, or `None` for NULL or a pointer that was not made by
 /// fmi2Instantiate of this layer (magic check; a best effort, freed memory can't be told).
 ///
 /// # Safety
 /// `c` is NULL or points to readable memory at least as large as `Instance<S>`.
-pub unsafe fn instance<'a, S: Slave>(c: fmi2Component) -> Option<&'a mut Instance<S>> {
-    let p = c as *mut Instance<S>;
+pub unsafe fn instance<'a, S: Slave>(c: fmi2Component) -> Option<&'a Instance<S>> {
+    let p = c as *const Instance<S>;
     if p.is_null() || !p.is_aligned() {
         return None;
     }
-    // SAFETY: non-null and aligned; the caller vouches for the memory.
-    let inst = unsafe { &mut *p };
+    // SAFETY: non-null and aligned; the caller vouches for the memory. Only a shared
+    // reference is made: the header is never written while the instance lives.
+    let inst = unsafe { &*p };
     (inst.magic == INSTANCE_MAGIC).then_some(inst)
 }
 
+/// Marks an instance busy for as long as it lives (also through an unwind).
+struct Busy<'a>(&'a AtomicU32);
+
+impl Drop for Busy<'_> {
+    fn drop(&mut self) {
+        self.0.fetch_sub(1, Ordering::AcqRel);
+    }
+}
+
 /// The common prologue of every function that takes an instance: NULL component →
-/// fmi2Error without logging; a state outside `mask` → fmi2Error with a message; a panic
-/// inside `body` → fmi2Fatal with a message and the instance in state `fatal`.
+/// fmi2Error without logging; a call while another on the same instance is in progress (a
+/// logger calling back, another thread) → fmi2Error; a state outside `mask` → fmi2Error with
+/// a message; `Err(e)` from `body` → fmi2Error with `e` logged; a panic inside `body` →
+/// fmi2Fatal with a message and the instance in state `fatal`.
 ///
 /// # Safety
 /// As [`instance`].
@@ -77,31 +129,56 @@ pub unsafe fn with_instance<S: Slave>(
     c: fmi2Component,
     func: &str,
     mask: u16,
-    body: impl FnOnce(&mut Instance<S>) -> fmi2Status,
+    body: impl FnOnce(&mut Ctx<'_, S>) -> Result<fmi2Status, Error>,
 ) -> fmi2Status {
     guard(|| {
         // SAFETY: forwarded contract.
         let Some(inst) = (unsafe { instance::<S>(c) }) else {
             return fmi2Error;
         };
-        let state = inst.data.state;
+        let depth = inst.depth.fetch_add(1, Ordering::AcqRel);
+        let _busy = Busy(&inst.depth);
+        if depth > 0 {
+            // Only the first nested call logs: a logger that calls back on every message
+            // must not recurse without end.
+            if depth == 1 {
+                inst.logger.error(&format!(
+                    "{func}: refused: another call on this instance is in progress (a logger calling back into it?)"
+                ));
+            }
+            return fmi2Error;
+        }
+        let cell = inst.body.get();
+        // SAFETY: `depth` was 0, so no other call holds a reference into the body, and none
+        // can make one until `_busy` drops.
+        let state = unsafe { (*cell).data.state };
         if state.bit() & mask == 0 {
             inst.logger
                 .error(&format!("{func}: not allowed in state {}", state.name()));
             return fmi2Error;
         }
-        match catch_unwind(AssertUnwindSafe(|| body(inst))) {
-            Ok(status) => status,
+        let run = || {
+            let mut ctx = Ctx {
+                logger: &inst.logger,
+                resource_dir: inst.resource_dir.as_deref(),
+                // SAFETY: as above: this call is the only one inside the body.
+                body: unsafe { &mut *cell },
+            };
+            body(&mut ctx)
+        };
+        match catch_unwind(AssertUnwindSafe(run)) {
+            Ok(Ok(status)) => status,
+            Ok(Err(Error(msg))) => {
+                inst.logger.error(&msg);
+                fmi2Error
+            }
             Err(payload) => {
-                // The borrow given to `body` ended with the unwind; take a new one.
-                // SAFETY: as above.
-                if let Some(inst) = unsafe { instance::<S>(c) } {
-                    inst.data.state = State::Fatal;
-                    let msg = panic_message(payload.as_ref());
-                    let _ = catch_unwind(AssertUnwindSafe(|| {
-                        inst.logger.log(fmi2Fatal, &format!("{func}: panic: {msg}"))
-                    }));
-                }
+                // SAFETY: the borrow given to `body` ended with the unwind; still the only call.
+                unsafe { (*cell).data.state = State::Fatal };
+                let msg = panic_message(payload.as_ref());
+                let _ = catch_unwind(AssertUnwindSafe(|| {
+                    inst.logger.log(fmi2Fatal, &format!("{func}: panic: {msg}"));
+                }));
                 fmi2Fatal
             }
         }

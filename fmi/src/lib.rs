@@ -7,20 +7,27 @@
 //!
 //! Module layout:
 //! - [`types`]: the C types of `fmi2TypesPlatform.h`/`fmi2FunctionTypes.h`, by hand.
-//! - [`variables`]: what a model provides: [`Slave`], [`Variable`], [`Access`], [`Unit`],
-//!   [`Experiment`], [`StepError`], [`Log`], and [`validate`] for the table.
+//! - [`variables`]: what a model provides: [`Slave`], [`Variable`] (plain const data: one
+//!   accessor `fn(&S, usize)` and an element index per row), [`Access`], [`Unit`],
+//!   [`Experiment`], [`StepError`], [`Log`]; [`table`] to build a static table from shared
+//!   parts at compile time, [`guid!`] for a GUID that fingerprints it, and [`validate`].
 //! - [`state`]: the per-instance data: the §4.2.4 state machine and its allowed-state masks,
-//!   drift-free time, the logger (categories, `%` escaping), FMU-state snapshots and their
-//!   byte format (magic, version, GUID, fields, payload, FNV-1a 64 checksum).
+//!   the time, the logger (categories, `%` escaping), the registry of live FMU states and
+//!   their byte format (magic, version, GUID, fields, payload, FNV-1a 64 checksum).
 //! - [`boundary`]: the unsafe boundary: `catch_unwind` around every body ([`boundary::OnPanic`]
-//!   picks the answer to a panic), NULL/magic/state checks, pointer-to-slice helpers.
+//!   picks the answer to a panic), NULL/magic/re-entry/state checks, and
+//!   [`boundary::with_instance`], whose bodies return `Result<fmi2Status, Error>`.
 //! - [`api`]: one generic `unsafe fn` per C function (`api::do_step::<S>` for `fmi2DoStep`,
-//!   ...), with the C argument list; the macro forwards to them one line each.
+//!   ...), with the C argument list; [`export_fmu!`] holds the one list of the 34 signatures
+//!   and forwards each symbol to its function.
+//! - [`resource`]: `fmuResourceLocation` URIs as paths, for Windows and Unix.
 //! - [`mod@model_description`]: modelDescription.xml from the table ([`model_description()`]).
 //! - [`package`]: the `.fmu` zip.
 //!
-//! Nothing is global: all data lives in the instance behind `fmi2Component`, so many
-//! instances, in one thread or many, are independent.
+//! Nothing is global but a fixed array of atomics recording which tables passed
+//! [`validate`] (so fmi2Instantiate checks a table once per process): all data lives in the
+//! instance behind `fmi2Component`, so many instances, in one thread or many, are
+//! independent, and no static holds heap memory, so unloading the library leaks nothing.
 //!
 //! `examples/oscillator.rs` is a complete model crate and cdylib in one file.
 //!
@@ -31,12 +38,28 @@
 //!   where only fmi2FreeInstance is accepted (the table lists none, but memory must go).
 //! - Errors always reach the logger; warnings, discards and infos only when their category
 //!   or `logAll` is enabled. A call during which the model warned returns fmi2Warning.
-//! - `currentCommunicationPoint` must equal the FMU's time within
-//!   `1e-9 · max(1, |t|)`; the model is stepped from the FMU's own time, kept as
-//!   `origin + n·h` while `h` stays bitwise the same. The stop time is stored, not enforced.
+//! - The master's time is the truth: a step ends at exactly `currentCommunicationPoint +
+//!   communicationStepSize`. `currentCommunicationPoint` must equal the FMU's time within
+//!   `1e-9 · max(1, |t|)` ([`api::time_tolerance`]); within it the model integrates from
+//!   its own time to the master's `t + h`. A step past the stop time (if one was set) is
+//!   refused.
+//! - Re-entry: a call on an instance while another call on it is in progress (a logger
+//!   calling back, or a second thread) answers fmi2Error and touches nothing. A nested
+//!   fmi2FreeInstance is refused, not deferred: the outer call still uses the memory, and
+//!   the master may free the instance once that call has returned.
+//! - FMU states are registered per instance: fmi2SetFMUstate, fmi2FreeFMUstate and the
+//!   serialization functions accept only a state this instance made and has not freed, and
+//!   never dereference another pointer (a double free is fmi2Error with a message). States
+//!   still live at fmi2FreeInstance are freed with the instance.
+//! - fmi2DeSerializeFMUstate runs every restored parameter and input through the checks of
+//!   fmi2SetReal (finite, within `[min, max]`), then [`Slave::restored`].
+//! - A NULL or unusable `fmuResourceLocation` is logged and the instance has no resource
+//!   directory; fmi2Instantiate does not fail for it.
 //! - fmi2SerializeFMUstate needs `size` ≥ the answer of fmi2SerializedFMUstateSize;
 //!   fmi2DeSerializeFMUstate needs exactly that many bytes.
 //! - fmi2Instantiate also refuses a variable table that [`validate`] rejects.
+//! - Numbers in messages are shortest round-trip, in exponent form outside [1e-5, 1e16)
+//!   ([`variables::Num`]).
 //! - Build the cdylib with `panic = "unwind"` (the default): with `abort` no panic can be
 //!   caught and turned into fmi2Fatal.
 
@@ -44,6 +67,7 @@ pub mod api;
 pub mod boundary;
 pub mod model_description;
 pub mod package;
+pub mod resource;
 pub mod state;
 pub mod types;
 pub mod variables;
@@ -51,284 +75,82 @@ pub mod variables;
 pub use model_description::model_description;
 pub use package::write_fmu;
 pub use variables::{
-    validate, Access, Causality, Dependencies, Experiment, Log, Slave, StepError, Unit,
-    Variability, Variable,
+    table, table_len, validate, Access, Causality, Dependencies, Experiment, Log, Num, Slave,
+    StepError, Unit, Variability, Variable,
 };
 
 /// Exports the 34 FMI 2.0 Co-Simulation functions for slave type `$t` (use once per cdylib).
+/// This is the one list of their C signatures: each line gives the symbol, the function of
+/// [`api`] it forwards to, and the C arguments.
 #[macro_export]
 macro_rules! export_fmu {
     ($t:ty) => {
-        #[allow(non_snake_case, clippy::missing_safety_doc)]
-        const _: () = {
-            use ::std::os::raw::c_char;
-            use $crate::api;
-            use $crate::types::*;
+        $crate::__fmi2_functions! { $t;
+            plain fmi2GetTypesPlatform = get_types_platform() -> *const ::std::os::raw::c_char;
+            plain fmi2GetVersion = get_version() -> *const ::std::os::raw::c_char;
+            generic fmi2SetDebugLogging = set_debug_logging(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status;
+            generic fmi2Instantiate = instantiate(name: fmi2String, ty: fmi2Type, guid: fmi2String, resources: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean) -> fmi2Component;
+            generic fmi2FreeInstance = free_instance(c: fmi2Component);
+            generic fmi2SetupExperiment = setup_experiment(c: fmi2Component, tolerance_defined: fmi2Boolean, tolerance: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> fmi2Status;
+            generic fmi2EnterInitializationMode = enter_initialization_mode(c: fmi2Component) -> fmi2Status;
+            generic fmi2ExitInitializationMode = exit_initialization_mode(c: fmi2Component) -> fmi2Status;
+            generic fmi2Terminate = terminate(c: fmi2Component) -> fmi2Status;
+            generic fmi2Reset = reset(c: fmi2Component) -> fmi2Status;
+            generic fmi2GetReal = get_real(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status;
+            generic fmi2GetInteger = get_integer(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status;
+            generic fmi2GetBoolean = get_boolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status;
+            generic fmi2GetString = get_string(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status;
+            generic fmi2SetReal = set_real(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status;
+            generic fmi2SetInteger = set_integer(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status;
+            generic fmi2SetBoolean = set_boolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status;
+            generic fmi2SetString = set_string(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> fmi2Status;
+            generic fmi2GetFMUstate = get_fmu_state(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status;
+            generic fmi2SetFMUstate = set_fmu_state(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status;
+            generic fmi2FreeFMUstate = free_fmu_state(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status;
+            generic fmi2SerializedFMUstateSize = serialized_fmu_state_size(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status;
+            generic fmi2SerializeFMUstate = serialize_fmu_state(c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status;
+            generic fmi2DeSerializeFMUstate = deserialize_fmu_state(c: fmi2Component, bytes: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status;
+            generic fmi2GetDirectionalDerivative = get_directional_derivative(c: fmi2Component, unknown: *const fmi2ValueReference, n_unknown: usize, known: *const fmi2ValueReference, n_known: usize, dv_known: *const fmi2Real, dv_unknown: *mut fmi2Real) -> fmi2Status;
+            generic fmi2SetRealInputDerivatives = set_real_input_derivatives(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, v: *const fmi2Real) -> fmi2Status;
+            generic fmi2GetRealOutputDerivatives = get_real_output_derivatives(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, v: *mut fmi2Real) -> fmi2Status;
+            generic fmi2DoStep = do_step(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> fmi2Status;
+            generic fmi2CancelStep = cancel_step(c: fmi2Component) -> fmi2Status;
+            generic fmi2GetStatus = get_status(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2Status) -> fmi2Status;
+            generic fmi2GetRealStatus = get_real_status(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status;
+            generic fmi2GetIntegerStatus = get_integer_status(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status;
+            generic fmi2GetBooleanStatus = get_boolean_status(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status;
+            generic fmi2GetStringStatus = get_string_status(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status;
+        }
+    };
+}
 
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
-                api::get_types_platform()
-            }
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetVersion() -> *const c_char {
-                api::get_version()
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component,
-                on: fmi2Boolean,
-                n: usize,
-                cats: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { api::set_debug_logging::<$t>(c, on, n, cats) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                name: fmi2String,
-                ty: fmi2Type,
-                guid: fmi2String,
-                res: fmi2String,
-                f: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean,
-                log: fmi2Boolean,
-            ) -> fmi2Component {
-                unsafe { api::instantiate::<$t>(name, ty, guid, res, f, visible, log) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { api::free_instance::<$t>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
-                tol_def: fmi2Boolean,
-                tol: fmi2Real,
-                start: fmi2Real,
-                stop_def: fmi2Boolean,
-                stop: fmi2Real,
-            ) -> fmi2Status {
-                unsafe { api::setup_experiment::<$t>(c, tol_def, tol, start, stop_def, stop) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { api::enter_initialization_mode::<$t>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { api::exit_initialization_mode::<$t>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { api::terminate::<$t>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { api::reset::<$t>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { api::get_real::<$t>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { api::get_integer::<$t>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { api::get_boolean::<$t>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { api::get_string::<$t>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { api::set_real::<$t>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { api::set_integer::<$t>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { api::set_boolean::<$t>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { api::set_string::<$t>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { api::get_fmu_state::<$t>(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { api::set_fmu_state::<$t>(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { api::free_fmu_state::<$t>(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                size: *mut usize,
-            ) -> fmi2Status {
-                unsafe { api::serialized_fmu_state_size::<$t>(c, s, size) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                bytes: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                unsafe { api::serialize_fmu_state::<$t>(c, s, bytes, size) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                bytes: *const fmi2Byte,
-                size: usize,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { api::deserialize_fmu_state::<$t>(c, bytes, size, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                u: *const fmi2ValueReference,
-                nu: usize,
-                k: *const fmi2ValueReference,
-                nk: usize,
-                dk: *const fmi2Real,
-                du: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { api::get_directional_derivative::<$t>(c, u, nu, k, nk, dk, du) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                order: *const fmi2Integer,
-                v: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { api::set_real_input_derivatives::<$t>(c, vr, n, order, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                order: *const fmi2Integer,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { api::get_real_output_derivatives::<$t>(c, vr, n, order, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                t: fmi2Real,
-                h: fmi2Real,
-                no_prior: fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { api::do_step::<$t>(c, t, h, no_prior) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { api::cancel_step::<$t>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                v: *mut fmi2Status,
-            ) -> fmi2Status {
-                unsafe { api::get_status::<$t>(c, s, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { api::get_real_status::<$t>(c, s, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { api::get_integer_status::<$t>(c, s, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { api::get_boolean_status::<$t>(c, s, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { api::get_string_status::<$t>(c, s, v) }
-            }
+/// The expansion of [`export_fmu!`]'s list: one `extern "C"` function per line.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_functions {
+    ($t:ty; $($kind:ident $name:ident = $f:ident($($a:ident: $at:ty),*) $(-> $r:ty)?;)*) => {
+        #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+        const _: () = {
+            use $crate::types::*;
+            $($crate::__fmi2_function!($kind $t, $name, $f, ($($a: $at),*) $(-> $r)?);)*
         };
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_function {
+    (plain $t:ty, $name:ident, $f:ident, () -> $r:ty) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name() -> $r {
+            $crate::api::$f()
+        }
+    };
+    (generic $t:ty, $name:ident, $f:ident, ($($a:ident: $at:ty),*) $(-> $r:ty)?) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name($($a: $at),*) $(-> $r)? {
+            // SAFETY: the C caller's contract (FMI 2.0.5 §2.1) is the one of the api function.
+            unsafe { $crate::api::$f::<$t>($($a),*) }
+        }
     };
 }

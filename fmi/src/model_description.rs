@@ -59,10 +59,21 @@ pub fn model_description<S: Slave>() -> String {
         "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{id}\"\n  guid=\"{}\"",
         escape(S::GUID)
     );
-    if !S::DESCRIPTION.is_empty() {
-        let _ = write!(x, "\n  description=\"{}\"", escape(S::DESCRIPTION));
+    for (attribute, value) in [
+        ("description", S::DESCRIPTION),
+        ("author", S::AUTHOR),
+        ("version", S::VERSION),
+        ("license", S::LICENSE),
+    ] {
+        if !value.is_empty() {
+            let _ = write!(x, "\n  {attribute}=\"{}\"", escape(value));
+        }
     }
-    x.push_str("\n  generationTool=\"srspm fmi2\"\n  variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">\n");
+    let _ = write!(
+        x,
+        "\n  generationTool=\"srspm fmi2 {}\"\n  variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">\n",
+        env!("CARGO_PKG_VERSION")
+    );
     let _ = writeln!(
         x,
         "  <CoSimulation\n    modelIdentifier=\"{id}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>"
@@ -128,7 +139,7 @@ pub fn model_description<S: Slave>() -> String {
         match v.access {
             Access::Real { get, .. } => {
                 if with_start {
-                    let _ = write!(x, " start=\"{}\"", real(get(&defaults)));
+                    let _ = write!(x, " start=\"{}\"", real(get(&defaults, v.index)));
                 }
                 if let Some(u) = v.unit {
                     let _ = write!(x, " unit=\"{}\"", escape(u));
@@ -142,7 +153,7 @@ pub fn model_description<S: Slave>() -> String {
             }
             Access::Integer { get, .. } => {
                 if with_start {
-                    let _ = write!(x, " start=\"{}\"", get(&defaults));
+                    let _ = write!(x, " start=\"{}\"", get(&defaults, v.index));
                 }
                 // Integer bounds are xs:int: write them rounded inward.
                 if let Some(m) = v.min {
@@ -154,7 +165,7 @@ pub fn model_description<S: Slave>() -> String {
             }
             Access::Boolean { get, .. } => {
                 if with_start {
-                    let _ = write!(x, " start=\"{}\"", get(&defaults));
+                    let _ = write!(x, " start=\"{}\"", get(&defaults, v.index));
                 }
             }
         }

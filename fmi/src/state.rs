@@ -1,12 +1,14 @@
 //! The per-instance data: the CS state machine, time keeping, logging, and the byte format
 //! of serialized FMU states. Nothing here is global: one `Instance` per fmi2Component.
 
+use std::cell::{Cell, UnsafeCell};
 use std::ffi::CString;
 use std::os::raw::c_char;
 use std::path::PathBuf;
+use std::sync::atomic::AtomicU32;
 
 use crate::types::*;
-use crate::variables::{Log, Slave};
+use crate::variables::{Access, Causality, Log, Num, Slave};
 
 /// The states of the FMI 2.0.5 Co-Simulation state machine (§4.2.4). `StepInProgress` and
 /// `StepCanceled` are not reachable: steps are synchronous (canRunAsynchronuously=false).
@@ -133,12 +135,9 @@ pub struct Data<S> {
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub tolerance: Option<f64>,
-    /// The current communication point.
+    /// The current communication point: where the last step ended, exactly the master's
+    /// `currentCommunicationPoint + communicationStepSize` (§4.2.2).
     pub time: f64,
-    /// Drift-free time: `time == origin + steps * step` while the step size stays the same.
-    pub origin: f64,
-    pub step: f64,
-    pub steps: u64,
     pub terminated: bool,
     pub last_successful_time: f64,
 }
@@ -152,25 +151,9 @@ impl<S: Slave> Data<S> {
             stop_time: None,
             tolerance: None,
             time: 0.0,
-            origin: 0.0,
-            step: 0.0,
-            steps: 0,
             terminated: false,
             last_successful_time: 0.0,
         }
-    }
-
-    /// Time after a successful step of size `h` from `self.time`.
-    pub fn advance(&mut self, h: f64) {
-        if h.to_bits() == self.step.to_bits() && self.steps < (1 << 52) {
-            self.steps += 1;
-        } else {
-            self.origin = self.time;
-            self.step = h;
-            self.steps = 1;
-        }
-        self.time = self.origin + self.steps as f64 * h;
-        self.last_successful_time = self.time;
     }
 }
 
@@ -193,7 +176,8 @@ pub const LOG_ALL: usize = 3;
 pub struct Logger {
     callbacks: fmi2CallbackFunctions,
     name: CString,
-    pub enabled: [bool; CATEGORIES.len()],
+    /// A `Cell`: fmi2SetDebugLogging changes it while a nested call may read it.
+    pub enabled: Cell<[bool; CATEGORIES.len()]>,
 }
 
 /// Turns `msg` into a C string the logger can use as a printf format: `%` → `%%`, NUL → `?`.
@@ -207,7 +191,7 @@ impl Logger {
         Logger {
             callbacks,
             name: CString::new(name.replace('\0', "?")).unwrap_or_default(),
-            enabled: [logging_on; CATEGORIES.len()],
+            enabled: Cell::new([logging_on; CATEGORIES.len()]),
         }
     }
 
@@ -220,7 +204,8 @@ impl Logger {
             s if s == fmi2Discard => LOG_DISCARD,
             _ => LOG_ALL,
         };
-        if category != LOG_ERROR && !(self.enabled[category] || self.enabled[LOG_ALL]) {
+        let enabled = self.enabled.get();
+        if category != LOG_ERROR && !(enabled[category] || enabled[LOG_ALL]) {
             return;
         }
         let Some(logger) = self.callbacks.logger else {
@@ -263,21 +248,63 @@ impl Log for ModelLog<'_> {
 }
 
 pub const INSTANCE_MAGIC: u64 = 0x5352_464d_4932_494e; // "SRFMI2IN"
-pub const SNAPSHOT_MAGIC: u64 = 0x5352_464d_4932_5354; // "SRFMI2ST"
 
-/// What an fmi2Component points to.
+/// What an fmi2Component points to. The header (`magic`, `depth`, `logger`, `resource_dir`)
+/// is only read through shared references, so a nested call from the logger can look at it;
+/// the mutable part sits in an `UnsafeCell` that only the one call holding `depth` opens.
 pub struct Instance<S> {
     pub magic: u64,
-    pub data: Data<S>,
+    /// How many calls on this instance are in progress: 0 idle, 1 a call, more a nested call
+    /// (from the logger, or another thread), which is refused.
+    pub depth: AtomicU32,
     pub logger: Logger,
-    /// The path of `fmuResourceLocation`, if the master gave one.
+    /// The path of `fmuResourceLocation`, if the master gave a usable one.
     pub resource_dir: Option<PathBuf>,
+    pub body: UnsafeCell<Body<S>>,
 }
 
-/// What an fmi2FMUstate points to.
+impl<S: Slave> Instance<S> {
+    pub fn new(logger: Logger, resource_dir: Option<PathBuf>) -> Self {
+        Instance {
+            magic: INSTANCE_MAGIC,
+            depth: AtomicU32::new(0),
+            logger,
+            resource_dir,
+            body: UnsafeCell::new(Body {
+                data: Data::fresh(),
+                states: Vec::new(),
+            }),
+        }
+    }
+}
+
+/// The mutable part of an instance.
+pub struct Body<S> {
+    pub data: Data<S>,
+    /// The FMU states this instance made and has not freed: the only pointers that
+    /// fmi2SetFMUstate & co. dereference. They are freed with the instance.
+    pub states: Vec<*mut Snapshot<S>>,
+}
+
+impl<S> Body<S> {
+    /// Whether `p` is a live state of this instance.
+    pub fn owns(&self, p: *mut Snapshot<S>) -> bool {
+        self.states.contains(&p)
+    }
+}
+
+impl<S> Drop for Body<S> {
+    fn drop(&mut self) {
+        for p in self.states.drain(..) {
+            // SAFETY: every registered pointer came from `Box::into_raw` in this instance and
+            // was removed from the registry when it was freed, so each is live and freed once.
+            drop(unsafe { Box::from_raw(p) });
+        }
+    }
+}
+
+/// What an fmi2FMUstate points to (a copy of the instance's data).
 pub struct Snapshot<S> {
-    pub magic: u64,
-    pub guid: &'static str,
     pub data: Data<S>,
 }
 
@@ -292,7 +319,7 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
 }
 
 const SERIAL_MAGIC: &[u8; 8] = b"SRFMI2ST";
-const SERIAL_VERSION: u32 = 1;
+const SERIAL_VERSION: u32 = 2;
 
 fn put_f64(out: &mut Vec<u8>, x: f64) {
     out.extend_from_slice(&x.to_bits().to_le_bytes());
@@ -303,8 +330,8 @@ fn put_opt(out: &mut Vec<u8>, x: Option<f64>) {
 }
 
 /// Byte format: magic (8) | version u32 | GUID length u32 + bytes | state u8 | start,
-/// stop?, tolerance?, time, origin, step (f64 bits; `?` = flag byte first) | steps u64 |
-/// terminated u8 | last successful time | slave length u64 + `Slave::serialize` bytes |
+/// stop?, tolerance?, time (f64 bits; `?` = flag byte first) | terminated u8 | last
+/// successful time | slave length u64 + `Slave::serialize` bytes |
 /// FNV-1a 64 of all bytes before it. All little-endian.
 pub fn encode<S: Slave>(d: &Data<S>) -> Vec<u8> {
     let mut out = Vec::new();
@@ -317,9 +344,6 @@ pub fn encode<S: Slave>(d: &Data<S>) -> Vec<u8> {
     put_opt(&mut out, d.stop_time);
     put_opt(&mut out, d.tolerance);
     put_f64(&mut out, d.time);
-    put_f64(&mut out, d.origin);
-    put_f64(&mut out, d.step);
-    out.extend_from_slice(&d.steps.to_le_bytes());
     out.push(u8::from(d.terminated));
     put_f64(&mut out, d.last_successful_time);
     let mut payload = Vec::new();
@@ -407,9 +431,6 @@ pub fn decode<S: Slave>(bytes: &[u8]) -> Result<Data<S>, String> {
     let stop_time = r.opt("stop time")?;
     let tolerance = r.opt("tolerance")?;
     let time = r.f64("time")?;
-    let origin = r.f64("origin")?;
-    let step = r.f64("step")?;
-    let steps = r.u64("step count")?;
     let terminated = r.flag("terminated")?;
     let last_successful_time = r.f64("last successful time")?;
     let n = r.u64("payload length")?;
@@ -421,7 +442,23 @@ pub fn decode<S: Slave>(bytes: &[u8]) -> Result<Data<S>, String> {
             body.len() - r.pos
         ));
     }
-    let slave = S::deserialize(payload).map_err(|e| format!("serialized state: {e}"))?;
+    let times = [
+        ("start time", Some(start_time)),
+        ("stop time", stop_time),
+        ("tolerance", tolerance),
+        ("time", Some(time)),
+        ("last successful time", Some(last_successful_time)),
+    ];
+    for (what, x) in times {
+        if let Some(x) = x.filter(|x| !x.is_finite()) {
+            return Err(format!("serialized state: the {what} {} is not finite", Num(x)));
+        }
+    }
+    let mut slave = S::deserialize(payload).map_err(|e| format!("serialized state: {e}"))?;
+    check_restored(&slave)?;
+    slave
+        .restored()
+        .map_err(|e| format!("serialized state: {e}"))?;
     Ok(Data {
         slave,
         state,
@@ -429,10 +466,24 @@ pub fn decode<S: Slave>(bytes: &[u8]) -> Result<Data<S>, String> {
         stop_time,
         tolerance,
         time,
-        origin,
-        step,
-        steps,
         terminated,
         last_successful_time,
     })
+}
+
+/// The checks of fmi2SetReal/fmi2SetInteger on every restored parameter and input: finite and
+/// within the row's `[min, max]`; the message names the variable.
+pub fn check_restored<S: Slave>(slave: &S) -> Result<(), String> {
+    for (vr, v) in S::variables().iter().enumerate() {
+        let settable = matches!(v.causality, Causality::Parameter | Causality::Input);
+        if settable && !matches!(v.access, Access::Boolean { .. }) {
+            v.check(v.value(slave)).map_err(|e| {
+                format!(
+                    "serialized state: variable {:?} (value reference {vr}): {e}",
+                    v.name
+                )
+            })?;
+        }
+    }
+    Ok(())
 }

@@ -1,5 +1,21 @@
 //! What a model provides: the `Slave` trait, its variable table, units and default experiment.
 
+/// A number in a message: shortest round-trip digits, in plain decimal between 1e-5 and 1e16
+/// and in exponent form outside (`1e300`, never 301 digits).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-5..1e16).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
 /// `causality` of a ScalarVariable.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum Causality {
@@ -54,19 +70,21 @@ pub enum Dependencies {
     On(&'static [&'static str]),
 }
 
-/// How the layer reads and writes one value of model `S`. `set: None` = not settable.
+/// How the layer reads and writes one value of model `S`: plain functions of the instance and
+/// the row's [`Variable::index`], so one accessor serves every element of a vector (a six-element
+/// row is six calls of one function with indices 0 … 5). `set: None` = not settable.
 pub enum Access<S> {
     Real {
-        get: fn(&S) -> f64,
-        set: Option<fn(&mut S, f64)>,
+        get: fn(&S, usize) -> f64,
+        set: Option<fn(&mut S, usize, f64)>,
     },
     Integer {
-        get: fn(&S) -> i32,
-        set: Option<fn(&mut S, i32)>,
+        get: fn(&S, usize) -> i32,
+        set: Option<fn(&mut S, usize, i32)>,
     },
     Boolean {
-        get: fn(&S) -> bool,
-        set: Option<fn(&mut S, bool)>,
+        get: fn(&S, usize) -> bool,
+        set: Option<fn(&mut S, usize, bool)>,
     },
 }
 
@@ -98,6 +116,62 @@ impl<S> Access<S> {
     }
 }
 
+/// The typed half of an [`Access`]: what `lookup` hands the getters and setters of one FMI type,
+/// so that no caller matches on the type again.
+pub struct Accessor<S, T> {
+    pub get: fn(&S, usize) -> T,
+    pub set: Option<fn(&mut S, usize, T)>,
+}
+
+/// An FMI value type the table can hold (`f64`, `i32`, `bool`).
+pub trait Value: Copy + 'static {
+    /// The FMI type name, as in [`Access::type_name`].
+    const TYPE: &'static str;
+    /// The accessor of `a` if it has this type.
+    fn accessor<S>(a: &Access<S>) -> Option<Accessor<S, Self>>;
+    /// The value as a number for the range checks; `None` for Booleans.
+    fn number(self) -> Option<f64>;
+}
+
+impl Value for f64 {
+    const TYPE: &'static str = "Real";
+    fn accessor<S>(a: &Access<S>) -> Option<Accessor<S, f64>> {
+        match *a {
+            Access::Real { get, set } => Some(Accessor { get, set }),
+            _ => None,
+        }
+    }
+    fn number(self) -> Option<f64> {
+        Some(self)
+    }
+}
+
+impl Value for i32 {
+    const TYPE: &'static str = "Integer";
+    fn accessor<S>(a: &Access<S>) -> Option<Accessor<S, i32>> {
+        match *a {
+            Access::Integer { get, set } => Some(Accessor { get, set }),
+            _ => None,
+        }
+    }
+    fn number(self) -> Option<f64> {
+        Some(f64::from(self))
+    }
+}
+
+impl Value for bool {
+    const TYPE: &'static str = "Boolean";
+    fn accessor<S>(a: &Access<S>) -> Option<Accessor<S, bool>> {
+        match *a {
+            Access::Boolean { get, set } => Some(Accessor { get, set }),
+            _ => None,
+        }
+    }
+    fn number(self) -> Option<f64> {
+        None
+    }
+}
+
 /// One row of the variable table. Its value reference is its index in `Slave::variables()`.
 pub struct Variable<S: 'static> {
     pub name: &'static str,
@@ -106,16 +180,27 @@ pub struct Variable<S: 'static> {
     pub variability: Variability,
     /// Real only; must be declared in `Slave::UNITS`.
     pub unit: Option<&'static str>,
-    /// Checked by the layer on every set (Real and Integer); the error names the variable.
+    /// Checked by the layer on every set (Real and Integer) and on every restored state; the
+    /// error names the variable.
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub access: Access<S>,
+    /// The element the accessor reads and writes (0 for a scalar).
+    pub index: usize,
     /// Ignored unless `causality` is `Output`.
     pub dependencies: Dependencies,
 }
 
+impl<S> Clone for Variable<S> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<S> Copy for Variable<S> {}
+
 impl<S: 'static> Variable<S> {
-    /// A row with no unit, no bounds and `Dependencies::All`; refine with the builders below.
+    /// A row with no unit, no bounds, index 0 and `Dependencies::All`; refine with the builders
+    /// below.
     pub const fn new(
         name: &'static str,
         description: &'static str,
@@ -132,11 +217,17 @@ impl<S: 'static> Variable<S> {
             min: None,
             max: None,
             access,
+            index: 0,
             dependencies: Dependencies::All,
         }
     }
     pub const fn unit(mut self, unit: &'static str) -> Self {
         self.unit = Some(unit);
+        self
+    }
+    /// The unit if there is one (`None` = dimensionless).
+    pub const fn maybe_unit(mut self, unit: Option<&'static str>) -> Self {
+        self.unit = unit;
         self
     }
     pub const fn min(mut self, min: f64) -> Self {
@@ -147,10 +238,180 @@ impl<S: 'static> Variable<S> {
         self.max = Some(max);
         self
     }
+    /// The element of the accessor this row reads.
+    pub const fn at(mut self, index: usize) -> Self {
+        self.index = index;
+        self
+    }
     pub const fn depends_on(mut self, dependencies: Dependencies) -> Self {
         self.dependencies = dependencies;
         self
     }
+
+    /// The row's value in `s` as a number (Integers exactly, Booleans as 0/1).
+    pub fn value(&self, s: &S) -> f64 {
+        match self.access {
+            Access::Real { get, .. } => get(s, self.index),
+            Access::Integer { get, .. } => f64::from(get(s, self.index)),
+            Access::Boolean { get, .. } => f64::from(u8::from(get(s, self.index))),
+        }
+    }
+
+    /// Whether `x` is a value this row may be set to: finite and within `[min, max]`; the
+    /// message names the violated bound.
+    pub fn check(&self, x: f64) -> Result<(), String> {
+        if !x.is_finite() {
+            return Err(format!("value {} is not finite", Num(x)));
+        }
+        if let Some(lo) = self.min.filter(|&lo| x < lo) {
+            return Err(format!("value {} is below min = {}", Num(x), Num(lo)));
+        }
+        if let Some(hi) = self.max.filter(|&hi| x > hi) {
+            return Err(format!("value {} is above max = {}", Num(x), Num(hi)));
+        }
+        Ok(())
+    }
+}
+
+/// The number of rows in `parts`, for [`table`].
+pub const fn table_len<S>(parts: &[&[Variable<S>]]) -> usize {
+    let mut n = 0;
+    let mut i = 0;
+    while i < parts.len() {
+        n += parts[i].len();
+        i += 1;
+    }
+    n
+}
+
+/// The concatenation of `parts` as one array, at compile time, so a table made of shared rows is
+/// static data: `static TABLE: [Variable<S>; table_len(PARTS)] = table(PARTS);`.
+///
+/// # Panics
+/// At compile time, if `N` is not [`table_len`]`(parts)` or `parts` is empty.
+pub const fn table<S, const N: usize>(parts: &[&[Variable<S>]]) -> [Variable<S>; N] {
+    assert!(table_len(parts) == N, "N must be table_len(parts)");
+    let mut k = 0;
+    while parts[k].is_empty() {
+        k += 1;
+    }
+    let mut out = [parts[k][0]; N];
+    let mut n = 0;
+    let mut i = 0;
+    while i < parts.len() {
+        let mut j = 0;
+        while j < parts[i].len() {
+            out[n] = parts[i][j];
+            n += 1;
+            j += 1;
+        }
+        i += 1;
+    }
+    out
+}
+
+const FNV128_OFFSET: u128 = 0x6c62_272e_07bb_0142_62b8_2175_6295_c58d;
+const FNV128_PRIME: u128 = 0x0000_0000_0100_0000_0000_0000_0000_013b;
+
+const fn fnv(mut h: u128, bytes: &[u8]) -> u128 {
+    let mut i = 0;
+    while i < bytes.len() {
+        h ^= bytes[i] as u128;
+        h = h.wrapping_mul(FNV128_PRIME);
+        i += 1;
+    }
+    // A separator, so that ("ab", "c") and ("a", "bc") differ.
+    h ^= 0xff;
+    h.wrapping_mul(FNV128_PRIME)
+}
+
+const fn fnv_opt_str(h: u128, s: Option<&str>) -> u128 {
+    match s {
+        Some(s) => fnv(fnv(h, &[1]), s.as_bytes()),
+        None => fnv(h, &[0]),
+    }
+}
+
+const fn fnv_opt_f64(h: u128, x: Option<f64>) -> u128 {
+    match x {
+        Some(x) => fnv(fnv(h, &[1]), &x.to_bits().to_le_bytes()),
+        None => fnv(h, &[0]),
+    }
+}
+
+/// A GUID that fingerprints the interface: FNV-1a 128 over the model identifier and every row's
+/// value reference, name, type, causality, variability, unit, bounds, element index and
+/// dependencies, written as `{xxxxxxxx-xxxx-8xxx-yxxx-xxxxxxxxxxxx}` (an RFC 9562 version 8
+/// UUID). Any change of the table changes it. Start values are not in it: they are read from
+/// `Slave::new()`, which no const fn can call (a changed default does not move a value
+/// reference).
+pub const fn fingerprint<S>(model_identifier: &str, vars: &[Variable<S>]) -> [u8; 38] {
+    let mut h = fnv(FNV128_OFFSET, model_identifier.as_bytes());
+    let mut vr = 0;
+    while vr < vars.len() {
+        let v = &vars[vr];
+        h = fnv(h, &(vr as u64).to_le_bytes());
+        h = fnv(h, v.name.as_bytes());
+        h = fnv(h, v.access.type_name().as_bytes());
+        h = fnv(h, &[v.access.has_setter() as u8]);
+        h = fnv(h, v.causality.as_str().as_bytes());
+        h = fnv(h, v.variability.as_str().as_bytes());
+        h = fnv_opt_str(h, v.unit);
+        h = fnv_opt_f64(h, v.min);
+        h = fnv_opt_f64(h, v.max);
+        h = fnv(h, &(v.index as u64).to_le_bytes());
+        h = match v.dependencies {
+            Dependencies::All => fnv(h, b"all"),
+            Dependencies::None => fnv(h, b"none"),
+            Dependencies::On(names) => {
+                let mut h = fnv(h, b"on");
+                let mut i = 0;
+                while i < names.len() {
+                    h = fnv(h, names[i].as_bytes());
+                    i += 1;
+                }
+                h
+            }
+        };
+        vr += 1;
+    }
+    // Version 8 (custom) and the RFC variant bits.
+    h = (h & !(0xf << 76)) | (0x8 << 76);
+    h = (h & !(0x3 << 62)) | (0x2 << 62);
+    const HEX: &[u8; 16] = b"0123456789abcdef";
+    let mut out = [0u8; 38];
+    out[0] = b'{';
+    out[37] = b'}';
+    let mut pos = 1;
+    let mut nibble = 0;
+    while nibble < 32 {
+        if matches!(nibble, 8 | 12 | 16 | 20) {
+            out[pos] = b'-';
+            pos += 1;
+        }
+        out[pos] = HEX[((h >> (124 - 4 * nibble)) & 0xf) as usize];
+        pos += 1;
+        nibble += 1;
+    }
+    out
+}
+
+/// The text of a [`fingerprint`] (ASCII by construction).
+pub const fn guid_str(bytes: &'static [u8; 38]) -> &'static str {
+    match std::str::from_utf8(bytes) {
+        Ok(s) => s,
+        Err(_) => panic!("a fingerprint is ASCII"),
+    }
+}
+
+/// `fmi2::guid!(MODEL_IDENTIFIER, TABLE)`: the [`fingerprint`] GUID of a static table, as a
+/// `&'static str` constant (for `Slave::GUID`).
+#[macro_export]
+macro_rules! guid {
+    ($id:expr, $table:expr) => {{
+        const BYTES: [u8; 38] = $crate::variables::fingerprint($id, &$table);
+        $crate::variables::guid_str(&BYTES)
+    }};
 }
 
 /// One `Unit` of UnitDefinitions with its `BaseUnit` exponents (zero exponents are omitted).
@@ -193,16 +454,22 @@ pub trait Log {
 pub trait Slave: Clone + Send + Sized + 'static {
     /// Also the file name of the shared library inside the FMU (`<id>.so`).
     const MODEL_IDENTIFIER: &'static str;
-    /// E.g. `"{8c4e810f-3df3-4a00-8276-176fa3c9f003}"`, checked at fmi2Instantiate.
+    /// Checked at fmi2Instantiate; best a fingerprint of the table: `fmi2::guid!(ID, TABLE)`.
     const GUID: &'static str;
     const DESCRIPTION: &'static str;
+    /// modelDescription.xml's `version`, `author` and `license` (omitted when empty); a model
+    /// crate passes its own `env!("CARGO_PKG_VERSION")` etc.
+    const VERSION: &'static str = "";
+    const AUTHOR: &'static str = "";
+    const LICENSE: &'static str = "";
     const DEFAULT_EXPERIMENT: Experiment;
     /// Every unit a variable names must be here.
     const UNITS: &'static [Unit];
 
     /// Value reference = index in this slice, for every type.
     fn variables() -> &'static [Variable<Self>];
-    /// Defaults; start values in the XML are read from the getters on `new()`.
+    /// Defaults; start values in the XML are read from the getters on `new()`. Called by
+    /// every fmi2Instantiate and fmi2Reset: keep it cheap (no model run).
     fn new() -> Self;
     /// Called by fmi2ExitInitializationMode; `Err(msg)` gives fmi2Error (msg names the
     /// parameter). `tolerance` is the one of fmi2SetupExperiment if it was defined.
@@ -212,13 +479,46 @@ pub trait Slave: Clone + Send + Sized + 'static {
         tolerance: Option<f64>,
         log: &mut dyn Log,
     ) -> Result<(), String>;
-    /// Advance from `t` to `t + h`. On `Err`, the outputs the master may still read are
-    /// whatever `self` holds then; a model that can should leave itself at time `t`.
+    /// Advance from the model's own time to exactly `t + h` (as f64 arithmetic rounds it):
+    /// `t` is the master's communication point, which may differ from the time the model is at
+    /// by rounding. On `Err`, the outputs the master may still read are whatever `self` holds
+    /// then; a model that can should leave itself at its start time.
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), StepError>;
     /// Opaque payload of fmi2SerializeFMUstate; `deserialize` must restore a value that
     /// continues bit-identically.
     fn serialize(&self, out: &mut Vec<u8>);
     fn deserialize(bytes: &[u8]) -> Result<Self, String>;
+    /// Called after a deserialized state passed the layer's checks (every parameter and input
+    /// finite and within its row's `[min, max]`): the model's own invariants. `Err(msg)` makes
+    /// fmi2DeSerializeFMUstate answer fmi2Error with `msg`.
+    fn restored(&mut self) -> Result<(), String> {
+        Ok(())
+    }
+}
+
+/// [`validate`], run once per process and model type: a table that passed is not checked
+/// again. Keeps no heap memory (the record is a fixed array of atomics), so a library that
+/// is loaded and unloaded leaves nothing behind.
+pub fn validate_once<S: Slave>() -> Result<(), String> {
+    use std::hash::{Hash, Hasher};
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static PASSED: [AtomicU64; 8] = [const { AtomicU64::new(0) }; 8];
+    let mut hasher = std::hash::DefaultHasher::new();
+    std::any::TypeId::of::<S>().hash(&mut hasher);
+    let key = hasher.finish() | 1;
+    if PASSED.iter().any(|k| k.load(Ordering::Acquire) == key) {
+        return Ok(());
+    }
+    validate::<S>()?;
+    // Record it in a free slot; with none free, the next call just validates again.
+    for slot in &PASSED {
+        match slot.compare_exchange(0, key, Ordering::AcqRel, Ordering::Acquire) {
+            Ok(_) => break,
+            Err(k) if k == key => break,
+            Err(_) => {}
+        }
+    }
+    Ok(())
 }
 
 /// Checks a variable table for what the layer and the XML rely on: unique names, declared
@@ -293,16 +593,12 @@ pub fn validate<S: Slave>() -> Result<(), String> {
                 problems.push(format!("{who}: min > max"));
             }
         }
-        if settable {
-            let start = match v.access {
-                Access::Real { get, .. } => get(&defaults),
-                Access::Integer { get, .. } => f64::from(get(&defaults)),
-                Access::Boolean { .. } => 0.0,
-            };
+        if settable && !matches!(v.access, Access::Boolean { .. }) {
+            let start = v.value(&defaults);
             if !start.is_finite() {
-                problems.push(format!("{who}: start value {start} is not finite"));
+                problems.push(format!("{who}: start value {} is not finite", Num(start)));
             } else if v.min.is_some_and(|lo| start < lo) || v.max.is_some_and(|hi| start > hi) {
-                problems.push(format!("{who}: start value {start} outside [min, max]"));
+                problems.push(format!("{who}: start value {} outside [min, max]", Num(start)));
             }
         }
         if v.causality == Causality::Output {
