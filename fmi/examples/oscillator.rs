@@ -46,8 +46,8 @@ const fn real(
     causality: Causality,
     variability: Variability,
     unit: &'static str,
-    get: fn(&Oscillator) -> f64,
-    set: Option<fn(&mut Oscillator, f64)>,
+    get: fn(&Oscillator, usize) -> f64,
+    set: Option<fn(&mut Oscillator, usize, f64)>,
 ) -> Variable<Oscillator> {
     Variable::new(
         name,
@@ -69,8 +69,8 @@ static VARIABLES: [Variable<Oscillator>; 8] = [
         Parameter,
         Fixed,
         "1/s2",
-        |s| s.k,
-        Some(|s, x| s.k = x),
+        |s, _| s.k,
+        Some(|s, _, x| s.k = x),
     )
     .min(0.0),
     real(
@@ -79,8 +79,8 @@ static VARIABLES: [Variable<Oscillator>; 8] = [
         Parameter,
         Tunable,
         "1/s",
-        |s| s.d,
-        Some(|s, x| s.d = x),
+        |s, _| s.d,
+        Some(|s, _, x| s.d = x),
     )
     .min(0.0),
     real(
@@ -89,8 +89,8 @@ static VARIABLES: [Variable<Oscillator>; 8] = [
         Parameter,
         Fixed,
         "m",
-        |s| s.x0,
-        Some(|s, x| s.x0 = x),
+        |s, _| s.x0,
+        Some(|s, _, x| s.x0 = x),
     ),
     real(
         "v0",
@@ -98,8 +98,8 @@ static VARIABLES: [Variable<Oscillator>; 8] = [
         Parameter,
         Fixed,
         "m/s",
-        |s| s.v0,
-        Some(|s, x| s.v0 = x),
+        |s, _| s.v0,
+        Some(|s, _, x| s.v0 = x),
     ),
     real(
         "u",
@@ -107,18 +107,19 @@ static VARIABLES: [Variable<Oscillator>; 8] = [
         Input,
         Continuous,
         "m/s2",
-        |s| s.u,
-        Some(|s, x| s.u = x),
+        |s, _| s.u,
+        Some(|s, _, x| s.u = x),
     ),
-    real("x", "Position", Output, Continuous, "m", |s| s.x, None).depends_on(Dependencies::None),
-    real("v", "Velocity", Output, Continuous, "m/s", |s| s.v, None).depends_on(Dependencies::None),
+    real("x", "Position", Output, Continuous, "m", |s, _| s.x, None).depends_on(Dependencies::None),
+    real("v", "Velocity", Output, Continuous, "m/s", |s, _| s.v, None)
+        .depends_on(Dependencies::None),
     real(
         "a",
         "Acceleration",
         Output,
         Continuous,
         "m/s2",
-        |s| s.accel(s.x, s.v),
+        |s, _| s.accel(s.x, s.v),
         None,
     )
     .depends_on(Dependencies::On(&["u"])),
@@ -126,7 +127,8 @@ static VARIABLES: [Variable<Oscillator>; 8] = [
 
 impl Slave for Oscillator {
     const MODEL_IDENTIFIER: &'static str = "oscillator";
-    const GUID: &'static str = "{3f1c9a2e-6b0d-4d1e-9f5a-0c7e2b8d4a61}";
+    // A fingerprint of the table: it changes by itself when the interface does.
+    const GUID: &'static str = fmi2::guid!("oscillator", VARIABLES);
     const DESCRIPTION: &'static str = "Damped harmonic oscillator x'' = -k x - d x' + u";
     const DEFAULT_EXPERIMENT: Experiment = Experiment {
         start: 0.0,

@@ -451,7 +451,10 @@ pub fn decode<S: Slave>(bytes: &[u8]) -> Result<Data<S>, String> {
     ];
     for (what, x) in times {
         if let Some(x) = x.filter(|x| !x.is_finite()) {
-            return Err(format!("serialized state: the {what} {} is not finite", Num(x)));
+            return Err(format!(
+                "serialized state: the {what} {} is not finite",
+                Num(x)
+            ));
         }
     }
     let mut slave = S::deserialize(payload).map_err(|e| format!("serialized state: {e}"))?;

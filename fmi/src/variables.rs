@@ -598,7 +598,10 @@ pub fn validate<S: Slave>() -> Result<(), String> {
             if !start.is_finite() {
                 problems.push(format!("{who}: start value {} is not finite", Num(start)));
             } else if v.min.is_some_and(|lo| start < lo) || v.max.is_some_and(|hi| start > hi) {
-                problems.push(format!("{who}: start value {} outside [min, max]", Num(start)));
+                problems.push(format!(
+                    "{who}: start value {} outside [min, max]",
+                    Num(start)
+                ));
             }
         }
         if v.causality == Causality::Output {

@@ -2,8 +2,10 @@
 
 mod common;
 
-use std::ffi::CString;
+use std::ffi::{c_void, CStr, CString};
 use std::ptr;
+use std::sync::atomic::{AtomicPtr, Ordering};
+use std::sync::Mutex;
 
 use common::*;
 use fmi2::api;
@@ -203,32 +205,36 @@ fn do_step_checks_time_and_step_size() {
     }
     assert!(has(&f, "communicationStepSize"));
     assert_eq!(f.step(f64::NAN, 0.1), fmi2Error);
-    // Within the tolerance: accepted, and the model sees the FMU's own time.
+    // Within the tolerance: accepted, and the step ends at the master's t + h.
     assert_eq!(f.step(2.5 + 1e-12, 0.5), fmi2OK);
-    assert_eq!(f.real(T_SEEN), 2.5);
-    assert_eq!(f.last_successful_time(), (fmi2OK, 3.0));
+    assert_eq!(f.real(T_SEEN), 2.5 + 1e-12);
+    assert_eq!(f.last_successful_time(), (fmi2OK, 2.5 + 1e-12 + 0.5));
     assert_eq!(f.terminated(), (fmi2OK, 0));
 }
 
 #[test]
-fn time_is_drift_free_under_a_master_that_accumulates() {
+fn every_step_ends_at_the_masters_time() {
     let f = Fmu::new();
     f.init(0.0);
     let h = 0.1;
     let mut t = 0.0;
-    for _ in 0..10_000 {
+    for k in 0..9_999 {
         assert_eq!(f.step(t, h), fmi2OK, "{:?}", f.texts());
+        // The model is told the master's point, and the step ends at exactly t + h.
+        assert_eq!(f.real(T_SEEN).to_bits(), t.to_bits(), "step {k}");
         t += h;
+        assert_eq!(f.last_successful_time(), (fmi2OK, t), "step {k}");
     }
     assert_ne!(
-        t, 1000.0,
+        t, 999.9,
         "the master's sum has drifted (else this test shows nothing)"
     );
-    assert_eq!(f.last_successful_time(), (fmi2OK, 10_000.0 * h));
-    assert_eq!(f.real(T_SEEN), 9_999.0 * h);
-    // A change of step size starts a new run from the current time.
-    assert_eq!(f.step(t, 0.25), fmi2OK);
-    assert_eq!(f.last_successful_time().1, 10_000.0 * h + 0.25);
+    // A master that shortens its last step to land on 1000 ends there exactly.
+    assert_eq!(f.step(t, 1000.0 - t), fmi2OK);
+    assert_eq!(f.last_successful_time(), (fmi2OK, 1000.0));
+    // A change of step size goes on from there.
+    assert_eq!(f.step(1000.0, 0.25), fmi2OK);
+    assert_eq!(f.last_successful_time().1, 1000.25);
 }
 
 #[test]
@@ -367,14 +373,17 @@ fn instantiate_checks_its_arguments() {
         .err()
         .unwrap();
     assert!(e[0].text.contains("not fmi2CoSimulation"));
-    let e = Fmu::with(GUID, fmi2CoSimulation, Some("http://x/r"), true)
-        .err()
-        .unwrap();
-    assert!(e[0].text.contains("not a file: URI"));
-    let e = Fmu::with(GUID, fmi2CoSimulation, Some("file://remote/r"), true)
-        .err()
-        .unwrap();
-    assert!(e[0].text.contains("remote host"));
+    // An unusable resource location is a warning, not a failure: the model needs none.
+    for (uri, why) in [
+        ("http://x/r", "not a file: URI"),
+        ("file://remote/r", "remote host"),
+    ] {
+        let f = Fmu::with(GUID, fmi2CoSimulation, Some(uri), true).unwrap();
+        let m = f.messages();
+        assert_eq!(m.len(), 1, "{m:?}");
+        assert_eq!(m[0].status, fmi2Warning, "{m:?}");
+        assert!(m[0].text.contains(why), "{m:?}");
+    }
     for ok in [
         "file:///tmp/a%20b/resources",
         "file:/tmp/r",
@@ -524,10 +533,202 @@ fn truncated_or_corrupted_states_are_refused_and_nothing_changes() {
     // A pointer that is no state of this layer.
     let mut junk = [7u64; 32];
     assert_eq!(f.set_state(junk.as_mut_ptr() as fmi2FMUstate), fmi2Error);
-    assert!(has(&f, "FMUstate was not made by this FMU"));
+    assert!(has(&f, "was not made by this instance, or was freed"));
     assert_eq!(f.free_state(&mut s), fmi2OK);
 }
 
+#[test]
+fn freed_and_foreign_states_are_refused_without_being_read() {
+    let f = Fmu::in_state("stepComplete");
+    let g = Fmu::in_state("stepComplete");
+    let mut s = ptr::null_mut();
+    assert_eq!(f.get_state(&mut s), fmi2OK);
+    let freed = s;
+    assert_eq!(f.free_state(&mut s), fmi2OK);
+    assert!(s.is_null());
+    // Every use of the freed pointer is an error with a message; nothing is read or freed
+    // twice (valgrind and the allocator would see it).
+    f.clear();
+    assert_eq!(f.set_state(freed), fmi2Error);
+    let mut again = freed;
+    assert_eq!(f.free_state(&mut again), fmi2Error);
+    assert_eq!(again, freed, "a refused free leaves the pointer");
+    let mut n = 0;
+    assert_eq!(
+        unsafe { api::serialized_fmu_state_size::<Probe>(f.c, freed, &mut n) },
+        fmi2Error
+    );
+    let texts = f.texts();
+    assert_eq!(texts.len(), 3, "{texts:?}");
+    assert!(texts[1].contains("fmi2FreeFMUstate") && texts[1].contains("nothing freed"));
+    // A live state of another instance is not this instance's.
+    let mut t = ptr::null_mut();
+    assert_eq!(g.get_state(&mut t), fmi2OK);
+    assert_eq!(f.set_state(t), fmi2Error);
+    assert_eq!(f.free_state(&mut t), fmi2Error);
+    assert_eq!(g.free_state(&mut t), fmi2OK);
+    // States still live at fmi2FreeInstance go with the instance (valgrind: no leak).
+    let mut live = ptr::null_mut();
+    assert_eq!(f.get_state(&mut live), fmi2OK);
+}
+
+/// Recomputes the FNV-1a 64 checksum at the end of a serialized state.
+fn fix_checksum(bytes: &mut [u8]) {
+    let n = bytes.len() - 8;
+    let sum = fmi2::state::fnv1a64(&bytes[..n]);
+    bytes[n..].copy_from_slice(&sum.to_le_bytes());
+}
+
+#[test]
+fn restored_values_pass_the_checks_of_set_real() {
+    let f = Fmu::in_state("stepComplete");
+    assert_eq!(f.set_real(&[U], &[1.5]), fmi2OK);
+    let mut s = ptr::null_mut();
+    assert_eq!(f.get_state(&mut s), fmi2OK);
+    let bytes = f.serialize(s);
+    // The probe's payload holds u as f64 bits; 1.5 is no other field's value.
+    let at = bytes
+        .windows(8)
+        .position(|w| w == 1.5f64.to_le_bytes())
+        .expect("the probe's u field");
+    let mut good = bytes.clone();
+    fix_checksum(&mut good);
+    assert_eq!(good, bytes, "the checksum is the layer's FNV-1a 64");
+    for (u, why) in [
+        (f64::NAN, "is not finite"),
+        (f64::NEG_INFINITY, "is not finite"),
+        (6.0, "above max = 5"),
+        (-1e300, "below min = -5"),
+    ] {
+        let mut bad = bytes.clone();
+        bad[at..at + 8].copy_from_slice(&u.to_le_bytes());
+        fix_checksum(&mut bad);
+        f.clear();
+        let mut t = ptr::null_mut();
+        assert_eq!(f.deserialize(&bad, &mut t), fmi2Error, "u = {u}");
+        assert!(t.is_null());
+        let texts = f.texts();
+        assert_eq!(texts.len(), 1, "{texts:?}");
+        assert!(
+            texts[0].contains("variable \"u\" (value reference 2)"),
+            "{texts:?}"
+        );
+        assert!(texts[0].contains(why), "{texts:?}");
+        // Numbers are printed short: no 301-digit decimal.
+        assert!(texts[0].len() < 200, "{texts:?}");
+    }
+    assert!(has(&f, "value -1e300 is below"), "{:?}", f.texts());
+    assert_eq!(f.free_state(&mut s), fmi2OK);
+}
+
+static REENTRY_C: AtomicPtr<c_void> = AtomicPtr::new(ptr::null_mut());
+static REENTRY_LOG: Mutex<Vec<(fmi2Status, String)>> = Mutex::new(Vec::new());
+static REENTRY_ANSWERS: Mutex<Vec<fmi2Status>> = Mutex::new(Vec::new());
+
+/// A logger that, on a warning, calls back into the instance that is warning: DoStep, Reset
+/// and FreeInstance.
+unsafe extern "C" fn calls_back(
+    _env: fmi2ComponentEnvironment,
+    _instance: fmi2String,
+    status: fmi2Status,
+    _category: fmi2String,
+    message: fmi2String,
+) {
+    let text = unsafe { CStr::from_ptr(message) }
+        .to_string_lossy()
+        .into_owned();
+    REENTRY_LOG.lock().unwrap().push((status, text));
+    if status == fmi2Warning {
+        let c = REENTRY_C.load(Ordering::SeqCst);
+        let answers = unsafe {
+            [
+                api::do_step::<Probe>(c, 0.1, 0.1, 0),
+                api::reset::<Probe>(c),
+                {
+                    api::free_instance::<Probe>(c);
+                    fmi2OK
+                },
+            ]
+        };
+        REENTRY_ANSWERS.lock().unwrap().extend(answers);
+    }
+}
+
+#[test]
+fn a_logger_calling_back_into_its_instance_is_refused() {
+    type Plain = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+    );
+    type Variadic = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+        ...
+    );
+    let journal = Mutex::new(Vec::new());
+    let mut cb = callbacks(&journal);
+    let plain: Plain = calls_back;
+    // SAFETY: as in common::callbacks: no variadic argument is ever passed.
+    cb.logger = Some(unsafe { std::mem::transmute::<Plain, Variadic>(plain) });
+    let name = CString::new("reentrant").unwrap();
+    let guid = CString::new(GUID).unwrap();
+    let c = unsafe {
+        api::instantiate::<Probe>(name.as_ptr(), 1, guid.as_ptr(), ptr::null(), &cb, 0, 1)
+    };
+    assert!(!c.is_null());
+    REENTRY_C.store(c, Ordering::SeqCst);
+    unsafe {
+        assert_eq!(
+            api::setup_experiment::<Probe>(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2OK
+        );
+        assert_eq!(api::enter_initialization_mode::<Probe>(c), fmi2OK);
+        assert_eq!(api::exit_initialization_mode::<Probe>(c), fmi2OK);
+        assert_eq!(
+            api::set_boolean::<Probe>(c, [FLAG].as_ptr(), 1, [1].as_ptr()),
+            fmi2OK
+        );
+        assert_eq!(api::do_step::<Probe>(c, 0.0, 0.1, 0), fmi2Warning);
+    }
+    assert_eq!(
+        *REENTRY_ANSWERS.lock().unwrap(),
+        vec![fmi2Error, fmi2Error, fmi2OK]
+    );
+    let log = REENTRY_LOG.lock().unwrap().clone();
+    let refused: Vec<_> = log
+        .iter()
+        .filter(|(st, t)| {
+            *st == fmi2Error && t.contains("another call on this instance is in progress")
+        })
+        .map(|(_, t)| t.split(':').next().unwrap().to_owned())
+        .collect();
+    assert_eq!(
+        refused,
+        ["fmi2DoStep", "fmi2Reset", "fmi2FreeInstance"],
+        "{log:?}"
+    );
+    // The instance is intact: not freed, not reset, and it steps on from 0.1.
+    let mut t = 0.0;
+    unsafe {
+        assert_eq!(
+            api::get_real_status::<Probe>(c, fmi2LastSuccessfulTime, &mut t),
+            fmi2OK
+        );
+        assert_eq!(t, 0.1);
+        assert_eq!(
+            api::set_boolean::<Probe>(c, [FLAG].as_ptr(), 1, [0].as_ptr()),
+            fmi2OK
+        );
+        assert_eq!(api::do_step::<Probe>(c, 0.1, 0.1, 0), fmi2OK);
+        api::free_instance::<Probe>(c);
+    }
+}
 #[test]
 fn unsupported_capabilities_answer_error_with_a_message() {
     let f = Fmu::in_state("stepComplete");

@@ -254,7 +254,7 @@ fn xml_is_well_formed_ordered_and_matches_the_table() {
         if let (Some(start), Access::Real { get, .. }) = (ty.attr("start"), &v.access) {
             assert_eq!(
                 start.parse::<f64>().unwrap().to_bits(),
-                get(&defaults).to_bits()
+                get(&defaults, v.index).to_bits()
             );
         }
     }
@@ -338,7 +338,7 @@ static BAD_VARS: [Variable<Bad>; 4] = [
         Causality::Parameter,
         Variability::Continuous,
         Access::Real {
-            get: |_: &Bad| 1.0,
+            get: |_: &Bad, _| 1.0,
             set: None,
         },
     )
@@ -349,8 +349,8 @@ static BAD_VARS: [Variable<Bad>; 4] = [
         Causality::Input,
         Variability::Continuous,
         Access::Real {
-            get: |_: &Bad| f64::NAN,
-            set: Some(|_: &mut Bad, _| {}),
+            get: |_: &Bad, _| f64::NAN,
+            set: Some(|_: &mut Bad, _, _| {}),
         },
     ),
     Variable::new(
@@ -359,7 +359,7 @@ static BAD_VARS: [Variable<Bad>; 4] = [
         Causality::Output,
         Variability::Continuous,
         Access::Real {
-            get: |_: &Bad| 0.0,
+            get: |_: &Bad, _| 0.0,
             set: None,
         },
     )
@@ -370,8 +370,8 @@ static BAD_VARS: [Variable<Bad>; 4] = [
         Causality::Input,
         Variability::Discrete,
         Access::Integer {
-            get: |_: &Bad| 7,
-            set: Some(|_: &mut Bad, _| {}),
+            get: |_: &Bad, _| 7,
+            set: Some(|_: &mut Bad, _, _| {}),
         },
     )
     .min(0.0)

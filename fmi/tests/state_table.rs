@@ -30,12 +30,31 @@ const GETTERS: &[&str] = &[
 const SETTERS: &[&str] = &["instantiated", "initializationMode", "stepComplete"];
 const STATUS: &[&str] = &["stepComplete", "stepFailed", "terminated"];
 
-/// A serialized state and a live snapshot of another instance, for the state functions.
-fn donor() -> (Vec<u8>, fmi2FMUstate, Fmu) {
+/// A serialized state of another instance, for fmi2DeSerializeFMUstate.
+fn donor() -> Vec<u8> {
     let d = Fmu::in_state("stepComplete");
     let mut s = ptr::null_mut();
     assert_eq!(d.get_state(&mut s), fmi2OK);
-    (d.serialize(s), s, d)
+    let bytes = d.serialize(s);
+    assert_eq!(d.free_state(&mut s), fmi2OK);
+    bytes
+}
+
+/// A live state of `f` itself (states are per instance), taken before the call under test; in
+/// a state where fmi2GetFMUstate is refused, NULL, and the call under test is refused for its
+/// state before it looks at the pointer. The journal is cleared after.
+fn own_state(f: &Fmu) -> fmi2FMUstate {
+    let mut s = ptr::null_mut();
+    f.get_state(&mut s);
+    f.clear();
+    s
+}
+
+/// Frees what `own_state` gave, in any state (fatal included: then there is nothing).
+fn drop_state(f: &Fmu, mut s: fmi2FMUstate) {
+    if !s.is_null() {
+        assert_eq!(f.free_state(&mut s), fmi2OK);
+    }
 }
 
 fn rows() -> Vec<(&'static str, &'static [&'static str], Call)> {
@@ -127,10 +146,9 @@ fn rows() -> Vec<(&'static str, &'static [&'static str], Call)> {
         "fmi2SetFMUstate",
         NOT_FATAL,
         Box::new(|f| {
-            let (_, s, d) = donor();
+            let s = own_state(f);
             let r = f.set_state(s);
-            let mut s = s;
-            d.free_state(&mut s);
+            drop_state(f, s);
             r
         }),
     ));
@@ -138,12 +156,10 @@ fn rows() -> Vec<(&'static str, &'static [&'static str], Call)> {
         "fmi2FreeFMUstate",
         NOT_FATAL,
         Box::new(|f| {
-            let (_, s, d) = donor();
+            let s = own_state(f);
             let mut s2 = s;
             let r = f.free_state(&mut s2);
-            if !s2.is_null() {
-                d.free_state(&mut s2);
-            }
+            drop_state(f, s2);
             r
         }),
     ));
@@ -151,10 +167,10 @@ fn rows() -> Vec<(&'static str, &'static [&'static str], Call)> {
         "fmi2SerializedFMUstateSize",
         NOT_FATAL,
         Box::new(|f| {
-            let (_, mut s, d) = donor();
+            let s = own_state(f);
             let mut n = 0;
             let r = unsafe { api::serialized_fmu_state_size::<Probe>(f.c, s, &mut n) };
-            d.free_state(&mut s);
+            drop_state(f, s);
             r
         }),
     ));
@@ -162,12 +178,12 @@ fn rows() -> Vec<(&'static str, &'static [&'static str], Call)> {
         "fmi2SerializeFMUstate",
         NOT_FATAL,
         Box::new(|f| {
-            let (bytes, mut s, d) = donor();
-            let mut buf = vec![0u8; bytes.len()];
+            let s = own_state(f);
+            let mut buf = vec![0u8; donor().len()];
             let r = unsafe {
                 api::serialize_fmu_state::<Probe>(f.c, s, buf.as_mut_ptr() as *mut i8, buf.len())
             };
-            d.free_state(&mut s);
+            drop_state(f, s);
             r
         }),
     ));
@@ -175,13 +191,10 @@ fn rows() -> Vec<(&'static str, &'static [&'static str], Call)> {
         "fmi2DeSerializeFMUstate",
         NOT_FATAL,
         Box::new(|f| {
-            let (bytes, mut s, d) = donor();
-            d.free_state(&mut s);
+            let bytes = donor();
             let mut t = ptr::null_mut();
             let r = f.deserialize(&bytes, &mut t);
-            if !t.is_null() {
-                d.free_state(&mut t);
-            }
+            drop_state(f, t);
             r
         }),
     ));

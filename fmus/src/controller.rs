@@ -1,12 +1,11 @@
 //! StewartPlatformController.fmu: the computed-torque controller alone (actuated mode), on a measured pose.
 
-use crate::rows::{self, HasParams, Saved, M, N};
-use crate::{has_params, indexed, inputs, output, put_f64s, DEFAULT_EXPERIMENT, UNITS};
+use crate::rows::{self, input, output, HasParams, Saved, M, M_S, N, ONE, PER_S};
+use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::kinematics::paper_start;
 use srspm::sim::{pose_controller, Params};
-use std::sync::LazyLock;
 
 /// What the controller answers for the inputs as they are now.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -54,69 +53,225 @@ impl StewartPlatformController {
     }
 }
 
-static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
-    let mut v = rows::mechanism::<S>();
-    v.extend(rows::trajectory::<S>());
-    v.extend(rows::gains::<S>());
-    v.push(rows::force_limit::<S>());
-    let pose = rows::pose_names("pose");
-    let pose_rate = rows::pose_names("pose_rate");
-    let rate_units = [
-        Some("m/s"),
-        Some("m/s"),
-        Some("m/s"),
-        Some("1/s"),
-        Some("1/s"),
-        Some("1/s"),
-    ];
-    v.extend(inputs!(
-        S,
-        pose,
-        rows::POSE_UNITS,
-        rows::pose_descriptions("Measured pose:"),
-        pose
-    ));
-    v.extend(inputs!(
-        S,
-        pose_rate,
-        rate_units,
-        rows::pose_descriptions("Measured time derivative of the pose:"),
-        pose_rate
-    ));
-    let all_inputs = rows::on(pose.iter().chain(&pose_rate).copied().collect());
-    let position = rows::on(pose[..3].to_vec());
-    v.extend(indexed!(
-        S,
-        rows::leg_names("force[#]"),
-        [N; 6],
-        rows::leg_descriptions("Commanded actuator force in leg #, positive extending"),
-        all_inputs,
-        outputs().force
-    ));
-    v.extend(indexed!(
-        S,
-        rows::pose_names("reference"),
-        rows::POSE_UNITS,
-        rows::pose_descriptions("Planned pose:"),
-        Dependencies::None,
-        outputs().reference
-    ));
-    v.push(output!(
-        S,
-        "error.position",
+fn pose(s: &S, i: usize) -> f64 {
+    s.pose[i]
+}
+fn set_pose(s: &mut S, i: usize, v: f64) {
+    s.pose[i] = v;
+}
+fn pose_rate(s: &S, i: usize) -> f64 {
+    s.pose_rate[i]
+}
+fn set_pose_rate(s: &mut S, i: usize, v: f64) {
+    s.pose_rate[i] = v;
+}
+fn force(s: &S, i: usize) -> f64 {
+    s.outputs().force[i]
+}
+fn reference(s: &S, i: usize) -> f64 {
+    s.outputs().reference[i]
+}
+fn error_position(s: &S, _: usize) -> f64 {
+    s.outputs().error_position
+}
+
+const INPUTS: [Variable<S>; 12] = [
+    input(
+        "pose.x",
         M,
-        "Tracking error |p - p_ref| of the measured pose",
-        position,
-        |s: &S| s.outputs().error_position
-    ));
-    v
-});
+        "Measured pose: platform centre x",
+        pose,
+        set_pose,
+        0,
+    ),
+    input(
+        "pose.y",
+        M,
+        "Measured pose: platform centre y",
+        pose,
+        set_pose,
+        1,
+    ),
+    input(
+        "pose.z",
+        M,
+        "Measured pose: platform centre z",
+        pose,
+        set_pose,
+        2,
+    ),
+    input(
+        "pose.c1",
+        ONE,
+        "Measured pose: Rodrigues parameter c1",
+        pose,
+        set_pose,
+        3,
+    ),
+    input(
+        "pose.c2",
+        ONE,
+        "Measured pose: Rodrigues parameter c2",
+        pose,
+        set_pose,
+        4,
+    ),
+    input(
+        "pose.c3",
+        ONE,
+        "Measured pose: Rodrigues parameter c3",
+        pose,
+        set_pose,
+        5,
+    ),
+    input(
+        "pose_rate.x",
+        M_S,
+        "Measured time derivative of the pose: platform centre x",
+        pose_rate,
+        set_pose_rate,
+        0,
+    ),
+    input(
+        "pose_rate.y",
+        M_S,
+        "Measured time derivative of the pose: platform centre y",
+        pose_rate,
+        set_pose_rate,
+        1,
+    ),
+    input(
+        "pose_rate.z",
+        M_S,
+        "Measured time derivative of the pose: platform centre z",
+        pose_rate,
+        set_pose_rate,
+        2,
+    ),
+    input(
+        "pose_rate.c1",
+        PER_S,
+        "Measured time derivative of the pose: Rodrigues parameter c1",
+        pose_rate,
+        set_pose_rate,
+        3,
+    ),
+    input(
+        "pose_rate.c2",
+        PER_S,
+        "Measured time derivative of the pose: Rodrigues parameter c2",
+        pose_rate,
+        set_pose_rate,
+        4,
+    ),
+    input(
+        "pose_rate.c3",
+        PER_S,
+        "Measured time derivative of the pose: Rodrigues parameter c3",
+        pose_rate,
+        set_pose_rate,
+        5,
+    ),
+];
+
+/// The forces follow every measured value directly.
+const ALL_INPUTS: Dependencies = Dependencies::On(&[
+    "pose.x",
+    "pose.y",
+    "pose.z",
+    "pose.c1",
+    "pose.c2",
+    "pose.c3",
+    "pose_rate.x",
+    "pose_rate.y",
+    "pose_rate.z",
+    "pose_rate.c1",
+    "pose_rate.c2",
+    "pose_rate.c3",
+]);
+
+const FORCES: [Variable<S>; 6] = [
+    output(
+        "force[1]",
+        N,
+        "Commanded actuator force in leg 1, positive extending",
+        force,
+        0,
+    )
+    .depends_on(ALL_INPUTS),
+    output(
+        "force[2]",
+        N,
+        "Commanded actuator force in leg 2, positive extending",
+        force,
+        1,
+    )
+    .depends_on(ALL_INPUTS),
+    output(
+        "force[3]",
+        N,
+        "Commanded actuator force in leg 3, positive extending",
+        force,
+        2,
+    )
+    .depends_on(ALL_INPUTS),
+    output(
+        "force[4]",
+        N,
+        "Commanded actuator force in leg 4, positive extending",
+        force,
+        3,
+    )
+    .depends_on(ALL_INPUTS),
+    output(
+        "force[5]",
+        N,
+        "Commanded actuator force in leg 5, positive extending",
+        force,
+        4,
+    )
+    .depends_on(ALL_INPUTS),
+    output(
+        "force[6]",
+        N,
+        "Commanded actuator force in leg 6, positive extending",
+        force,
+        5,
+    )
+    .depends_on(ALL_INPUTS),
+];
+
+const ERROR: Variable<S> = output(
+    "error.position",
+    M,
+    "Tracking error |p - p_ref| of the measured pose",
+    error_position,
+    0,
+)
+.depends_on(Dependencies::On(&["pose.x", "pose.y", "pose.z"]));
+
+const PARTS: &[&[Variable<S>]] = &[
+    &rows::mechanism::<S>(),
+    &rows::trajectory::<S>(),
+    &rows::gains::<S>(),
+    &[rows::force_limit::<S>()],
+    &INPUTS,
+    &FORCES,
+    &rows::reference::<S>(reference),
+    &[ERROR],
+];
+
+const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
+static VARIABLES: [Variable<S>; TABLE.len()] = TABLE;
 
 impl Slave for StewartPlatformController {
     const MODEL_IDENTIFIER: &'static str = "StewartPlatformController";
-    const GUID: &'static str = "{c3e8a5f1-7b24-4d9e-a6c0-5f2b8d1e7a94}";
+    const GUID: &'static str = fmi2::guid!("StewartPlatformController", TABLE);
     const DESCRIPTION: &'static str = "Computed-torque trajectory-tracking controller for the semi-regular Stewart platform \
         (Anwar & Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces";
+    const VERSION: &'static str = crate::VERSION;
+    const AUTHOR: &'static str = crate::AUTHOR;
+    const LICENSE: &'static str = crate::LICENSE;
     const DEFAULT_EXPERIMENT: Experiment = DEFAULT_EXPERIMENT;
     const UNITS: &'static [Unit] = UNITS;
 

@@ -15,9 +15,9 @@ pub fn index_html<S: Slave>(intro: &str) -> String {
     for (vr, v) in S::variables().iter().enumerate() {
         let start = match (&v.causality, &v.access) {
             (Causality::Output, _) => String::new(),
-            (_, Access::Real { get, .. }) => format!("{}", get(&defaults)),
-            (_, Access::Integer { get, .. }) => format!("{}", get(&defaults)),
-            (_, Access::Boolean { get, .. }) => format!("{}", get(&defaults)),
+            (_, Access::Real { get, .. }) => format!("{}", get(&defaults, v.index)),
+            (_, Access::Integer { get, .. }) => format!("{}", get(&defaults, v.index)),
+            (_, Access::Boolean { get, .. }) => format!("{}", get(&defaults, v.index)),
         };
         rows += &format!(
             "<tr><td>{vr}</td><td><code>{}</code></td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",

@@ -16,6 +16,11 @@ pub use stewart_platform::StewartPlatform;
 
 use fmi2::{Experiment, Unit};
 
+/// modelDescription.xml's `version`, `author` and `license`: this crate's.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+pub const AUTHOR: &str = env!("CARGO_PKG_AUTHORS");
+pub const LICENSE: &str = env!("CARGO_PKG_LICENSE");
+
 /// Every FMU's DefaultExperiment: 0 to 1 s in steps of 1 ms.
 pub const DEFAULT_EXPERIMENT: Experiment = Experiment {
     start: 0.0,

@@ -1,12 +1,14 @@
 //! StewartPlatformPlant.fmu: the platform alone, moved by six actuator forces held over each step.
 
-use crate::rows::{self, HasParams, Saved, M, M_S, N, ONE};
-use crate::{has_params, indexed, inputs, output, parameter, put_f64s, DEFAULT_EXPERIMENT, UNITS};
-use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
+use crate::rows::{
+    self, input, output, param, HasParams, Path, Rate, Saved, M, M_S, N, ONE, PER_S,
+};
+use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
+use fmi2::{Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::sim::{OpenLoop, Params, PlantOutputs};
 use std::cell::OnceCell;
-use std::sync::LazyLock;
+use std::sync::OnceLock;
 
 /// Instance data: parameters (the initial pose lives in `params.trajectory.start`), the forces as
 /// last set, and the plant after initialization.
@@ -24,162 +26,253 @@ type S = StewartPlatformPlant;
 
 has_params!(StewartPlatformPlant);
 
-static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
-    let mut v = rows::mechanism::<S>();
-    v.push(rows::formulation::<S>());
-    v.extend([
-        parameter!(
-            S,
-            "initial.x",
-            M,
-            "Initial pose: platform centre x",
-            trajectory.start[0]
-        ),
-        parameter!(
-            S,
-            "initial.y",
-            M,
-            "Initial pose: platform centre y",
-            trajectory.start[1]
-        ),
-        parameter!(
-            S,
-            "initial.z",
-            M,
-            "Initial pose: platform centre z",
-            trajectory.start[2]
-        ),
-        parameter!(
-            S,
-            "initial.c1",
-            ONE,
-            "Initial pose: Rodrigues parameter c1",
-            trajectory.start[3]
-        ),
-        parameter!(
-            S,
-            "initial.c2",
-            ONE,
-            "Initial pose: Rodrigues parameter c2",
-            trajectory.start[4]
-        ),
-        parameter!(
-            S,
-            "initial.c3",
-            ONE,
-            "Initial pose: Rodrigues parameter c3",
-            trajectory.start[5]
-        ),
-        parameter!(
-            S,
-            "initial.rate.x",
-            M_S,
-            "Initial rate of the platform centre x",
-            initial_rate[0]
-        ),
-        parameter!(
-            S,
-            "initial.rate.y",
-            M_S,
-            "Initial rate of the platform centre y",
-            initial_rate[1]
-        ),
-        parameter!(
-            S,
-            "initial.rate.z",
-            M_S,
-            "Initial rate of the platform centre z",
-            initial_rate[2]
-        ),
-        parameter!(
-            S,
-            "initial.rate.c1",
-            Some("1/s"),
-            "Initial rate of c1",
-            initial_rate[3]
-        ),
-        parameter!(
-            S,
-            "initial.rate.c2",
-            Some("1/s"),
-            "Initial rate of c2",
-            initial_rate[4]
-        ),
-        parameter!(
-            S,
-            "initial.rate.c3",
-            Some("1/s"),
-            "Initial rate of c3",
-            initial_rate[5]
-        ),
-    ]);
-    v.extend(inputs!(
-        S,
-        rows::leg_names("force[#]"),
-        [N; 6],
-        rows::leg_descriptions("Actuator force in leg #, positive extending, held over the step"),
-        forces
-    ));
-    // The forces act through the dynamics only: no output depends directly on them.
-    let none = || Dependencies::None;
-    let rate_units = [M_S, M_S, M_S, Some("1/s"), Some("1/s"), Some("1/s")];
-    v.extend(indexed!(
-        S,
-        rows::pose_names("pose"),
-        rows::POSE_UNITS,
-        rows::pose_descriptions("Platform pose:"),
-        none(),
-        out().pose
-    ));
-    v.extend(indexed!(
-        S,
-        rows::pose_names("pose_rate"),
-        rate_units,
-        rows::pose_descriptions("Time derivative of the pose:"),
-        none(),
-        out().pose_rate
-    ));
-    v.extend(indexed!(
-        S,
-        rows::leg_names("leg[#].length"),
-        [M; 6],
-        rows::leg_descriptions("Length of leg #"),
-        none(),
-        out().leg_length
-    ));
-    v.extend(indexed!(
-        S,
-        rows::leg_names("leg[#].velocity"),
-        [M_S; 6],
-        rows::leg_descriptions("Extension rate of leg #"),
-        none(),
-        out().leg_velocity
-    ));
-    v.extend([
-        output!(S, "jacobian.condition", ONE, "Condition number of the 6x6 leg Jacobian", none(), |s: &S| s.out().jacobian_condition),
-        output!(S, "constraint.residual", ONE, "Norm of the 12 loop-closure residuals (zero by construction in the reduced formulation)", none(), |s: &S| s.out().constraint_residual),
-    ]);
-    v
-});
+/// The model names the plant's start pose as the closed loop's; the rows say `initial.*`.
+pub const RENAMES: &[(&str, &str)] = &[
+    ("trajectory.start", "initial"),
+    ("initial.offset", "initial"),
+];
+
+fn force(s: &S, i: usize) -> f64 {
+    s.forces[i]
+}
+fn set_force(s: &mut S, i: usize, v: f64) {
+    s.forces[i] = v;
+}
+fn pose(s: &S, i: usize) -> f64 {
+    s.out().pose[i]
+}
+fn pose_rate(s: &S, i: usize) -> f64 {
+    s.out().pose_rate[i]
+}
+fn leg_length(s: &S, i: usize) -> f64 {
+    s.out().leg_length[i]
+}
+fn leg_velocity(s: &S, i: usize) -> f64 {
+    s.out().leg_velocity[i]
+}
+fn condition(s: &S, _: usize) -> f64 {
+    s.out().jacobian_condition
+}
+fn residual(s: &S, _: usize) -> f64 {
+    s.out().constraint_residual
+}
+
+const INITIAL: [Variable<S>; 12] = [
+    param::<S, Path>("initial.x", M, "Initial pose: platform centre x", 0),
+    param::<S, Path>("initial.y", M, "Initial pose: platform centre y", 1),
+    param::<S, Path>("initial.z", M, "Initial pose: platform centre z", 2),
+    param::<S, Path>("initial.c1", ONE, "Initial pose: Rodrigues parameter c1", 3),
+    param::<S, Path>("initial.c2", ONE, "Initial pose: Rodrigues parameter c2", 4),
+    param::<S, Path>("initial.c3", ONE, "Initial pose: Rodrigues parameter c3", 5),
+    param::<S, Rate>(
+        "initial.rate.x",
+        M_S,
+        "Initial rate of the platform centre x",
+        0,
+    ),
+    param::<S, Rate>(
+        "initial.rate.y",
+        M_S,
+        "Initial rate of the platform centre y",
+        1,
+    ),
+    param::<S, Rate>(
+        "initial.rate.z",
+        M_S,
+        "Initial rate of the platform centre z",
+        2,
+    ),
+    param::<S, Rate>("initial.rate.c1", PER_S, "Initial rate of c1", 3),
+    param::<S, Rate>("initial.rate.c2", PER_S, "Initial rate of c2", 4),
+    param::<S, Rate>("initial.rate.c3", PER_S, "Initial rate of c3", 5),
+];
+
+const FORCES: [Variable<S>; 6] = [
+    input(
+        "force[1]",
+        N,
+        "Actuator force in leg 1, positive extending, held over the step",
+        force,
+        set_force,
+        0,
+    ),
+    input(
+        "force[2]",
+        N,
+        "Actuator force in leg 2, positive extending, held over the step",
+        force,
+        set_force,
+        1,
+    ),
+    input(
+        "force[3]",
+        N,
+        "Actuator force in leg 3, positive extending, held over the step",
+        force,
+        set_force,
+        2,
+    ),
+    input(
+        "force[4]",
+        N,
+        "Actuator force in leg 4, positive extending, held over the step",
+        force,
+        set_force,
+        3,
+    ),
+    input(
+        "force[5]",
+        N,
+        "Actuator force in leg 5, positive extending, held over the step",
+        force,
+        set_force,
+        4,
+    ),
+    input(
+        "force[6]",
+        N,
+        "Actuator force in leg 6, positive extending, held over the step",
+        force,
+        set_force,
+        5,
+    ),
+];
+
+// The forces act through the dynamics only: no output depends directly on them (the rows'
+// `Dependencies::None`).
+const RATES: [Variable<S>; 6] = [
+    output(
+        "pose_rate.x",
+        M_S,
+        "Time derivative of the pose: platform centre x",
+        pose_rate,
+        0,
+    ),
+    output(
+        "pose_rate.y",
+        M_S,
+        "Time derivative of the pose: platform centre y",
+        pose_rate,
+        1,
+    ),
+    output(
+        "pose_rate.z",
+        M_S,
+        "Time derivative of the pose: platform centre z",
+        pose_rate,
+        2,
+    ),
+    output(
+        "pose_rate.c1",
+        PER_S,
+        "Time derivative of the pose: Rodrigues parameter c1",
+        pose_rate,
+        3,
+    ),
+    output(
+        "pose_rate.c2",
+        PER_S,
+        "Time derivative of the pose: Rodrigues parameter c2",
+        pose_rate,
+        4,
+    ),
+    output(
+        "pose_rate.c3",
+        PER_S,
+        "Time derivative of the pose: Rodrigues parameter c3",
+        pose_rate,
+        5,
+    ),
+];
+
+const VELOCITIES: [Variable<S>; 6] = [
+    output(
+        "leg[1].velocity",
+        M_S,
+        "Extension rate of leg 1",
+        leg_velocity,
+        0,
+    ),
+    output(
+        "leg[2].velocity",
+        M_S,
+        "Extension rate of leg 2",
+        leg_velocity,
+        1,
+    ),
+    output(
+        "leg[3].velocity",
+        M_S,
+        "Extension rate of leg 3",
+        leg_velocity,
+        2,
+    ),
+    output(
+        "leg[4].velocity",
+        M_S,
+        "Extension rate of leg 4",
+        leg_velocity,
+        3,
+    ),
+    output(
+        "leg[5].velocity",
+        M_S,
+        "Extension rate of leg 5",
+        leg_velocity,
+        4,
+    ),
+    output(
+        "leg[6].velocity",
+        M_S,
+        "Extension rate of leg 6",
+        leg_velocity,
+        5,
+    ),
+];
+
+const PARTS: &[&[Variable<S>]] = &[
+    &rows::mechanism::<S>(),
+    &[rows::formulation::<S>()],
+    &INITIAL,
+    &FORCES,
+    &rows::pose::<S>(pose),
+    &RATES,
+    &rows::leg_length::<S>(leg_length),
+    &VELOCITIES,
+    &rows::condition_and_residual::<S>(condition, residual),
+];
+
+const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
+static VARIABLES: [Variable<S>; TABLE.len()] = TABLE;
+
+/// The outputs before initialization: those of the default parameters, once per process.
+fn default_outputs() -> &'static PlantOutputs {
+    static OUT: OnceLock<PlantOutputs> = OnceLock::new();
+    OUT.get_or_init(|| {
+        OpenLoop::new(Params::default())
+            .expect("the default parameters are valid")
+            .outputs()
+    })
+}
 
 impl StewartPlatformPlant {
     fn out(&self) -> &PlantOutputs {
-        self.out.get_or_init(|| {
-            let run = self
-                .run
-                .as_ref()
-                .expect("the outputs are kept until the model runs");
-            run.outputs()
-        })
+        match &self.run {
+            Some(run) => self.out.get_or_init(|| run.outputs()),
+            None => default_outputs(),
+        }
     }
 }
 
 impl Slave for StewartPlatformPlant {
     const MODEL_IDENTIFIER: &'static str = "StewartPlatformPlant";
-    const GUID: &'static str = "{9a41c2d7-5e38-4b06-8f1a-2c7d9e4b6a13}";
+    const GUID: &'static str = fmi2::guid!("StewartPlatformPlant", TABLE);
     const DESCRIPTION: &'static str =
         "Semi-regular Stewart platform (Anwar & Bandyopadhyay) driven by six leg forces: \
         the paper's constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form";
+    const VERSION: &'static str = crate::VERSION;
+    const AUTHOR: &'static str = crate::AUTHOR;
+    const LICENSE: &'static str = crate::LICENSE;
     const DEFAULT_EXPERIMENT: Experiment = DEFAULT_EXPERIMENT;
     const UNITS: &'static [Unit] = UNITS;
 
@@ -187,17 +280,14 @@ impl Slave for StewartPlatformPlant {
         &VARIABLES
     }
 
+    /// Cheap: no model is built until fmi2ExitInitializationMode.
     fn new() -> Self {
-        let params = Params::default();
-        let out = OpenLoop::new(params.clone())
-            .expect("the default parameters are valid")
-            .outputs();
         Self {
-            params,
+            params: Params::default(),
             forces: Vector6::zeros(),
             start_time: 0.0,
             run: None,
-            out: OnceCell::from(out),
+            out: OnceCell::new(),
         }
     }
 
@@ -210,12 +300,8 @@ impl Slave for StewartPlatformPlant {
         if let Some(tol) = tolerance {
             self.params.tolerance = tol;
         }
-        let run = OpenLoop::new(self.prepared_params()).map_err(|e| {
-            // The plant's start pose is `initial.*`, kept where the loop keeps the path's start.
-            e.to_string()
-                .replace("trajectory.start", "initial")
-                .replace("initial.offset", "initial")
-        })?;
+        let run = OpenLoop::new(self.prepared_params())
+            .map_err(|e| format!("{}: {}", rows::variable_name(e.name, RENAMES), e.message))?;
         self.out = OnceCell::new();
         self.start_time = start_time;
         self.run = Some(run);

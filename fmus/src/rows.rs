@@ -1,10 +1,19 @@
-//! Variable rows shared by the FMUs: each FMU keeps its parameters in a `Params`, so one set of rows
-//! serves them all, and their parameter names cannot drift apart.
+//! Variable rows shared by the FMUs, as plain const data: each FMU keeps its parameters in a
+//! `Params`, so one set of rows serves them all, and their parameter names cannot drift apart.
+//!
+//! A row is one call: `param::<T, Mass>("platform.mass", KG, "Platform mass", 4)` reads and
+//! writes field 4 of the [`Mass`] block of `Params`; `output("pose.x", M, "…", get, 0)`
+//! reads element 0 of whatever `get` returns. The rows of an FMU are concatenated at compile
+//! time by `fmi2::table`, so its table is static data.
+
+use std::iter::once;
 
 use fmi2::{Access, Causality, Dependencies, Variability, Variable};
-use srspm::control::Mode;
-use srspm::params::Mechanism;
+use srspm::control::{Control, Mode};
+use srspm::geometry::Geometry;
+use srspm::params::{MassData, Mechanism};
 use srspm::sim::{Formulation, Params};
+use srspm::trajectory::Trajectory;
 
 /// An FMU's instance data that holds its parameters in a `Params`.
 pub trait HasParams: 'static {
@@ -17,111 +26,6 @@ pub trait HasParams: 'static {
         p.mechanism = Mechanism::new(p.mechanism.geometry, p.mechanism.mass);
         p
     }
-}
-
-pub const M: Option<&str> = Some("m");
-pub const RAD: Option<&str> = Some("rad");
-pub const KG: Option<&str> = Some("kg");
-pub const KG_M2: Option<&str> = Some("kg.m2");
-pub const N: Option<&str> = Some("N");
-pub const S: Option<&str> = Some("s");
-pub const M_S: Option<&str> = Some("m/s");
-/// Dimensionless (Rodrigues parameters, condition numbers).
-pub const ONE: Option<&str> = None;
-
-/// Adds a unit when there is one.
-pub fn with_unit<T>(v: Variable<T>, unit: Option<&'static str>) -> Variable<T> {
-    match unit {
-        Some(u) => v.unit(u),
-        None => v,
-    }
-}
-
-/// A fixed Real parameter stored at `params.<path>` of an instance of `$t`.
-#[macro_export]
-macro_rules! parameter {
-    ($t:ty, $name:literal, $unit:expr, $description:expr, $($path:tt)+) => {
-        $crate::rows::with_unit(
-            fmi2::Variable::new(
-                $name,
-                $description,
-                fmi2::Causality::Parameter,
-                fmi2::Variability::Fixed,
-                fmi2::Access::Real {
-                    get: |s: &$t| $crate::rows::HasParams::params(s).$($path)+,
-                    set: Some(|s: &mut $t, v: f64| $crate::rows::HasParams::params_mut(s).$($path)+ = v),
-                },
-            ),
-            $unit,
-        )
-    };
-}
-
-/// A continuous Real output computed by `$get` from an instance of `$t`.
-#[macro_export]
-macro_rules! output {
-    ($t:ty, $name:expr, $unit:expr, $description:expr, $dependencies:expr, $get:expr) => {
-        $crate::rows::with_unit(
-            fmi2::Variable::new(
-                $name,
-                $description,
-                fmi2::Causality::Output,
-                fmi2::Variability::Continuous,
-                fmi2::Access::Real {
-                    get: $get,
-                    set: None,
-                },
-            ),
-            $unit,
-        )
-        .depends_on($dependencies)
-    };
-}
-
-/// The six getters `s.<path>[i]`, as fn pointers.
-#[macro_export]
-macro_rules! getters {
-    ($t:ty, $($path:tt)+) => {{
-        let getters: [fn(&$t) -> f64; 6] = [
-            |s: &$t| s.$($path)+[0],
-            |s: &$t| s.$($path)+[1],
-            |s: &$t| s.$($path)+[2],
-            |s: &$t| s.$($path)+[3],
-            |s: &$t| s.$($path)+[4],
-            |s: &$t| s.$($path)+[5],
-        ];
-        getters
-    }};
-}
-
-/// Six continuous Real outputs `$names[i]` read from `s.<path>[i]`.
-#[macro_export]
-macro_rules! indexed {
-    ($t:ty, $names:expr, $units:expr, $descriptions:expr, $dependencies:expr, $($path:tt)+) => {{
-        let (names, units, descriptions) = ($names, $units, $descriptions);
-        let getters = $crate::getters!($t, $($path)+);
-        (0..6).map(move |i| {
-            $crate::output!($t, names[i], units[i], descriptions[i], $dependencies, getters[i])
-        })
-    }};
-}
-
-/// Six continuous Real inputs `$names[i]` stored at `s.<path>[i]`.
-#[macro_export]
-macro_rules! inputs {
-    ($t:ty, $names:expr, $units:expr, $descriptions:expr, $($path:tt)+) => {{
-        let (names, units, descriptions) = ($names, $units, $descriptions);
-        let getters = $crate::getters!($t, $($path)+);
-        let setters: [fn(&mut $t, f64); 6] = [
-            |s: &mut $t, v: f64| s.$($path)+[0] = v,
-            |s: &mut $t, v: f64| s.$($path)+[1] = v,
-            |s: &mut $t, v: f64| s.$($path)+[2] = v,
-            |s: &mut $t, v: f64| s.$($path)+[3] = v,
-            |s: &mut $t, v: f64| s.$($path)+[4] = v,
-            |s: &mut $t, v: f64| s.$($path)+[5] = v,
-        ];
-        (0..6).map(move |i| $crate::input!($t, names[i], units[i], descriptions[i], getters[i], setters[i]))
-    }};
 }
 
 /// `HasParams` for a type whose parameters are its field `params`.
@@ -139,382 +43,563 @@ macro_rules! has_params {
     };
 }
 
-/// A continuous Real input stored by `$get`/`$set`.
-#[macro_export]
-macro_rules! input {
-    ($t:ty, $name:expr, $unit:expr, $description:expr, $get:expr, $set:expr) => {
-        $crate::rows::with_unit(
-            fmi2::Variable::new(
-                $name,
-                $description,
-                fmi2::Causality::Input,
-                fmi2::Variability::Continuous,
-                fmi2::Access::Real {
-                    get: $get,
-                    set: Some($set),
-                },
-            ),
-            $unit,
-        )
-    };
+pub const M: Option<&str> = Some("m");
+pub const RAD: Option<&str> = Some("rad");
+pub const KG: Option<&str> = Some("kg");
+pub const KG_M2: Option<&str> = Some("kg.m2");
+pub const N: Option<&str> = Some("N");
+pub const S: Option<&str> = Some("s");
+pub const M_S: Option<&str> = Some("m/s");
+pub const M_S2: Option<&str> = Some("m/s2");
+pub const PER_S: Option<&str> = Some("1/s");
+pub const PER_S2: Option<&str> = Some("1/s2");
+/// Dimensionless (Rodrigues parameters, condition numbers).
+pub const ONE: Option<&str> = None;
+
+/// A block of Real parameters inside `Params`: where it lives, and its `i`-th number. The
+/// rows name a block and an index; a test checks that no two rows share a number.
+pub trait Block: 'static {
+    type Data: Copy;
+    fn of(p: &Params) -> &Self::Data;
+    fn of_mut(p: &mut Params) -> &mut Self::Data;
+    /// The `i`-th number, or `None` past the end.
+    fn field(d: &mut Self::Data, i: usize) -> Option<&mut f64>;
 }
 
-/// The geometry and mass data (REFERENCE.md), under the names every FMU of the project uses.
-pub fn mechanism<T: HasParams>() -> Vec<Variable<T>> {
-    vec![
-        parameter!(
-            T,
-            "geometry.r_b",
-            M,
-            "Base radius r_b",
-            mechanism.geometry.r_b
-        ),
-        parameter!(
-            T,
-            "geometry.r_t",
-            M,
-            "Platform radius r_t",
-            mechanism.geometry.r_t
-        ),
-        parameter!(
-            T,
-            "geometry.gamma_b",
-            RAD,
-            "Half the angular separation of a base pair",
-            mechanism.geometry.gamma_b
-        ),
-        parameter!(
-            T,
-            "geometry.gamma_t",
-            RAD,
-            "Half the angular separation of a platform pair",
-            mechanism.geometry.gamma_t
-        ),
-        parameter!(
-            T,
-            "platform.mass",
-            KG,
-            "Platform mass",
-            mechanism.mass.platform.mass
-        ),
-        parameter!(
-            T,
-            "platform.Ixx",
-            KG_M2,
-            "Platform inertia about its centre, platform x",
-            mechanism.mass.platform.inertia.x
-        ),
-        parameter!(
-            T,
-            "platform.Iyy",
-            KG_M2,
-            "Platform inertia about its centre, platform y",
-            mechanism.mass.platform.inertia.y
-        ),
-        parameter!(
-            T,
-            "platform.Izz",
-            KG_M2,
-            "Platform inertia about its centre, platform z",
-            mechanism.mass.platform.inertia.z
-        ),
-        parameter!(
-            T,
-            "leg.lower.mass",
-            KG,
-            "Mass of the lower leg part (moves with the U-joint)",
-            mechanism.mass.lower.body.mass
-        ),
-        parameter!(
-            T,
-            "leg.lower.com",
-            M,
-            "Centre of mass of the lower part, from the base joint along the leg",
-            mechanism.mass.lower.com
-        ),
-        parameter!(
-            T,
-            "leg.lower.Ixx",
-            KG_M2,
-            "Lower part inertia about its centre, leg x",
-            mechanism.mass.lower.body.inertia.x
-        ),
-        parameter!(
-            T,
-            "leg.lower.Iyy",
-            KG_M2,
-            "Lower part inertia about its centre, leg y",
-            mechanism.mass.lower.body.inertia.y
-        ),
-        parameter!(
-            T,
-            "leg.lower.Izz",
-            KG_M2,
-            "Lower part inertia about its centre, leg axis",
-            mechanism.mass.lower.body.inertia.z
-        ),
-        parameter!(
-            T,
-            "leg.upper.mass",
-            KG,
-            "Mass of the upper leg part (slides with the platform joint)",
-            mechanism.mass.upper.body.mass
-        ),
-        parameter!(
-            T,
-            "leg.upper.com",
-            M,
-            "Centre of mass of the upper part, below the top joint along the leg",
-            mechanism.mass.upper.com
-        ),
-        parameter!(
-            T,
-            "leg.upper.Ixx",
-            KG_M2,
-            "Upper part inertia about its centre, leg x",
-            mechanism.mass.upper.body.inertia.x
-        ),
-        parameter!(
-            T,
-            "leg.upper.Iyy",
-            KG_M2,
-            "Upper part inertia about its centre, leg y",
-            mechanism.mass.upper.body.inertia.y
-        ),
-        parameter!(
-            T,
-            "leg.upper.Izz",
-            KG_M2,
-            "Upper part inertia about its centre, leg axis",
-            mechanism.mass.upper.body.inertia.z
-        ),
-        parameter!(
-            T,
-            "gravity",
-            Some("m/s2"),
-            "Gravity along -z of the base frame",
-            mechanism.mass.gravity
-        ),
-    ]
+/// `r_b`, `r_t`, `gamma_b`, `gamma_t`.
+pub enum GeometryBlock {}
+/// Platform mass and inertia, lower and upper leg parts, gravity (docs/model.md, "Mass data").
+pub enum Mass {}
+/// The planned path: `start[0..6]`, `end[0..6]`, `duration`.
+pub enum Path {}
+/// `initial_offset[0..6]`.
+pub enum Offset {}
+/// `initial_rate[0..6]`.
+pub enum Rate {}
+/// `kp`, `kv`, `force_limit`, `sample_period`.
+pub enum Gains {}
+
+impl Block for GeometryBlock {
+    type Data = Geometry;
+    fn of(p: &Params) -> &Geometry {
+        &p.mechanism.geometry
+    }
+    fn of_mut(p: &mut Params) -> &mut Geometry {
+        &mut p.mechanism.geometry
+    }
+    fn field(g: &mut Geometry, i: usize) -> Option<&mut f64> {
+        [&mut g.r_b, &mut g.r_t, &mut g.gamma_b, &mut g.gamma_t]
+            .into_iter()
+            .nth(i)
+    }
 }
 
-/// The planned path.
-pub fn trajectory<T: HasParams>() -> Vec<Variable<T>> {
-    vec![
-        parameter!(
-            T,
-            "trajectory.start.x",
-            M,
-            "Start pose: platform centre x",
-            trajectory.start[0]
-        ),
-        parameter!(
-            T,
-            "trajectory.start.y",
-            M,
-            "Start pose: platform centre y",
-            trajectory.start[1]
-        ),
-        parameter!(
-            T,
-            "trajectory.start.z",
-            M,
-            "Start pose: platform centre z",
-            trajectory.start[2]
-        ),
-        parameter!(
-            T,
-            "trajectory.start.c1",
-            ONE,
-            "Start pose: Rodrigues parameter c1",
-            trajectory.start[3]
-        ),
-        parameter!(
-            T,
-            "trajectory.start.c2",
-            ONE,
-            "Start pose: Rodrigues parameter c2",
-            trajectory.start[4]
-        ),
-        parameter!(
-            T,
-            "trajectory.start.c3",
-            ONE,
-            "Start pose: Rodrigues parameter c3",
-            trajectory.start[5]
-        ),
-        parameter!(
-            T,
-            "trajectory.end.x",
-            M,
-            "End pose: platform centre x",
-            trajectory.end[0]
-        ),
-        parameter!(
-            T,
-            "trajectory.end.y",
-            M,
-            "End pose: platform centre y",
-            trajectory.end[1]
-        ),
-        parameter!(
-            T,
-            "trajectory.end.z",
-            M,
-            "End pose: platform centre z",
-            trajectory.end[2]
-        ),
-        parameter!(
-            T,
-            "trajectory.end.c1",
-            ONE,
-            "End pose: Rodrigues parameter c1 (the paper's end pose: 0.4)",
-            trajectory.end[3]
-        ),
-        parameter!(
-            T,
-            "trajectory.end.c2",
-            ONE,
-            "End pose: Rodrigues parameter c2 (the paper's end pose: 0.6)",
-            trajectory.end[4]
-        ),
-        parameter!(
-            T,
-            "trajectory.end.c3",
-            ONE,
-            "End pose: Rodrigues parameter c3 (the paper's end pose: 0.9)",
-            trajectory.end[5]
-        ),
-        parameter!(
-            T,
-            "trajectory.duration",
-            S,
-            "Duration t_f of the cubic path (1 s fast, 2 s slow)",
-            trajectory.duration
-        ),
-    ]
+impl Block for Mass {
+    type Data = MassData;
+    fn of(p: &Params) -> &MassData {
+        &p.mechanism.mass
+    }
+    fn of_mut(p: &mut Params) -> &mut MassData {
+        &mut p.mechanism.mass
+    }
+    fn field(m: &mut MassData, i: usize) -> Option<&mut f64> {
+        // Platform mass, Ixx, Iyy, Izz; lower mass, com, Ixx, Iyy, Izz; upper the same; g.
+        let (p, lo, up) = (&mut m.platform, &mut m.lower, &mut m.upper);
+        once(&mut p.mass)
+            .chain(p.inertia.iter_mut())
+            .chain([&mut lo.body.mass, &mut lo.com])
+            .chain(lo.body.inertia.iter_mut())
+            .chain([&mut up.body.mass, &mut up.com])
+            .chain(up.body.inertia.iter_mut())
+            .chain(once(&mut m.gravity))
+            .nth(i)
+    }
 }
 
-/// The controller's gains and force limit.
-pub fn gains<T: HasParams>() -> Vec<Variable<T>> {
-    vec![
-        parameter!(
-            T,
-            "control.kp",
-            Some("1/s2"),
-            "Proportional gain, K_p = kp I (eq 23)",
-            control.kp
-        ),
-        parameter!(
-            T,
-            "control.kv",
-            Some("1/s"),
-            "Derivative gain, K_v = kv I; critically damped at 2 sqrt(kp)",
-            control.kv
-        ),
-    ]
+impl Block for Path {
+    type Data = Trajectory;
+    fn of(p: &Params) -> &Trajectory {
+        &p.trajectory
+    }
+    fn of_mut(p: &mut Params) -> &mut Trajectory {
+        &mut p.trajectory
+    }
+    fn field(t: &mut Trajectory, i: usize) -> Option<&mut f64> {
+        match i {
+            0..6 => t.start.get_mut(i),
+            6..12 => t.end.get_mut(i - 6),
+            12 => Some(&mut t.duration),
+            _ => None,
+        }
+    }
 }
 
-pub fn force_limit<T: HasParams>() -> Variable<T> {
-    parameter!(
-        T,
-        "control.force_limit",
-        N,
-        "Leg force saturation; 0 = none",
-        control.force_limit
-    )
-    .min(0.0)
+impl Block for Offset {
+    type Data = nalgebra::Vector6<f64>;
+    fn of(p: &Params) -> &Self::Data {
+        &p.initial_offset
+    }
+    fn of_mut(p: &mut Params) -> &mut Self::Data {
+        &mut p.initial_offset
+    }
+    fn field(v: &mut Self::Data, i: usize) -> Option<&mut f64> {
+        v.get_mut(i)
+    }
 }
 
-fn integer<T>(
+impl Block for Rate {
+    type Data = nalgebra::Vector6<f64>;
+    fn of(p: &Params) -> &Self::Data {
+        &p.initial_rate
+    }
+    fn of_mut(p: &mut Params) -> &mut Self::Data {
+        &mut p.initial_rate
+    }
+    fn field(v: &mut Self::Data, i: usize) -> Option<&mut f64> {
+        v.get_mut(i)
+    }
+}
+
+impl Block for Gains {
+    type Data = Control;
+    fn of(p: &Params) -> &Control {
+        &p.control
+    }
+    fn of_mut(p: &mut Params) -> &mut Control {
+        &mut p.control
+    }
+    fn field(c: &mut Control, i: usize) -> Option<&mut f64> {
+        [
+            &mut c.kp,
+            &mut c.kv,
+            &mut c.force_limit,
+            &mut c.sample_period,
+        ]
+        .into_iter()
+        .nth(i)
+    }
+}
+
+fn get<T: HasParams, B: Block>(s: &T, i: usize) -> f64 {
+    let mut block = *B::of(s.params());
+    B::field(&mut block, i).map_or(f64::NAN, |x| *x)
+}
+
+fn set<T: HasParams, B: Block>(s: &mut T, i: usize, v: f64) {
+    if let Some(x) = B::field(B::of_mut(s.params_mut()), i) {
+        *x = v;
+    }
+}
+
+/// A fixed Real parameter: number `index` of block `B`.
+pub const fn param<T: HasParams, B: Block>(
     name: &'static str,
+    unit: Option<&'static str>,
     description: &'static str,
-    get: fn(&T) -> i32,
-    set: fn(&mut T, i32),
+    index: usize,
 ) -> Variable<T> {
+    let access = Access::Real {
+        get: get::<T, B>,
+        set: Some(set::<T, B>),
+    };
     Variable::new(
         name,
         description,
         Causality::Parameter,
         Variability::Fixed,
-        Access::Integer {
-            get,
-            set: Some(set),
-        },
+        access,
+    )
+    .maybe_unit(unit)
+    .at(index)
+}
+
+/// A continuous Real output: element `index` of what `get` reads.
+pub const fn output<T>(
+    name: &'static str,
+    unit: Option<&'static str>,
+    description: &'static str,
+    get: fn(&T, usize) -> f64,
+    index: usize,
+) -> Variable<T> {
+    let access = Access::Real { get, set: None };
+    Variable::new(
+        name,
+        description,
+        Causality::Output,
+        Variability::Continuous,
+        access,
+    )
+    .maybe_unit(unit)
+    .at(index)
+    .depends_on(Dependencies::None)
+}
+
+/// A continuous Real input: element `index` of what `get`/`set` read and write.
+pub const fn input<T>(
+    name: &'static str,
+    unit: Option<&'static str>,
+    description: &'static str,
+    get: fn(&T, usize) -> f64,
+    set: fn(&mut T, usize, f64),
+    index: usize,
+) -> Variable<T> {
+    let access = Access::Real {
+        get,
+        set: Some(set),
+    };
+    Variable::new(
+        name,
+        description,
+        Causality::Input,
+        Variability::Continuous,
+        access,
+    )
+    .maybe_unit(unit)
+    .at(index)
+}
+
+/// The geometry and mass data (docs/model.md, "Geometry" and "Mass data"), under the names
+/// every FMU of the project uses.
+pub const fn mechanism<T: HasParams>() -> [Variable<T>; 19] {
+    use GeometryBlock as G;
+    [
+        param::<T, G>("geometry.r_b", M, "Base radius r_b", 0),
+        param::<T, G>("geometry.r_t", M, "Platform radius r_t", 1),
+        param::<T, G>(
+            "geometry.gamma_b",
+            RAD,
+            "Half the angular separation of a base pair",
+            2,
+        ),
+        param::<T, G>(
+            "geometry.gamma_t",
+            RAD,
+            "Half the angular separation of a platform pair",
+            3,
+        ),
+        param::<T, Mass>("platform.mass", KG, "Platform mass", 0),
+        param::<T, Mass>(
+            "platform.Ixx",
+            KG_M2,
+            "Platform inertia about its centre, platform x",
+            1,
+        ),
+        param::<T, Mass>(
+            "platform.Iyy",
+            KG_M2,
+            "Platform inertia about its centre, platform y",
+            2,
+        ),
+        param::<T, Mass>(
+            "platform.Izz",
+            KG_M2,
+            "Platform inertia about its centre, platform z",
+            3,
+        ),
+        param::<T, Mass>(
+            "leg.lower.mass",
+            KG,
+            "Mass of the lower leg part (moves with the U-joint)",
+            4,
+        ),
+        param::<T, Mass>(
+            "leg.lower.com",
+            M,
+            "Centre of mass of the lower part, from the base joint along the leg",
+            5,
+        ),
+        param::<T, Mass>(
+            "leg.lower.Ixx",
+            KG_M2,
+            "Lower part inertia about its centre, leg x",
+            6,
+        ),
+        param::<T, Mass>(
+            "leg.lower.Iyy",
+            KG_M2,
+            "Lower part inertia about its centre, leg y",
+            7,
+        ),
+        param::<T, Mass>(
+            "leg.lower.Izz",
+            KG_M2,
+            "Lower part inertia about its centre, leg axis",
+            8,
+        ),
+        param::<T, Mass>(
+            "leg.upper.mass",
+            KG,
+            "Mass of the upper leg part (slides with the platform joint)",
+            9,
+        ),
+        param::<T, Mass>(
+            "leg.upper.com",
+            M,
+            "Centre of mass of the upper part, below the top joint along the leg",
+            10,
+        ),
+        param::<T, Mass>(
+            "leg.upper.Ixx",
+            KG_M2,
+            "Upper part inertia about its centre, leg x",
+            11,
+        ),
+        param::<T, Mass>(
+            "leg.upper.Iyy",
+            KG_M2,
+            "Upper part inertia about its centre, leg y",
+            12,
+        ),
+        param::<T, Mass>(
+            "leg.upper.Izz",
+            KG_M2,
+            "Upper part inertia about its centre, leg axis",
+            13,
+        ),
+        param::<T, Mass>("gravity", M_S2, "Gravity along -z of the base frame", 14),
+    ]
+}
+
+/// The planned path.
+pub const fn trajectory<T: HasParams>() -> [Variable<T>; 13] {
+    [
+        param::<T, Path>("trajectory.start.x", M, "Start pose: platform centre x", 0),
+        param::<T, Path>("trajectory.start.y", M, "Start pose: platform centre y", 1),
+        param::<T, Path>("trajectory.start.z", M, "Start pose: platform centre z", 2),
+        param::<T, Path>(
+            "trajectory.start.c1",
+            ONE,
+            "Start pose: Rodrigues parameter c1",
+            3,
+        ),
+        param::<T, Path>(
+            "trajectory.start.c2",
+            ONE,
+            "Start pose: Rodrigues parameter c2",
+            4,
+        ),
+        param::<T, Path>(
+            "trajectory.start.c3",
+            ONE,
+            "Start pose: Rodrigues parameter c3",
+            5,
+        ),
+        param::<T, Path>("trajectory.end.x", M, "End pose: platform centre x", 6),
+        param::<T, Path>("trajectory.end.y", M, "End pose: platform centre y", 7),
+        param::<T, Path>("trajectory.end.z", M, "End pose: platform centre z", 8),
+        param::<T, Path>(
+            "trajectory.end.c1",
+            ONE,
+            "End pose: Rodrigues parameter c1 (the paper's end pose: 0.4)",
+            9,
+        ),
+        param::<T, Path>(
+            "trajectory.end.c2",
+            ONE,
+            "End pose: Rodrigues parameter c2 (the paper's end pose: 0.6)",
+            10,
+        ),
+        param::<T, Path>(
+            "trajectory.end.c3",
+            ONE,
+            "End pose: Rodrigues parameter c3 (the paper's end pose: 0.9)",
+            11,
+        ),
+        param::<T, Path>(
+            "trajectory.duration",
+            S,
+            "Duration t_f of the cubic path (1 s fast, 2 s slow)",
+            12,
+        ),
+    ]
+}
+
+/// The controller's gains.
+pub const fn gains<T: HasParams>() -> [Variable<T>; 2] {
+    [
+        param::<T, Gains>(
+            "control.kp",
+            PER_S2,
+            "Proportional gain, K_p = kp I (eq 23)",
+            0,
+        ),
+        param::<T, Gains>(
+            "control.kv",
+            PER_S,
+            "Derivative gain, K_v = kv I; critically damped at 2 sqrt(kp)",
+            1,
+        ),
+    ]
+}
+
+pub const fn force_limit<T: HasParams>() -> Variable<T> {
+    param::<T, Gains>(
+        "control.force_limit",
+        N,
+        "Leg force saturation; 0 = none",
+        2,
+    )
+    .min(0.0)
+}
+
+pub const fn sample_period<T: HasParams>() -> Variable<T> {
+    param::<T, Gains>(
+        "control.sample_period",
+        S,
+        "Control sample period (zero-order hold); 0 = continuous",
+        3,
+    )
+    .min(0.0)
+}
+
+const fn integer<T>(
+    name: &'static str,
+    description: &'static str,
+    get: fn(&T, usize) -> i32,
+    set: fn(&mut T, usize, i32),
+) -> Variable<T> {
+    let access = Access::Integer {
+        get,
+        set: Some(set),
+    };
+    Variable::new(
+        name,
+        description,
+        Causality::Parameter,
+        Variability::Fixed,
+        access,
     )
     .min(1.0)
     .max(2.0)
 }
 
-pub fn mode<T: HasParams>() -> Variable<T> {
+fn get_mode<T: HasParams>(s: &T, _: usize) -> i32 {
+    s.params().control.mode as i32
+}
+
+fn set_mode<T: HasParams>(s: &mut T, _: usize, v: i32) {
+    s.params_mut().control.mode = if v == 2 { Mode::Paper } else { Mode::Actuated };
+}
+
+fn get_formulation<T: HasParams>(s: &T, _: usize) -> i32 {
+    s.params().formulation as i32
+}
+
+fn set_formulation<T: HasParams>(s: &mut T, _: usize, v: i32) {
+    s.params_mut().formulation = if v == 2 {
+        Formulation::Paper
+    } else {
+        Formulation::Reduced
+    };
+}
+
+pub const fn mode<T: HasParams>() -> Variable<T> {
     integer(
         "control.mode",
         "1 = actuated (only the six prismatic joints are driven), 2 = paper (minimum-norm F over all 18 coordinates, eq 17)",
-        |s| s.params().control.mode as i32,
-        |s, v| s.params_mut().control.mode = if v == 2 { Mode::Paper } else { Mode::Actuated },
+        get_mode::<T>,
+        set_mode::<T>,
     )
 }
 
-pub fn formulation<T: HasParams>() -> Variable<T> {
+pub const fn formulation<T: HasParams>() -> Variable<T> {
     integer(
         "model.formulation",
         "1 = reduced (6 platform coordinates), 2 = the paper's 18 coordinates with 12 loop closures",
-        |s| s.params().formulation as i32,
-        |s, v| {
-            s.params_mut().formulation = if v == 2 {
-                Formulation::Paper
-            } else {
-                Formulation::Reduced
-            }
-        },
+        get_formulation::<T>,
+        set_formulation::<T>,
     )
 }
 
-/// The six pose coordinates' names under a prefix, with their units and descriptions.
-pub const POSE: [(&str, Option<&str>, &str); 6] = [
-    ("x", M, "platform centre x"),
-    ("y", M, "platform centre y"),
-    ("z", M, "platform centre z"),
-    ("c1", ONE, "Rodrigues parameter c1"),
-    ("c2", ONE, "Rodrigues parameter c2"),
-    ("c3", ONE, "Rodrigues parameter c3"),
-];
-
-pub const POSE_UNITS: [Option<&str>; 6] = [M, M, M, ONE, ONE, ONE];
-
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
+/// `pose.x` … `pose.c3`: element `i` of `get`.
+pub const fn pose<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
+    [
+        output("pose.x", M, "Platform pose: platform centre x", get, 0),
+        output("pose.y", M, "Platform pose: platform centre y", get, 1),
+        output("pose.z", M, "Platform pose: platform centre z", get, 2),
+        output(
+            "pose.c1",
+            ONE,
+            "Platform pose: Rodrigues parameter c1",
+            get,
+            3,
+        ),
+        output(
+            "pose.c2",
+            ONE,
+            "Platform pose: Rodrigues parameter c2",
+            get,
+            4,
+        ),
+        output(
+            "pose.c3",
+            ONE,
+            "Platform pose: Rodrigues parameter c3",
+            get,
+            5,
+        ),
+    ]
 }
 
-/// "`what` platform centre x" … "`what` Rodrigues parameter c3".
-pub fn pose_descriptions(what: &str) -> [&'static str; 6] {
-    std::array::from_fn(|i| leak(format!("{what} {}", POSE[i].2)))
+/// `reference.x` … `reference.c3`: the planned pose, element `i` of `get`.
+pub const fn reference<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
+    [
+        output("reference.x", M, "Planned pose: platform centre x", get, 0),
+        output("reference.y", M, "Planned pose: platform centre y", get, 1),
+        output("reference.z", M, "Planned pose: platform centre z", get, 2),
+        output(
+            "reference.c1",
+            ONE,
+            "Planned pose: Rodrigues parameter c1",
+            get,
+            3,
+        ),
+        output(
+            "reference.c2",
+            ONE,
+            "Planned pose: Rodrigues parameter c2",
+            get,
+            4,
+        ),
+        output(
+            "reference.c3",
+            ONE,
+            "Planned pose: Rodrigues parameter c3",
+            get,
+            5,
+        ),
+    ]
 }
 
-/// `pattern` with # replaced by 1 … 6.
-pub fn leg_descriptions(pattern: &str) -> [&'static str; 6] {
-    leg_names(pattern)
+/// `leg[1].length` … `leg[6].length`.
+pub const fn leg_length<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
+    [
+        output("leg[1].length", M, "Length of leg 1", get, 0),
+        output("leg[2].length", M, "Length of leg 2", get, 1),
+        output("leg[3].length", M, "Length of leg 3", get, 2),
+        output("leg[4].length", M, "Length of leg 4", get, 3),
+        output("leg[5].length", M, "Length of leg 5", get, 4),
+        output("leg[6].length", M, "Length of leg 6", get, 5),
+    ]
 }
 
-/// "prefix.x" … "prefix.c3", leaked once per table (the tables are built once per process).
-pub fn pose_names(prefix: &str) -> [&'static str; 6] {
-    std::array::from_fn(|i| leak(format!("{prefix}.{}", POSE[i].0)))
-}
-
-/// "leg[1].suffix" … "leg[6].suffix".
-pub fn leg_names(pattern: &str) -> [&'static str; 6] {
-    std::array::from_fn(|i| leak(pattern.replace('#', &(i + 1).to_string())))
+/// `jacobian.condition` and `constraint.residual`.
+pub const fn condition_and_residual<T>(
+    condition: fn(&T, usize) -> f64,
+    residual: fn(&T, usize) -> f64,
+) -> [Variable<T>; 2] {
+    [
+        output("jacobian.condition", ONE, "Condition number of the 6x6 leg Jacobian", condition, 0),
+        output("constraint.residual", ONE, "Norm of the 12 loop-closure residuals (zero by construction in the reduced formulation)", residual, 0),
+    ]
 }
 
 /// Every parameter's value through the table, as f64 (integers exactly).
 pub fn save_parameters<T>(table: &[Variable<T>], s: &T) -> Vec<f64> {
     table
         .iter()
-        .filter_map(|v| match (&v.causality, &v.access) {
-            (Causality::Parameter, Access::Real { get, .. }) => Some(get(s)),
-            (Causality::Parameter, Access::Integer { get, .. }) => Some(get(s) as f64),
-            _ => None,
-        })
+        .filter(|v| v.causality == Causality::Parameter)
+        .map(|v| v.value(s))
         .collect()
 }
 
@@ -526,28 +611,25 @@ pub fn load_parameters<T>(
     values: &mut impl Iterator<Item = f64>,
 ) -> Result<(), String> {
     for v in table {
-        if !matches!(v.causality, Causality::Parameter) {
+        if v.causality != Causality::Parameter {
             continue;
         }
         let x = values
             .next()
             .ok_or_else(|| format!("the state ends before {}", v.name))?;
-        let inside = x.is_finite() && v.min.is_none_or(|m| x >= m) && v.max.is_none_or(|m| x <= m);
-        if !inside {
-            return Err(format!(
-                "the state holds {x} for {}, which it cannot take",
+        let refuse = |why: String| {
+            format!(
+                "the state holds a value for {} that it cannot take: {why}",
                 v.name
-            ));
-        }
-        match &v.access {
-            Access::Real { set: Some(set), .. } => set(s, x),
-            Access::Integer { set: Some(set), .. } if x.fract() == 0.0 => set(s, x as i32),
-            _ => {
-                return Err(format!(
-                    "the state holds {x} for {}, which it cannot take",
-                    v.name
-                ))
+            )
+        };
+        v.check(x).map_err(refuse)?;
+        match v.access {
+            Access::Real { set: Some(set), .. } => set(s, v.index, x),
+            Access::Integer { set: Some(set), .. } if x.fract() == 0.0 => {
+                set(s, v.index, x as i32);
             }
+            _ => return Err(refuse(format!("{} is not an integer", fmi2::Num(x)))),
         }
     }
     Ok(())
@@ -586,7 +668,67 @@ impl Saved {
     }
 }
 
-/// `Dependencies::On` over a list built at run time.
-pub fn on(names: Vec<&'static str>) -> Dependencies {
-    Dependencies::On(Box::leak(names.into_boxed_slice()))
+/// The FMU parameter a model parameter error names: the model's names are the closed loop's
+/// (`trajectory.start`, `initial.offset`); an FMU whose rows spell them differently passes
+/// its own `renames`, longest prefix first.
+pub fn variable_name(model_name: &str, renames: &[(&str, &str)]) -> String {
+    renames
+        .iter()
+        .find_map(|(from, to)| {
+            model_name
+                .strip_prefix(from)
+                .map(|rest| format!("{to}{rest}"))
+        })
+        .unwrap_or_else(|| model_name.to_owned())
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{StewartPlatform, StewartPlatformController, StewartPlatformPlant};
+    use fmi2::{Access, Causality, Slave};
+
+    /// Every Real parameter row writes its own number: set each to a distinct value through
+    /// its row, then every row reads back exactly its own (so no two rows share a field, and
+    /// no index is past its block).
+    fn fields_are_distinct<T: Slave>() {
+        let mut s = T::new();
+        let rows: Vec<_> = T::variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+            .collect();
+        for (k, v) in rows.iter().enumerate() {
+            if let Access::Real { set: Some(set), .. } = v.access {
+                set(&mut s, v.index, 1000.0 + k as f64);
+            }
+        }
+        for (k, v) in rows.iter().enumerate() {
+            if let Access::Real { get, .. } = v.access {
+                assert_eq!(get(&s, v.index), 1000.0 + k as f64, "{}", v.name);
+            }
+        }
+    }
+
+    #[test]
+    fn every_parameter_row_has_its_own_field() {
+        fields_are_distinct::<StewartPlatform>();
+        fields_are_distinct::<StewartPlatformPlant>();
+        fields_are_distinct::<StewartPlatformController>();
+    }
+
+    #[test]
+    fn model_names_map_to_the_fmu_names() {
+        let plant = [
+            ("trajectory.start", "initial"),
+            ("initial.offset", "initial"),
+        ];
+        assert_eq!(
+            super::variable_name("trajectory.start.c2", &plant),
+            "initial.c2"
+        );
+        assert_eq!(super::variable_name("initial.offset", &plant), "initial");
+        assert_eq!(
+            super::variable_name("platform.mass", &plant),
+            "platform.mass"
+        );
+    }
 }

@@ -1,35 +1,68 @@
 //! StewartPlatformLoop.ssp (SSP 1.0): the plant and the controller FMUs wired into the closed loop.
-//! The OSP annotation gives libcosim its base step (1 ms); other masters ignore it.
+//! Its connectors, connections and experiment come from the two FMUs' tables and
+//! DefaultExperiment. The OSP annotation gives libcosim its base step; other masters ignore it.
 
+use crate::{StewartPlatformController, StewartPlatformPlant};
+use fmi2::model_description::{escape, real};
+use fmi2::{Causality, Slave};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
-/// The two components and the connections: the measured pose and rate to the controller, its forces back.
+/// The names that `from`'s outputs and `to`'s inputs share, in `from`'s table order: the wires
+/// from `from` to `to`.
+fn wires<A: Slave, B: Slave>() -> Vec<&'static str> {
+    let inputs: Vec<_> = B::variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.name)
+        .collect();
+    A::variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output && inputs.contains(&v.name))
+        .map(|v| v.name)
+        .collect()
+}
+
+/// The two components and the connections, from the FMUs' tables: every plant output that is
+/// a controller input (the measured pose and rate) and every controller output that is a plant
+/// input (the forces). The experiment is the FMUs' DefaultExperiment.
 pub fn system_structure() -> String {
-    let pose = ["x", "y", "z", "c1", "c2", "c3"];
-    let connector = |name: String, kind: &str| {
-        format!("          <ssd:Connector name=\"{name}\" kind=\"{kind}\"><ssc:Real/></ssd:Connector>\n")
+    type Plant = StewartPlatformPlant;
+    type Controller = StewartPlatformController;
+    let connector = |name: &str, kind: &str| {
+        format!(
+            "          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:Real/></ssd:Connector>\n",
+            escape(name)
+        )
     };
+    let connection = |from: &str, to: &str, name: &str| {
+        format!(
+            "      <ssd:Connection startElement=\"{from}\" startConnector=\"{n}\" endElement=\"{to}\" endConnector=\"{n}\"/>\n",
+            n = escape(name)
+        )
+    };
+    let (forces, measured) = (wires::<Controller, Plant>(), wires::<Plant, Controller>());
     let mut plant = String::new();
     let mut controller = String::new();
     let mut connections = String::new();
-    for i in 1..=6 {
-        plant += &connector(format!("force[{i}]"), "input");
-        controller += &connector(format!("force[{i}]"), "output");
-        connections += &format!(
-            "      <ssd:Connection startElement=\"controller\" startConnector=\"force[{i}]\" endElement=\"plant\" endConnector=\"force[{i}]\"/>\n"
-        );
+    for name in &forces {
+        plant += &connector(name, "input");
+        controller += &connector(name, "output");
+        connections += &connection("controller", "plant", name);
     }
-    for prefix in ["pose", "pose_rate"] {
-        for c in pose {
-            plant += &connector(format!("{prefix}.{c}"), "output");
-            controller += &connector(format!("{prefix}.{c}"), "input");
-            connections += &format!(
-                "      <ssd:Connection startElement=\"plant\" startConnector=\"{prefix}.{c}\" endElement=\"controller\" endConnector=\"{prefix}.{c}\"/>\n"
-            );
-        }
+    for name in &measured {
+        plant += &connector(name, "output");
+        controller += &connector(name, "input");
+        connections += &connection("plant", "controller", name);
     }
+    let e = Plant::DEFAULT_EXPERIMENT;
+    assert_eq!(
+        e,
+        Controller::DEFAULT_EXPERIMENT,
+        "the two FMUs share one DefaultExperiment"
+    );
+    let (start, stop, step) = (real(e.start), real(e.stop), real(e.step));
     format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -38,11 +71,11 @@ pub fn system_structure() -> String {
   generationTool="srspm package-fmus">
   <ssd:System name="StewartPlatformLoop" description="StewartPlatformPlant driven by StewartPlatformController on the half-way path">
     <ssd:Elements>
-      <ssd:Component name="plant" type="application/x-fmu-sharedlibrary" source="resources/StewartPlatformPlant.fmu">
+      <ssd:Component name="plant" type="application/x-fmu-sharedlibrary" source="resources/{plant_id}.fmu">
         <ssd:Connectors>
 {plant}        </ssd:Connectors>
       </ssd:Component>
-      <ssd:Component name="controller" type="application/x-fmu-sharedlibrary" source="resources/StewartPlatformController.fmu">
+      <ssd:Component name="controller" type="application/x-fmu-sharedlibrary" source="resources/{controller_id}.fmu">
         <ssd:Connectors>
 {controller}        </ssd:Connectors>
       </ssd:Component>
@@ -50,15 +83,17 @@ pub fn system_structure() -> String {
     <ssd:Connections>
 {connections}    </ssd:Connections>
   </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="1">
+  <ssd:DefaultExperiment startTime="{start}" stopTime="{stop}">
     <ssd:Annotations>
       <ssc:Annotation type="com.opensimulationplatform">
-        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.001"/></osp:Algorithm>
+        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{step}"/></osp:Algorithm>
       </ssc:Annotation>
     </ssd:Annotations>
   </ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>
-"#
+"#,
+        plant_id = Plant::MODEL_IDENTIFIER,
+        controller_id = Controller::MODEL_IDENTIFIER,
     )
 }
 

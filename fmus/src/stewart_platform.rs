@@ -1,11 +1,11 @@
 //! StewartPlatform.fmu: the closed loop (trajectory → computed-torque controller → platform dynamics).
 
-use crate::rows::{self, HasParams, Saved, M, N, ONE, RAD};
-use crate::{has_params, indexed, output, parameter, put_f64s, DEFAULT_EXPERIMENT, UNITS};
-use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
+use crate::rows::{self, output, param, HasParams, Offset, Saved, M, N, ONE, RAD};
+use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
+use fmi2::{Experiment, Log, Slave, StepError, Unit, Variable};
 use srspm::sim::{ClosedLoop, Outputs, Params};
 use std::cell::OnceCell;
-use std::sync::LazyLock;
+use std::sync::OnceLock;
 
 /// The FMU's instance data: parameters as set, and the running loop after initialization.
 #[derive(Clone, Debug)]
@@ -23,122 +23,169 @@ type S = StewartPlatform;
 
 has_params!(StewartPlatform);
 
-static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
-    let mut v = rows::mechanism::<S>();
-    v.extend(rows::trajectory::<S>());
-    v.extend([
-        parameter!(
-            S,
-            "initial.offset.x",
-            M,
-            "Actual pose at t = 0 minus the path's start: x",
-            initial_offset[0]
-        ),
-        parameter!(
-            S,
-            "initial.offset.y",
-            M,
-            "Actual pose at t = 0 minus the path's start: y",
-            initial_offset[1]
-        ),
-        parameter!(
-            S,
-            "initial.offset.z",
-            M,
-            "Actual pose at t = 0 minus the path's start: z",
-            initial_offset[2]
-        ),
-        parameter!(
-            S,
-            "initial.offset.c1",
-            ONE,
-            "Actual pose at t = 0 minus the path's start: c1",
-            initial_offset[3]
-        ),
-        parameter!(
-            S,
-            "initial.offset.c2",
-            ONE,
-            "Actual pose at t = 0 minus the path's start: c2",
-            initial_offset[4]
-        ),
-        parameter!(
-            S,
-            "initial.offset.c3",
-            ONE,
-            "Actual pose at t = 0 minus the path's start: c3",
-            initial_offset[5]
-        ),
-    ]);
-    v.extend(rows::gains::<S>());
-    v.extend([
-        rows::mode::<S>(),
-        rows::formulation::<S>(),
-        rows::force_limit::<S>(),
-    ]);
-    v.push(
-        parameter!(
-            S,
-            "control.sample_period",
-            Some("s"),
-            "Control sample period (zero-order hold); 0 = continuous",
-            control.sample_period
-        )
-        .min(0.0),
-    );
-    let none = || Dependencies::None;
-    v.extend(indexed!(
-        S,
-        rows::pose_names("pose"),
-        rows::POSE_UNITS,
-        rows::pose_descriptions("Platform pose:"),
-        none(),
-        out().pose
-    ));
-    v.extend(indexed!(
-        S,
-        rows::pose_names("reference"),
-        rows::POSE_UNITS,
-        rows::pose_descriptions("Planned pose:"),
-        none(),
-        out().reference
-    ));
-    v.extend(indexed!(
-        S,
-        rows::leg_names("leg[#].length"),
-        [M; 6],
-        rows::leg_descriptions("Length of leg #"),
-        none(),
-        out().leg_length
-    ));
-    v.extend(indexed!(
-        S,
-        rows::leg_names("leg[#].force"),
-        [N; 6],
-        rows::leg_descriptions("Actuator force in leg #, positive extending"),
-        none(),
-        out().leg_force
-    ));
-    v.extend([
-        output!(S, "error.position", M, "Tracking error |p - p_ref|", none(), |s: &S| s.out().error_position),
-        output!(S, "error.orientation", RAD, "Rotation angle of R_ref^T R", none(), |s: &S| s.out().error_orientation),
-        output!(S, "error.p1_x", M, "x error of leg 1's top joint (the paper's Fig. 4d)", none(), |s: &S| s.out().error_p1_x),
-        output!(S, "effort.passive", ONE, "Norm of the generalized force on the 12 passive U-joint coordinates (N.m; zero in actuated mode)", none(), |s: &S| s.out().effort_passive),
-        output!(S, "jacobian.condition", ONE, "Condition number of the 6x6 leg Jacobian", none(), |s: &S| s.out().jacobian_condition),
-        output!(S, "constraint.residual", ONE, "Norm of the 12 loop-closure residuals (zero by construction in the reduced formulation)", none(), |s: &S| s.out().constraint_residual),
-    ]);
-    v
-});
+fn pose(s: &S, i: usize) -> f64 {
+    s.out().pose[i]
+}
+fn reference(s: &S, i: usize) -> f64 {
+    s.out().reference[i]
+}
+fn leg_length(s: &S, i: usize) -> f64 {
+    s.out().leg_length[i]
+}
+fn leg_force(s: &S, i: usize) -> f64 {
+    s.out().leg_force[i]
+}
+fn error_position(s: &S, _: usize) -> f64 {
+    s.out().error_position
+}
+fn error_orientation(s: &S, _: usize) -> f64 {
+    s.out().error_orientation
+}
+fn error_p1_x(s: &S, _: usize) -> f64 {
+    s.out().error_p1_x
+}
+fn effort_passive(s: &S, _: usize) -> f64 {
+    s.out().effort_passive
+}
+fn condition(s: &S, _: usize) -> f64 {
+    s.out().jacobian_condition
+}
+fn residual(s: &S, _: usize) -> f64 {
+    s.out().constraint_residual
+}
+
+const OWN: [Variable<S>; 6] = [
+    param::<S, Offset>(
+        "initial.offset.x",
+        M,
+        "Actual pose at t = 0 minus the path's start: x",
+        0,
+    ),
+    param::<S, Offset>(
+        "initial.offset.y",
+        M,
+        "Actual pose at t = 0 minus the path's start: y",
+        1,
+    ),
+    param::<S, Offset>(
+        "initial.offset.z",
+        M,
+        "Actual pose at t = 0 minus the path's start: z",
+        2,
+    ),
+    param::<S, Offset>(
+        "initial.offset.c1",
+        ONE,
+        "Actual pose at t = 0 minus the path's start: c1",
+        3,
+    ),
+    param::<S, Offset>(
+        "initial.offset.c2",
+        ONE,
+        "Actual pose at t = 0 minus the path's start: c2",
+        4,
+    ),
+    param::<S, Offset>(
+        "initial.offset.c3",
+        ONE,
+        "Actual pose at t = 0 minus the path's start: c3",
+        5,
+    ),
+];
+
+const CONTROL: [Variable<S>; 4] = [
+    rows::mode::<S>(),
+    rows::formulation::<S>(),
+    rows::force_limit::<S>(),
+    rows::sample_period::<S>(),
+];
+
+const FORCES: [Variable<S>; 6] = [
+    output(
+        "leg[1].force",
+        N,
+        "Actuator force in leg 1, positive extending",
+        leg_force,
+        0,
+    ),
+    output(
+        "leg[2].force",
+        N,
+        "Actuator force in leg 2, positive extending",
+        leg_force,
+        1,
+    ),
+    output(
+        "leg[3].force",
+        N,
+        "Actuator force in leg 3, positive extending",
+        leg_force,
+        2,
+    ),
+    output(
+        "leg[4].force",
+        N,
+        "Actuator force in leg 4, positive extending",
+        leg_force,
+        3,
+    ),
+    output(
+        "leg[5].force",
+        N,
+        "Actuator force in leg 5, positive extending",
+        leg_force,
+        4,
+    ),
+    output(
+        "leg[6].force",
+        N,
+        "Actuator force in leg 6, positive extending",
+        leg_force,
+        5,
+    ),
+];
+
+const ERRORS: [Variable<S>; 4] = [
+    output("error.position", M, "Tracking error |p - p_ref|", error_position, 0),
+    output("error.orientation", RAD, "Rotation angle of R_ref^T R", error_orientation, 0),
+    output("error.p1_x", M, "x error of leg 1's top joint (the paper's Fig. 4d)", error_p1_x, 0),
+    output("effort.passive", ONE, "Norm of the generalized force on the 12 passive U-joint coordinates (N.m; zero in actuated mode)", effort_passive, 0),
+];
+
+const PARTS: &[&[Variable<S>]] = &[
+    &rows::mechanism::<S>(),
+    &rows::trajectory::<S>(),
+    &OWN,
+    &rows::gains::<S>(),
+    &CONTROL,
+    &rows::pose::<S>(pose),
+    &rows::reference::<S>(reference),
+    &rows::leg_length::<S>(leg_length),
+    &FORCES,
+    &ERRORS,
+    &rows::condition_and_residual::<S>(condition, residual),
+];
+
+const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
+static VARIABLES: [Variable<S>; TABLE.len()] = TABLE;
+
+/// The outputs before initialization: those of the default parameters, computed once per
+/// process when first read (a `OnceLock` of plain numbers: no heap memory).
+fn default_outputs() -> &'static Outputs {
+    static OUT: OnceLock<Outputs> = OnceLock::new();
+    OUT.get_or_init(|| {
+        ClosedLoop::new(Params::default())
+            .expect("the default parameters are valid")
+            .outputs()
+    })
+}
 
 impl StewartPlatform {
     fn out(&self) -> &Outputs {
-        self.out.get_or_init(|| {
-            let run = self
-                .run
-                .as_ref()
-                .expect("the outputs are kept until the model runs");
-            run.outputs()
-        })
+        match &self.run {
+            Some(run) => self.out.get_or_init(|| run.outputs()),
+            None => default_outputs(),
+        }
     }
 
     /// The running loop (after initialization).
@@ -149,9 +196,12 @@ impl StewartPlatform {
 
 impl Slave for StewartPlatform {
     const MODEL_IDENTIFIER: &'static str = "StewartPlatform";
-    const GUID: &'static str = "{5d0f3a8e-2b71-4c59-9e14-7a6b3c2d1f08}";
+    const GUID: &'static str = fmi2::guid!("StewartPlatform", TABLE);
     const DESCRIPTION: &'static str = "Semi-regular Stewart platform under computed-torque trajectory tracking \
         (Anwar & Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics";
+    const VERSION: &'static str = crate::VERSION;
+    const AUTHOR: &'static str = crate::AUTHOR;
+    const LICENSE: &'static str = crate::LICENSE;
     const DEFAULT_EXPERIMENT: Experiment = DEFAULT_EXPERIMENT;
     const UNITS: &'static [Unit] = UNITS;
 
@@ -159,16 +209,13 @@ impl Slave for StewartPlatform {
         &VARIABLES
     }
 
+    /// Cheap: no model is built until fmi2ExitInitializationMode.
     fn new() -> Self {
-        let params = Params::default();
-        let out = ClosedLoop::new(params.clone())
-            .expect("the default parameters are valid")
-            .outputs();
         Self {
-            params,
+            params: Params::default(),
             start_time: 0.0,
             run: None,
-            out: OnceCell::from(out),
+            out: OnceCell::new(),
             saturation_logged: false,
         }
     }

@@ -33,7 +33,10 @@ pub unsafe fn set_real_input_derivatives<S: Slave>(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    let (f, mask) = ("fmi2SetRealInputDerivatives", allowed::SET_REAL_INPUT_DERIVATIVES);
+    let (f, mask) = (
+        "fmi2SetRealInputDerivatives",
+        allowed::SET_REAL_INPUT_DERIVATIVES,
+    );
     // SAFETY: forwarded contract.
     unsafe { unsupported::<S>(c, f, mask, "canInterpolateInputs=\"false\"") }
 }
@@ -45,7 +48,10 @@ pub unsafe fn get_real_output_derivatives<S: Slave>(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    let (f, mask) = ("fmi2GetRealOutputDerivatives", allowed::GET_REAL_OUTPUT_DERIVATIVES);
+    let (f, mask) = (
+        "fmi2GetRealOutputDerivatives",
+        allowed::GET_REAL_OUTPUT_DERIVATIVES,
+    );
     // SAFETY: forwarded contract.
     unsafe { unsupported::<S>(c, f, mask, "maxOutputDerivativeOrder=\"0\"") }
 }

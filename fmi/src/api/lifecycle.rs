@@ -25,26 +25,26 @@ pub unsafe fn set_debug_logging<S: Slave>(
 ) -> fmi2Status {
     const F: &str = "fmi2SetDebugLogging";
     on_instance!(c, F, allowed::SET_DEBUG_LOGGING, |inst| {
-            let on = logging_on != fmi2False;
-            // SAFETY: the master passes `n_categories` strings at `categories`.
-            let names = unsafe { slice(categories, n_categories, F, "categories") }?;
-            let mut enabled = inst.logger.enabled.get();
-            if names.is_empty() {
-                enabled = [on; state::CATEGORIES.len()];
-            }
-            for (i, &p) in names.iter().enumerate() {
-                // SAFETY: each entry is NULL or a NUL-terminated string.
-                let name =
-                    unsafe { c_str(p) }.ok_or_else(|| null_arg(F, &format!("categories[{i}]")))?;
-                let k = state::CATEGORIES
-                    .iter()
-                    .position(|(n, _)| *n == name)
-                    .ok_or_else(|| format!("{F}: unknown log category {name:?}"))?;
-                enabled[k] = on;
-            }
-            inst.logger.enabled.set(enabled);
-            Ok(fmi2OK)
-        })
+        let on = logging_on != fmi2False;
+        // SAFETY: the master passes `n_categories` strings at `categories`.
+        let names = unsafe { slice(categories, n_categories, F, "categories") }?;
+        let mut enabled = inst.logger.enabled.get();
+        if names.is_empty() {
+            enabled = [on; state::CATEGORIES.len()];
+        }
+        for (i, &p) in names.iter().enumerate() {
+            // SAFETY: each entry is NULL or a NUL-terminated string.
+            let name =
+                unsafe { c_str(p) }.ok_or_else(|| null_arg(F, &format!("categories[{i}]")))?;
+            let k = state::CATEGORIES
+                .iter()
+                .position(|(n, _)| *n == name)
+                .ok_or_else(|| format!("{F}: unknown log category {name:?}"))?;
+            enabled[k] = on;
+        }
+        inst.logger.enabled.set(enabled);
+        Ok(fmi2OK)
+    })
 }
 
 /// The checks of fmi2Instantiate that can fail; the resource location is not one of them.
@@ -133,9 +133,9 @@ pub unsafe fn instantiate<S: Slave>(
 pub unsafe fn free_instance<S: Slave>(c: fmi2Component) {
     let mut accepted = false;
     let _ = on_instance!(c, "fmi2FreeInstance", allowed::FREE_INSTANCE, |_inst| {
-            accepted = true;
-            Ok(fmi2OK)
-        });
+        accepted = true;
+        Ok(fmi2OK)
+    });
     if accepted {
         guard(|| {
             let p = c.cast::<Instance<S>>();
@@ -160,73 +160,73 @@ pub unsafe fn setup_experiment<S: Slave>(
 ) -> fmi2Status {
     const F: &str = "fmi2SetupExperiment";
     on_instance!(c, F, allowed::SETUP_EXPERIMENT, |inst| {
-            let tolerance = (tolerance_defined != fmi2False).then_some(tolerance);
-            let stop_time = (stop_time_defined != fmi2False).then_some(stop_time);
-            if !start_time.is_finite() {
-                return Err(format!("{F}: startTime = {} is not finite", Num(start_time)).into());
-            }
-            if let Some(tol) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
-                return Err(format!("{F}: tolerance = {} must be finite and > 0", Num(tol)).into());
-            }
-            if let Some(stop) = stop_time.filter(|s| !(s.is_finite() && *s >= start_time)) {
-                return Err(format!(
-                    "{F}: stopTime = {} must be finite and >= startTime = {}",
-                    Num(stop),
-                    Num(start_time)
-                )
-                .into());
-            }
-            let d = &mut inst.data;
-            d.tolerance = tolerance;
-            d.start_time = start_time;
-            d.stop_time = stop_time;
-            d.time = start_time;
-            d.last_successful_time = start_time;
-            Ok(fmi2OK)
-        })
+        let tolerance = (tolerance_defined != fmi2False).then_some(tolerance);
+        let stop_time = (stop_time_defined != fmi2False).then_some(stop_time);
+        if !start_time.is_finite() {
+            return Err(format!("{F}: startTime = {} is not finite", Num(start_time)).into());
+        }
+        if let Some(tol) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
+            return Err(format!("{F}: tolerance = {} must be finite and > 0", Num(tol)).into());
+        }
+        if let Some(stop) = stop_time.filter(|s| !(s.is_finite() && *s >= start_time)) {
+            return Err(format!(
+                "{F}: stopTime = {} must be finite and >= startTime = {}",
+                Num(stop),
+                Num(start_time)
+            )
+            .into());
+        }
+        let d = &mut inst.data;
+        d.tolerance = tolerance;
+        d.start_time = start_time;
+        d.stop_time = stop_time;
+        d.time = start_time;
+        d.last_successful_time = start_time;
+        Ok(fmi2OK)
+    })
 }
 
 pub unsafe fn enter_initialization_mode<S: Slave>(c: fmi2Component) -> fmi2Status {
     const F: &str = "fmi2EnterInitializationMode";
     on_instance!(c, F, allowed::ENTER_INITIALIZATION_MODE, |inst| {
-            inst.data.state = State::InitializationMode;
-            Ok(fmi2OK)
-        })
+        inst.data.state = State::InitializationMode;
+        Ok(fmi2OK)
+    })
 }
 
 pub unsafe fn exit_initialization_mode<S: Slave>(c: fmi2Component) -> fmi2Status {
     const F: &str = "fmi2ExitInitializationMode";
     on_instance!(c, F, allowed::EXIT_INITIALIZATION_MODE, |inst| {
-            let mut log = ModelLog {
-                logger: inst.logger,
-                warned: false,
-            };
-            let d = &mut inst.body.data;
-            if let Err(msg) = d
-                .slave
-                .exit_initialization(d.start_time, d.tolerance, &mut log)
-            {
-                d.state = State::Error;
-                return Err(format!("{F}: {msg}").into());
-            }
-            d.state = State::StepComplete;
-            d.time = d.start_time;
-            d.terminated = false;
-            d.last_successful_time = d.start_time;
-            Ok(if log.warned { fmi2Warning } else { fmi2OK })
-        })
+        let mut log = ModelLog {
+            logger: inst.logger,
+            warned: false,
+        };
+        let d = &mut inst.body.data;
+        if let Err(msg) = d
+            .slave
+            .exit_initialization(d.start_time, d.tolerance, &mut log)
+        {
+            d.state = State::Error;
+            return Err(format!("{F}: {msg}").into());
+        }
+        d.state = State::StepComplete;
+        d.time = d.start_time;
+        d.terminated = false;
+        d.last_successful_time = d.start_time;
+        Ok(if log.warned { fmi2Warning } else { fmi2OK })
+    })
 }
 
 pub unsafe fn terminate<S: Slave>(c: fmi2Component) -> fmi2Status {
     on_instance!(c, "fmi2Terminate", allowed::TERMINATE, |inst| {
-            inst.data.state = State::Terminated;
-            Ok(fmi2OK)
-        })
+        inst.data.state = State::Terminated;
+        Ok(fmi2OK)
+    })
 }
 
 pub unsafe fn reset<S: Slave>(c: fmi2Component) -> fmi2Status {
     on_instance!(c, "fmi2Reset", allowed::RESET, |inst| {
-            inst.data = Data::fresh();
-            Ok(fmi2OK)
-        })
+        inst.data = Data::fresh();
+        Ok(fmi2OK)
+    })
 }

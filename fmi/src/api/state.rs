@@ -131,8 +131,14 @@ pub unsafe fn serialize_fmu_state<S: Slave>(
             )));
         }
         // SAFETY: the master passes room for `size` ≥ `bytes.len()` bytes.
-        let dst =
-            unsafe { slice_mut(serialized_state.cast::<u8>(), bytes.len(), F, "serializedState") }?;
+        let dst = unsafe {
+            slice_mut(
+                serialized_state.cast::<u8>(),
+                bytes.len(),
+                F,
+                "serializedState",
+            )
+        }?;
         dst.copy_from_slice(&bytes);
         Ok(fmi2OK)
     })

@@ -52,8 +52,7 @@ unsafe fn get_values<S: Slave, T: Value + CValue>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T::C,
-) -> fmi2Status
-{
+) -> fmi2Status {
     on_instance!(c, func, allowed::GET, |inst| {
         // SAFETY: the master passes `nvr` references at `vr` and room for `nvr` values.
         let (vrs, values) = unsafe {

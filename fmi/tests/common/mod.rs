@@ -49,8 +49,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Parameter,
         Fixed,
         Access::Real {
-            get: |s: &Probe| s.p_fixed,
-            set: Some(|s: &mut Probe, x| s.p_fixed = x),
+            get: |s: &Probe, _| s.p_fixed,
+            set: Some(|s: &mut Probe, _, x| s.p_fixed = x),
         },
     )
     .unit("m")
@@ -62,8 +62,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Parameter,
         Tunable,
         Access::Real {
-            get: |s: &Probe| s.p_tun,
-            set: Some(|s: &mut Probe, x| s.p_tun = x),
+            get: |s: &Probe, _| s.p_tun,
+            set: Some(|s: &mut Probe, _, x| s.p_tun = x),
         },
     ),
     Variable::new(
@@ -72,8 +72,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Input,
         Continuous,
         Access::Real {
-            get: |s: &Probe| s.u,
-            set: Some(|s: &mut Probe, x| s.u = x),
+            get: |s: &Probe, _| s.u,
+            set: Some(|s: &mut Probe, _, x| s.u = x),
         },
     )
     .min(-5.0)
@@ -84,8 +84,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Input,
         Discrete,
         Access::Integer {
-            get: |s: &Probe| s.mode,
-            set: Some(|s: &mut Probe, x| s.mode = x),
+            get: |s: &Probe, _| s.mode,
+            set: Some(|s: &mut Probe, _, x| s.mode = x),
         },
     )
     .min(0.0)
@@ -96,8 +96,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Input,
         Discrete,
         Access::Boolean {
-            get: |s: &Probe| s.flag,
-            set: Some(|s: &mut Probe, x| s.flag = x),
+            get: |s: &Probe, _| s.flag,
+            set: Some(|s: &mut Probe, _, x| s.flag = x),
         },
     ),
     Variable::new(
@@ -106,7 +106,7 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Output,
         Continuous,
         Access::Real {
-            get: |s: &Probe| s.p_fixed * s.u + s.acc,
+            get: |s: &Probe, _| s.p_fixed * s.u + s.acc,
             set: None,
         },
     )
@@ -118,7 +118,7 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Output,
         Continuous,
         Access::Real {
-            get: |s: &Probe| s.acc,
+            get: |s: &Probe, _| s.acc,
             set: None,
         },
     )
@@ -129,7 +129,7 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Output,
         Discrete,
         Access::Integer {
-            get: |s: &Probe| s.count,
+            get: |s: &Probe, _| s.count,
             set: None,
         },
     ),
@@ -139,7 +139,7 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Local,
         Continuous,
         Access::Real {
-            get: |s: &Probe| s.t_seen,
+            get: |s: &Probe, _| s.t_seen,
             set: None,
         },
     ),
@@ -149,8 +149,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Parameter,
         Fixed,
         Access::Integer {
-            get: |s: &Probe| s.ipar,
-            set: Some(|s: &mut Probe, x| s.ipar = x),
+            get: |s: &Probe, _| s.ipar,
+            set: Some(|s: &mut Probe, _, x| s.ipar = x),
         },
     ),
     Variable::new(
@@ -159,8 +159,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Parameter,
         Tunable,
         Access::Boolean {
-            get: |s: &Probe| s.bpar,
-            set: Some(|s: &mut Probe, x| s.bpar = x),
+            get: |s: &Probe, _| s.bpar,
+            set: Some(|s: &mut Probe, _, x| s.bpar = x),
         },
     ),
 ];
