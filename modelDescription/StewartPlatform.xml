@@ -2,9 +2,12 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatform"
-  guid="{5d0f3a8e-2b71-4c59-9e14-7a6b3c2d1f08}"
+  guid="{15b93d31-aaa0-8cfb-a3fb-60092910b181}"
   description="Semi-regular Stewart platform under computed-torque trajectory tracking (Anwar &amp; Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics"
-  generationTool="srspm fmi2"
+  author="SRSPM contributors"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  generationTool="srspm fmi2 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation

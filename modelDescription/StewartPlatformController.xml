@@ -2,9 +2,12 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformController"
-  guid="{c3e8a5f1-7b24-4d9e-a6c0-5f2b8d1e7a94}"
+  guid="{e22bfb40-6e3f-8f47-bad4-421753fa7e3f}"
   description="Computed-torque trajectory-tracking controller for the semi-regular Stewart platform (Anwar &amp; Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces"
-  generationTool="srspm fmi2"
+  author="SRSPM contributors"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  generationTool="srspm fmi2 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation

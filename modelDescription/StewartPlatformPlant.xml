@@ -2,9 +2,12 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformPlant"
-  guid="{9a41c2d7-5e38-4b06-8f1a-2c7d9e4b6a13}"
+  guid="{635951ee-5f67-850a-9cc9-07733ff8f859}"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
-  generationTool="srspm fmi2"
+  author="SRSPM contributors"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  generationTool="srspm fmi2 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation

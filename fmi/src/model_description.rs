@@ -192,7 +192,8 @@ pub fn model_description<S: Slave>() -> String {
                         .collect();
                     idx.sort_unstable();
                     idx.dedup();
-                    let list: Vec<String> = idx.iter().map(|j| j.to_string()).collect();
+                    let list: Vec<String> =
+                        idx.iter().map(std::string::ToString::to_string).collect();
                     let kinds = vec!["dependent"; idx.len()];
                     let _ = write!(
                         x,

@@ -26,7 +26,8 @@ pub fn decode(uri: &str, windows: bool) -> Result<Vec<u8>, String> {
         }
         None => (None, rest),
     };
-    if !path.starts_with('/') && !(windows && host.is_none() && drive(path)) {
+    let absolute = path.starts_with('/') || (windows && host.is_none() && drive(path));
+    if !absolute {
         return Err(format!("fmuResourceLocation {uri:?} has no absolute path"));
     }
     let decoded: Vec<u8> = percent_decode_str(path).collect();

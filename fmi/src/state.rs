@@ -222,12 +222,12 @@ impl Logger {
                 status,
                 cat.as_ptr(),
                 text.as_ptr(),
-            )
+            );
         };
     }
 
     pub fn error(&self, msg: &str) {
-        self.log(fmi2Error, msg)
+        self.log(fmi2Error, msg);
     }
 }
 

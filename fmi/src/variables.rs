@@ -561,12 +561,12 @@ pub fn validate<S: Slave>() -> Result<(), String> {
         match (v.causality, v.variability) {
             (Causality::Parameter, Variability::Fixed | Variability::Tunable) => {}
             (Causality::Parameter, _) => {
-                problems.push(format!("{who}: a parameter must be fixed or tunable"))
+                problems.push(format!("{who}: a parameter must be fixed or tunable"));
             }
             (Causality::Input | Causality::Output, Variability::Fixed | Variability::Tunable) => {
                 problems.push(format!(
                     "{who}: an input or output cannot be fixed or tunable"
-                ))
+                ));
             }
             _ => {}
         }

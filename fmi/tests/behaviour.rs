@@ -1,4 +1,7 @@
 //! Argument checks, set rules, stepping, status, FMU states, logging, reset, instantiation.
+// The unsafe blocks here are calls of the FMI functions with the arguments the test means to
+// pass (valid or deliberately bad): the test is the contract.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 mod common;
 
@@ -783,7 +786,7 @@ fn instances_are_independent_across_threads() {
             std::thread::spawn(move || {
                 let f = Fmu::new();
                 f.init(0.0);
-                assert_eq!(f.set_real(&[P_TUN], &[1.0 + k as f64]), fmi2OK);
+                assert_eq!(f.set_real(&[P_TUN], &[1.0 + f64::from(k)]), fmi2OK);
                 trace(&f, 0.0, 200)
             })
         })

@@ -1,5 +1,8 @@
 //! modelDescription.xml: well-formed, in XSD order, consistent with the table; and the
 //! `.fmu` package.
+// The unsafe blocks here are calls of the FMI functions with the arguments the test means to
+// pass (valid or deliberately bad): the test is the contract.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 mod common;
 

@@ -1,6 +1,9 @@
 //! End to end through the C ABI: load the `oscillator` example cdylib (built by
 //! `cargo test` with the other examples), resolve all 34 symbols, simulate, compare with
 //! the closed-form solution; and package it as an FMU.
+// The unsafe blocks here are calls of the FMI functions with the arguments the test means to
+// pass (valid or deliberately bad): the test is the contract.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 #[path = "../examples/oscillator.rs"]
 #[allow(dead_code)]
@@ -198,7 +201,7 @@ fn simulates_the_closed_form_solution_through_the_c_abi() {
         assert_eq!(exit(c), fmi2OK);
         let h = 0.01;
         for n in 0..500 {
-            let t = n as f64 * h;
+            let t = f64::from(n) * h;
             assert_eq!(do_step(c, t, h, 1), fmi2OK);
             let mut xva = [0.0; 3];
             assert_eq!(get_real(c, [5, 6, 7].as_ptr(), 3, xva.as_mut_ptr()), fmi2OK);

@@ -1,5 +1,8 @@
 //! Every function in every reachable state, against the FMI 2.0.5 §4.2.4 table (written
 //! out here independently of the layer's masks).
+// The unsafe blocks here are calls of the FMI functions with the arguments the test means to
+// pass (valid or deliberately bad): the test is the contract.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 mod common;
 
@@ -73,12 +76,12 @@ fn rows() -> Vec<(&'static str, &'static [&'static str], Call)> {
     rows.push((
         "fmi2EnterInitializationMode",
         &["instantiated"],
-        Box::new(|f| f.enter()),
+        Box::new(common::Fmu::enter),
     ));
     rows.push((
         "fmi2ExitInitializationMode",
         &["initializationMode"],
-        Box::new(|f| f.exit()),
+        Box::new(common::Fmu::exit),
     ));
     rows.push((
         "fmi2Terminate",

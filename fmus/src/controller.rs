@@ -321,7 +321,7 @@ impl Slave for StewartPlatformController {
             [
                 self.start_time,
                 self.time,
-                self.model.is_some() as u8 as f64,
+                f64::from(u8::from(self.model.is_some())),
             ],
         );
     }

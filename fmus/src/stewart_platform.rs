@@ -271,7 +271,7 @@ impl Slave for StewartPlatform {
             [
                 self.params.tolerance,
                 self.start_time,
-                self.saturation_logged as u8 as f64,
+                f64::from(u8::from(self.saturation_logged)),
             ],
         );
         if let Some(run) = &self.run {

@@ -1,5 +1,8 @@
 //! A test slave that can be told to warn, discard, fail or panic, and a harness that
 //! drives it through the generic `fmi2::api` functions with a recording logger.
+// The unsafe blocks here are calls of the FMI functions with the arguments the test means to
+// pass (valid or deliberately bad): the test is the contract.
+#![allow(clippy::undocumented_unsafe_blocks)]
 #![allow(dead_code)]
 
 use std::ffi::{c_void, CStr, CString};
