@@ -30,6 +30,14 @@ pub fn decode(uri: &str, windows: bool) -> Result<Vec<u8>, String> {
     if !absolute {
         return Err(format!("fmuResourceLocation {uri:?} has no absolute path"));
     }
+    // `percent_decode_str` keeps a malformed escape as it is; RFC 3986 makes it an error.
+    let b = path.as_bytes();
+    let malformed = b.iter().enumerate().any(|(i, &c)| {
+        c == b'%' && !(b.get(i + 1..i + 3)).is_some_and(|h| h.iter().all(u8::is_ascii_hexdigit))
+    });
+    if malformed {
+        return Err(format!("fmuResourceLocation {uri:?}: bad %-escape"));
+    }
     let decoded: Vec<u8> = percent_decode_str(path).collect();
     if decoded.contains(&0) {
         return Err(format!("fmuResourceLocation {uri:?} holds a NUL byte"));
@@ -143,5 +151,7 @@ mod tests {
         assert!(e("file:///tmp/%00", false).contains("NUL"));
         assert!(e("file:///C:/%FF", true).contains("not UTF-8"));
         assert!(e("", false).contains("not a file: URI"));
+        assert!(e("file:///tmp/bad%zzescape", false).contains("bad %-escape"));
+        assert!(e("file:///tmp/bad%2", true).contains("bad %-escape"));
     }
 }

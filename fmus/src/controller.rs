@@ -75,103 +75,20 @@ fn error_position(s: &S, _: usize) -> f64 {
     s.outputs().error_position
 }
 
+#[rustfmt::skip]
 const INPUTS: [Variable<S>; 12] = [
-    input(
-        "pose.x",
-        M,
-        "Measured pose: platform centre x",
-        pose,
-        set_pose,
-        0,
-    ),
-    input(
-        "pose.y",
-        M,
-        "Measured pose: platform centre y",
-        pose,
-        set_pose,
-        1,
-    ),
-    input(
-        "pose.z",
-        M,
-        "Measured pose: platform centre z",
-        pose,
-        set_pose,
-        2,
-    ),
-    input(
-        "pose.c1",
-        ONE,
-        "Measured pose: Rodrigues parameter c1",
-        pose,
-        set_pose,
-        3,
-    ),
-    input(
-        "pose.c2",
-        ONE,
-        "Measured pose: Rodrigues parameter c2",
-        pose,
-        set_pose,
-        4,
-    ),
-    input(
-        "pose.c3",
-        ONE,
-        "Measured pose: Rodrigues parameter c3",
-        pose,
-        set_pose,
-        5,
-    ),
-    input(
-        "pose_rate.x",
-        M_S,
-        "Measured time derivative of the pose: platform centre x",
-        pose_rate,
-        set_pose_rate,
-        0,
-    ),
-    input(
-        "pose_rate.y",
-        M_S,
-        "Measured time derivative of the pose: platform centre y",
-        pose_rate,
-        set_pose_rate,
-        1,
-    ),
-    input(
-        "pose_rate.z",
-        M_S,
-        "Measured time derivative of the pose: platform centre z",
-        pose_rate,
-        set_pose_rate,
-        2,
-    ),
-    input(
-        "pose_rate.c1",
-        PER_S,
-        "Measured time derivative of the pose: Rodrigues parameter c1",
-        pose_rate,
-        set_pose_rate,
-        3,
-    ),
-    input(
-        "pose_rate.c2",
-        PER_S,
-        "Measured time derivative of the pose: Rodrigues parameter c2",
-        pose_rate,
-        set_pose_rate,
-        4,
-    ),
-    input(
-        "pose_rate.c3",
-        PER_S,
-        "Measured time derivative of the pose: Rodrigues parameter c3",
-        pose_rate,
-        set_pose_rate,
-        5,
-    ),
+    input("pose.x", M, "Measured pose: platform centre x", pose, set_pose, 0),
+    input("pose.y", M, "Measured pose: platform centre y", pose, set_pose, 1),
+    input("pose.z", M, "Measured pose: platform centre z", pose, set_pose, 2),
+    input("pose.c1", ONE, "Measured pose: Rodrigues parameter c1", pose, set_pose, 3),
+    input("pose.c2", ONE, "Measured pose: Rodrigues parameter c2", pose, set_pose, 4),
+    input("pose.c3", ONE, "Measured pose: Rodrigues parameter c3", pose, set_pose, 5),
+    input("pose_rate.x", M_S, "Measured time derivative of the pose: platform centre x", pose_rate, set_pose_rate, 0),
+    input("pose_rate.y", M_S, "Measured time derivative of the pose: platform centre y", pose_rate, set_pose_rate, 1),
+    input("pose_rate.z", M_S, "Measured time derivative of the pose: platform centre z", pose_rate, set_pose_rate, 2),
+    input("pose_rate.c1", PER_S, "Measured time derivative of the pose: Rodrigues parameter c1", pose_rate, set_pose_rate, 3),
+    input("pose_rate.c2", PER_S, "Measured time derivative of the pose: Rodrigues parameter c2", pose_rate, set_pose_rate, 4),
+    input("pose_rate.c3", PER_S, "Measured time derivative of the pose: Rodrigues parameter c3", pose_rate, set_pose_rate, 5),
 ];
 
 /// The forces follow every measured value directly.
@@ -190,57 +107,17 @@ const ALL_INPUTS: Dependencies = Dependencies::On(&[
     "pose_rate.c3",
 ]);
 
+#[rustfmt::skip]
 const FORCES: [Variable<S>; 6] = [
-    output(
-        "force[1]",
-        N,
-        "Commanded actuator force in leg 1, positive extending",
-        force,
-        0,
-    )
-    .depends_on(ALL_INPUTS),
-    output(
-        "force[2]",
-        N,
-        "Commanded actuator force in leg 2, positive extending",
-        force,
-        1,
-    )
-    .depends_on(ALL_INPUTS),
-    output(
-        "force[3]",
-        N,
-        "Commanded actuator force in leg 3, positive extending",
-        force,
-        2,
-    )
-    .depends_on(ALL_INPUTS),
-    output(
-        "force[4]",
-        N,
-        "Commanded actuator force in leg 4, positive extending",
-        force,
-        3,
-    )
-    .depends_on(ALL_INPUTS),
-    output(
-        "force[5]",
-        N,
-        "Commanded actuator force in leg 5, positive extending",
-        force,
-        4,
-    )
-    .depends_on(ALL_INPUTS),
-    output(
-        "force[6]",
-        N,
-        "Commanded actuator force in leg 6, positive extending",
-        force,
-        5,
-    )
-    .depends_on(ALL_INPUTS),
+    output("force[1]", N, "Commanded actuator force in leg 1, positive extending", force, 0).depends_on(ALL_INPUTS),
+    output("force[2]", N, "Commanded actuator force in leg 2, positive extending", force, 1).depends_on(ALL_INPUTS),
+    output("force[3]", N, "Commanded actuator force in leg 3, positive extending", force, 2).depends_on(ALL_INPUTS),
+    output("force[4]", N, "Commanded actuator force in leg 4, positive extending", force, 3).depends_on(ALL_INPUTS),
+    output("force[5]", N, "Commanded actuator force in leg 5, positive extending", force, 4).depends_on(ALL_INPUTS),
+    output("force[6]", N, "Commanded actuator force in leg 6, positive extending", force, 5).depends_on(ALL_INPUTS),
 ];
 
+#[rustfmt::skip]
 const ERROR: Variable<S> = output(
     "error.position",
     M,

@@ -57,6 +57,7 @@ fn residual(s: &S, _: usize) -> f64 {
     s.out().constraint_residual
 }
 
+#[rustfmt::skip]
 const INITIAL: [Variable<S>; 12] = [
     param::<S, Path>("initial.x", M, "Initial pose: platform centre x", 0),
     param::<S, Path>("initial.y", M, "Initial pose: platform centre y", 1),
@@ -64,170 +65,44 @@ const INITIAL: [Variable<S>; 12] = [
     param::<S, Path>("initial.c1", ONE, "Initial pose: Rodrigues parameter c1", 3),
     param::<S, Path>("initial.c2", ONE, "Initial pose: Rodrigues parameter c2", 4),
     param::<S, Path>("initial.c3", ONE, "Initial pose: Rodrigues parameter c3", 5),
-    param::<S, Rate>(
-        "initial.rate.x",
-        M_S,
-        "Initial rate of the platform centre x",
-        0,
-    ),
-    param::<S, Rate>(
-        "initial.rate.y",
-        M_S,
-        "Initial rate of the platform centre y",
-        1,
-    ),
-    param::<S, Rate>(
-        "initial.rate.z",
-        M_S,
-        "Initial rate of the platform centre z",
-        2,
-    ),
+    param::<S, Rate>("initial.rate.x", M_S, "Initial rate of the platform centre x", 0),
+    param::<S, Rate>("initial.rate.y", M_S, "Initial rate of the platform centre y", 1),
+    param::<S, Rate>("initial.rate.z", M_S, "Initial rate of the platform centre z", 2),
     param::<S, Rate>("initial.rate.c1", PER_S, "Initial rate of c1", 3),
     param::<S, Rate>("initial.rate.c2", PER_S, "Initial rate of c2", 4),
     param::<S, Rate>("initial.rate.c3", PER_S, "Initial rate of c3", 5),
 ];
 
+#[rustfmt::skip]
 const FORCES: [Variable<S>; 6] = [
-    input(
-        "force[1]",
-        N,
-        "Actuator force in leg 1, positive extending, held over the step",
-        force,
-        set_force,
-        0,
-    ),
-    input(
-        "force[2]",
-        N,
-        "Actuator force in leg 2, positive extending, held over the step",
-        force,
-        set_force,
-        1,
-    ),
-    input(
-        "force[3]",
-        N,
-        "Actuator force in leg 3, positive extending, held over the step",
-        force,
-        set_force,
-        2,
-    ),
-    input(
-        "force[4]",
-        N,
-        "Actuator force in leg 4, positive extending, held over the step",
-        force,
-        set_force,
-        3,
-    ),
-    input(
-        "force[5]",
-        N,
-        "Actuator force in leg 5, positive extending, held over the step",
-        force,
-        set_force,
-        4,
-    ),
-    input(
-        "force[6]",
-        N,
-        "Actuator force in leg 6, positive extending, held over the step",
-        force,
-        set_force,
-        5,
-    ),
+    input("force[1]", N, "Actuator force in leg 1, positive extending, held over the step", force, set_force, 0),
+    input("force[2]", N, "Actuator force in leg 2, positive extending, held over the step", force, set_force, 1),
+    input("force[3]", N, "Actuator force in leg 3, positive extending, held over the step", force, set_force, 2),
+    input("force[4]", N, "Actuator force in leg 4, positive extending, held over the step", force, set_force, 3),
+    input("force[5]", N, "Actuator force in leg 5, positive extending, held over the step", force, set_force, 4),
+    input("force[6]", N, "Actuator force in leg 6, positive extending, held over the step", force, set_force, 5),
 ];
 
 // The forces act through the dynamics only: no output depends directly on them (the rows'
 // `Dependencies::None`).
+#[rustfmt::skip]
 const RATES: [Variable<S>; 6] = [
-    output(
-        "pose_rate.x",
-        M_S,
-        "Time derivative of the pose: platform centre x",
-        pose_rate,
-        0,
-    ),
-    output(
-        "pose_rate.y",
-        M_S,
-        "Time derivative of the pose: platform centre y",
-        pose_rate,
-        1,
-    ),
-    output(
-        "pose_rate.z",
-        M_S,
-        "Time derivative of the pose: platform centre z",
-        pose_rate,
-        2,
-    ),
-    output(
-        "pose_rate.c1",
-        PER_S,
-        "Time derivative of the pose: Rodrigues parameter c1",
-        pose_rate,
-        3,
-    ),
-    output(
-        "pose_rate.c2",
-        PER_S,
-        "Time derivative of the pose: Rodrigues parameter c2",
-        pose_rate,
-        4,
-    ),
-    output(
-        "pose_rate.c3",
-        PER_S,
-        "Time derivative of the pose: Rodrigues parameter c3",
-        pose_rate,
-        5,
-    ),
+    output("pose_rate.x", M_S, "Time derivative of the pose: platform centre x", pose_rate, 0),
+    output("pose_rate.y", M_S, "Time derivative of the pose: platform centre y", pose_rate, 1),
+    output("pose_rate.z", M_S, "Time derivative of the pose: platform centre z", pose_rate, 2),
+    output("pose_rate.c1", PER_S, "Time derivative of the pose: Rodrigues parameter c1", pose_rate, 3),
+    output("pose_rate.c2", PER_S, "Time derivative of the pose: Rodrigues parameter c2", pose_rate, 4),
+    output("pose_rate.c3", PER_S, "Time derivative of the pose: Rodrigues parameter c3", pose_rate, 5),
 ];
 
+#[rustfmt::skip]
 const VELOCITIES: [Variable<S>; 6] = [
-    output(
-        "leg[1].velocity",
-        M_S,
-        "Extension rate of leg 1",
-        leg_velocity,
-        0,
-    ),
-    output(
-        "leg[2].velocity",
-        M_S,
-        "Extension rate of leg 2",
-        leg_velocity,
-        1,
-    ),
-    output(
-        "leg[3].velocity",
-        M_S,
-        "Extension rate of leg 3",
-        leg_velocity,
-        2,
-    ),
-    output(
-        "leg[4].velocity",
-        M_S,
-        "Extension rate of leg 4",
-        leg_velocity,
-        3,
-    ),
-    output(
-        "leg[5].velocity",
-        M_S,
-        "Extension rate of leg 5",
-        leg_velocity,
-        4,
-    ),
-    output(
-        "leg[6].velocity",
-        M_S,
-        "Extension rate of leg 6",
-        leg_velocity,
-        5,
-    ),
+    output("leg[1].velocity", M_S, "Extension rate of leg 1", leg_velocity, 0),
+    output("leg[2].velocity", M_S, "Extension rate of leg 2", leg_velocity, 1),
+    output("leg[3].velocity", M_S, "Extension rate of leg 3", leg_velocity, 2),
+    output("leg[4].velocity", M_S, "Extension rate of leg 4", leg_velocity, 3),
+    output("leg[5].velocity", M_S, "Extension rate of leg 5", leg_velocity, 4),
+    output("leg[6].velocity", M_S, "Extension rate of leg 6", leg_velocity, 5),
 ];
 
 const PARTS: &[&[Variable<S>]] = &[

@@ -260,196 +260,69 @@ pub const fn input<T>(
 
 /// The geometry and mass data (docs/model.md, "Geometry" and "Mass data"), under the names
 /// every FMU of the project uses.
+#[rustfmt::skip]
 pub const fn mechanism<T: HasParams>() -> [Variable<T>; 19] {
     use GeometryBlock as G;
     [
         param::<T, G>("geometry.r_b", M, "Base radius r_b", 0),
         param::<T, G>("geometry.r_t", M, "Platform radius r_t", 1),
-        param::<T, G>(
-            "geometry.gamma_b",
-            RAD,
-            "Half the angular separation of a base pair",
-            2,
-        ),
-        param::<T, G>(
-            "geometry.gamma_t",
-            RAD,
-            "Half the angular separation of a platform pair",
-            3,
-        ),
+        param::<T, G>("geometry.gamma_b", RAD, "Half the angular separation of a base pair", 2),
+        param::<T, G>("geometry.gamma_t", RAD, "Half the angular separation of a platform pair", 3),
         param::<T, Mass>("platform.mass", KG, "Platform mass", 0),
-        param::<T, Mass>(
-            "platform.Ixx",
-            KG_M2,
-            "Platform inertia about its centre, platform x",
-            1,
-        ),
-        param::<T, Mass>(
-            "platform.Iyy",
-            KG_M2,
-            "Platform inertia about its centre, platform y",
-            2,
-        ),
-        param::<T, Mass>(
-            "platform.Izz",
-            KG_M2,
-            "Platform inertia about its centre, platform z",
-            3,
-        ),
-        param::<T, Mass>(
-            "leg.lower.mass",
-            KG,
-            "Mass of the lower leg part (moves with the U-joint)",
-            4,
-        ),
-        param::<T, Mass>(
-            "leg.lower.com",
-            M,
-            "Centre of mass of the lower part, from the base joint along the leg",
-            5,
-        ),
-        param::<T, Mass>(
-            "leg.lower.Ixx",
-            KG_M2,
-            "Lower part inertia about its centre, leg x",
-            6,
-        ),
-        param::<T, Mass>(
-            "leg.lower.Iyy",
-            KG_M2,
-            "Lower part inertia about its centre, leg y",
-            7,
-        ),
-        param::<T, Mass>(
-            "leg.lower.Izz",
-            KG_M2,
-            "Lower part inertia about its centre, leg axis",
-            8,
-        ),
-        param::<T, Mass>(
-            "leg.upper.mass",
-            KG,
-            "Mass of the upper leg part (slides with the platform joint)",
-            9,
-        ),
-        param::<T, Mass>(
-            "leg.upper.com",
-            M,
-            "Centre of mass of the upper part, below the top joint along the leg",
-            10,
-        ),
-        param::<T, Mass>(
-            "leg.upper.Ixx",
-            KG_M2,
-            "Upper part inertia about its centre, leg x",
-            11,
-        ),
-        param::<T, Mass>(
-            "leg.upper.Iyy",
-            KG_M2,
-            "Upper part inertia about its centre, leg y",
-            12,
-        ),
-        param::<T, Mass>(
-            "leg.upper.Izz",
-            KG_M2,
-            "Upper part inertia about its centre, leg axis",
-            13,
-        ),
+        param::<T, Mass>("platform.Ixx", KG_M2, "Platform inertia about its centre, platform x", 1),
+        param::<T, Mass>("platform.Iyy", KG_M2, "Platform inertia about its centre, platform y", 2),
+        param::<T, Mass>("platform.Izz", KG_M2, "Platform inertia about its centre, platform z", 3),
+        param::<T, Mass>("leg.lower.mass", KG, "Mass of the lower leg part (moves with the U-joint)", 4),
+        param::<T, Mass>("leg.lower.com", M, "Centre of mass of the lower part, from the base joint along the leg", 5),
+        param::<T, Mass>("leg.lower.Ixx", KG_M2, "Lower part inertia about its centre, leg x", 6),
+        param::<T, Mass>("leg.lower.Iyy", KG_M2, "Lower part inertia about its centre, leg y", 7),
+        param::<T, Mass>("leg.lower.Izz", KG_M2, "Lower part inertia about its centre, leg axis", 8),
+        param::<T, Mass>("leg.upper.mass", KG, "Mass of the upper leg part (slides with the platform joint)", 9),
+        param::<T, Mass>("leg.upper.com", M, "Centre of mass of the upper part, below the top joint along the leg", 10),
+        param::<T, Mass>("leg.upper.Ixx", KG_M2, "Upper part inertia about its centre, leg x", 11),
+        param::<T, Mass>("leg.upper.Iyy", KG_M2, "Upper part inertia about its centre, leg y", 12),
+        param::<T, Mass>("leg.upper.Izz", KG_M2, "Upper part inertia about its centre, leg axis", 13),
         param::<T, Mass>("gravity", M_S2, "Gravity along -z of the base frame", 14),
     ]
 }
 
 /// The planned path.
+#[rustfmt::skip]
 pub const fn trajectory<T: HasParams>() -> [Variable<T>; 13] {
     [
         param::<T, Path>("trajectory.start.x", M, "Start pose: platform centre x", 0),
         param::<T, Path>("trajectory.start.y", M, "Start pose: platform centre y", 1),
         param::<T, Path>("trajectory.start.z", M, "Start pose: platform centre z", 2),
-        param::<T, Path>(
-            "trajectory.start.c1",
-            ONE,
-            "Start pose: Rodrigues parameter c1",
-            3,
-        ),
-        param::<T, Path>(
-            "trajectory.start.c2",
-            ONE,
-            "Start pose: Rodrigues parameter c2",
-            4,
-        ),
-        param::<T, Path>(
-            "trajectory.start.c3",
-            ONE,
-            "Start pose: Rodrigues parameter c3",
-            5,
-        ),
+        param::<T, Path>("trajectory.start.c1", ONE, "Start pose: Rodrigues parameter c1", 3),
+        param::<T, Path>("trajectory.start.c2", ONE, "Start pose: Rodrigues parameter c2", 4),
+        param::<T, Path>("trajectory.start.c3", ONE, "Start pose: Rodrigues parameter c3", 5),
         param::<T, Path>("trajectory.end.x", M, "End pose: platform centre x", 6),
         param::<T, Path>("trajectory.end.y", M, "End pose: platform centre y", 7),
         param::<T, Path>("trajectory.end.z", M, "End pose: platform centre z", 8),
-        param::<T, Path>(
-            "trajectory.end.c1",
-            ONE,
-            "End pose: Rodrigues parameter c1 (the paper's end pose: 0.4)",
-            9,
-        ),
-        param::<T, Path>(
-            "trajectory.end.c2",
-            ONE,
-            "End pose: Rodrigues parameter c2 (the paper's end pose: 0.6)",
-            10,
-        ),
-        param::<T, Path>(
-            "trajectory.end.c3",
-            ONE,
-            "End pose: Rodrigues parameter c3 (the paper's end pose: 0.9)",
-            11,
-        ),
-        param::<T, Path>(
-            "trajectory.duration",
-            S,
-            "Duration t_f of the cubic path (1 s fast, 2 s slow)",
-            12,
-        ),
+        param::<T, Path>("trajectory.end.c1", ONE, "End pose: Rodrigues parameter c1 (the paper's end pose: 0.4)", 9),
+        param::<T, Path>("trajectory.end.c2", ONE, "End pose: Rodrigues parameter c2 (the paper's end pose: 0.6)", 10),
+        param::<T, Path>("trajectory.end.c3", ONE, "End pose: Rodrigues parameter c3 (the paper's end pose: 0.9)", 11),
+        param::<T, Path>("trajectory.duration", S, "Duration t_f of the cubic path (1 s fast, 2 s slow)", 12),
     ]
 }
 
 /// The controller's gains.
+#[rustfmt::skip]
 pub const fn gains<T: HasParams>() -> [Variable<T>; 2] {
     [
-        param::<T, Gains>(
-            "control.kp",
-            PER_S2,
-            "Proportional gain, K_p = kp I (eq 23)",
-            0,
-        ),
-        param::<T, Gains>(
-            "control.kv",
-            PER_S,
-            "Derivative gain, K_v = kv I; critically damped at 2 sqrt(kp)",
-            1,
-        ),
+        param::<T, Gains>("control.kp", PER_S2, "Proportional gain, K_p = kp I (eq 23)", 0),
+        param::<T, Gains>("control.kv", PER_S, "Derivative gain, K_v = kv I; critically damped at 2 sqrt(kp)", 1),
     ]
 }
 
+#[rustfmt::skip]
 pub const fn force_limit<T: HasParams>() -> Variable<T> {
-    param::<T, Gains>(
-        "control.force_limit",
-        N,
-        "Leg force saturation; 0 = none",
-        2,
-    )
-    .min(0.0)
+    param::<T, Gains>("control.force_limit", N, "Leg force saturation; 0 = none", 2).min(0.0)
 }
 
+#[rustfmt::skip]
 pub const fn sample_period<T: HasParams>() -> Variable<T> {
-    param::<T, Gains>(
-        "control.sample_period",
-        S,
-        "Control sample period (zero-order hold); 0 = continuous",
-        3,
-    )
-    .min(0.0)
+    param::<T, Gains>("control.sample_period", S, "Control sample period (zero-order hold); 0 = continuous", 3).min(0.0)
 }
 
 const fn integer<T>(
@@ -512,66 +385,33 @@ pub const fn formulation<T: HasParams>() -> Variable<T> {
 }
 
 /// `pose.x` … `pose.c3`: element `i` of `get`.
+#[rustfmt::skip]
 pub const fn pose<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
     [
         output("pose.x", M, "Platform pose: platform centre x", get, 0),
         output("pose.y", M, "Platform pose: platform centre y", get, 1),
         output("pose.z", M, "Platform pose: platform centre z", get, 2),
-        output(
-            "pose.c1",
-            ONE,
-            "Platform pose: Rodrigues parameter c1",
-            get,
-            3,
-        ),
-        output(
-            "pose.c2",
-            ONE,
-            "Platform pose: Rodrigues parameter c2",
-            get,
-            4,
-        ),
-        output(
-            "pose.c3",
-            ONE,
-            "Platform pose: Rodrigues parameter c3",
-            get,
-            5,
-        ),
+        output("pose.c1", ONE, "Platform pose: Rodrigues parameter c1", get, 3),
+        output("pose.c2", ONE, "Platform pose: Rodrigues parameter c2", get, 4),
+        output("pose.c3", ONE, "Platform pose: Rodrigues parameter c3", get, 5),
     ]
 }
 
 /// `reference.x` … `reference.c3`: the planned pose, element `i` of `get`.
+#[rustfmt::skip]
 pub const fn reference<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
     [
         output("reference.x", M, "Planned pose: platform centre x", get, 0),
         output("reference.y", M, "Planned pose: platform centre y", get, 1),
         output("reference.z", M, "Planned pose: platform centre z", get, 2),
-        output(
-            "reference.c1",
-            ONE,
-            "Planned pose: Rodrigues parameter c1",
-            get,
-            3,
-        ),
-        output(
-            "reference.c2",
-            ONE,
-            "Planned pose: Rodrigues parameter c2",
-            get,
-            4,
-        ),
-        output(
-            "reference.c3",
-            ONE,
-            "Planned pose: Rodrigues parameter c3",
-            get,
-            5,
-        ),
+        output("reference.c1", ONE, "Planned pose: Rodrigues parameter c1", get, 3),
+        output("reference.c2", ONE, "Planned pose: Rodrigues parameter c2", get, 4),
+        output("reference.c3", ONE, "Planned pose: Rodrigues parameter c3", get, 5),
     ]
 }
 
 /// `leg[1].length` … `leg[6].length`.
+#[rustfmt::skip]
 pub const fn leg_length<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
     [
         output("leg[1].length", M, "Length of leg 1", get, 0),
@@ -584,6 +424,7 @@ pub const fn leg_length<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
 }
 
 /// `jacobian.condition` and `constraint.residual`.
+#[rustfmt::skip]
 pub const fn condition_and_residual<T>(
     condition: fn(&T, usize) -> f64,
     residual: fn(&T, usize) -> f64,

@@ -122,3 +122,40 @@ pub fn write_ssp(plant_fmu: &Path, controller_fmu: &Path, out_dir: &Path) -> io:
     zip.finish().map_err(io::Error::other)?;
     Ok(path)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every input of both FMUs is fed by an output of the other of the same name, and every
+    /// connection joins a declared output to a declared input.
+    #[test]
+    fn every_input_is_wired_from_the_other_fmus_table() {
+        let ssd = system_structure();
+        for (element, inputs) in [
+            ("plant", inputs::<StewartPlatformPlant>()),
+            ("controller", inputs::<StewartPlatformController>()),
+        ] {
+            assert!(!inputs.is_empty());
+            for name in inputs {
+                let end = format!("endElement=\"{element}\" endConnector=\"{}\"", escape(name));
+                assert_eq!(
+                    ssd.matches(&end).count(),
+                    1,
+                    "{element}.{name} is not wired once"
+                );
+            }
+        }
+        let e = StewartPlatformPlant::DEFAULT_EXPERIMENT;
+        assert!(ssd.contains(&format!("stopTime=\"{}\"", real(e.stop))));
+        assert!(ssd.contains(&format!("baseStepSize=\"{}\"", real(e.step))));
+    }
+
+    fn inputs<S: Slave>() -> Vec<&'static str> {
+        S::variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .map(|v| v.name)
+            .collect()
+    }
+}

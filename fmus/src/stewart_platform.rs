@@ -54,45 +54,17 @@ fn residual(s: &S, _: usize) -> f64 {
     s.out().constraint_residual
 }
 
+#[rustfmt::skip]
 const OWN: [Variable<S>; 6] = [
-    param::<S, Offset>(
-        "initial.offset.x",
-        M,
-        "Actual pose at t = 0 minus the path's start: x",
-        0,
-    ),
-    param::<S, Offset>(
-        "initial.offset.y",
-        M,
-        "Actual pose at t = 0 minus the path's start: y",
-        1,
-    ),
-    param::<S, Offset>(
-        "initial.offset.z",
-        M,
-        "Actual pose at t = 0 minus the path's start: z",
-        2,
-    ),
-    param::<S, Offset>(
-        "initial.offset.c1",
-        ONE,
-        "Actual pose at t = 0 minus the path's start: c1",
-        3,
-    ),
-    param::<S, Offset>(
-        "initial.offset.c2",
-        ONE,
-        "Actual pose at t = 0 minus the path's start: c2",
-        4,
-    ),
-    param::<S, Offset>(
-        "initial.offset.c3",
-        ONE,
-        "Actual pose at t = 0 minus the path's start: c3",
-        5,
-    ),
+    param::<S, Offset>("initial.offset.x", M, "Actual pose at t = 0 minus the path's start: x", 0),
+    param::<S, Offset>("initial.offset.y", M, "Actual pose at t = 0 minus the path's start: y", 1),
+    param::<S, Offset>("initial.offset.z", M, "Actual pose at t = 0 minus the path's start: z", 2),
+    param::<S, Offset>("initial.offset.c1", ONE, "Actual pose at t = 0 minus the path's start: c1", 3),
+    param::<S, Offset>("initial.offset.c2", ONE, "Actual pose at t = 0 minus the path's start: c2", 4),
+    param::<S, Offset>("initial.offset.c3", ONE, "Actual pose at t = 0 minus the path's start: c3", 5),
 ];
 
+#[rustfmt::skip]
 const CONTROL: [Variable<S>; 4] = [
     rows::mode::<S>(),
     rows::formulation::<S>(),
@@ -100,51 +72,17 @@ const CONTROL: [Variable<S>; 4] = [
     rows::sample_period::<S>(),
 ];
 
+#[rustfmt::skip]
 const FORCES: [Variable<S>; 6] = [
-    output(
-        "leg[1].force",
-        N,
-        "Actuator force in leg 1, positive extending",
-        leg_force,
-        0,
-    ),
-    output(
-        "leg[2].force",
-        N,
-        "Actuator force in leg 2, positive extending",
-        leg_force,
-        1,
-    ),
-    output(
-        "leg[3].force",
-        N,
-        "Actuator force in leg 3, positive extending",
-        leg_force,
-        2,
-    ),
-    output(
-        "leg[4].force",
-        N,
-        "Actuator force in leg 4, positive extending",
-        leg_force,
-        3,
-    ),
-    output(
-        "leg[5].force",
-        N,
-        "Actuator force in leg 5, positive extending",
-        leg_force,
-        4,
-    ),
-    output(
-        "leg[6].force",
-        N,
-        "Actuator force in leg 6, positive extending",
-        leg_force,
-        5,
-    ),
+    output("leg[1].force", N, "Actuator force in leg 1, positive extending", leg_force, 0),
+    output("leg[2].force", N, "Actuator force in leg 2, positive extending", leg_force, 1),
+    output("leg[3].force", N, "Actuator force in leg 3, positive extending", leg_force, 2),
+    output("leg[4].force", N, "Actuator force in leg 4, positive extending", leg_force, 3),
+    output("leg[5].force", N, "Actuator force in leg 5, positive extending", leg_force, 4),
+    output("leg[6].force", N, "Actuator force in leg 6, positive extending", leg_force, 5),
 ];
 
+#[rustfmt::skip]
 const ERRORS: [Variable<S>; 4] = [
     output("error.position", M, "Tracking error |p - p_ref|", error_position, 0),
     output("error.orientation", RAD, "Rotation angle of R_ref^T R", error_orientation, 0),

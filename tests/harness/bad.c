@@ -75,17 +75,36 @@ static void bad_instantiate(void) {
         {"x", fmi2CoSimulation, "{00000000-0000-0000-0000-000000000000}", RESOURCE_URI, "fmuGUID"},
         {"x", fmi2CoSimulation, "", RESOURCE_URI, "fmuGUID"},
         {"x", fmi2CoSimulation, NULL, RESOURCE_URI, "fmuGUID"},
-        {"x", fmi2CoSimulation, GUID, "http://example.com/resources", "fmuResourceLocation"},
-        {"x", fmi2CoSimulation, GUID, "file://otherhost/tmp/resources", "fmuResourceLocation"},
-        {"x", fmi2CoSimulation, GUID, "file:relative/resources", "fmuResourceLocation"},
-        {"x", fmi2CoSimulation, GUID, "/tmp/plain/path", "fmuResourceLocation"},
-        {"x", fmi2CoSimulation, GUID, "file:///tmp/bad%zzescape", "fmuResourceLocation"},
-        {"x", fmi2CoSimulation, GUID, "", "fmuResourceLocation"},
         /* the logger's message is a printf format: '%' in echoed input must arrive escaped,
          * so the formatted text holds it literally (and nothing reads missing varargs) */
         {"x", fmi2CoSimulation, "{%s%s%s%s%n%n}", RESOURCE_URI, "{%s%s%s%s%n%n}"},
-        {"x", fmi2CoSimulation, GUID, "http://%s%n%d/", "http://%s%n%d/"},
     };
+    /* An unusable fmuResourceLocation is a warning naming it, not a failure: the model needs
+     * no resources. */
+    const char *unusable[][2] = {
+        {"http://example.com/resources", "fmuResourceLocation"},
+        {"file://otherhost/tmp/resources", "fmuResourceLocation"},
+        {"file:relative/resources", "fmuResourceLocation"},
+        {"/tmp/plain/path", "fmuResourceLocation"},
+        {"file:///tmp/bad%zzescape", "fmuResourceLocation"},
+        {"", "fmuResourceLocation"},
+        {"http://%s%n%d/", "http://%s%n%d/"},
+    };
+    for (size_t i = 0; i < sizeof unusable / sizeof unusable[0]; i++) {
+        env_clear(&env);
+        fmi2Component c = F.Instantiate("x", fmi2CoSimulation, GUID, unusable[i][0], &cb,
+                                        fmi2False, fmi2True);
+        tried++;
+        if (!c) {
+            failf(__FILE__, __LINE__, "fmi2Instantiate with fmuResourceLocation \"%s\" failed: %s",
+                  unusable[i][0], env.last);
+            continue;
+        }
+        if (env.last_status != fmi2Warning || !strstr(env.last, unusable[i][1]))
+            failf(__FILE__, __LINE__, "fmuResourceLocation \"%s\": warning \"%s\" does not name %s",
+                  unusable[i][0], env.last, unusable[i][1]);
+        F.FreeInstance(c);
+    }
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         env_clear(&env);
         fmi2Component c = F.Instantiate(cases[i].name, cases[i].type, cases[i].guid, cases[i].uri,
@@ -373,9 +392,9 @@ static void bad_values(void) {
     BAD(in, fmi2Error, "FMUstate", "NULL", F.SetFMUstate(c, NULL));
     BAD(in, fmi2Error, "FMUstate", "NULL", F.FreeFMUstate(c, NULL));
     BAD(in, fmi2OK, NULL, NULL, F.FreeFMUstate(c, &nullst)); /* *FMUstate NULL: ignored */
-    BAD(in, fmi2Error, "FMUstate", "not made by this FMU", F.SetFMUstate(c, fst));
-    BAD(in, fmi2Error, "FMUstate", "not made by this FMU", F.FreeFMUstate(c, &fst));
-    BAD(in, fmi2Error, "FMUstate", "not made by this FMU", F.GetFMUstate(c, &fst));
+    BAD(in, fmi2Error, "FMUstate", "not made by this instance", F.SetFMUstate(c, fst));
+    BAD(in, fmi2Error, "FMUstate", "not made by this instance", F.FreeFMUstate(c, &fst));
+    BAD(in, fmi2Error, "FMUstate", "not made by this instance", F.GetFMUstate(c, &fst));
     BAD(in, fmi2Error, "FMUstate", NULL, F.SerializedFMUstateSize(c, fst, &size));
     CHECK(F.GetFMUstate(c, &st) == fmi2OK && st, "GetFMUstate: %s", in->env.last);
     BAD(in, fmi2Error, "FMUstate", "NULL", F.SerializedFMUstateSize(c, NULL, &size));
@@ -428,19 +447,19 @@ static void bad_values(void) {
     }
     /* Content errors behind a valid checksum (resealed). Offsets from the byte format
      * documented in fmi/src/state.rs: magic 8 | version 4 | GUID len 4 + 38 | state u8 @54
-     * | ... | payload length u64 @122 | payload | FNV-1a 64. */
+     * | ... | payload length u64 @98 | payload | FNV-1a 64 (format version 2). */
     struct {
         size_t off;
         unsigned char val;
         const char *needle;
     } sealed[] = {
-        {8, 2, "version"},             /* version 2 */
+        {8, 3, "version"},             /* version 3 */
         {12, 37, "GUID"},              /* GUID length */
         {12 + 4 + 5, 'X', "GUID"},     /* a GUID character */
         {54, 9, "state"},              /* state byte out of range */
         {54 + 1 + 8, 2, "flag"},       /* stop-time flag = 2 */
-        {122 + 7, 0x40, "truncated"},  /* huge payload length */
-        {122, 1, "serialized state"},  /* payload length off by one */
+        {98 + 7, 0x40, "truncated"},   /* huge payload length */
+        {98, 1, "serialized state"},   /* payload length off by one */
     };
     for (size_t k = 0; k < sizeof sealed / sizeof sealed[0]; k++) {
         memcpy(work, buf, size);
@@ -497,9 +516,9 @@ static void nan_payload(void) {
     F.SerializedFMUstateSize(in->c, st, &size);
     unsigned char *buf = malloc(size);
     F.SerializeFMUstate(in->c, st, (char *)buf, size);
-    /* the payload starts at 130: the Real parameters in VR order; platform.mass is VR 4 */
+    /* the payload starts at 106: the Real parameters in VR order; platform.mass is VR 4 */
     double nan = NAN;
-    memcpy(buf + 130 + 8 * VR_MASS, &nan, 8);
+    memcpy(buf + 106 + 8 * VR_MASS, &nan, 8);
     reseal(buf, size);
     fmi2Status got = F.DeSerializeFMUstate(in->c, (char *)buf, size, &st2);
     tried++;

@@ -7,7 +7,7 @@
 
 #include "fmi2.h"
 
-#define GUID "{5d0f3a8e-2b71-4c59-9e14-7a6b3c2d1f08}"
+#define GUID "{15b93d31-aaa0-8cfb-a3fb-60092910b181}"
 
 /* Value references from modelDescription/StewartPlatform.xml. */
 enum {
