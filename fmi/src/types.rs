@@ -56,6 +56,30 @@ pub type fmi2CallbackLogger = Option<
         ...
     ),
 >;
+/// The logger's type without the `...`, which a Rust function can have.
+pub type fmi2CallbackLoggerFixed =
+    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+
+/// `f` as an `fmi2CallbackLogger`, for masters and tests written in Rust (stable Rust cannot
+/// define a variadic function).
+///
+/// # Safety
+/// The result may only be called with no variadic arguments (this layer never passes any: it
+/// escapes `%`), on an ABI that passes the fixed arguments of a variadic call as in a plain call
+/// (SysV x86-64, AArch64, Win64: these are pointers and integers).
+pub unsafe fn fixed_logger(f: fmi2CallbackLoggerFixed) -> fmi2CallbackLogger {
+    type Variadic = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+        ...
+    );
+    // SAFETY: the same function pointer; the contract above makes the call through it sound.
+    Some(unsafe { std::mem::transmute::<fmi2CallbackLoggerFixed, Variadic>(f) })
+}
+
 pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
 pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;
 pub type fmi2StepFinished = Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>;

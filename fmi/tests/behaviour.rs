@@ -659,26 +659,11 @@ unsafe extern "C" fn calls_back(
 
 #[test]
 fn a_logger_calling_back_into_its_instance_is_refused() {
-    type Plain = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-    );
-    type Variadic = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    );
     let journal = Mutex::new(Vec::new());
     let mut cb = callbacks(&journal);
-    let plain: Plain = calls_back;
+    let plain: fmi2CallbackLoggerFixed = calls_back;
     // SAFETY: as in common::callbacks: no variadic argument is ever passed.
-    cb.logger = Some(unsafe { std::mem::transmute::<Plain, Variadic>(plain) });
+    cb.logger = unsafe { fixed_logger(plain) };
     let name = CString::new("reentrant").unwrap();
     let guid = CString::new(GUID).unwrap();
     let c = unsafe {

@@ -25,26 +25,11 @@ unsafe extern "C" fn silent(
 }
 
 fn callbacks() -> fmi2CallbackFunctions {
-    type Plain = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-    );
-    type Variadic = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    );
-    let plain: Plain = silent;
+    let plain: fmi2CallbackLoggerFixed = silent;
     fmi2CallbackFunctions {
         // SAFETY: called with no variadic arguments (the layer escapes `%`), which the SysV and
         // AArch64 ABIs pass like a plain call.
-        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(plain) }),
+        logger: unsafe { fixed_logger(plain) },
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,

@@ -22,25 +22,10 @@ unsafe extern "C" fn fail_on_error(
 }
 
 fn instance() -> fmi2Component {
-    type Plain = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-    );
-    type Variadic = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    );
-    let plain: Plain = fail_on_error;
+    let plain: fmi2CallbackLoggerFixed = fail_on_error;
     let cb = fmi2CallbackFunctions {
         // No variadic argument is ever passed (the layer escapes `%`).
-        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(plain) }),
+        logger: unsafe { fixed_logger(plain) },
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,

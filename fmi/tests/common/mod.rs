@@ -306,24 +306,9 @@ pub fn callbacks(journal: &Journal) -> fmi2CallbackFunctions {
     // The C type is variadic, which stable Rust cannot define. A non-variadic function is
     // called correctly through it on the SysV x86-64 / AArch64 ABIs as long as no variadic
     // arguments are passed, which the layer never does.
-    type Plain = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-    );
-    type Variadic = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    );
-    let logger: Plain = record;
+    let logger: fmi2CallbackLoggerFixed = record;
     fmi2CallbackFunctions {
-        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(logger) }),
+        logger: unsafe { fixed_logger(logger) },
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
