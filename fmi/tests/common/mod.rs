@@ -1,5 +1,8 @@
 //! A test slave that can be told to warn, discard, fail or panic, and a harness that
 //! drives it through the generic `fmi2::api` functions with a recording logger.
+// The unsafe blocks here are calls of the FMI functions with the arguments the test means to
+// pass (valid or deliberately bad): the test is the contract.
+#![allow(clippy::undocumented_unsafe_blocks)]
 #![allow(dead_code)]
 
 use std::ffi::{c_void, CStr, CString};
@@ -49,8 +52,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Parameter,
         Fixed,
         Access::Real {
-            get: |s: &Probe| s.p_fixed,
-            set: Some(|s: &mut Probe, x| s.p_fixed = x),
+            get: |s: &Probe, _| s.p_fixed,
+            set: Some(|s: &mut Probe, _, x| s.p_fixed = x),
         },
     )
     .unit("m")
@@ -62,8 +65,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Parameter,
         Tunable,
         Access::Real {
-            get: |s: &Probe| s.p_tun,
-            set: Some(|s: &mut Probe, x| s.p_tun = x),
+            get: |s: &Probe, _| s.p_tun,
+            set: Some(|s: &mut Probe, _, x| s.p_tun = x),
         },
     ),
     Variable::new(
@@ -72,8 +75,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Input,
         Continuous,
         Access::Real {
-            get: |s: &Probe| s.u,
-            set: Some(|s: &mut Probe, x| s.u = x),
+            get: |s: &Probe, _| s.u,
+            set: Some(|s: &mut Probe, _, x| s.u = x),
         },
     )
     .min(-5.0)
@@ -84,8 +87,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Input,
         Discrete,
         Access::Integer {
-            get: |s: &Probe| s.mode,
-            set: Some(|s: &mut Probe, x| s.mode = x),
+            get: |s: &Probe, _| s.mode,
+            set: Some(|s: &mut Probe, _, x| s.mode = x),
         },
     )
     .min(0.0)
@@ -96,8 +99,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Input,
         Discrete,
         Access::Boolean {
-            get: |s: &Probe| s.flag,
-            set: Some(|s: &mut Probe, x| s.flag = x),
+            get: |s: &Probe, _| s.flag,
+            set: Some(|s: &mut Probe, _, x| s.flag = x),
         },
     ),
     Variable::new(
@@ -106,7 +109,7 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Output,
         Continuous,
         Access::Real {
-            get: |s: &Probe| s.p_fixed * s.u + s.acc,
+            get: |s: &Probe, _| s.p_fixed * s.u + s.acc,
             set: None,
         },
     )
@@ -118,7 +121,7 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Output,
         Continuous,
         Access::Real {
-            get: |s: &Probe| s.acc,
+            get: |s: &Probe, _| s.acc,
             set: None,
         },
     )
@@ -129,7 +132,7 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Output,
         Discrete,
         Access::Integer {
-            get: |s: &Probe| s.count,
+            get: |s: &Probe, _| s.count,
             set: None,
         },
     ),
@@ -139,7 +142,7 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Local,
         Continuous,
         Access::Real {
-            get: |s: &Probe| s.t_seen,
+            get: |s: &Probe, _| s.t_seen,
             set: None,
         },
     ),
@@ -149,8 +152,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Parameter,
         Fixed,
         Access::Integer {
-            get: |s: &Probe| s.ipar,
-            set: Some(|s: &mut Probe, x| s.ipar = x),
+            get: |s: &Probe, _| s.ipar,
+            set: Some(|s: &mut Probe, _, x| s.ipar = x),
         },
     ),
     Variable::new(
@@ -159,8 +162,8 @@ static VARIABLES: [Variable<Probe>; 11] = [
         Parameter,
         Tunable,
         Access::Boolean {
-            get: |s: &Probe| s.bpar,
-            set: Some(|s: &mut Probe, x| s.bpar = x),
+            get: |s: &Probe, _| s.bpar,
+            set: Some(|s: &mut Probe, _, x| s.bpar = x),
         },
     ),
 ];
@@ -303,24 +306,9 @@ pub fn callbacks(journal: &Journal) -> fmi2CallbackFunctions {
     // The C type is variadic, which stable Rust cannot define. A non-variadic function is
     // called correctly through it on the SysV x86-64 / AArch64 ABIs as long as no variadic
     // arguments are passed, which the layer never does.
-    type Plain = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-    );
-    type Variadic = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    );
-    let logger: Plain = record;
+    let logger: fmi2CallbackLoggerFixed = record;
     fmi2CallbackFunctions {
-        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(logger) }),
+        logger: unsafe { fixed_logger(logger) },
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
