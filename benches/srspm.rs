@@ -49,7 +49,8 @@ fn main() {
         black_box(control.forces(
             black_box(&d),
             &control.pd((&x, &x_dot, &x_ddot), &x, &x_dot),
-        ));
+        ))
+        .unwrap();
     });
     println!("  control law, reduced, actuated       {:8.3} µs", t * 1e6);
     let paper_mode = Control {
@@ -57,7 +58,7 @@ fn main() {
         ..control
     };
     let t = median(51, 20_000, || {
-        black_box(paper_mode.forces(black_box(&d), &x_ddot));
+        black_box(paper_mode.forces(black_box(&d), &x_ddot)).unwrap();
     });
     println!("  control law, reduced, paper mode     {:8.3} µs", t * 1e6);
     let terms = paper::terms(&m, &q, &q_dot);
@@ -98,7 +99,9 @@ fn main() {
                 params.tolerance = tolerance;
                 let mut summary = (0, 0.0);
                 let t = median(11, 1, || {
+                    // As the FMU starts it: the parameter checks and the planned path's check.
                     let mut lp = ClosedLoop::new(params.clone()).unwrap();
+                    black_box(lp.check_path().unwrap());
                     let mut worst: f64 = 0.0;
                     if step > 0.0 {
                         for k in 1..=(duration / step).round() as usize {
@@ -145,7 +148,15 @@ fn main() {
         black_box(ClosedLoop::new(Params::default()).unwrap());
     });
     println!(
-        "  set-up incl. the 200-sample path check:          {:8.3} ms",
+        "  set-up (parameter checks and the first sample):  {:8.3} ms",
+        t * 1e3
+    );
+    let lp = ClosedLoop::new(Params::default()).unwrap();
+    let t = median(51, 5, || {
+        black_box(lp.check_path().unwrap());
+    });
+    println!(
+        "  the 200-sample path check:                       {:8.3} ms",
         t * 1e3
     );
 }

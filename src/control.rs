@@ -1,8 +1,15 @@
-//! Computed-torque control with PD (eqs 18-23), in two actuation modes.
+//! Every control law: computed-torque control with PD (eqs 18-23) in two actuation modes, in the pose
+//! coordinates of the reduced plant and in the paper's 18 coordinates; and the controller alone, on a
+//! measured pose, with the checks the closed loop makes.
 
-use crate::kinematics::Vector18;
-use crate::params::{non_negative, positive, ParamError};
+use crate::kinematics::{check_legs, jacobian_of, joint_coordinates, legs, Vector18};
+use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};
+use crate::paper;
+use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
 use crate::reduced::Dynamics;
+use crate::sim::SimError;
+use crate::singularity::condition;
+use crate::trajectory::Trajectory;
 use nalgebra::{SVector, Vector6};
 
 /// Which generalized forces the controller may use.
@@ -45,11 +52,33 @@ impl Control {
         }
     }
 
+    /// Gains and limits in their ranges; a sample period is 0 (continuous) or at least
+    /// `limits::MIN_TIME`.
     pub fn validate(&self) -> Result<(), ParamError> {
-        positive("control.kp", self.kp)?;
-        non_negative("control.kv", self.kv)?;
-        non_negative("control.force_limit", self.force_limit)?;
-        non_negative("control.sample_period", self.sample_period)
+        positive(Param::Kp, self.kp, limits::GAIN, " 1/s2")?;
+        within(Param::Kv, self.kv, 0.0, limits::GAIN, " 1/s")?;
+        within(
+            Param::ForceLimit,
+            self.force_limit,
+            0.0,
+            limits::FORCE,
+            " N",
+        )?;
+        if self.sample_period != 0.0 {
+            within(
+                Param::SamplePeriod,
+                self.sample_period,
+                limits::MIN_TIME,
+                limits::MAX_TIME,
+                " s (or 0 = continuous)",
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Unbounded actuated forces: the loop must stop at a singularity.
+    pub fn unbounded(&self) -> bool {
+        self.mode == Mode::Actuated && self.force_limit == 0.0
     }
 
     /// eq 21: F' = ẍ_d + K_v ė + K_p e, e = x_d − x, in whatever coordinates x lives.
@@ -72,31 +101,148 @@ impl Control {
         }
     }
 
-    /// The generalized forces that give the plant the pose acceleration ẍ_cmd (eqs 18-19 in pose coordinates).
-    pub fn forces(&self, d: &Dynamics, x_ddot_cmd: &Vector6<f64>) -> Vector18 {
+    /// The generalized forces that give the reduced plant the pose acceleration ẍ_cmd (eqs 18-19 in
+    /// pose coordinates); `None` if they are not finite (an overflow, or no solution).
+    pub fn forces(&self, d: &Dynamics, x_ddot_cmd: &Vector6<f64>) -> Option<Vector18> {
         let w = d.required_wrench(x_ddot_cmd);
         let mut f = match self.mode {
             Mode::Actuated => {
-                let legs = d.leg_forces(&w).unwrap_or_else(|| {
+                let legs = match d.leg_forces(&w) {
+                    Some(legs) => legs,
                     // Exactly singular J: the least-squares forces, bounded by the saturation below.
-                    d.jacobian
+                    None if finite(&d.jacobian) && finite(&w) => d
+                        .jacobian
                         .transpose()
-                        .svd(true, true)
+                        .try_svd(true, true, SVD_EPS, SVD_ITERATIONS)?
                         .solve(&w, 1e-12)
-                        .unwrap_or_else(|_| Vector6::zeros())
-                });
-                let mut f = Vector18::zeros();
-                f.fixed_rows_mut::<6>(0).copy_from(&legs);
-                f
+                        .ok()?,
+                    None => return None,
+                };
+                paper::leg_forces(&legs)
             }
             Mode::Paper => d.min_norm_forces(&w),
         };
         self.saturate(&mut f);
-        f
+        finite(&f).then_some(f)
+    }
+
+    /// The reduced plant's law at time t on the path: PD on the pose (eq 21), then `forces`.
+    pub fn pose_law(
+        &self,
+        path: &Trajectory,
+        t: f64,
+        d: &Dynamics,
+        x: &Vector6<f64>,
+        x_dot: &Vector6<f64>,
+    ) -> Option<Vector18> {
+        let r = path.at(t);
+        self.forces(d, &self.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot))
+    }
+
+    /// The paper plant's law at time t on the path: PD on q (eqs 20-21), then eqs 17-19 in the 18
+    /// coordinates; `None` if the forces are not finite.
+    pub fn joint_law(
+        &self,
+        m: &Mechanism,
+        path: &Trajectory,
+        t: f64,
+        q: &Vector18,
+        q_dot: &Vector18,
+        terms: &paper::Terms,
+    ) -> Option<Vector18> {
+        let r = path.at(t);
+        let (q_d, q_d_dot, q_d_ddot) = joint_coordinates(&legs(m, &r.x, &r.x_dot, &r.x_ddot));
+        let f_prime = self.pd((&q_d, &q_d_dot, &q_d_ddot), q, q_dot); // eqs 20-21
+        let mut f = match self.mode {
+            Mode::Actuated => paper::leg_forces(&paper::control_actuated(terms, &f_prime)),
+            Mode::Paper => paper::control_min_norm(terms, &f_prime),
+        };
+        self.saturate(&mut f);
+        finite(&f).then_some(f)
     }
 }
 
 /// |F| over the twelve passive coordinates (φ, ψ).
 pub fn passive_effort(f: &Vector18) -> f64 {
     f.fixed_rows::<12>(6).norm()
+}
+
+/// The computed-torque controller alone, on a measured pose (eqs 18-21 in pose coordinates, reduced
+/// model), with the closed loop's checks: the pose and rate finite, every leg reachable, no platform
+/// singularity between the path's start and the pose while the actuated forces are unbounded, and
+/// finite forces.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Controller {
+    pub mechanism: Mechanism,
+    pub trajectory: Trajectory,
+    pub control: Control,
+    /// sign(det J) at the path's start.
+    det_sign: f64,
+}
+
+impl Controller {
+    /// Checks the model, the path and the gains; the error names the parameter.
+    pub fn new(
+        mut mechanism: Mechanism,
+        trajectory: Trajectory,
+        control: Control,
+    ) -> Result<Self, ParamError> {
+        mechanism.refresh();
+        mechanism.validate()?;
+        trajectory.validate(&mechanism)?;
+        control.validate()?;
+        let det = jacobian_of(&legs(
+            &mechanism,
+            &trajectory.start,
+            &Vector6::zeros(),
+            &Vector6::zeros(),
+        ))
+        .determinant();
+        Ok(Self {
+            mechanism,
+            trajectory,
+            control,
+            det_sign: det.signum(),
+        })
+    }
+
+    /// The generalized forces for the pose x moving with ẋ at time t, or why there are none.
+    pub fn forces(
+        &self,
+        t: f64,
+        x: &Vector6<f64>,
+        x_dot: &Vector6<f64>,
+    ) -> Result<Vector18, SimError> {
+        for (what, v) in [("measured pose", x), ("measured pose rate", x_dot)] {
+            if !finite(v) {
+                return Err(SimError::NotFinite {
+                    time: t,
+                    what,
+                    values: v.as_slice().to_vec(),
+                });
+            }
+        }
+        let m = &self.mechanism;
+        let zero = Vector6::zeros();
+        let legs = legs(m, x, &zero, &zero);
+        check_legs(&legs).map_err(|why| SimError::Unreachable { time: t, why })?;
+        if self.control.unbounded() {
+            let j = jacobian_of(&legs);
+            if j.determinant().signum() != self.det_sign {
+                return Err(SimError::Singular {
+                    time: t,
+                    step_end: t,
+                    cond: condition(&j),
+                });
+            }
+        }
+        let d = Dynamics::new(m, x, x_dot);
+        self.control
+            .pose_law(&self.trajectory, t, &d, x, x_dot)
+            .ok_or_else(|| SimError::NotFinite {
+                time: t,
+                what: "control law's forces",
+                values: x.iter().chain(x_dot.iter()).copied().collect(),
+            })
+    }
 }

@@ -1,4 +1,4 @@
-//! Attachment points of the semi-regular Stewart platform (REFERENCE.md, after Bandyopadhyay & Ghosal 2006).
+//! Attachment points of the semi-regular Stewart platform (docs/model.md, "Geometry"; after Bandyopadhyay & Ghosal 2006).
 
 use nalgebra::Vector3;
 

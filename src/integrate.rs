@@ -84,6 +84,9 @@ const E: [f64; 7] = [
     -1.0 / 40.0,
 ];
 
+/// The first step size tried (s), then adapted.
+pub const INITIAL_STEP: f64 = 1e-3;
+
 impl Dopri5 {
     pub fn new(tolerance: Tolerance) -> Self {
         Self {
@@ -124,8 +127,10 @@ impl Dopri5 {
             return Ok(());
         }
         let mut t = t0;
+        // The first guess is not clamped to the span: a short last step (below) is cut to fit and
+        // leaves `h` as it was, so a tiny first interval cannot carry a tiny step into the next one.
         if !(self.h > 0.0 && self.h.is_finite()) {
-            self.h = (1e-3f64).min(span);
+            self.h = INITIAL_STEP;
         }
         let mut k1 = match fsal.take() {
             Some(k) => k,
@@ -285,6 +290,23 @@ mod tests {
                 .unwrap();
         }
         assert!((y[0] - 1f64.cos()).abs() < 1e-9);
+    }
+
+    /// A tiny first interval must not leave a tiny step for the next one (DoStep(0, 1e-14) then
+    /// DoStep(1e-14, 1e-3) was refused with "the step fell to 2.5e-13 s").
+    #[test]
+    fn a_tiny_first_interval_leaves_a_usable_step() {
+        let mut ode = Dopri5::new(Tolerance {
+            rel: 1e-10,
+            abs: 1e-10,
+        });
+        let mut y = Vector2::new(1.0, 0.0);
+        ode.integrate(oscillator, |_, _| Ok(false), 0.0, &mut y, 1e-14)
+            .unwrap();
+        assert!(ode.h >= ode.h_min, "{}", ode.h);
+        ode.integrate(oscillator, |_, _| Ok(false), 1e-14, &mut y, 1e-3)
+            .unwrap();
+        assert!((y[0] - 1e-3f64.cos()).abs() < 1e-12);
     }
 
     #[test]

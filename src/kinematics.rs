@@ -3,7 +3,9 @@
 //! The pose is x = (p, c): the platform centre and its Rodrigues parameters. The joint coordinates are
 //! the paper's q = (l_1..l_6, φ_1..φ_6, ψ_1..ψ_6), with leg i along u_i = R_y(φ_i) R_x(ψ_i) e_z.
 
-use crate::params::Mechanism;
+use crate::linalg::procrustes;
+use crate::numbers::{List, Num};
+use crate::params::{limits, within, Mechanism, Param, ParamError};
 use crate::rotation::{omega_map, omega_map_rate, rodrigues, rotation};
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
@@ -139,11 +141,12 @@ pub fn legs(
     x_ddot: &Vector6<f64>,
 ) -> [LegMotion; 6] {
     let pm = PlatformMotion::new(x, x_dot, x_ddot);
+    let points = m.points();
     std::array::from_fn(|i| {
-        let r = pm.rot * m.a[i];
+        let r = pm.rot * points.a[i];
         let v = pm.p_dot + pm.omega.cross(&r);
         let acc = pm.p_ddot + pm.omega_dot.cross(&r) + pm.omega.cross(&pm.omega.cross(&r));
-        LegMotion::new(&m.b[i], &(pm.p + r), r, v, acc)
+        LegMotion::new(&points.b[i], &(pm.p + r), r, v, acc)
     })
 }
 
@@ -184,7 +187,9 @@ impl std::fmt::Display for Unreachable {
             Self::Orientation => write!(f, "the Rodrigues parameters are not finite"),
             Self::Leg { leg, length, u_z } => write!(
                 f,
-                "leg {leg} cannot reach it (length {length:.6} m, u_z {u_z:.6}): it must have positive length and point upwards"
+                "leg {leg} cannot reach it (length {} m, u_z {}): it must have positive length and point upwards",
+                Num(*length),
+                Num(*u_z)
             ),
         }
     }
@@ -199,6 +204,25 @@ pub fn inverse_position(m: &Mechanism, x: &Vector6<f64>) -> Result<Vector18, Unr
     let legs = legs(m, x, &zero, &zero);
     check_legs(&legs)?;
     Ok(joint_coordinates(&legs).0)
+}
+
+/// The pose x as a parameter: finite, the centre within `limits::LENGTH` and the Rodrigues parameters
+/// within `limits::RODRIGUES`, and every leg reachable. The error names `param`.
+pub fn check_pose(m: &Mechanism, param: Param, x: &Vector6<f64>) -> Result<(), ParamError> {
+    for (i, v) in x.iter().enumerate() {
+        let limit = if i < 3 {
+            limits::LENGTH
+        } else {
+            limits::RODRIGUES
+        };
+        within(param.element(i).unwrap_or(param), *v, -limit, limit, "")?;
+    }
+    inverse_position(m, x).map(|_| ()).map_err(|e| {
+        ParamError::new(
+            param,
+            format!("the pose {} cannot be reached: {e}", List(x.as_slice())),
+        )
+    })
 }
 
 /// Every leg has positive length and points upwards (u_z > 0).
@@ -217,22 +241,25 @@ pub fn check_legs(legs: &[LegMotion; 6]) -> Result<(), Unreachable> {
 
 /// Top joint i, b_i + l_i u_i, from the joint coordinates (eq 2).
 pub fn top_point(m: &Mechanism, q: &Vector18, i: usize) -> Vector3<f64> {
-    m.b[i] + q[l_index(i)] * leg_direction(q[phi_index(i)], q[psi_index(i)])
+    top_from(&m.points().b[i], q, i)
+}
+
+fn top_from(b: &Vector3<f64>, q: &Vector18, i: usize) -> Vector3<f64> {
+    b + q[l_index(i)] * leg_direction(q[phi_index(i)], q[psi_index(i)])
 }
 
 /// Forward kinematics: the pose whose six top joints best fit those of q (exact on the constraint manifold).
-/// p is their centroid (eq 3); R is the orthogonal Procrustes fit of a_i to p_i − p.
+/// p is their centroid (eq 3); R is the orthogonal Procrustes fit of a_i to p_i − p. `None` if q is not
+/// finite or R is a half-turn.
 pub fn forward(m: &Mechanism, q: &Vector18) -> Option<Vector6<f64>> {
-    let tops: [Vector3<f64>; 6] = std::array::from_fn(|i| top_point(m, q, i));
+    let points = m.points();
+    let tops: [Vector3<f64>; 6] = std::array::from_fn(|i| top_from(&points.b[i], q, i));
     let p = tops.iter().sum::<Vector3<f64>>() / 6.0;
     let mut cov = Matrix3::zeros();
-    for (top, a) in tops.iter().zip(&m.a) {
+    for (top, a) in tops.iter().zip(&points.a) {
         cov += (top - p) * a.transpose();
     }
-    let svd = cov.svd(true, true);
-    let (u, v_t) = (svd.u?, svd.v_t?);
-    let flip = (u * v_t).determinant().signum();
-    let rot = u * Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, flip)) * v_t;
+    let rot = procrustes(&cov)?;
     let c = rodrigues(&rot)?;
     Some(Vector6::new(p.x, p.y, p.z, c.x, c.y, c.z))
 }
@@ -264,7 +291,7 @@ pub fn paper_end() -> Vector6<f64> {
     Vector6::new(0.3520, 0.7040, 1.7040, 0.4, 0.6, 0.9)
 }
 
-/// The verified non-singular end pose: the paper's path stopped half-way (REFERENCE.md).
+/// The verified non-singular end pose: the paper's path stopped half-way (docs/model.md, "Cases").
 pub fn halfway_end() -> Vector6<f64> {
     Vector6::new(0.3520, 0.7040, 1.7040, 0.3028, 0.4704, 0.7380)
 }

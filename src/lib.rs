@@ -7,6 +7,8 @@ pub mod control;
 pub mod geometry;
 pub mod integrate;
 pub mod kinematics;
+pub mod linalg;
+pub mod numbers;
 pub mod paper;
 pub mod params;
 pub mod reduced;

@@ -17,6 +17,8 @@
 //! of the top joints): with M_N = Nᵀ M N, B = M N M_N⁻¹ Nᵀ, which is eq 17's B whenever M is invertible.
 
 use crate::kinematics::{self, l_index, phi_index, psi_index, Vector18};
+pub use crate::linalg::Matrix18x6;
+use crate::linalg::{least_squares, min_norm_solve, procrustes, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::skew;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
@@ -25,7 +27,6 @@ pub type Matrix18 = SMatrix<f64, 18, 18>;
 pub type Vector12 = SVector<f64, 12>;
 pub type Matrix12x18 = SMatrix<f64, 12, 18>;
 pub type Matrix3x18 = SMatrix<f64, 3, 18>;
-pub type Matrix18x6 = SMatrix<f64, 18, 6>;
 
 /// Columns (l_i, φ_i, ψ_i) of leg i in q.
 const fn cols(i: usize) -> [usize; 3] {
@@ -140,7 +141,8 @@ impl Leg {
 }
 
 fn legs_of(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> [Leg; 6] {
-    std::array::from_fn(|i| Leg::new(&m.b[i], q, q_dot, i))
+    let points = m.points();
+    std::array::from_fn(|i| Leg::new(&points.b[i], q, q_dot, i))
 }
 
 /// The platform at (q, q̇): eq 3 and the Procrustes orientation, with the leg blocks of J_pq, J_ωq (eqs 4, 10).
@@ -158,12 +160,13 @@ impl Platform {
     fn new(m: &Mechanism, legs: &[Leg; 6]) -> Self {
         let p = legs.iter().map(|l| l.top).sum::<Vector3<f64>>() / 6.0;
         let p_dot = legs.iter().map(|l| l.v).sum::<Vector3<f64>>() / 6.0;
+        let a = m.a();
         let mut h = Matrix3::zeros();
-        for (leg, a) in legs.iter().zip(&m.a) {
+        for (leg, a) in legs.iter().zip(&a) {
             h += (leg.top - p) * a.transpose();
         }
-        let rot = procrustes(&h);
-        let rho: [Vector3<f64>; 6] = std::array::from_fn(|i| rot * m.a[i]);
+        let rot = procrustes(&h).unwrap_or_else(|| Matrix3::from_element(f64::NAN));
+        let rho: [Vector3<f64>; 6] = std::array::from_fn(|i| rot * a[i]);
         let rho_bar = rho.iter().sum::<Vector3<f64>>() / 6.0;
         // R(q) maximises Σ r_iᵀ R a_i, so S = Σ r_i (R a_i)ᵀ is symmetric; differentiating that condition,
         // (tr S I − S) ω = Σ (R a_i − R ā) × ṗ_i.
@@ -203,18 +206,6 @@ impl Platform {
             jw,
             jw_dot,
         }
-    }
-}
-
-/// The rotation nearest to H (polar factor, proper).
-fn procrustes(h: &Matrix3<f64>) -> Matrix3<f64> {
-    let svd = h.svd(true, true);
-    match (svd.u, svd.v_t) {
-        (Some(u), Some(v_t)) => {
-            let flip = (u * v_t).determinant().signum();
-            u * Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, flip)) * v_t
-        }
-        _ => Matrix3::from_element(f64::NAN),
     }
 }
 
@@ -277,7 +268,7 @@ const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 2), (1, 2)];
 
 impl Closure {
     fn new(m: &Mechanism) -> Self {
-        let a = &m.a;
+        let a = &m.a();
         let (e2, e3) = (a[1] - a[0], a[2] - a[0]);
         let basis = Matrix3::from_columns(&[e2, e3, e2.cross(&e3)]);
         let inv = basis
@@ -475,7 +466,7 @@ pub fn energy(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> (f64, f64) {
     let i_leg = md.lower.body.inertia + md.upper.body.inertia;
     let mut t = 0.0;
     let mut v = 0.0;
-    for (b, leg) in m.b.iter().zip(&legs) {
+    for (b, leg) in m.b().iter().zip(&legs) {
         let (ld, u, ud) = (leg.qd.x, leg.u, leg.u_dot);
         let w = leg.omega().0 * leg.qd;
         let va = lo.com * ud;
@@ -499,24 +490,17 @@ fn reduced(t: &Terms) -> (SMatrix<f64, 6, 6>, Matrix18x6) {
     (t.null.transpose() * mn, mn)
 }
 
+/// M_N⁻¹ b: M_N is positive definite unless the mass data make it singular (then LU, or NaN).
 fn solve6(a: &SMatrix<f64, 6, 6>, b: &Vector6<f64>) -> Vector6<f64> {
-    match a.cholesky() {
-        Some(ch) => ch.solve(b),
-        None => a
-            .lu()
-            .solve(b)
-            .unwrap_or_else(|| Vector6::from_element(f64::NAN)),
-    }
+    spd_solve(a, b)
+        .or_else(|| a.lu().solve(b))
+        .unwrap_or_else(|| Vector6::from_element(f64::NAN))
 }
 
 /// A particular q̈ with J_η q̈ = −J̇_η q̇ (minimum norm).
 fn particular(t: &Terms) -> Vector18 {
-    let jjt = t.j_eta * t.j_eta.transpose();
-    let y = match jjt.cholesky() {
-        Some(ch) => ch.solve(&t.j_eta_dot_q_dot),
-        None => Vector12::from_element(f64::NAN),
-    };
-    -t.j_eta.transpose() * y
+    -min_norm_solve(&t.j_eta, &t.j_eta_dot_q_dot)
+        .unwrap_or_else(|| Vector18::from_element(f64::NAN))
 }
 
 /// Forward dynamics, eqs 15-16: q̈ for a generalized force F. Solved as q̈ = q̈_0 + N a with
@@ -544,19 +528,16 @@ pub fn b_matrix(t: &Terms) -> Matrix18 {
     mn * inv * t.null.transpose()
 }
 
-/// Least-squares solution of the full-column-rank system A x = y.
+/// Least-squares solution of the full-column-rank system A x = y (NaN if it is not).
 fn lstsq(a: &Matrix18x6, y: &Vector18) -> Vector6<f64> {
-    let qr = a.qr();
-    qr.r()
-        .solve_upper_triangular(&(qr.q().transpose() * y))
-        .unwrap_or_else(|| Vector6::from_element(f64::NAN))
+    least_squares(a, y).unwrap_or_else(|| Vector6::from_element(f64::NAN))
 }
 
 /// B^# y = N (B N)^+ y: the row space of B is null(J_η) = range(N).
 pub fn b_pinv(t: &Terms, y: &Vector18) -> Vector18 {
     let (m_n, mn) = reduced(t);
     let ntn = t.null.transpose() * t.null;
-    let Some(k) = m_n.cholesky().map(|c| c.solve(&ntn)) else {
+    let Some(k) = spd_solve(&m_n, &ntn) else {
         return Vector18::from_element(f64::NAN);
     };
     t.null * lstsq(&(mn * k), y)
@@ -579,7 +560,7 @@ pub fn control_min_norm(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
 pub fn control_actuated(t: &Terms, q_ddot_cmd: &Vector18) -> Vector6<f64> {
     let (m_n, mn) = reduced(t);
     let ns = SMatrix::<f64, 6, 6>::from_fn(|r, c| t.null[(l_index(c), r)]);
-    let Some(k) = m_n.cholesky().map(|ch| ch.solve(&ns)) else {
+    let Some(k) = spd_solve(&m_n, &ns) else {
         return Vector6::from_element(f64::NAN);
     };
     lstsq(&(mn * k), &eq18_rhs(t, q_ddot_cmd))
@@ -596,12 +577,8 @@ pub fn leg_forces(tau: &Vector6<f64>) -> Vector18 {
 
 /// Drift control: project (q, q̇) back onto η = 0, J_η q̇ = 0 (Gauss-Newton minimum-norm steps).
 pub fn project(m: &Mechanism, q: &mut Vector18, q_dot: &mut Vector18) {
-    let min_norm = |j: &Matrix12x18, r: &Vector12| -> Vector18 {
-        match (j * j.transpose()).cholesky() {
-            Some(ch) => j.transpose() * ch.solve(r),
-            None => Vector18::zeros(),
-        }
-    };
+    let min_norm =
+        |j: &Matrix12x18, r: &Vector12| min_norm_solve(j, r).unwrap_or_else(Vector18::zeros);
     for _ in 0..8 {
         let (eta, j, _) = closure(m, &legs_of(m, q, &Vector18::zeros()));
         *q -= min_norm(&j, &eta);

@@ -1,7 +1,9 @@
-//! Mass data (REFERENCE.md stand-ins for Lopes 2009) and the assembled mechanism.
+//! Mass data (docs/model.md, "Mass data"), the assembled mechanism, and the model's parameters by name.
 
 use crate::geometry::Geometry;
+use crate::numbers::Num;
 use nalgebra::Vector3;
+use std::borrow::Cow;
 
 /// A rigid body with a diagonal inertia about its centre of mass, in its own frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -71,25 +73,78 @@ impl MassData {
     }
 }
 
-/// The physical platform: geometry and mass data, with the attachment points precomputed.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Mechanism {
-    pub geometry: Geometry,
-    pub mass: MassData,
+/// The attachment points of one geometry.
+#[derive(Clone, Debug)]
+pub struct Points {
+    /// The geometry they were computed from.
+    geometry: Geometry,
     /// b_i in the base frame.
     pub b: [Vector3<f64>; 6],
     /// a_i in the platform frame.
     pub a: [Vector3<f64>; 6],
 }
 
-impl Mechanism {
-    pub fn new(geometry: Geometry, mass: MassData) -> Self {
+impl Points {
+    fn of(geometry: Geometry) -> Self {
         Self {
             b: geometry.base_points(),
             a: geometry.platform_points(),
             geometry,
+        }
+    }
+}
+
+/// The physical platform: geometry and mass data, with the attachment points kept.
+///
+/// The points are read through `points()`, `a()` and `b()`, which check them against the geometry as
+/// it is now: setting `geometry` can never leave stale points to be read.
+#[derive(Clone, Debug)]
+pub struct Mechanism {
+    pub geometry: Geometry,
+    pub mass: MassData,
+    points: Points,
+}
+
+impl PartialEq for Mechanism {
+    fn eq(&self, other: &Self) -> bool {
+        self.geometry == other.geometry && self.mass == other.mass
+    }
+}
+
+impl Mechanism {
+    pub fn new(geometry: Geometry, mass: MassData) -> Self {
+        Self {
+            points: Points::of(geometry),
+            geometry,
             mass,
         }
+    }
+
+    /// b_i and a_i of the geometry as it is now: the kept points, or computed afresh if the geometry
+    /// was set since (call `refresh` to keep them).
+    pub fn points(&self) -> Cow<'_, Points> {
+        if self.points.geometry == self.geometry {
+            Cow::Borrowed(&self.points)
+        } else {
+            Cow::Owned(Points::of(self.geometry))
+        }
+    }
+
+    /// Recomputes the kept points after the geometry was set.
+    pub fn refresh(&mut self) {
+        if self.points.geometry != self.geometry {
+            self.points = Points::of(self.geometry);
+        }
+    }
+
+    /// b_i in the base frame.
+    pub fn b(&self) -> [Vector3<f64>; 6] {
+        self.points().b
+    }
+
+    /// a_i in the platform frame.
+    pub fn a(&self) -> [Vector3<f64>; 6] {
+        self.points().a
     }
 }
 
@@ -99,85 +154,328 @@ impl Default for Mechanism {
     }
 }
 
-/// A parameter that cannot be used, named as the user sees it (e.g. `platform.mass`).
+/// Which leg part.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Part {
+    Lower,
+    Upper,
+}
+
+/// A model parameter, by its place in the model's parameter structures (never an FMI name: the
+/// binding maps these to its variables). A pose or rate is six numbers (x, y, z, c1, c2, c3); `None`
+/// is the whole vector.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Param {
+    BaseRadius,
+    PlatformRadius,
+    BaseGamma,
+    PlatformGamma,
+    PlatformMass,
+    /// Ixx, Iyy, Izz (0, 1, 2).
+    PlatformInertia(usize),
+    LegMass(Part),
+    LegCom(Part),
+    LegInertia(Part, usize),
+    Gravity,
+    /// The path's start pose.
+    Start(Option<usize>),
+    /// The path's end pose.
+    End(Option<usize>),
+    Duration,
+    /// The closed loop's initial pose minus the path's start.
+    InitialOffset(Option<usize>),
+    /// The plant's initial pose.
+    InitialPose(Option<usize>),
+    /// ẋ at t = 0.
+    InitialRate(Option<usize>),
+    Kp,
+    Kv,
+    ForceLimit,
+    SamplePeriod,
+    Tolerance,
+}
+
+impl Param {
+    /// The same parameter's element i, for a vector parameter.
+    pub fn element(self, i: usize) -> Option<Param> {
+        Some(match self {
+            Param::Start(_) => Param::Start(Some(i)),
+            Param::End(_) => Param::End(Some(i)),
+            Param::InitialOffset(_) => Param::InitialOffset(Some(i)),
+            Param::InitialPose(_) => Param::InitialPose(Some(i)),
+            Param::InitialRate(_) => Param::InitialRate(Some(i)),
+            _ => return None,
+        })
+    }
+}
+
+impl std::fmt::Display for Param {
+    /// The model-side path of the value, as in the Rust structures.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let part = |p: &Part| match p {
+            Part::Lower => "lower",
+            Part::Upper => "upper",
+        };
+        let vector = |f: &mut std::fmt::Formatter<'_>, name: &str, i: &Option<usize>| match i {
+            Some(i) => write!(f, "{name}[{i}]"),
+            None => write!(f, "{name}"),
+        };
+        match self {
+            Param::BaseRadius => write!(f, "geometry.r_b"),
+            Param::PlatformRadius => write!(f, "geometry.r_t"),
+            Param::BaseGamma => write!(f, "geometry.gamma_b"),
+            Param::PlatformGamma => write!(f, "geometry.gamma_t"),
+            Param::PlatformMass => write!(f, "mass.platform.mass"),
+            Param::PlatformInertia(i) => write!(f, "mass.platform.inertia[{i}]"),
+            Param::LegMass(p) => write!(f, "mass.{}.body.mass", part(p)),
+            Param::LegCom(p) => write!(f, "mass.{}.com", part(p)),
+            Param::LegInertia(p, i) => write!(f, "mass.{}.body.inertia[{i}]", part(p)),
+            Param::Gravity => write!(f, "mass.gravity"),
+            Param::Start(i) => vector(f, "trajectory.start", i),
+            Param::End(i) => vector(f, "trajectory.end", i),
+            Param::Duration => write!(f, "trajectory.duration"),
+            Param::InitialOffset(i) => vector(f, "initial_offset", i),
+            Param::InitialPose(i) => vector(f, "initial_pose", i),
+            Param::InitialRate(i) => vector(f, "initial_rate", i),
+            Param::Kp => write!(f, "control.kp"),
+            Param::Kv => write!(f, "control.kv"),
+            Param::ForceLimit => write!(f, "control.force_limit"),
+            Param::SamplePeriod => write!(f, "control.sample_period"),
+            Param::Tolerance => write!(f, "tolerance"),
+        }
+    }
+}
+
+/// A structure of model parameters that can be read by `Param` (what a binding needs to find which
+/// of its variables sets which parameter).
+pub trait Parameters {
+    /// The value of `p`, if this structure holds it (a vector only element by element).
+    fn value(&self, p: Param) -> Option<f64>;
+}
+
+impl Parameters for Mechanism {
+    fn value(&self, p: Param) -> Option<f64> {
+        let (g, m) = (&self.geometry, &self.mass);
+        let part = |p: Part| match p {
+            Part::Lower => &m.lower,
+            Part::Upper => &m.upper,
+        };
+        Some(match p {
+            Param::BaseRadius => g.r_b,
+            Param::PlatformRadius => g.r_t,
+            Param::BaseGamma => g.gamma_b,
+            Param::PlatformGamma => g.gamma_t,
+            Param::PlatformMass => m.platform.mass,
+            Param::PlatformInertia(i) => *m.platform.inertia.get(i)?,
+            Param::LegMass(p) => part(p).body.mass,
+            Param::LegCom(p) => part(p).com,
+            Param::LegInertia(p, i) => *part(p).body.inertia.get(i)?,
+            Param::Gravity => m.gravity,
+            _ => return None,
+        })
+    }
+}
+
+/// A parameter that cannot be used, and why.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
-    pub name: &'static str,
+    pub param: Param,
     pub message: String,
+}
+
+impl ParamError {
+    pub fn new(param: Param, message: impl Into<String>) -> Self {
+        Self {
+            param,
+            message: message.into(),
+        }
+    }
 }
 
 impl std::fmt::Display for ParamError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.name, self.message)
+        write!(f, "{}: {}", self.param, self.message)
     }
 }
 
 impl std::error::Error for ParamError {}
 
-/// `Ok` if `value` is finite and > 0, else an error naming it.
-pub fn positive(name: &'static str, value: f64) -> Result<(), ParamError> {
-    if value.is_finite() && value > 0.0 {
+/// The ceilings of the magnitudes, so that no product in the equations overflows.
+pub mod limits {
+    /// Masses (kg).
+    pub const MASS: f64 = 1e6;
+    /// Moments of inertia (kg·m²).
+    pub const INERTIA: f64 = 1e6;
+    /// Radii and the platform's position (m).
+    pub const LENGTH: f64 = 1e3;
+    /// A Rodrigues parameter: 1e6 is within 2e-6 rad of a half-turn.
+    pub const RODRIGUES: f64 = 1e6;
+    /// |g| (m/s²).
+    pub const GRAVITY: f64 = 1e3;
+    /// kp (1/s²) and kv (1/s).
+    pub const GAIN: f64 = 1e9;
+    /// The force limit (N).
+    pub const FORCE: f64 = 1e9;
+    /// An initial rate (m/s or 1/s).
+    pub const RATE: f64 = 1e3;
+    /// The shortest duration and sample period (s): below it the path's acceleration overflows
+    /// and the sample loop would take too many samples.
+    pub const MIN_TIME: f64 = 1e-6;
+    /// The longest duration and sample period (s).
+    pub const MAX_TIME: f64 = 1e9;
+    /// The tolerance's range.
+    pub const TOLERANCE: (f64, f64) = (1e-15, 1.0);
+    /// The closest two attachment points of a hexagon may come, as an angle (rad): γ ∈
+    /// [GAMMA_GAP / 2, π/3 − GAMMA_GAP / 2].
+    pub const GAMMA_GAP: f64 = 1e-6;
+}
+
+/// `Ok` if `lo ≤ value ≤ hi` (finite), else an error naming `param` and the range, in `unit`.
+pub fn within(param: Param, value: f64, lo: f64, hi: f64, unit: &str) -> Result<(), ParamError> {
+    if value.is_finite() && value >= lo && value <= hi {
         Ok(())
     } else {
-        Err(ParamError {
-            name,
-            message: format!("must be finite and > 0, got {value}"),
-        })
+        Err(ParamError::new(
+            param,
+            format!(
+                "must be in [{}, {}]{unit}, got {}",
+                Num(lo),
+                Num(hi),
+                Num(value)
+            ),
+        ))
     }
 }
 
-/// `Ok` if `value` is finite and ≥ 0, else an error naming it.
-pub fn non_negative(name: &'static str, value: f64) -> Result<(), ParamError> {
-    if value.is_finite() && value >= 0.0 {
+/// `Ok` if `0 < value ≤ hi`, else an error naming `param` and the range.
+pub fn positive(param: Param, value: f64, hi: f64, unit: &str) -> Result<(), ParamError> {
+    if value.is_finite() && value > 0.0 && value <= hi {
         Ok(())
     } else {
-        Err(ParamError {
-            name,
-            message: format!("must be finite and >= 0, got {value}"),
-        })
+        Err(ParamError::new(
+            param,
+            format!("must be > 0 and <= {}{unit}, got {}", Num(hi), Num(value)),
+        ))
     }
+}
+
+/// The principal moments of one body: each in [0, ceiling] (> 0 if `strict`), and each at most the
+/// sum of the other two (the triangle inequality every rigid body's inertia satisfies).
+fn inertia(
+    param: impl Fn(usize) -> Param,
+    i: &Vector3<f64>,
+    strict: bool,
+) -> Result<(), ParamError> {
+    for k in 0..3 {
+        if strict {
+            positive(param(k), i[k], limits::INERTIA, " kg.m2")?;
+        } else {
+            within(param(k), i[k], 0.0, limits::INERTIA, " kg.m2")?;
+        }
+    }
+    for k in 0..3 {
+        let others = i[(k + 1) % 3] + i[(k + 2) % 3];
+        if i[k] > others * (1.0 + 1e-12) {
+            return Err(ParamError::new(
+                param(k),
+                format!(
+                    "must be at most the sum of the other two moments ({}) kg.m2, as for every rigid body, got {}",
+                    Num(others),
+                    Num(i[k])
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 impl Mechanism {
-    /// Checks every value: masses and radii must be positive, the legs' inertias and offsets non-negative.
+    /// Checks every value against its physical range; the error names the parameter and the range.
+    /// The legs' centres of mass are checked against the leg lengths at a pose by `check_legs_hold`.
     pub fn validate(&self) -> Result<(), ParamError> {
         let g = &self.geometry;
-        positive("geometry.r_b", g.r_b)?;
-        positive("geometry.r_t", g.r_t)?;
-        positive("geometry.gamma_b", g.gamma_b)?;
-        positive("geometry.gamma_t", g.gamma_t)?;
-        for (name, v) in [
-            ("geometry.gamma_b", g.gamma_b),
-            ("geometry.gamma_t", g.gamma_t),
+        positive(Param::BaseRadius, g.r_b, limits::LENGTH, " m")?;
+        positive(Param::PlatformRadius, g.r_t, limits::LENGTH, " m")?;
+        let half_gap = 0.5 * limits::GAMMA_GAP;
+        for (param, v) in [
+            (Param::BaseGamma, g.gamma_b),
+            (Param::PlatformGamma, g.gamma_t),
         ] {
-            if v >= std::f64::consts::FRAC_PI_3 {
-                return Err(ParamError {
-                    name,
-                    message: format!("must be < π/3 so that the six points stay distinct, got {v}"),
-                });
+            if !(v.is_finite() && v >= half_gap && v <= std::f64::consts::FRAC_PI_3 - half_gap) {
+                return Err(ParamError::new(
+                    param,
+                    format!(
+                        "must be in [{}, π/3 − {}] rad so that the six attachment points stay distinct \
+                         (at π/3 neighbouring pairs coincide), got {}",
+                        Num(half_gap),
+                        Num(half_gap),
+                        Num(v)
+                    ),
+                ));
             }
         }
         let m = &self.mass;
-        positive("platform.mass", m.platform.mass)?;
-        positive("platform.Ixx", m.platform.inertia.x)?;
-        positive("platform.Iyy", m.platform.inertia.y)?;
-        positive("platform.Izz", m.platform.inertia.z)?;
-        positive("leg.lower.mass", m.lower.body.mass)?;
-        non_negative("leg.lower.com", m.lower.com)?;
-        non_negative("leg.lower.Ixx", m.lower.body.inertia.x)?;
-        non_negative("leg.lower.Iyy", m.lower.body.inertia.y)?;
-        non_negative("leg.lower.Izz", m.lower.body.inertia.z)?;
-        positive("leg.upper.mass", m.upper.body.mass)?;
-        non_negative("leg.upper.com", m.upper.com)?;
-        non_negative("leg.upper.Ixx", m.upper.body.inertia.x)?;
-        non_negative("leg.upper.Iyy", m.upper.body.inertia.y)?;
-        non_negative("leg.upper.Izz", m.upper.body.inertia.z)?;
-        if !m.gravity.is_finite() {
-            return Err(ParamError {
-                name: "gravity",
-                message: format!("must be finite, got {}", m.gravity),
-            });
+        positive(Param::PlatformMass, m.platform.mass, limits::MASS, " kg")?;
+        inertia(Param::PlatformInertia, &m.platform.inertia, true)?;
+        for (part, body) in [(Part::Lower, &m.lower), (Part::Upper, &m.upper)] {
+            positive(Param::LegMass(part), body.body.mass, limits::MASS, " kg")?;
+            within(Param::LegCom(part), body.com, 0.0, limits::LENGTH, " m")?;
+            inertia(|k| Param::LegInertia(part, k), &body.body.inertia, false)?;
+        }
+        within(
+            Param::Gravity,
+            m.gravity,
+            -limits::GRAVITY,
+            limits::GRAVITY,
+            " m/s2",
+        )
+    }
+
+    /// Each leg part's centre of mass lies on the leg at the pose whose leg lengths are `lengths`:
+    /// 0 ≤ com ≤ the shortest leg.
+    pub fn check_legs_hold(&self, lengths: &[f64; 6], at: &str) -> Result<(), ParamError> {
+        let shortest = lengths.iter().copied().fold(f64::INFINITY, f64::min);
+        for (part, body) in [
+            (Part::Lower, &self.mass.lower),
+            (Part::Upper, &self.mass.upper),
+        ] {
+            if body.com > shortest {
+                return Err(ParamError::new(
+                    Param::LegCom(part),
+                    format!(
+                        "must lie on the leg: in [0, {}] m, the shortest leg at {at}, got {}",
+                        Num(shortest),
+                        Num(body.com)
+                    ),
+                ));
+            }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn setting_the_geometry_never_leaves_stale_points() {
+        let mut m = Mechanism::default();
+        let before = m.a();
+        m.geometry.r_t = 0.7;
+        let after = m.a();
+        assert!((after[0].norm() - 0.7).abs() < 1e-15, "{}", after[0].norm());
+        assert!((before[0].norm() - 0.5803).abs() < 1e-15);
+        assert_eq!(
+            m.points().b,
+            Geometry {
+                r_t: 0.7,
+                ..Geometry::default()
+            }
+            .base_points()
+        );
+        m.refresh();
+        assert!(matches!(m.points(), Cow::Borrowed(_)));
+        assert_eq!(m.a(), after);
     }
 }

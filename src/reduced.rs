@@ -8,13 +8,12 @@
 //! where q̇ = Q_t t. This is the fast path; the paper's 18-coordinate form is `paper`.
 
 use crate::kinematics::{LegMotion, Vector18};
+pub use crate::linalg::Matrix18x6;
+use crate::linalg::{solve6, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::rotation;
-use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use std::ops::AddAssign;
-
-/// ∂q/∂t: 18×6.
-pub type Matrix18x6 = SMatrix<f64, 18, 6>;
 
 const E_Z: Vector3<f64> = Vector3::new(0.0, 0.0, 1.0);
 
@@ -95,100 +94,6 @@ fn add_rr(krr: &mut [f64; 6], k: f64, r: &Vector3<f64>) {
     krr[5] += kz * r.z;
 }
 
-/// x with A x = b for a symmetric positive definite A (its lower triangle is read); `None` if A is
-/// not positive definite. The loops run over all of 0..6 with the triangle as a condition, so that
-/// they unroll completely.
-#[allow(clippy::needless_range_loop)]
-fn cholesky_solve(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
-    let mut l = [[0.0; 6]; 6];
-    let mut inv = [0.0; 6];
-    for j in 0..6 {
-        let mut d = a[(j, j)];
-        for k in 0..6 {
-            if k < j {
-                d -= l[j][k] * l[j][k];
-            }
-        }
-        // Not positive, or NaN.
-        if d.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-            return None;
-        }
-        let s = 1.0 / d.sqrt();
-        inv[j] = s;
-        for i in 0..6 {
-            if i > j {
-                let mut v = a[(i, j)];
-                for k in 0..6 {
-                    if k < j {
-                        v -= l[i][k] * l[j][k];
-                    }
-                }
-                l[i][j] = v * s;
-            }
-        }
-    }
-    let mut y: [f64; 6] = (*b).into();
-    for i in 0..6 {
-        let mut v = y[i];
-        for k in 0..6 {
-            if k < i {
-                v -= l[i][k] * y[k];
-            }
-        }
-        y[i] = v * inv[i];
-    }
-    for n in 0..6 {
-        let i = 5 - n;
-        let mut v = y[i];
-        for k in 0..6 {
-            if k > i {
-                v -= l[k][i] * y[k];
-            }
-        }
-        y[i] = v * inv[i];
-    }
-    Some(Vector6::from(y))
-}
-
-/// x with A x = b, by LU with partial pivoting; `None` at an exactly zero pivot.
-#[allow(clippy::needless_range_loop)]
-fn lu_solve(mut a: [[f64; 6]; 6], b: &Vector6<f64>) -> Option<Vector6<f64>> {
-    let mut x: [f64; 6] = (*b).into();
-    for k in 0..6 {
-        let mut p = k;
-        let mut best = a[k][k].abs();
-        for i in k + 1..6 {
-            if a[i][k].abs() > best {
-                best = a[i][k].abs();
-                p = i;
-            }
-        }
-        if best == 0.0 {
-            return None;
-        }
-        if p != k {
-            a.swap(p, k);
-            x.swap(p, k);
-        }
-        let inv = 1.0 / a[k][k];
-        for i in k + 1..6 {
-            let f = a[i][k] * inv;
-            for j in k + 1..6 {
-                a[i][j] -= f * a[k][j];
-            }
-            x[i] -= f * x[k];
-        }
-    }
-    for i in (0..6).rev() {
-        let mut v = x[i];
-        for j in i + 1..6 {
-            v -= a[i][j] * x[j];
-        }
-        x[i] = v / a[i][i];
-    }
-    Some(Vector6::from(x))
-}
-
 /// The reduced equations of motion at one state (x, ẋ).
 #[derive(Clone, Debug)]
 pub struct Dynamics {
@@ -255,12 +160,13 @@ impl Dynamics {
         let mut u_rows = [Vector6::zeros(); 6];
         let mut phi_rows = [Vector6::zeros(); 6];
         let mut g_psi = [Vector3::zeros(); 6];
+        let points = m.points();
         let legs: [LegMotion; 6] = std::array::from_fn(|n| {
-            let r = rot * m.a[n];
+            let r = rot * points.a[n];
             let w_r = omega.cross(&r);
             let v = p_dot + w_r;
             let acc = omega.cross(&w_r);
-            let leg = LegMotion::new(&m.b[n], &(p + r), r, v, acc);
+            let leg = LegMotion::new(&points.b[n], &(p + r), r, v, acc);
             let (u, l) = (leg.u, leg.l);
             let inv_l = 1.0 / l;
             // u = (sin φ cos ψ, −sin ψ, cos φ cos ψ), with cos ψ > 0.
@@ -353,7 +259,7 @@ impl Dynamics {
 
     /// Forward dynamics: ẍ under the wrench w (about p, base frame).
     pub fn acceleration(&self, wrench: &Vector6<f64>) -> Vector6<f64> {
-        let twist_rate = cholesky_solve(&self.mass, &(wrench - self.bias))
+        let twist_rate = spd_solve(&self.mass, &(wrench - self.bias))
             .unwrap_or_else(|| Vector6::repeat(f64::NAN));
         self.pose_acceleration(&twist_rate)
     }
@@ -370,11 +276,7 @@ impl Dynamics {
 
     /// The leg forces with Jᵀ f = w; `None` at a singular J.
     pub fn leg_forces(&self, wrench: &Vector6<f64>) -> Option<Vector6<f64>> {
-        let j = &self.jacobian;
-        lu_solve(
-            std::array::from_fn(|r| std::array::from_fn(|c| j[(c, r)])),
-            wrench,
-        )
+        solve6(&self.jacobian.transpose(), wrench)
     }
 
     /// Q_t = ∂q/∂t, so that q̇ = Q_t t.
@@ -431,7 +333,7 @@ impl Dynamics {
         }
         let mut gram = Symmetric::sum_outer(&self.u_rows, &self.phi_rows, &coef_u, &coef_phi);
         gram.add_frames(k_sum, &kr, kr2, &krr);
-        let Some(z) = cholesky_solve(&gram.matrix(), wrench) else {
+        let Some(z) = spd_solve(&gram.matrix(), wrench) else {
             return Vector18::repeat(f64::NAN);
         };
         let (z_p, z_omega): (Vector3<f64>, Vector3<f64>) =
@@ -456,7 +358,7 @@ impl Dynamics {
         let legs: f64 = self
             .legs
             .iter()
-            .zip(&m.b)
+            .zip(&m.b())
             .map(|(leg, b)| {
                 md.lower.body.mass * (b.z + md.lower.com * leg.u.z)
                     + md.upper.body.mass * (b.z + (leg.l - md.upper.com) * leg.u.z)

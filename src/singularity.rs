@@ -1,6 +1,7 @@
 //! Singularity verification of a planned path (the paper's ref [5]): det J and cond J along it.
 
 use crate::kinematics::{check_legs, jacobian_of, leg_jacobian, legs, Unreachable};
+use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};
 use crate::params::Mechanism;
 use crate::trajectory::Trajectory;
 use nalgebra::{Matrix6, Vector6};
@@ -11,9 +12,15 @@ pub fn measure(m: &Mechanism, x: &Vector6<f64>) -> (f64, f64) {
     (j.determinant(), condition(&j))
 }
 
-/// cond J = σ_max / σ_min (∞ if singular).
+/// cond J = σ_max / σ_min (∞ if singular, not finite, or if the SVD does not converge).
 pub fn condition(j: &Matrix6<f64>) -> f64 {
-    let s = j.singular_values();
+    if !finite(j) {
+        return f64::INFINITY;
+    }
+    let Some(svd) = j.try_svd(false, false, SVD_EPS, SVD_ITERATIONS) else {
+        return f64::INFINITY;
+    };
+    let s = svd.singular_values;
     let (max, min) = (s.max(), s.min());
     if min > 0.0 {
         max / min
@@ -113,8 +120,12 @@ pub fn check(
         if let Some((t0, det0)) = previous {
             if det0.signum() != det.signum() {
                 let (mut a, mut b) = (t0, t);
-                while b - a > 1e-12 {
+                // To 1e-12 s, or to adjacent floats on a long path: at most 200 halvings.
+                for _ in 0..200 {
                     let mid = 0.5 * (a + b);
+                    if b - a <= 1e-12 || mid <= a || mid >= b {
+                        break;
+                    }
                     if det_at(mid).signum() == det0.signum() {
                         a = mid;
                     } else {
@@ -162,6 +173,25 @@ mod tests {
         let r = check(&m, &path(halfway_end(), 1.0), 1000).unwrap();
         assert!(r.is_clean(), "{r}");
         assert!(r.max_cond < 100.0, "{r}");
+    }
+
+    #[test]
+    fn condition_refuses_non_finite_and_huge_matrices_in_bounded_time() {
+        assert_eq!(condition(&Matrix6::from_element(f64::NAN)), f64::INFINITY);
+        let mut j = Matrix6::identity();
+        j[(1, 2)] = 1e154;
+        j[(4, 0)] = -1e154;
+        assert!(condition(&j) > 1e100);
+        j[(3, 3)] = f64::INFINITY;
+        assert_eq!(condition(&j), f64::INFINITY);
+    }
+
+    #[test]
+    fn a_crossing_on_a_very_long_path_is_located_in_bounded_time() {
+        let m = Mechanism::default();
+        let r = check(&m, &path(paper_end(), 1e9), 200).unwrap();
+        assert_eq!(r.crossings.len(), 1);
+        assert!((r.crossings[0].fraction - 0.8616).abs() < 1e-3, "{r}");
     }
 
     #[test]

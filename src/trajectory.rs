@@ -1,5 +1,7 @@
 //! The planned path (Section 5): each pose coordinate follows a cubic with zero end velocities, then holds.
 
+use crate::kinematics::check_pose;
+use crate::params::{limits, within, Mechanism, Param, ParamError};
 use nalgebra::Vector6;
 
 /// A cubic rest-to-rest path in the six pose coordinates x = (p, c).
@@ -20,6 +22,19 @@ pub struct Reference {
 }
 
 impl Trajectory {
+    /// The duration in [`limits::MIN_TIME`, `limits::MAX_TIME`], and both poses reachable.
+    pub fn validate(&self, m: &Mechanism) -> Result<(), ParamError> {
+        within(
+            Param::Duration,
+            self.duration,
+            limits::MIN_TIME,
+            limits::MAX_TIME,
+            " s",
+        )?;
+        check_pose(m, Param::Start(None), &self.start)?;
+        check_pose(m, Param::End(None), &self.end)
+    }
+
     /// s(τ) = 3τ² − 2τ³ on τ = t / t_f ∈ [0, 1], constant outside.
     pub fn at(&self, t: f64) -> Reference {
         let tf = self.duration;

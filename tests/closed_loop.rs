@@ -5,7 +5,7 @@ use nalgebra::{SVector, Vector6};
 use srspm::control::{Control, Mode};
 use srspm::integrate::{Dopri5, Tolerance};
 use srspm::kinematics::{paper_end, paper_start};
-use srspm::params::{MassData, Mechanism};
+use srspm::params::{MassData, Mechanism, Param};
 use srspm::reduced::Dynamics;
 use srspm::sim::{ClosedLoop, Params, SimError};
 use srspm::trajectory::Trajectory;
@@ -138,7 +138,9 @@ fn energy_balance_closes_under_actuation() {
         let x: Vector6<f64> = y.fixed_rows::<6>(0).into();
         let xd: Vector6<f64> = y.fixed_rows::<6>(6).into();
         let r = path.at(t);
-        let f = control.forces(d, &control.pd((&r.x, &r.x_dot, &r.x_ddot), &x, &xd));
+        let f = control
+            .forces(d, &control.pd((&r.x, &r.x_dot, &r.x_ddot), &x, &xd))
+            .unwrap();
         Vector6::from(f.fixed_rows::<6>(0))
     };
     let rhs = |t: f64, y: &SVector<f64, 13>| {
@@ -188,7 +190,8 @@ fn the_actuated_loop_stops_at_the_papers_singularity() {
         ..Params::default()
     };
     let mut lp = ClosedLoop::new(params).unwrap();
-    assert_eq!(lp.path_report().crossings.len(), 1);
+    let report = lp.check_path().unwrap();
+    assert_eq!(report.crossings.len(), 1);
     let mut err = None;
     for k in 1..=1000 {
         if let Err(e) = lp.advance(k as f64 * 1e-3) {
@@ -199,7 +202,7 @@ fn the_actuated_loop_stops_at_the_papers_singularity() {
     }
     match err {
         Some(SimError::Singular { time, cond, .. }) => {
-            let planned = lp.path_report().crossings[0].time;
+            let planned = report.crossings[0].time;
             assert!(
                 (time - planned).abs() < 1e-4,
                 "crossing at {time}, planned {planned}"
@@ -297,19 +300,22 @@ fn a_restored_run_continues_bit_identically() {
 fn bad_parameters_are_named() {
     let mut p = Params::default();
     p.trajectory.duration = 0.0;
-    assert_eq!(ClosedLoop::new(p).unwrap_err().name, "trajectory.duration");
+    assert_eq!(ClosedLoop::new(p).unwrap_err().param, Param::Duration);
     let mut p = Params::default();
     p.mechanism.mass.platform.mass = -1.0;
-    assert_eq!(ClosedLoop::new(p).unwrap_err().name, "platform.mass");
+    assert_eq!(ClosedLoop::new(p).unwrap_err().param, Param::PlatformMass);
     let mut p = Params::default();
     p.trajectory.start[2] = -1.0;
-    assert_eq!(ClosedLoop::new(p).unwrap_err().name, "trajectory.start");
+    assert_eq!(ClosedLoop::new(p).unwrap_err().param, Param::Start(None));
     let mut p = Params::default();
     p.initial_offset[2] = -3.0;
-    assert_eq!(ClosedLoop::new(p).unwrap_err().name, "initial.offset");
+    assert_eq!(
+        ClosedLoop::new(p).unwrap_err().param,
+        Param::InitialOffset(None)
+    );
     let mut p = Params::default();
     p.trajectory.start[3] = f64::NAN;
-    assert!(ClosedLoop::new(p).is_err());
+    assert_eq!(ClosedLoop::new(p).unwrap_err().param, Param::Start(Some(3)));
 }
 
 #[test]

@@ -2,8 +2,9 @@
 
 use nalgebra::Vector6;
 use srspm::control::Control;
+use srspm::control::Controller;
 use srspm::kinematics::paper_start;
-use srspm::sim::{pose_controller, ClosedLoop, Formulation, OpenLoop, Params};
+use srspm::sim::{ClosedLoop, Formulation, OpenLoop, Params, PlantParams};
 use srspm::trajectory::Trajectory;
 
 fn translating() -> Params {
@@ -17,18 +18,29 @@ fn translating() -> Params {
     }
 }
 
+/// The plant of the loop's parameters, starting where the loop starts.
+fn plant_of(params: &Params, formulation: Formulation) -> PlantParams {
+    PlantParams {
+        mechanism: params.mechanism.clone(),
+        initial_pose: params.trajectory.start + params.initial_offset,
+        initial_rate: params.initial_rate,
+        formulation,
+        tolerance: params.tolerance,
+    }
+}
+
 /// Plant and controller wired by hand, the controller sampled every `h`: the leg lengths at each step.
 fn wired(params: &Params, formulation: Formulation, h: f64, steps: usize) -> Vec<Vector6<f64>> {
-    let mut plant = OpenLoop::new(Params {
-        formulation,
-        ..params.clone()
-    })
-    .unwrap();
+    let mut plant = OpenLoop::new(plant_of(params, formulation)).unwrap();
+    let controller =
+        Controller::new(params.mechanism.clone(), params.trajectory, params.control).unwrap();
     let mut lengths = Vec::new();
     for k in 0..steps {
         let o = plant.outputs();
-        let f = pose_controller(params, k as f64 * h, &o.pose, &o.pose_rate);
-        plant.set_leg_forces(&f.fixed_rows::<6>(0).into());
+        let f = controller
+            .forces(k as f64 * h, &o.pose, &o.pose_rate)
+            .unwrap();
+        plant.set_leg_forces(&f.fixed_rows::<6>(0).into()).unwrap();
         plant.advance((k + 1) as f64 * h).unwrap();
         lengths.push(plant.outputs().leg_length);
     }
@@ -70,9 +82,9 @@ fn the_controller_drives_either_formulation_to_the_same_trajectory() {
 
 #[test]
 fn an_unforced_plant_falls_and_keeps_its_energy() {
-    let mut plant = OpenLoop::new(Params {
+    let mut plant = OpenLoop::new(PlantParams {
         initial_rate: Vector6::new(0.0, 0.0, 0.1, 0.0, 0.0, 0.0),
-        ..Params::default()
+        ..PlantParams::default()
     })
     .unwrap();
     let e0 = plant.energy();

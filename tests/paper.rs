@@ -144,8 +144,8 @@ fn jacobians_match_finite_differences() {
         );
         for i in 0..6 {
             let u = |q: &Vector18| leg_direction(q[phi_index(i)], q[psi_index(i)]);
-            let pa = |q: &Vector18| m.b[i] + da * u(q);
-            let pb = |q: &Vector18| m.b[i] + (q[l_index(i)] - db) * u(q);
+            let pa = |q: &Vector18| m.b()[i] + da * u(q);
+            let pb = |q: &Vector18| m.b()[i] + (q[l_index(i)] - db) * u(q);
             check("J_paq", &j.j_paq[i], &fd_jac(pa, &q), &mut worst);
             check("J_pbq", &j.j_pbq[i], &fd_jac(pb, &q), &mut worst);
             let rl = |q: &Vector18| leg_rotation(q[phi_index(i)], q[psi_index(i)]);

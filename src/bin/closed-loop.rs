@@ -31,6 +31,8 @@ fn main() {
         .expect("tolerance");
     let t_end = params.trajectory.duration;
     let mut lp = ClosedLoop::new(params).expect("valid parameters");
+    // As the FMU starts it: the planned path's check too.
+    std::hint::black_box(lp.check_path().expect("a path inside the workspace"));
     let mut worst: f64 = 0.0;
     let result = if step > 0.0 {
         let n = (t_end / step).round() as usize;

@@ -1,0 +1,324 @@
+//! The closed loop: one `Motion` driven by the controller, continuous or sampled (zero-order hold),
+//! along the planned path.
+
+use super::motion::{Drive, Input, Motion};
+use super::{count, Outputs, Params, SimError, PATH_SAMPLES};
+use crate::control::passive_effort;
+use crate::integrate::Stats;
+use crate::kinematics::{leg_jacobian, legs, Vector18};
+use crate::numbers::{Fixed, List};
+use crate::params::{Param, ParamError};
+use crate::rotation::rotation;
+use crate::singularity::{self, condition, Report};
+use nalgebra::{Vector3, Vector6};
+
+/// Samples one `advance` call may take: a communication step should need far fewer.
+pub const MAX_SAMPLES: u64 = 100_000;
+
+/// The zero-order hold: sample k at k·T_s, the forces held since the last one.
+#[derive(Clone, Debug, PartialEq)]
+struct Sampler {
+    /// T_s (s); 0 = continuous control.
+    period: f64,
+    /// Samples taken so far.
+    samples: u64,
+    held: Input<18>,
+}
+
+impl Sampler {
+    /// The next sample instant, if sampling.
+    fn next(&self) -> Option<f64> {
+        (self.period > 0.0).then(|| self.samples as f64 * self.period)
+    }
+}
+
+/// The running closed loop.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClosedLoop {
+    params: Params,
+    motion: Motion,
+    sampler: Sampler,
+    /// sign(det J) at the start; a change stops the actuated loop while its forces are unbounded.
+    det_sign: f64,
+}
+
+impl ClosedLoop {
+    /// Validates the parameters (cheaply: the planned path's check is `check_path`) and starts at the
+    /// path's start plus the offset, moving with `initial_rate`.
+    pub fn new(mut params: Params) -> Result<Self, ParamError> {
+        params.mechanism.refresh();
+        params.validate()?;
+        let m = &params.mechanism;
+        let x0 = params.trajectory.start + params.initial_offset;
+        let motion = Motion::new(
+            m,
+            params.formulation,
+            params.tolerance,
+            &x0,
+            &params.initial_rate,
+        );
+        let mut lp = Self {
+            det_sign: motion.det_j(m).signum(),
+            motion,
+            sampler: Sampler {
+                period: params.control.sample_period,
+                samples: 0,
+                held: Input::held(Vector18::zeros()),
+            },
+            params,
+        };
+        let law = lp.motion.control(
+            &lp.params.mechanism,
+            &lp.params.trajectory,
+            &lp.params.control,
+        );
+        let Some(f) = law else {
+            return Err(ParamError::new(
+                Param::InitialRate(None),
+                "the control law gives no finite forces at the initial state: the initial pose, rate or \
+                 gains overflow it",
+            ));
+        };
+        if lp.sampler.period > 0.0 {
+            lp.sampler.held = Input::held(f);
+            lp.sampler.samples = 1;
+        }
+        Ok(lp)
+    }
+
+    /// The singularity check of the planned path (`PATH_SAMPLES` samples, crossings bisected), to run
+    /// once where the loop is started; the error names the path's end if the path leaves the workspace.
+    pub fn check_path(&self) -> Result<Report, ParamError> {
+        let p = &self.params;
+        singularity::check(&p.mechanism, &p.trajectory, PATH_SAMPLES).map_err(|(t, e)| {
+            ParamError::new(
+                Param::End(None),
+                format!(
+                    "the path leaves the workspace at t = {} s: {e}",
+                    Fixed(t, 4)
+                ),
+            )
+        })
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    pub fn time(&self) -> f64 {
+        self.motion.time()
+    }
+
+    /// The integrator's work so far.
+    pub fn stats(&self) -> Stats {
+        self.motion.stats()
+    }
+
+    pub fn motion(&self) -> &Motion {
+        &self.motion
+    }
+
+    /// The next sample instant of the controller (a time event), if it is sampled.
+    pub fn next_sample(&self) -> Option<f64> {
+        self.sampler.next()
+    }
+
+    /// What drives the motion now: the held sample, or the continuous law.
+    pub fn drive(&self) -> Drive<'_> {
+        let p = &self.params;
+        if self.sampler.period > 0.0 {
+            Drive::Forces {
+                input: &self.sampler.held,
+                legs_only: p.control.mode == crate::control::Mode::Actuated,
+            }
+        } else {
+            Drive::Law {
+                path: &p.trajectory,
+                control: &p.control,
+            }
+        }
+    }
+
+    /// sign(det J) at the start while the actuated forces are unbounded: the singularity guard.
+    fn guard(&self) -> Option<f64> {
+        self.params.control.unbounded().then_some(self.det_sign)
+    }
+
+    /// The controller's forces now: the held sample, or the continuous law.
+    fn forces(&self) -> Vector18 {
+        match self.drive() {
+            Drive::Forces { input, .. } => input.at(self.time()),
+            Drive::Law { path, control } => self
+                .motion
+                .control(&self.params.mechanism, path, control)
+                // Every kept state had finite forces: the integrator evaluated the law there.
+                .unwrap_or_else(Vector18::zeros),
+        }
+    }
+
+    /// Takes the next zero-order-hold sample.
+    fn sample(&mut self) -> Result<(), SimError> {
+        let p = &self.params;
+        let f = self
+            .motion
+            .control(&p.mechanism, &p.trajectory, &p.control)
+            .ok_or_else(|| SimError::NotFinite {
+                time: self.time(),
+                what: "control law's forces",
+                values: self.motion.state().to_vec(),
+            })?;
+        self.sampler.held = Input::held(f);
+        self.sampler.samples += 1;
+        self.motion.inputs_changed();
+        Ok(())
+    }
+
+    /// Advances to `t_end`, sampling the controller at its instants. On failure the loop keeps the
+    /// last good state and its time.
+    pub fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
+        let mut samples = 0u64;
+        while self.time() < t_end {
+            let time = self.time();
+            let segment_end = match self.sampler.next() {
+                Some(next) if next <= time + 1e-12 * next.max(1.0) => {
+                    samples += 1;
+                    if samples > MAX_SAMPLES {
+                        return Err(SimError::TooLong {
+                            time,
+                            steps: MAX_SAMPLES,
+                        });
+                    }
+                    self.sample()?;
+                    continue;
+                }
+                Some(next) => next.min(t_end),
+                None => t_end,
+            };
+            let guard = self.guard();
+            let (m, drive) = (&self.params.mechanism, self.drive());
+            let mut motion = self.motion.clone();
+            motion.advance(m, &drive, segment_end, guard)?;
+            self.motion = motion;
+        }
+        Ok(())
+    }
+
+    /// The pose x and its rate ẋ.
+    pub fn pose(&self) -> (Vector6<f64>, Vector6<f64>) {
+        self.motion.pose(&self.params.mechanism)
+    }
+
+    pub fn outputs(&self) -> Outputs {
+        let m = &self.params.mechanism;
+        let (x, _) = self.pose();
+        let f = self.forces();
+        let reference = self.params.trajectory.at(self.time()).x;
+        let (c, c_ref) = (
+            x.fixed_rows::<3>(3).into(),
+            reference.fixed_rows::<3>(3).into(),
+        );
+        let a1 = m.points().a[0];
+        let p1 = |x: &Vector6<f64>, c: &Vector3<f64>| x[0] + (rotation(c) * a1).x;
+        Outputs {
+            pose: x,
+            reference,
+            leg_length: self.motion.leg_lengths(m),
+            leg_force: f.fixed_rows::<6>(0).into(),
+            error_position: (x.fixed_rows::<3>(0) - reference.fixed_rows::<3>(0)).norm(),
+            error_orientation: super::angle_between(&c_ref, &c),
+            error_p1_x: p1(&x, &c) - p1(&reference, &c_ref),
+            effort_passive: passive_effort(&f),
+            jacobian_condition: condition(&leg_jacobian(m, &x)),
+            constraint_residual: self.motion.residual(m),
+        }
+    }
+
+    /// The six top joints' distance from where the reference pose puts them (max over the six).
+    pub fn top_joint_error(&self) -> f64 {
+        let m = &self.params.mechanism;
+        let zero = Vector6::zeros();
+        let (x, _) = self.pose();
+        let actual = legs(m, &x, &zero, &zero);
+        let reference = legs(m, &self.params.trajectory.at(self.time()).x, &zero, &zero);
+        let b = m.points().b;
+        (0..6)
+            .map(|i| {
+                (b[i] + actual[i].l * actual[i].u - b[i] - reference[i].l * reference[i].u).norm()
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// T + V.
+    pub fn energy(&self) -> f64 {
+        let (x, x_dot) = self.pose();
+        let d = crate::reduced::Dynamics::new(&self.params.mechanism, &x, &x_dot);
+        d.kinetic_energy() + d.potential_energy(&self.params.mechanism, &x)
+    }
+
+    /// The dynamic state as plain numbers, so that a run can be stored and continued bit-identically.
+    pub fn save(&self) -> Vec<f64> {
+        let mut v = vec![self.sampler.samples as f64, self.det_sign];
+        v.extend(self.sampler.held.value.iter());
+        self.motion.save(&mut v);
+        v
+    }
+
+    /// A loop with `params`, continued from `save`'s numbers.
+    pub fn restore(params: Params, saved: &[f64]) -> Result<Self, String> {
+        let mut lp = Self::new(params).map_err(|e| e.to_string())?;
+        lp.load(saved)?;
+        Ok(lp)
+    }
+
+    /// Continues from `save`'s numbers, checked against the loop's invariants (see `Motion::load`;
+    /// the sample count matches the time, det J's sign at the start is this loop's).
+    pub fn load(&mut self, saved: &[f64]) -> Result<(), String> {
+        const HEAD: usize = 20;
+        if saved.len() < HEAD {
+            return Err(format!(
+                "a saved loop has more than {HEAD} numbers, got {}",
+                saved.len()
+            ));
+        }
+        let samples = count(saved[0], "sample count")?;
+        if saved[1] != self.det_sign {
+            return Err(format!(
+                "the saved sign of det J at the start is {}, this loop's is {}",
+                saved[1], self.det_sign
+            ));
+        }
+        let held = Input::held(Vector18::from_column_slice(&saved[2..HEAD]));
+        if !held.is_finite() {
+            return Err(format!(
+                "the saved forces are not finite: {}",
+                List(held.value.as_slice())
+            ));
+        }
+        let mut lp = self.clone();
+        lp.sampler.held = held;
+        let m = &self.params.mechanism;
+        let mut motion = lp.motion.clone();
+        motion.load(m, &lp.drive(), &saved[HEAD..])?;
+        lp.motion = motion;
+        let period = lp.sampler.period;
+        if period > 0.0 {
+            // Sample k is taken at k·T_s once the loop reaches it: 1 + ⌊t / T_s⌋ of them, or one fewer
+            // while the last instant is due.
+            let due = 1.0 + (lp.time() / period * (1.0 + 1e-12)).floor();
+            if !(samples as f64 >= due - 1.0 && samples as f64 <= due) {
+                return Err(format!(
+                    "the saved sample count {samples} does not match t = {} s at T_s = {} s",
+                    lp.time(),
+                    period
+                ));
+            }
+        } else if samples != 0 {
+            return Err(format!(
+                "the saved loop is continuous but holds {samples} samples"
+            ));
+        }
+        lp.sampler.samples = samples;
+        *self = lp;
+        Ok(())
+    }
+}

@@ -1,0 +1,407 @@
+//! One motion of the platform: the state of either formulation, its time, the integrator and the cached
+//! derivative (first same as last), advanced under held or polynomial inputs, or under the control law.
+
+use super::plant::{PaperPlant, Plant, ReducedPlant};
+use super::{count, Formulation, SimError};
+use crate::control::Control;
+use crate::integrate::{Dopri5, Failure, Stats, Tolerance};
+use crate::kinematics::{check_legs, jacobian_of, legs, Unreachable, Vector18};
+use crate::linalg::finite;
+use crate::numbers::Num;
+use crate::params::Mechanism;
+use crate::singularity::condition;
+use crate::trajectory::Trajectory;
+use nalgebra::{SVector, Vector6};
+
+/// An input over a step: u(t) = u + u̇ (t − t_c) + ü (t − t_c)² / 2. A zero-order hold is the case
+/// with no derivatives, and then u(t) = u exactly.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Input<const D: usize> {
+    pub value: SVector<f64, D>,
+    /// (t_c, u̇, ü), if the input varies over the step.
+    pub derivatives: Option<(f64, SVector<f64, D>, SVector<f64, D>)>,
+}
+
+impl<const D: usize> Input<D> {
+    /// u held constant.
+    pub fn held(value: SVector<f64, D>) -> Self {
+        Self {
+            value,
+            derivatives: None,
+        }
+    }
+
+    pub fn at(&self, t: f64) -> SVector<f64, D> {
+        match &self.derivatives {
+            None => self.value,
+            Some((t_c, rate, acceleration)) => {
+                let dt = t - t_c;
+                self.value + dt * rate + (0.5 * dt * dt) * acceleration
+            }
+        }
+    }
+
+    /// Every coefficient finite.
+    pub fn is_finite(&self) -> bool {
+        finite(&self.value)
+            && self
+                .derivatives
+                .as_ref()
+                .is_none_or(|(t, r, a)| t.is_finite() && finite(r) && finite(a))
+    }
+}
+
+/// What moves the platform over a segment.
+#[derive(Clone, Copy, Debug)]
+pub enum Drive<'a> {
+    /// Generalized forces given over the segment; `legs_only`: zero off the six leg lengths.
+    Forces {
+        input: &'a Input<18>,
+        legs_only: bool,
+    },
+    /// The continuous control law on the path.
+    Law {
+        path: &'a Trajectory,
+        control: &'a Control,
+    },
+}
+
+/// The state vector of either formulation.
+#[derive(Clone, Debug, PartialEq)]
+enum State {
+    Reduced(SVector<f64, 12>),
+    Paper(SVector<f64, 36>),
+}
+
+impl State {
+    fn as_slice(&self) -> &[f64] {
+        match self {
+            State::Reduced(y) => y.as_slice(),
+            State::Paper(y) => y.as_slice(),
+        }
+    }
+
+    /// A state vector of the same formulation holding `values`.
+    fn like(&self, values: &[f64]) -> State {
+        match self {
+            State::Reduced(_) => State::Reduced(SVector::from_column_slice(values)),
+            State::Paper(_) => State::Paper(SVector::from_column_slice(values)),
+        }
+    }
+}
+
+/// Runs `$body` with `$y` bound to the state vector and `$P` to its plant.
+macro_rules! with_plant {
+    ($state:expr, |$y:ident, $P:ident| $body:expr) => {
+        match $state {
+            State::Reduced($y) => {
+                type $P = ReducedPlant;
+                $body
+            }
+            State::Paper($y) => {
+                type $P = PaperPlant;
+                $body
+            }
+        }
+    };
+}
+
+/// ẏ = f(t, y, inputs): the one right-hand side both integrators call.
+fn rhs<P: Plant<N>, const N: usize>(
+    m: &Mechanism,
+    drive: &Drive,
+    t: f64,
+    y: &SVector<f64, N>,
+) -> Result<SVector<f64, N>, SimError> {
+    let e = P::equations(m, y);
+    let (f, legs_only) = match drive {
+        Drive::Forces { input, legs_only } => (input.at(t), *legs_only),
+        Drive::Law { path, control } => {
+            let f = P::control(m, path, control, t, y, &e).ok_or_else(|| SimError::NotFinite {
+                time: t,
+                what: "control law's forces",
+                values: y.as_slice().to_vec(),
+            })?;
+            (f, control.mode == crate::control::Mode::Actuated)
+        }
+    };
+    Ok(P::derivative(y, &e, &f, legs_only))
+}
+
+/// The platform's state, time, integrator and cached derivative.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Motion {
+    state: State,
+    time: f64,
+    ode: Dopri5,
+    /// ẏ at the current state, kept from the last step (first same as last); none after a change.
+    fsal: Option<State>,
+}
+
+/// Numbers `Motion::save` writes before the state vector.
+const HEAD: usize = 5;
+
+impl Motion {
+    /// At t = 0 at the pose x0 moving with v0.
+    pub fn new(
+        m: &Mechanism,
+        formulation: Formulation,
+        tolerance: f64,
+        x0: &Vector6<f64>,
+        v0: &Vector6<f64>,
+    ) -> Self {
+        let state = match formulation {
+            Formulation::Reduced => State::Reduced(ReducedPlant::start(m, x0, v0)),
+            Formulation::Paper => State::Paper(PaperPlant::start(m, x0, v0)),
+        };
+        Self {
+            state,
+            time: 0.0,
+            ode: Dopri5::new(Tolerance {
+                rel: tolerance,
+                abs: tolerance,
+            }),
+            fsal: None,
+        }
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The integrator's work so far.
+    pub fn stats(&self) -> Stats {
+        self.ode.stats
+    }
+
+    /// The continuous state y: (x, ẋ) or (q, q̇).
+    pub fn state(&self) -> &[f64] {
+        self.state.as_slice()
+    }
+
+    /// The inputs changed: the cached derivative no longer holds.
+    pub fn inputs_changed(&mut self) {
+        self.fsal = None;
+    }
+
+    /// ẏ = f(t, y, inputs) at the current state.
+    pub fn derivative(&self, m: &Mechanism, drive: &Drive) -> Result<Vec<f64>, SimError> {
+        with_plant!(&self.state, |y, P| rhs::<P, _>(m, drive, self.time, y)
+            .map(|k| k.as_slice().to_vec()))
+    }
+
+    /// The control law's forces at the current state (a sample); `None` if not finite.
+    pub fn control(&self, m: &Mechanism, path: &Trajectory, control: &Control) -> Option<Vector18> {
+        with_plant!(&self.state, |y, P| {
+            let e = P::equations(m, y);
+            P::control(m, path, control, self.time, y, &e)
+        })
+    }
+
+    /// The pose x the state implies.
+    pub fn position(&self, m: &Mechanism) -> Option<Vector6<f64>> {
+        with_plant!(&self.state, |y, P| P::position(m, y))
+    }
+
+    /// The pose x and its rate ẋ.
+    pub fn pose(&self, m: &Mechanism) -> (Vector6<f64>, Vector6<f64>) {
+        with_plant!(&self.state, |y, P| P::pose(m, y))
+            .expect("a motion only keeps states whose pose was recovered")
+    }
+
+    pub fn leg_lengths(&self, m: &Mechanism) -> Vector6<f64> {
+        with_plant!(&self.state, |y, P| P::leg_lengths(m, y))
+    }
+
+    pub fn leg_rates(&self, m: &Mechanism) -> Vector6<f64> {
+        with_plant!(&self.state, |y, P| P::leg_rates(m, y))
+    }
+
+    pub fn residual(&self, m: &Mechanism) -> f64 {
+        with_plant!(&self.state, |y, P| P::residual(m, y))
+    }
+
+    /// det J at the current pose: the event indicator of a platform singularity.
+    pub fn det_j(&self, m: &Mechanism) -> f64 {
+        let zero = Vector6::zeros();
+        self.position(m).map_or(f64::NAN, |x| {
+            jacobian_of(&legs(m, &x, &zero, &zero)).determinant()
+        })
+    }
+
+    /// Advances to `t_end` under `drive`. With `guard` = sign(det J) at the start, a change of sign
+    /// stops the motion. On failure the motion keeps its last good state and time.
+    pub fn advance(
+        &mut self,
+        m: &Mechanism,
+        drive: &Drive,
+        t_end: f64,
+        guard: Option<f64>,
+    ) -> Result<(), SimError> {
+        let mut state = self.state.clone();
+        let mut ode = self.ode;
+        let mut fsal = self.fsal.clone();
+        with_plant!(&mut state, |y, P| {
+            let mut k = fsal
+                .as_ref()
+                .map(|f| SVector::from_column_slice(f.as_slice()));
+            self.integrate::<P, _>(m, drive, guard, y, &mut ode, t_end, &mut k)?;
+            fsal = k.map(|k| self.state.like(k.as_slice()));
+            Ok::<_, SimError>(())
+        })?;
+        self.state = state;
+        self.ode = ode;
+        self.fsal = fsal;
+        self.time = t_end;
+        Ok(())
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn integrate<P: Plant<N>, const N: usize>(
+        &self,
+        m: &Mechanism,
+        drive: &Drive,
+        guard: Option<f64>,
+        y: &mut SVector<f64, N>,
+        ode: &mut Dopri5,
+        t_end: f64,
+        fsal: &mut Option<SVector<f64, N>>,
+    ) -> Result<(), SimError> {
+        let mut previous = (self.time, 0.0);
+        if guard.is_some() {
+            previous.1 = self.det_j(m);
+        }
+        let result = ode.integrate_fsal(
+            |t, y| rhs::<P, N>(m, drive, t, y),
+            |t, y| {
+                let corrected = P::project(m, y);
+                check(m, t, P::position(m, y), guard, &mut previous).map(|_| corrected)
+            },
+            self.time,
+            y,
+            t_end,
+            fsal,
+        );
+        match result {
+            Ok(()) => Ok(()),
+            Err(Failure::Model { error, .. }) => Err(error),
+            Err(Failure::StepSize { time, h }) => Err(SimError::StepSize { time, h }),
+            Err(Failure::TooManySteps { time, steps }) => Err(SimError::TooLong { time, steps }),
+        }
+    }
+
+    /// Appends time, step size, work counters, the state and the cached derivative.
+    pub fn save(&self, out: &mut Vec<f64>) {
+        let s = self.ode.stats;
+        out.extend([
+            self.time,
+            self.ode.h,
+            s.evaluations as f64,
+            s.accepted as f64,
+            s.rejected as f64,
+        ]);
+        out.extend(self.state.as_slice());
+        if let Some(k) = &self.fsal {
+            out.extend(k.as_slice());
+        }
+    }
+
+    /// The inverse of `save`, checked: finite, a time and step size in range, counts, a state whose
+    /// pose is recovered with every leg reachable (and on the constraint manifold), and a cached
+    /// derivative that is the right-hand side at the state under `drive`.
+    pub fn load(&mut self, m: &Mechanism, drive: &Drive, saved: &[f64]) -> Result<(), String> {
+        let n = self.state.as_slice().len();
+        if saved.len() != HEAD + n && saved.len() != HEAD + 2 * n {
+            return Err(format!(
+                "a saved motion has {} or {} numbers, got {}",
+                HEAD + n,
+                HEAD + 2 * n,
+                saved.len()
+            ));
+        }
+        if let Some(v) = saved.iter().find(|v| !v.is_finite()) {
+            return Err(format!("the saved state holds a non-finite number ({v})"));
+        }
+        let (time, h) = (saved[0], saved[1]);
+        if !(0.0..=crate::params::limits::MAX_TIME).contains(&time) {
+            return Err(format!("the saved time {} s is out of range", Num(time)));
+        }
+        if h != 0.0 && !(self.ode.h_min..=MAX_STEP).contains(&h) {
+            return Err(format!(
+                "the saved step size {} s is not 0 or in [{}, {}] s",
+                Num(h),
+                Num(self.ode.h_min),
+                Num(MAX_STEP)
+            ));
+        }
+        let stats = Stats {
+            evaluations: count(saved[2], "evaluation count")?,
+            accepted: count(saved[3], "step count")?,
+            rejected: count(saved[4], "rejection count")?,
+        };
+        let state = self.state.like(&saved[HEAD..HEAD + n]);
+        let x = with_plant!(&state, |y, P| P::position(m, y));
+        check(m, time, x, None, &mut (time, 0.0)).map_err(|e| format!("the saved state: {e}"))?;
+        let residual = with_plant!(&state, |y, P| P::residual(m, y));
+        if residual > MAX_RESIDUAL {
+            return Err(format!(
+                "the saved state is off the loop closures by {} (at most {})",
+                Num(residual),
+                Num(MAX_RESIDUAL)
+            ));
+        }
+        let derivative = with_plant!(&state, |y, P| rhs::<P, _>(m, drive, time, y)
+            .map(|k| k.as_slice().to_vec()))
+        .map_err(|e| format!("the saved state: {e}"))?;
+        let fsal = (saved.len() > HEAD + n).then(|| &saved[HEAD + n..]);
+        if fsal.is_some_and(|k| k != derivative.as_slice()) {
+            return Err(
+                "the saved derivative is not the right-hand side at the saved state".into(),
+            );
+        }
+        self.time = time;
+        self.ode.h = h;
+        self.ode.stats = stats;
+        self.fsal = fsal.map(|k| state.like(k));
+        self.state = state;
+        Ok(())
+    }
+}
+
+/// The largest step size a restored state may carry (s).
+const MAX_STEP: f64 = 1e3;
+
+/// The largest loop-closure residual a restored state may hold (drift is kept near 1e-10).
+const MAX_RESIDUAL: f64 = 1e-6;
+
+/// Refuses a pose outside the workspace, or past a singularity while `guard` holds sign(det J) at the
+/// start; `previous` is (t, det J) at the last accepted state, and becomes this one's.
+fn check(
+    m: &Mechanism,
+    t: f64,
+    x: Option<Vector6<f64>>,
+    guard: Option<f64>,
+    previous: &mut (f64, f64),
+) -> Result<(), SimError> {
+    let x = x.filter(finite).ok_or(SimError::Unreachable {
+        time: t,
+        why: Unreachable::Orientation,
+    })?;
+    let zero = Vector6::zeros();
+    let legs = legs(m, &x, &zero, &zero);
+    check_legs(&legs).map_err(|why| SimError::Unreachable { time: t, why })?;
+    if let Some(sign) = guard {
+        let j = jacobian_of(&legs);
+        let det = j.determinant();
+        if det.signum() != sign {
+            let (t0, det0) = *previous;
+            return Err(SimError::Singular {
+                time: t0 + (t - t0) * det0 / (det0 - det),
+                step_end: t,
+                cond: condition(&j),
+            });
+        }
+        *previous = (t, det);
+    }
+    Ok(())
+}

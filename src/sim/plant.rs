@@ -1,0 +1,208 @@
+//! The two formulations behind one trait: the state vector, the equations at a state, ẏ under given
+//! generalized forces, and what the state implies (pose, legs, residual).
+
+use crate::control::Control;
+use crate::kinematics::{forward, legs, Vector18};
+use crate::paper;
+use crate::params::Mechanism;
+use crate::reduced::Dynamics;
+use crate::rotation::omega_map_inverse;
+use crate::trajectory::Trajectory;
+use nalgebra::{SVector, Vector3, Vector6};
+
+/// One formulation's state vector y and its equations of motion.
+pub trait Plant<const N: usize> {
+    /// The equations at one state: what both the control law and ẏ need, computed once.
+    type Equations;
+    /// y at the pose x moving with ẋ.
+    fn start(m: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> SVector<f64, N>;
+    fn equations(m: &Mechanism, y: &SVector<f64, N>) -> Self::Equations;
+    /// The control law's generalized forces at (t, y) (control.rs, in this plant's coordinates);
+    /// `None` if they are not finite.
+    fn control(
+        m: &Mechanism,
+        path: &Trajectory,
+        control: &Control,
+        t: f64,
+        y: &SVector<f64, N>,
+        e: &Self::Equations,
+    ) -> Option<Vector18>;
+    /// ẏ under the generalized forces F; `legs_only`: F is zero off the six leg lengths.
+    fn derivative(
+        y: &SVector<f64, N>,
+        e: &Self::Equations,
+        f: &Vector18,
+        legs_only: bool,
+    ) -> SVector<f64, N>;
+    /// The pose x the state implies (all the step checks need); `None` if there is none.
+    fn position(m: &Mechanism, y: &SVector<f64, N>) -> Option<Vector6<f64>>;
+    /// The pose x and its rate ẋ.
+    fn pose(m: &Mechanism, y: &SVector<f64, N>) -> Option<(Vector6<f64>, Vector6<f64>)>;
+    /// Corrects constraint drift after an accepted step; true if y changed.
+    fn project(m: &Mechanism, y: &mut SVector<f64, N>) -> bool;
+    fn leg_lengths(m: &Mechanism, y: &SVector<f64, N>) -> Vector6<f64>;
+    fn leg_rates(m: &Mechanism, y: &SVector<f64, N>) -> Vector6<f64>;
+    /// |η(q)|.
+    fn residual(m: &Mechanism, y: &SVector<f64, N>) -> f64;
+}
+
+pub(crate) fn halves<const H: usize, const N: usize>(
+    y: &SVector<f64, N>,
+) -> (SVector<f64, H>, SVector<f64, H>) {
+    (y.fixed_rows::<H>(0).into(), y.fixed_rows::<H>(H).into())
+}
+
+fn join<const H: usize, const N: usize>(
+    a: &SVector<f64, H>,
+    b: &SVector<f64, H>,
+) -> SVector<f64, N> {
+    let mut y = SVector::<f64, N>::zeros();
+    y.fixed_rows_mut::<H>(0).copy_from(a);
+    y.fixed_rows_mut::<H>(H).copy_from(b);
+    y
+}
+
+/// y = (x, ẋ), the six pose coordinates: `reduced`.
+pub struct ReducedPlant;
+
+impl Plant<12> for ReducedPlant {
+    type Equations = Dynamics;
+
+    fn start(_: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> SVector<f64, 12> {
+        join(x, x_dot)
+    }
+
+    fn equations(m: &Mechanism, y: &SVector<f64, 12>) -> Dynamics {
+        let (x, x_dot) = halves(y);
+        Dynamics::new(m, &x, &x_dot)
+    }
+
+    fn control(
+        _: &Mechanism,
+        path: &Trajectory,
+        control: &Control,
+        t: f64,
+        y: &SVector<f64, 12>,
+        d: &Dynamics,
+    ) -> Option<Vector18> {
+        let (x, x_dot) = halves(y);
+        control.pose_law(path, t, d, &x, &x_dot)
+    }
+
+    fn derivative(
+        y: &SVector<f64, 12>,
+        d: &Dynamics,
+        f: &Vector18,
+        legs_only: bool,
+    ) -> SVector<f64, 12> {
+        // The plant moves under the forces the controller computed, not under the wrench it wanted.
+        let wrench = if legs_only {
+            d.wrench_of_leg_forces(&f.fixed_rows::<6>(0).into())
+        } else {
+            d.wrench_of(f)
+        };
+        join(&y.fixed_rows::<6>(6).into(), &d.acceleration(&wrench))
+    }
+
+    fn position(_: &Mechanism, y: &SVector<f64, 12>) -> Option<Vector6<f64>> {
+        Some(y.fixed_rows::<6>(0).into())
+    }
+
+    fn pose(_: &Mechanism, y: &SVector<f64, 12>) -> Option<(Vector6<f64>, Vector6<f64>)> {
+        Some(halves(y))
+    }
+
+    fn project(_: &Mechanism, _: &mut SVector<f64, 12>) -> bool {
+        false
+    }
+
+    fn leg_lengths(m: &Mechanism, y: &SVector<f64, 12>) -> Vector6<f64> {
+        let (x, _) = halves(y);
+        let zero = Vector6::zeros();
+        let legs = legs(m, &x, &zero, &zero);
+        Vector6::from_fn(|i, _| legs[i].l)
+    }
+
+    fn leg_rates(m: &Mechanism, y: &SVector<f64, 12>) -> Vector6<f64> {
+        let (x, x_dot) = halves(y);
+        let legs = legs(m, &x, &x_dot, &Vector6::zeros());
+        Vector6::from_fn(|i, _| legs[i].l_dot)
+    }
+
+    fn residual(_: &Mechanism, _: &SVector<f64, 12>) -> f64 {
+        0.0
+    }
+}
+
+/// y = (q, q̇), the paper's 18 coordinates: `paper`. The PD acts on q (eq 21).
+pub struct PaperPlant;
+
+impl Plant<36> for PaperPlant {
+    type Equations = paper::Terms;
+
+    fn start(m: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> SVector<f64, 36> {
+        let (q, q_dot) = paper::state_of_pose(m, x, x_dot);
+        join(&q, &q_dot)
+    }
+
+    fn equations(m: &Mechanism, y: &SVector<f64, 36>) -> paper::Terms {
+        let (q, q_dot) = halves(y);
+        paper::terms(m, &q, &q_dot)
+    }
+
+    fn control(
+        m: &Mechanism,
+        path: &Trajectory,
+        control: &Control,
+        t: f64,
+        y: &SVector<f64, 36>,
+        terms: &paper::Terms,
+    ) -> Option<Vector18> {
+        let (q, q_dot) = halves(y);
+        control.joint_law(m, path, t, &q, &q_dot, terms)
+    }
+
+    fn derivative(
+        y: &SVector<f64, 36>,
+        terms: &paper::Terms,
+        f: &Vector18,
+        _: bool,
+    ) -> SVector<f64, 36> {
+        join(
+            &y.fixed_rows::<18>(18).into(),
+            &paper::forward_dynamics(terms, f),
+        ) // eq 16
+    }
+
+    fn position(m: &Mechanism, y: &SVector<f64, 36>) -> Option<Vector6<f64>> {
+        forward(m, &y.fixed_rows::<18>(0).into())
+    }
+
+    fn pose(m: &Mechanism, y: &SVector<f64, 36>) -> Option<(Vector6<f64>, Vector6<f64>)> {
+        let (q, q_dot) = halves::<18, 36>(y);
+        let x = forward(m, &q)?;
+        let j = paper::jacobians(m, &q, &q_dot);
+        let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
+        let c_dot = omega_map_inverse(&c) * (j.j_omega_q * q_dot);
+        Some((x, join(&(j.j_pq * q_dot), &c_dot)))
+    }
+
+    fn project(m: &Mechanism, y: &mut SVector<f64, 36>) -> bool {
+        let (mut q, mut q_dot) = halves(y);
+        paper::project(m, &mut q, &mut q_dot);
+        *y = join(&q, &q_dot);
+        true
+    }
+
+    fn leg_lengths(_: &Mechanism, y: &SVector<f64, 36>) -> Vector6<f64> {
+        y.fixed_rows::<6>(0).into()
+    }
+
+    fn leg_rates(_: &Mechanism, y: &SVector<f64, 36>) -> Vector6<f64> {
+        y.fixed_rows::<6>(18).into()
+    }
+
+    fn residual(m: &Mechanism, y: &SVector<f64, 36>) -> f64 {
+        paper::constraints(m, &y.fixed_rows::<18>(0).into()).norm()
+    }
+}
