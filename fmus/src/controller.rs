@@ -1,11 +1,13 @@
 //! StewartPlatformController.fmu: the computed-torque controller alone (actuated mode), on a measured pose.
 
+use crate::names;
 use crate::rows::{self, HasParams, Saved, M, N};
 use crate::{has_params, indexed, inputs, output, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::kinematics::paper_start;
-use srspm::sim::{pose_controller, Params};
+use srspm::control::Controller;
+use srspm::sim::Params;
 use std::sync::LazyLock;
 
 /// What the controller answers for the inputs as they are now.
@@ -27,7 +29,7 @@ pub struct StewartPlatformController {
     /// Time since the start (s).
     time: f64,
     /// The model as set at initialization.
-    model: Option<Params>,
+    model: Option<Controller>,
 }
 
 type S = StewartPlatformController;
@@ -35,19 +37,29 @@ type S = StewartPlatformController;
 has_params!(StewartPlatformController);
 
 impl StewartPlatformController {
+    /// The controller of the parameters as set, checked; the error names the variable.
+    fn controller(&self) -> Result<Controller, String> {
+        let p = self.prepared_params();
+        Controller::new(p.mechanism, p.trajectory, p.control)
+            .map_err(|e| names::message(Self::variables(), self, |s| s.prepared_params(), &e))
+    }
+
     /// The control law at the current time and inputs (eqs 18-21; saturated at `control.force_limit`).
     pub fn outputs(&self) -> ControllerOutputs {
-        let p = self.model.as_ref().unwrap_or(&self.params);
-        let f = pose_controller(p, self.time, &self.pose, &self.pose_rate);
-        let reference = p.trajectory.at(self.time).x;
-        let force = Vector6::from(f.fixed_rows::<6>(0));
+        let p = &self.params;
+        let before = || Controller::unchecked(p.mechanism.clone(), p.trajectory, p.control);
+        let c = self
+            .model
+            .as_ref()
+            .map_or_else(|| std::borrow::Cow::Owned(before()), std::borrow::Cow::Borrowed);
+        let reference = c.trajectory.at(self.time).x;
+        // The model refuses what it cannot answer (`srspm::sim::SimError`); until the getters can
+        // report it, a refused law answers zero force, never a NaN.
+        let force = c
+            .forces(self.time, &self.pose, &self.pose_rate)
+            .map_or_else(|_| Vector6::zeros(), |f| Vector6::from(f.fixed_rows::<6>(0)));
         ControllerOutputs {
-            // Never pass on a NaN: a non-finite law (a singular J) answers zero force.
-            force: if force.iter().all(|v| v.is_finite()) {
-                force
-            } else {
-                Vector6::zeros()
-            },
+            force,
             error_position: (self.pose.fixed_rows::<3>(0) - reference.fixed_rows::<3>(0)).norm(),
             reference,
         }
@@ -141,15 +153,10 @@ impl Slave for StewartPlatformController {
         _tolerance: Option<f64>,
         _log: &mut dyn Log,
     ) -> Result<(), String> {
-        let p = self.prepared_params();
-        // The controller's own model and path must be valid; the measured pose is whatever comes in.
-        p.mechanism.validate().map_err(|e| e.to_string())?;
-        srspm::params::positive("trajectory.duration", p.trajectory.duration)
-            .map_err(|e| e.to_string())?;
-        p.control.validate().map_err(|e| e.to_string())?;
+        // The controller's own model and path must be valid; the measured pose is checked when used.
+        self.model = Some(self.controller()?);
         self.start_time = start_time;
         self.time = 0.0;
-        self.model = Some(p);
         Ok(())
     }
 
@@ -178,7 +185,7 @@ impl Slave for StewartPlatformController {
         s.start_time = saved.next("the start time")?;
         s.time = saved.next("the time")?;
         if saved.next("the initialization flag")? != 0.0 {
-            s.model = Some(s.prepared_params());
+            s.model = Some(s.controller()?);
         }
         Ok(s)
     }

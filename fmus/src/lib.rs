@@ -5,6 +5,7 @@
 
 pub mod controller;
 pub mod documentation;
+pub mod names;
 pub mod plant;
 pub mod rows;
 pub mod ssp;

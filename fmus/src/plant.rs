@@ -1,10 +1,11 @@
 //! StewartPlatformPlant.fmu: the platform alone, moved by six actuator forces held over each step.
 
+use crate::names;
 use crate::rows::{self, HasParams, Saved, M, M_S, N, ONE};
 use crate::{has_params, indexed, inputs, output, parameter, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
-use srspm::sim::{OpenLoop, Params, PlantOutputs};
+use srspm::sim::{OpenLoop, Params, PlantOutputs, PlantParams};
 use std::cell::OnceCell;
 use std::sync::LazyLock;
 
@@ -163,6 +164,18 @@ static VARIABLES: LazyLock<Vec<Variable<S>>> = LazyLock::new(|| {
 });
 
 impl StewartPlatformPlant {
+    /// The plant's parameters: its initial pose is kept in `params.trajectory.start`.
+    pub fn plant_params(&self) -> PlantParams {
+        let p = self.prepared_params();
+        PlantParams {
+            mechanism: p.mechanism,
+            initial_pose: p.trajectory.start,
+            initial_rate: p.initial_rate,
+            formulation: p.formulation,
+            tolerance: p.tolerance,
+        }
+    }
+
     fn out(&self) -> &PlantOutputs {
         self.out.get_or_init(|| {
             let run = self
@@ -189,7 +202,7 @@ impl Slave for StewartPlatformPlant {
 
     fn new() -> Self {
         let params = Params::default();
-        let out = OpenLoop::new(params.clone())
+        let out = OpenLoop::new(PlantParams::default())
             .expect("the default parameters are valid")
             .outputs();
         Self {
@@ -210,12 +223,8 @@ impl Slave for StewartPlatformPlant {
         if let Some(tol) = tolerance {
             self.params.tolerance = tol;
         }
-        let run = OpenLoop::new(self.prepared_params()).map_err(|e| {
-            // The plant's start pose is `initial.*`, kept where the loop keeps the path's start.
-            e.to_string()
-                .replace("trajectory.start", "initial")
-                .replace("initial.offset", "initial")
-        })?;
+        let run = OpenLoop::new(self.plant_params())
+            .map_err(|e| names::message(Self::variables(), self, Self::plant_params, &e))?;
         self.out = OnceCell::new();
         self.start_time = start_time;
         self.run = Some(run);
@@ -227,7 +236,8 @@ impl Slave for StewartPlatformPlant {
             .run
             .as_mut()
             .ok_or_else(|| StepError::Error("not initialized".into()))?;
-        run.set_leg_forces(&self.forces);
+        run.set_leg_forces(&self.forces)
+            .map_err(|e| StepError::Discard(e.to_string()))?;
         let result = run.advance(t + h - self.start_time);
         self.out = OnceCell::new();
         result.map_err(|e| StepError::Discard(e.to_string()))
@@ -249,7 +259,9 @@ impl Slave for StewartPlatformPlant {
         s.start_time = saved.next("the start time")?;
         let rest = saved.rest();
         if !rest.is_empty() {
-            let run = OpenLoop::restore(s.prepared_params(), &rest)?;
+            let mut run = OpenLoop::new(s.plant_params())
+                .map_err(|e| names::message(Self::variables(), &s, Self::plant_params, &e))?;
+            run.load(&rest)?;
             s.out = OnceCell::new();
             s.run = Some(run);
         }

@@ -1,5 +1,6 @@
 //! StewartPlatform.fmu: the closed loop (trajectory → computed-torque controller → platform dynamics).
 
+use crate::names;
 use crate::rows::{self, HasParams, Saved, M, N, ONE, RAD};
 use crate::{has_params, indexed, output, parameter, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
@@ -182,8 +183,10 @@ impl Slave for StewartPlatform {
         if let Some(tol) = tolerance {
             self.params.tolerance = tol;
         }
-        let run = ClosedLoop::new(self.prepared_params()).map_err(|e| e.to_string())?;
-        let report = run.path_report();
+        let model = |s: &Self| s.prepared_params();
+        let named = |e| names::message(Self::variables(), self, model, &e);
+        let run = ClosedLoop::new(self.prepared_params()).map_err(named)?;
+        let report = run.check_path().map_err(named)?;
         if report.is_clean() {
             log.info(&format!("planned path verified: {report}"));
         } else {
@@ -239,7 +242,9 @@ impl Slave for StewartPlatform {
         s.saturation_logged = saved.next("the saturation flag")? != 0.0;
         let rest = saved.rest();
         if !rest.is_empty() {
-            let run = ClosedLoop::restore(s.prepared_params(), &rest)?;
+            let mut run = ClosedLoop::new(s.prepared_params())
+                .map_err(|e| names::message(Self::variables(), &s, |s| s.prepared_params(), &e))?;
+            run.load(&rest)?;
             s.out = OnceCell::new();
             s.run = Some(run);
         }
