@@ -191,6 +191,12 @@ impl Controller {
         mechanism.validate()?;
         trajectory.validate(&mechanism)?;
         control.validate()?;
+        Ok(Self::unchecked(mechanism, trajectory, control))
+    }
+
+    /// The controller of parameters not (yet) checked: its answers are still checked.
+    pub fn unchecked(mut mechanism: Mechanism, trajectory: Trajectory, control: Control) -> Self {
+        mechanism.refresh();
         let det = jacobian_of(&legs(
             &mechanism,
             &trajectory.start,
@@ -198,12 +204,12 @@ impl Controller {
             &Vector6::zeros(),
         ))
         .determinant();
-        Ok(Self {
+        Self {
             mechanism,
             trajectory,
             control,
             det_sign: det.signum(),
-        })
+        }
     }
 
     /// The generalized forces for the pose x moving with ẋ at time t, or why there are none.

@@ -9,13 +9,16 @@ use srspm::reduced::Dynamics;
 use srspm::sim::{ClosedLoop, OpenLoop, Params, PlantParams, SimError};
 use srspm::trajectory::Trajectory;
 
+/// A change to the defaults, and the parameter its refusal must name.
+type Case = (Box<dyn Fn(&mut Params)>, Param);
+
 fn refused(p: Params) -> srspm::params::ParamError {
     ClosedLoop::new(p).unwrap_err()
 }
 
 #[test]
 fn values_without_physics_are_refused_naming_the_parameter_and_the_range() {
-    let cases: Vec<(Box<dyn Fn(&mut Params)>, Param)> = vec![
+    let cases: Vec<Case> = vec![
         (
             Box::new(|p| p.mechanism.mass.platform.inertia.z = 100.0),
             Param::PlatformInertia(2),
@@ -275,7 +278,10 @@ fn a_restored_state_with_one_value_changed_never_hangs() {
             }
         }
         // At least every NaN was refused; the rest ran in bounded time.
-        assert!(refused >= saved.len() && ran > 0, "{refused} refused, {ran} ran");
+        assert!(
+            refused >= saved.len() && ran > 0,
+            "{refused} refused, {ran} ran"
+        );
         let time = 20; // the motion's time, after the sampler's 2 + 18 numbers
         assert_eq!(saved[time], lp.time());
         for v in [1e300, -1.0] {
@@ -300,4 +306,26 @@ fn the_plant_refuses_non_finite_forces_and_names_its_initial_pose() {
         OpenLoop::new(p).unwrap_err().param,
         Param::InitialPose(None)
     );
+}
+
+/// The model-exchange view: set the state, read ẏ = f(t, y, inputs) and det J, as functions of the
+/// state; ẏ matches the motion the integrator follows.
+#[test]
+fn the_right_hand_side_is_a_function_of_the_state() {
+    let p = Params::default();
+    let mut lp = ClosedLoop::new(p).unwrap();
+    lp.advance(0.2).unwrap();
+    let m = lp.params().mechanism.clone();
+    let (y, t) = (lp.motion().state().to_vec(), lp.time());
+    let f = lp.motion().derivative(&m, &lp.drive()).unwrap();
+    // ẏ's first half is the second half of y: (ẋ, ẍ).
+    assert_eq!(&f[..6], &y[6..]);
+    let mut fresh = ClosedLoop::new(Params::default()).unwrap().motion().clone();
+    fresh.set_state(&m, t, &y).unwrap();
+    assert_eq!(fresh.derivative(&m, &lp.drive()).unwrap(), f);
+    assert!(fresh.det_j(&m) != 0.0 && fresh.det_j(&m).is_finite());
+    assert!(fresh.set_state(&m, t, &y[..5]).is_err());
+    let mut below = y.clone();
+    below[2] = -1.0;
+    assert!(fresh.set_state(&m, t, &below).is_err());
 }

@@ -28,7 +28,7 @@ struct Sampler {
 impl Sampler {
     /// The next sample instant, if sampling.
     fn next(&self) -> Option<f64> {
-        (self.period > 0.0).then(|| self.samples as f64 * self.period)
+        (self.period > 0.0).then_some(self.samples as f64 * self.period)
     }
 }
 

@@ -179,6 +179,26 @@ impl Motion {
         self.state.as_slice()
     }
 
+    /// Sets the time and the continuous state y (as a model-exchange importer does), checked: the
+    /// length, finite values, and a pose with every leg reachable. Drops the cached derivative.
+    pub fn set_state(&mut self, m: &Mechanism, time: f64, y: &[f64]) -> Result<(), SimError> {
+        let n = self.state.as_slice().len();
+        if y.len() != n || !time.is_finite() || y.iter().any(|v| !v.is_finite()) {
+            return Err(SimError::NotFinite {
+                time,
+                what: "continuous state (of the right length)",
+                values: y.to_vec(),
+            });
+        }
+        let state = self.state.like(y);
+        let x = with_plant!(&state, |y, P| P::position(m, y));
+        check(m, time, x, None, &mut (time, 0.0))?;
+        self.state = state;
+        self.time = time;
+        self.fsal = None;
+        Ok(())
+    }
+
     /// The inputs changed: the cached derivative no longer holds.
     pub fn inputs_changed(&mut self) {
         self.fsal = None;
