@@ -250,9 +250,7 @@ impl ClosedLoop {
 
     /// T + V.
     pub fn energy(&self) -> f64 {
-        let (x, x_dot) = self.pose();
-        let d = crate::reduced::Dynamics::new(&self.params.mechanism, &x, &x_dot);
-        d.kinetic_energy() + d.potential_energy(&self.params.mechanism, &x)
+        self.motion.energy(&self.params.mechanism)
     }
 
     /// The dynamic state as plain numbers, so that a run can be stored and continued bit-identically.

@@ -241,6 +241,13 @@ impl Motion {
         with_plant!(&self.state, |y, P| P::residual(m, y))
     }
 
+    /// T + V at the current state.
+    pub fn energy(&self, m: &Mechanism) -> f64 {
+        let (x, x_dot) = self.pose(m);
+        let d = crate::reduced::Dynamics::new(m, &x, &x_dot);
+        d.kinetic_energy() + d.potential_energy(m, &x)
+    }
+
     /// det J at the current pose: the event indicator of a platform singularity.
     pub fn det_j(&self, m: &Mechanism) -> f64 {
         let zero = Vector6::zeros();

@@ -120,10 +120,7 @@ impl OpenLoop {
 
     /// T + V.
     pub fn energy(&self) -> f64 {
-        let m = &self.params.mechanism;
-        let (x, x_dot) = self.motion.pose(m);
-        let d = crate::reduced::Dynamics::new(m, &x, &x_dot);
-        d.kinetic_energy() + d.potential_energy(m, &x)
+        self.motion.energy(&self.params.mechanism)
     }
 
     /// The forces (their polynomial: t_c, u, u̇, ü, each 0 for a hold) and the motion, as plain numbers.
