@@ -5,8 +5,8 @@ use crate::rows::{self, HasParams, Saved, M, N};
 use crate::{has_params, indexed, inputs, output, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
-use srspm::kinematics::paper_start;
 use srspm::control::Controller;
+use srspm::kinematics::paper_start;
 use srspm::sim::Params;
 use std::sync::LazyLock;
 
@@ -48,16 +48,19 @@ impl StewartPlatformController {
     pub fn outputs(&self) -> ControllerOutputs {
         let p = &self.params;
         let before = || Controller::unchecked(p.mechanism.clone(), p.trajectory, p.control);
-        let c = self
-            .model
-            .as_ref()
-            .map_or_else(|| std::borrow::Cow::Owned(before()), std::borrow::Cow::Borrowed);
+        let c = self.model.as_ref().map_or_else(
+            || std::borrow::Cow::Owned(before()),
+            std::borrow::Cow::Borrowed,
+        );
         let reference = c.trajectory.at(self.time).x;
         // The model refuses what it cannot answer (`srspm::sim::SimError`); until the getters can
         // report it, a refused law answers zero force, never a NaN.
         let force = c
             .forces(self.time, &self.pose, &self.pose_rate)
-            .map_or_else(|_| Vector6::zeros(), |f| Vector6::from(f.fixed_rows::<6>(0)));
+            .map_or_else(
+                |_| Vector6::zeros(),
+                |f| Vector6::from(f.fixed_rows::<6>(0)),
+            );
         ControllerOutputs {
             force,
             error_position: (self.pose.fixed_rows::<3>(0) - reference.fixed_rows::<3>(0)).norm(),

@@ -96,7 +96,14 @@ mod tests {
         assert_eq!(closed_loop(Param::SamplePeriod), "control.sample_period");
         assert_eq!(closed_loop(Param::Tolerance), "tolerance");
         let s = StewartPlatformPlant::new();
-        let plant = |p| name(StewartPlatformPlant::variables(), &s, |s| s.plant_params(), p);
+        let plant = |p| {
+            name(
+                StewartPlatformPlant::variables(),
+                &s,
+                |s| s.plant_params(),
+                p,
+            )
+        };
         assert_eq!(plant(Param::InitialPose(None)), "initial");
         assert_eq!(plant(Param::InitialPose(Some(0))), "initial.x");
         assert_eq!(plant(Param::InitialRate(Some(3))), "initial.rate.c1");

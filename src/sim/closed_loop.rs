@@ -32,6 +32,20 @@ impl Sampler {
     }
 }
 
+fn drive<'a>(p: &'a Params, sampler: &'a Sampler) -> Drive<'a> {
+    if sampler.period > 0.0 {
+        Drive::Forces {
+            input: &sampler.held,
+            legs_only: p.control.mode == crate::control::Mode::Actuated,
+        }
+    } else {
+        Drive::Law {
+            path: &p.trajectory,
+            control: &p.control,
+        }
+    }
+}
+
 /// The running closed loop.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ClosedLoop {
@@ -125,18 +139,7 @@ impl ClosedLoop {
 
     /// What drives the motion now: the held sample, or the continuous law.
     pub fn drive(&self) -> Drive<'_> {
-        let p = &self.params;
-        if self.sampler.period > 0.0 {
-            Drive::Forces {
-                input: &self.sampler.held,
-                legs_only: p.control.mode == crate::control::Mode::Actuated,
-            }
-        } else {
-            Drive::Law {
-                path: &p.trajectory,
-                control: &p.control,
-            }
-        }
+        drive(&self.params, &self.sampler)
     }
 
     /// sign(det J) at the start while the actuated forces are unbounded: the singularity guard.
@@ -195,10 +198,9 @@ impl ClosedLoop {
                 None => t_end,
             };
             let guard = self.guard();
-            let (m, drive) = (&self.params.mechanism, self.drive());
-            let mut motion = self.motion.clone();
-            motion.advance(m, &drive, segment_end, guard)?;
-            self.motion = motion;
+            let drive = drive(&self.params, &self.sampler);
+            self.motion
+                .advance(&self.params.mechanism, &drive, segment_end, guard)?;
         }
         Ok(())
     }
@@ -295,9 +297,8 @@ impl ClosedLoop {
         let mut lp = self.clone();
         lp.sampler.held = held;
         let m = &self.params.mechanism;
-        let mut motion = lp.motion.clone();
-        motion.load(m, &lp.drive(), &saved[HEAD..])?;
-        lp.motion = motion;
+        lp.motion
+            .load(m, &drive(&lp.params, &lp.sampler), &saved[HEAD..])?;
         let period = lp.sampler.period;
         if period > 0.0 {
             // Sample k is taken at k·T_s once the loop reaches it: 1 + ⌊t / T_s⌋ of them, or one fewer

@@ -99,10 +99,12 @@ impl OpenLoop {
 
     /// Advances to `t_end` under the forces. On failure the plant keeps its last good state and time.
     pub fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
-        let mut motion = self.motion.clone();
-        motion.advance(&self.params.mechanism, &self.drive(), t_end, None)?;
-        self.motion = motion;
-        Ok(())
+        let drive = Drive::Forces {
+            input: &self.held,
+            legs_only: true,
+        };
+        self.motion
+            .advance(&self.params.mechanism, &drive, t_end, None)
     }
 
     pub fn outputs(&self) -> PlantOutputs {
