@@ -296,6 +296,24 @@ fn a_restored_run_continues_bit_identically() {
     assert_eq!(a.outputs(), b.outputs());
 }
 
+/// Continuous control, at times whose last step ends by rounding: the cached derivative is
+/// accepted, and the run continues bit-identically.
+#[test]
+fn a_restored_continuous_run_continues_bit_identically() {
+    let params = Params {
+        trajectory: translating(),
+        ..Params::default()
+    };
+    let mut a = ClosedLoop::new(params.clone()).unwrap();
+    for k in 1..=37 {
+        a.advance(k as f64 * 0.0123457).unwrap();
+    }
+    let mut b = ClosedLoop::restore(params, &a.save()).unwrap();
+    a.advance(0.6).unwrap();
+    b.advance(0.6).unwrap();
+    assert_eq!(a.save(), b.save());
+}
+
 #[test]
 fn bad_parameters_are_named() {
     let mut p = Params::default();

@@ -381,7 +381,13 @@ impl Motion {
             .map(|k| k.as_slice().to_vec()))
         .map_err(|e| format!("the saved state: {e}"))?;
         let fsal = (saved.len() > HEAD + n).then(|| &saved[HEAD + n..]);
-        if fsal.is_some_and(|k| k != derivative.as_slice()) {
+        // Equal up to the rounding of the last step's end time, at which the integrator evaluated it.
+        let close = |k: &[f64]| {
+            k.iter()
+                .zip(&derivative)
+                .all(|(a, b)| (a - b).abs() <= 1e-9 * (1.0 + b.abs()))
+        };
+        if fsal.is_some_and(|k| !close(k)) {
             return Err(
                 "the saved derivative is not the right-hand side at the saved state".into(),
             );
