@@ -1,12 +1,13 @@
 //! StewartPlatformPlant.fmu: the platform alone, moved by six actuator forces held over each step.
 
+use crate::names;
 use crate::rows::{
     self, input, output, param, HasParams, Path, Rate, Saved, M, M_S, N, ONE, PER_S,
 };
 use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
-use srspm::sim::{OpenLoop, Params, PlantOutputs};
+use srspm::sim::{OpenLoop, Params, PlantOutputs, PlantParams};
 use std::cell::OnceCell;
 use std::sync::OnceLock;
 
@@ -25,12 +26,6 @@ pub struct StewartPlatformPlant {
 type S = StewartPlatformPlant;
 
 has_params!(StewartPlatformPlant);
-
-/// The model names the plant's start pose as the closed loop's; the rows say `initial.*`.
-pub const RENAMES: &[(&str, &str)] = &[
-    ("trajectory.start", "initial"),
-    ("initial.offset", "initial"),
-];
 
 fn force(s: &S, i: usize) -> f64 {
     s.forces[i]
@@ -124,13 +119,25 @@ static VARIABLES: [Variable<S>; TABLE.len()] = TABLE;
 fn default_outputs() -> &'static PlantOutputs {
     static OUT: OnceLock<PlantOutputs> = OnceLock::new();
     OUT.get_or_init(|| {
-        OpenLoop::new(Params::default())
+        OpenLoop::new(PlantParams::default())
             .expect("the default parameters are valid")
             .outputs()
     })
 }
 
 impl StewartPlatformPlant {
+    /// The plant's parameters: its initial pose is kept in `params.trajectory.start`.
+    pub fn plant_params(&self) -> PlantParams {
+        let p = self.prepared_params();
+        PlantParams {
+            mechanism: p.mechanism,
+            initial_pose: p.trajectory.start,
+            initial_rate: p.initial_rate,
+            formulation: p.formulation,
+            tolerance: p.tolerance,
+        }
+    }
+
     fn out(&self) -> &PlantOutputs {
         match &self.run {
             Some(run) => self.out.get_or_init(|| run.outputs()),
@@ -175,8 +182,8 @@ impl Slave for StewartPlatformPlant {
         if let Some(tol) = tolerance {
             self.params.tolerance = tol;
         }
-        let run = OpenLoop::new(self.prepared_params())
-            .map_err(|e| format!("{}: {}", rows::variable_name(e.name, RENAMES), e.message))?;
+        let run = OpenLoop::new(self.plant_params())
+            .map_err(|e| names::message(Self::variables(), self, Self::plant_params, &e))?;
         self.out = OnceCell::new();
         self.start_time = start_time;
         self.run = Some(run);
@@ -188,7 +195,8 @@ impl Slave for StewartPlatformPlant {
             .run
             .as_mut()
             .ok_or_else(|| StepError::Error("not initialized".into()))?;
-        run.set_leg_forces(&self.forces);
+        run.set_leg_forces(&self.forces)
+            .map_err(|e| StepError::Discard(e.to_string()))?;
         let result = run.advance(t + h - self.start_time);
         self.out = OnceCell::new();
         result.map_err(|e| StepError::Discard(e.to_string()))
@@ -210,7 +218,9 @@ impl Slave for StewartPlatformPlant {
         s.start_time = saved.next("the start time")?;
         let rest = saved.rest();
         if !rest.is_empty() {
-            let run = OpenLoop::restore(s.prepared_params(), &rest)?;
+            let mut run = OpenLoop::new(s.plant_params())
+                .map_err(|e| names::message(Self::variables(), &s, Self::plant_params, &e))?;
+            run.load(&rest)?;
             s.out = OnceCell::new();
             s.run = Some(run);
         }

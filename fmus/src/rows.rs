@@ -509,20 +509,6 @@ impl Saved {
     }
 }
 
-/// The FMU parameter a model parameter error names: the model's names are the closed loop's
-/// (`trajectory.start`, `initial.offset`); an FMU whose rows spell them differently passes
-/// its own `renames`, longest prefix first.
-pub fn variable_name(model_name: &str, renames: &[(&str, &str)]) -> String {
-    renames
-        .iter()
-        .find_map(|(from, to)| {
-            model_name
-                .strip_prefix(from)
-                .map(|rest| format!("{to}{rest}"))
-        })
-        .unwrap_or_else(|| model_name.to_owned())
-}
-
 #[cfg(test)]
 mod tests {
     use crate::{StewartPlatform, StewartPlatformController, StewartPlatformPlant};
@@ -554,22 +540,5 @@ mod tests {
         fields_are_distinct::<StewartPlatform>();
         fields_are_distinct::<StewartPlatformPlant>();
         fields_are_distinct::<StewartPlatformController>();
-    }
-
-    #[test]
-    fn model_names_map_to_the_fmu_names() {
-        let plant = [
-            ("trajectory.start", "initial"),
-            ("initial.offset", "initial"),
-        ];
-        assert_eq!(
-            super::variable_name("trajectory.start.c2", &plant),
-            "initial.c2"
-        );
-        assert_eq!(super::variable_name("initial.offset", &plant), "initial");
-        assert_eq!(
-            super::variable_name("platform.mass", &plant),
-            "platform.mass"
-        );
     }
 }
