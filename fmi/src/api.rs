@@ -119,8 +119,17 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
             i += 1;
         }
     }
-    use std::os::unix::ffi::OsStringExt;
-    Ok(PathBuf::from(std::ffi::OsString::from_vec(decoded)))
+    #[cfg(unix)]
+    let path = {
+        use std::os::unix::ffi::OsStringExt;
+        std::ffi::OsString::from_vec(decoded)
+    };
+    // Elsewhere a path is Unicode (H1's crate-based decoding replaces this).
+    #[cfg(not(unix))]
+    let path: std::ffi::OsString = String::from_utf8(decoded)
+        .map_err(|_| format!("fmuResourceLocation {uri:?} is not UTF-8"))?
+        .into();
+    Ok(PathBuf::from(path))
 }
 
 pub unsafe fn instantiate<S: Slave>(

@@ -1,4 +1,4 @@
-//! Packaging: the `.fmu` zip with modelDescription.xml, the shared library and documentation.
+//! Packaging: the `.fmu` zip with modelDescription.xml, the shared libraries and extra files.
 
 use std::fs;
 use std::io::{self, Write};
@@ -9,33 +9,101 @@ use zip::write::SimpleFileOptions;
 use crate::model_description::model_description;
 use crate::variables::{validate, Slave};
 
+/// A `binaries/<platform>` folder of FMI 2.0 (§2.1.6 of the standard).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Platform {
+    Linux64,
+    Win64,
+    Darwin64,
+}
+
+impl Platform {
+    /// The folder name under `binaries/`.
+    pub const fn folder(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+            Platform::Darwin64 => "darwin64",
+        }
+    }
+    /// The shared library's extension on that platform.
+    pub const fn extension(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "so",
+            Platform::Win64 => "dll",
+            Platform::Darwin64 => "dylib",
+        }
+    }
+}
+
+fn invalid(msg: String) -> io::Error {
+    io::Error::new(io::ErrorKind::InvalidInput, msg)
+}
+
 /// Writes `out_dir/<MODEL_IDENTIFIER>.fmu` holding `modelDescription.xml`,
 /// `binaries/linux64/<MODEL_IDENTIFIER>.so` (a copy of `so_path`, whatever its name) and
-/// `documentation/<name>` for each `(name, bytes)`. Entries carry a fixed timestamp, so
-/// the same inputs give the same bytes. Creates `out_dir` if needed.
+/// `documentation/<name>` for each `(name, bytes)`. See [`write_fmu_with`].
 pub fn write_fmu<S: Slave>(
     so_path: &Path,
     out_dir: &Path,
     documentation: &[(&str, &[u8])],
 ) -> io::Result<PathBuf> {
-    validate::<S>().map_err(|e| {
-        io::Error::new(
-            io::ErrorKind::InvalidInput,
-            format!("variable table of {} is invalid:\n{e}", S::MODEL_IDENTIFIER),
-        )
-    })?;
-    for (name, _) in documentation {
+    let mut files = Vec::with_capacity(documentation.len());
+    for (name, bytes) in documentation {
         let mut parts = Path::new(name).components();
         let plain = matches!(parts.next(), Some(Component::Normal(_))) && parts.next().is_none();
         if !plain {
-            return Err(io::Error::new(
-                io::ErrorKind::InvalidInput,
-                format!("documentation file name {name:?} must be a plain file name"),
-            ));
+            return Err(invalid(format!(
+                "documentation file name {name:?} must be a plain file name"
+            )));
+        }
+        files.push((format!("documentation/{name}"), bytes.to_vec()));
+    }
+    write_fmu_with::<S>(&[(Platform::Linux64, so_path)], out_dir, &files)
+}
+
+/// Writes `out_dir/<MODEL_IDENTIFIER>.fmu` holding `modelDescription.xml`, for each
+/// `(platform, library)` a copy of `library` as `binaries/<folder>/<MODEL_IDENTIFIER>.<ext>`,
+/// and each `(relative path, bytes)` of `files` (e.g. `documentation/index.html`,
+/// `extra/...`). Entries carry a fixed timestamp, so the same inputs give the same bytes.
+/// Creates `out_dir` if needed.
+pub fn write_fmu_with<S: Slave>(
+    binaries: &[(Platform, &Path)],
+    out_dir: &Path,
+    files: &[(String, Vec<u8>)],
+) -> io::Result<PathBuf> {
+    validate::<S>().map_err(|e| {
+        invalid(format!(
+            "variable table of {} is invalid:\n{e}",
+            S::MODEL_IDENTIFIER
+        ))
+    })?;
+    for (name, _) in files {
+        let relative = !name.is_empty()
+            && Path::new(name)
+                .components()
+                .all(|c| matches!(c, Component::Normal(_)));
+        if !relative || name == "modelDescription.xml" || name.starts_with("binaries/") {
+            return Err(invalid(format!(
+                "file name {name:?} must be a relative path outside binaries/"
+            )));
         }
     }
-    let library = fs::read(so_path)
-        .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", so_path.display())))?;
+    let mut libraries = Vec::with_capacity(binaries.len());
+    for (platform, path) in binaries {
+        if binaries.iter().filter(|(p, _)| p == platform).count() > 1 {
+            return Err(invalid(format!("two libraries for {}", platform.folder())));
+        }
+        let bytes = fs::read(path)
+            .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", path.display())))?;
+        let name = format!(
+            "binaries/{}/{}.{}",
+            platform.folder(),
+            S::MODEL_IDENTIFIER,
+            platform.extension()
+        );
+        libraries.push((name, bytes));
+    }
     fs::create_dir_all(out_dir)?;
     let path = out_dir.join(format!("{}.fmu", S::MODEL_IDENTIFIER));
     let file = fs::File::create(&path)?;
@@ -48,12 +116,13 @@ pub fn write_fmu<S: Slave>(
     zip.start_file("modelDescription.xml", options)
         .map_err(io::Error::other)?;
     zip.write_all(xml.as_bytes())?;
-    let so_name = format!("binaries/linux64/{}.so", S::MODEL_IDENTIFIER);
-    zip.start_file(so_name, options.unix_permissions(0o755))
-        .map_err(io::Error::other)?;
-    zip.write_all(&library)?;
-    for (name, bytes) in documentation {
-        zip.start_file(format!("documentation/{name}"), options)
+    for (name, bytes) in &libraries {
+        zip.start_file(name.as_str(), options.unix_permissions(0o755))
+            .map_err(io::Error::other)?;
+        zip.write_all(bytes)?;
+    }
+    for (name, bytes) in files {
+        zip.start_file(name.as_str(), options)
             .map_err(io::Error::other)?;
         zip.write_all(bytes)?;
     }
