@@ -2,9 +2,10 @@
  * message naming the argument / variable / value reference, never crash, and leave the
  * instance usable where the spec says so. */
 #include <math.h>
-#include <signal.h>
+#ifndef _WIN32
 #include <sys/wait.h>
 #include <unistd.h>
+#endif
 #include <stdlib.h>
 #include <string.h>
 
@@ -68,23 +69,23 @@ static void bad_instantiate(void) {
         const char *uri;
         const char *needle;
     } cases[] = {
-        {NULL, fmi2CoSimulation, GUID, RESOURCE_URI, "instanceName"},
-        {"", fmi2CoSimulation, GUID, RESOURCE_URI, "instanceName"},
-        {"x", fmi2ModelExchange, GUID, RESOURCE_URI, "fmuType"},
-        {"x", 7, GUID, RESOURCE_URI, "fmuType"},
+        {NULL, fmi2CoSimulation, FMU_GUID, RESOURCE_URI, "instanceName"},
+        {"", fmi2CoSimulation, FMU_GUID, RESOURCE_URI, "instanceName"},
+        {"x", fmi2ModelExchange, FMU_GUID, RESOURCE_URI, "fmuType"},
+        {"x", 7, FMU_GUID, RESOURCE_URI, "fmuType"},
         {"x", fmi2CoSimulation, "{00000000-0000-0000-0000-000000000000}", RESOURCE_URI, "fmuGUID"},
         {"x", fmi2CoSimulation, "", RESOURCE_URI, "fmuGUID"},
         {"x", fmi2CoSimulation, NULL, RESOURCE_URI, "fmuGUID"},
-        {"x", fmi2CoSimulation, GUID, "http://example.com/resources", "fmuResourceLocation"},
-        {"x", fmi2CoSimulation, GUID, "file://otherhost/tmp/resources", "fmuResourceLocation"},
-        {"x", fmi2CoSimulation, GUID, "file:relative/resources", "fmuResourceLocation"},
-        {"x", fmi2CoSimulation, GUID, "/tmp/plain/path", "fmuResourceLocation"},
-        {"x", fmi2CoSimulation, GUID, "file:///tmp/bad%zzescape", "fmuResourceLocation"},
-        {"x", fmi2CoSimulation, GUID, "", "fmuResourceLocation"},
+        {"x", fmi2CoSimulation, FMU_GUID, "http://example.com/resources", "fmuResourceLocation"},
+        {"x", fmi2CoSimulation, FMU_GUID, "file://otherhost/tmp/resources", "fmuResourceLocation"},
+        {"x", fmi2CoSimulation, FMU_GUID, "file:relative/resources", "fmuResourceLocation"},
+        {"x", fmi2CoSimulation, FMU_GUID, "/tmp/plain/path", "fmuResourceLocation"},
+        {"x", fmi2CoSimulation, FMU_GUID, "file:///tmp/bad%zzescape", "fmuResourceLocation"},
+        {"x", fmi2CoSimulation, FMU_GUID, "", "fmuResourceLocation"},
         /* the logger's message is a printf format: '%' in echoed input must arrive escaped,
          * so the formatted text holds it literally (and nothing reads missing varargs) */
         {"x", fmi2CoSimulation, "{%s%s%s%s%n%n}", RESOURCE_URI, "{%s%s%s%s%n%n}"},
-        {"x", fmi2CoSimulation, GUID, "http://%s%n%d/", "http://%s%n%d/"},
+        {"x", fmi2CoSimulation, FMU_GUID, "http://%s%n%d/", "http://%s%n%d/"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         env_clear(&env);
@@ -102,7 +103,7 @@ static void bad_instantiate(void) {
     }
     /* functions = NULL: nothing to report to, must answer NULL */
     tried++;
-    fmi2Component c = F.Instantiate("x", fmi2CoSimulation, GUID, RESOURCE_URI, NULL, fmi2False,
+    fmi2Component c = F.Instantiate("x", fmi2CoSimulation, FMU_GUID, RESOURCE_URI, NULL, fmi2False,
                                     fmi2False);
     CHECK(c == NULL, "fmi2Instantiate(functions = NULL) returned an instance");
     if (c) F.FreeInstance(c);
@@ -114,7 +115,7 @@ static void bad_instantiate(void) {
     if (c) F.FreeInstance(c);
     /* logger = NULL, valid: an instance whose errors go nowhere, without crashing */
     tried++;
-    c = F.Instantiate("x", fmi2CoSimulation, GUID, RESOURCE_URI, &nolog, fmi2False, fmi2True);
+    c = F.Instantiate("x", fmi2CoSimulation, FMU_GUID, RESOURCE_URI, &nolog, fmi2False, fmi2True);
     CHECK(c != NULL, "fmi2Instantiate(logger NULL) failed");
     if (c) {
         fmi2ValueReference vr = 9999;
@@ -127,7 +128,7 @@ static void bad_instantiate(void) {
      * resources are needed). Either answer is fine, no crash. */
     tried++;
     env_clear(&env);
-    c = F.Instantiate("x", fmi2CoSimulation, GUID, NULL, &cb, fmi2False, fmi2False);
+    c = F.Instantiate("x", fmi2CoSimulation, FMU_GUID, NULL, &cb, fmi2False, fmi2False);
     printf("  note: fmi2Instantiate(fmuResourceLocation = NULL) -> %s\n",
            c ? "accepted" : "refused");
     if (c) F.FreeInstance(c);
@@ -513,22 +514,45 @@ static void nan_payload(void) {
     free(in);
 }
 
-/* A huge but finite step size past stopTime must be refused, and come back at once (run in a
- * child process with a 2 s limit, so that a hang fails instead of stalling the harness). */
+/* A huge but finite step size past stopTime must be refused, and come back at once (with a
+ * 2 s limit, so that a hang fails instead of stalling the harness: in a child process on POSIX,
+ * under the watchdog on Windows). */
+static int huge_case(double h) {
+    Inst in = {0};
+    if (inst_new(&in, "huge", 0)) return 2;
+    F.SetupExperiment(in.c, fmi2False, 0, 0, fmi2True, 1.0);
+    F.EnterInitializationMode(in.c);
+    F.ExitInitializationMode(in.c);
+    fmi2Status s = F.DoStep(in.c, 0.0, h, fmi2True);
+    int rc = s == fmi2Error && strstr(in.env.last, "stopTime") ? 0 : 1;
+    inst_free(&in);
+    return rc;
+}
+
+#ifdef _WIN32
+static void huge_hang(void) {
+    fprintf(stderr, "FAIL bad: fmi2DoStep with a huge step size hangs\n");
+    _exit(3);
+}
+#endif
+
 static void huge_step(void) {
     static const double hs[2] = {1e6, 1e300};
     for (int k = 0; k < 2; k++) {
         fflush(stdout);
+#ifdef _WIN32
+        watchdog_arm(2, huge_hang);
+        int rc = huge_case(hs[k]);
+        watchdog_arm(0, NULL);
+        tried++;
+        CHECK(rc == 0,
+              "fmi2DoStep(0, h = %g) with stopTime = 1: not refused with a message naming stopTime",
+              hs[k]);
+#else
         pid_t pid = fork();
         if (pid == 0) {
             alarm(2);
-            Inst in = {0};
-            if (inst_new(&in, "huge", 0)) _exit(2);
-            F.SetupExperiment(in.c, fmi2False, 0, 0, fmi2True, 1.0);
-            F.EnterInitializationMode(in.c);
-            F.ExitInitializationMode(in.c);
-            fmi2Status s = F.DoStep(in.c, 0.0, hs[k], fmi2True);
-            _exit(s == fmi2Error && strstr(in.env.last, "stopTime") ? 0 : 1);
+            _exit(huge_case(hs[k]));
         }
         int status = 0;
         waitpid(pid, &status, 0);
@@ -538,6 +562,7 @@ static void huge_step(void) {
               "(%s %d)",
               hs[k], WIFSIGNALED(status) ? "signal" : "exit",
               WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
+#endif
     }
 }
 

@@ -1,6 +1,4 @@
 /* Loading the FMU's shared library, the logger, instances and bringing them into a state. */
-#include <dlfcn.h>
-#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -35,29 +33,10 @@ const char *const FUNC_NAMES[FMI2_NFUNCS] = {
     "fmi2GetBooleanStatus",      "fmi2GetStringStatus",
 };
 
-const fmi2ValueReference REAL_PARAMS[] = {0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13,
-                                          14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27,
-                                          28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 42, 43};
+const fmi2ValueReference REAL_PARAMS[] = SP_REAL_PARAMS;
 const int N_REAL_PARAMS = (int)(sizeof REAL_PARAMS / sizeof REAL_PARAMS[0]);
 
-const char *const VAR_NAMES[N_VARS] = {
-    "geometry.r_b", "geometry.r_t", "geometry.gamma_b", "geometry.gamma_t", "platform.mass",
-    "platform.Ixx", "platform.Iyy", "platform.Izz", "leg.lower.mass", "leg.lower.com",
-    "leg.lower.Ixx", "leg.lower.Iyy", "leg.lower.Izz", "leg.upper.mass", "leg.upper.com",
-    "leg.upper.Ixx", "leg.upper.Iyy", "leg.upper.Izz", "gravity", "trajectory.start.x",
-    "trajectory.start.y", "trajectory.start.z", "trajectory.start.c1", "trajectory.start.c2",
-    "trajectory.start.c3", "trajectory.end.x", "trajectory.end.y", "trajectory.end.z",
-    "trajectory.end.c1", "trajectory.end.c2", "trajectory.end.c3", "trajectory.duration",
-    "initial.offset.x", "initial.offset.y", "initial.offset.z", "initial.offset.c1",
-    "initial.offset.c2", "initial.offset.c3", "control.kp", "control.kv", "control.mode",
-    "model.formulation", "control.force_limit", "control.sample_period", "pose.x", "pose.y",
-    "pose.z", "pose.c1", "pose.c2", "pose.c3", "reference.x", "reference.y", "reference.z",
-    "reference.c1", "reference.c2", "reference.c3", "leg[1].length", "leg[2].length",
-    "leg[3].length", "leg[4].length", "leg[5].length", "leg[6].length", "leg[1].force",
-    "leg[2].force", "leg[3].force", "leg[4].force", "leg[5].force", "leg[6].force",
-    "error.position", "error.orientation", "error.p1_x", "effort.passive",
-    "jacobian.condition", "constraint.residual",
-};
+const char *const VAR_NAMES[N_VARS] = SP_VAR_NAMES;
 
 void failf(const char *file, int line, const char *fmt, ...) {
     va_list ap;
@@ -120,18 +99,13 @@ void env_clear(Env *env) {
 /* ---- loading ---- */
 
 int load_fmu(const char *dir) {
-    char so[PATH_MAX];
-    snprintf(so, sizeof so, "%s/binaries/linux64/StewartPlatform.so", dir);
-    void *h = dlopen(so, RTLD_NOW | RTLD_LOCAL);
-    if (!h) {
-        fprintf(stderr, "dlopen %s: %s\n", so, dlerror());
-        return -1;
-    }
+    char path[4200];
+    snprintf(path, sizeof path, "%s/%s", dir, LIB_SUBPATH);
+    if (!lib_open(path)) return -1;
     void **slots = (void **)&F;
     int missing = 0;
     for (int i = 0; i < FMI2_NFUNCS; i++) {
-        dlerror();
-        void *p = dlsym(h, FUNC_NAMES[i]);
+        void *p = lib_symbol(FUNC_NAMES[i]);
         if (!p) {
             fprintf(stderr, "missing symbol %s\n", FUNC_NAMES[i]);
             missing++;
@@ -139,10 +113,13 @@ int load_fmu(const char *dir) {
         slots[i] = p;
     }
     if (missing) return -1;
-    char real[PATH_MAX];
-    if (!realpath(dir, real)) snprintf(real, sizeof real, "%s", dir);
-    snprintf(RESOURCE_URI, sizeof RESOURCE_URI, "file://%s/resources", real);
+    resource_uri_for(dir, RESOURCE_URI, sizeof RESOURCE_URI);
     return 0;
+}
+
+int unload_fmu(void) {
+    memset(&F, 0, sizeof F);
+    return lib_close();
 }
 
 int inst_new(Inst *in, const char *name, int logging_on) {
@@ -150,7 +127,7 @@ int inst_new(Inst *in, const char *name, int logging_on) {
     memset(in, 0, sizeof *in);
     in->env.echo = echo;
     fmi2CallbackFunctions cb = callbacks_for(&in->env);
-    in->c = F.Instantiate(name, fmi2CoSimulation, GUID, RESOURCE_URI, &cb, fmi2False,
+    in->c = F.Instantiate(name, fmi2CoSimulation, FMU_GUID, RESOURCE_URI, &cb, fmi2False,
                           logging_on ? fmi2True : fmi2False);
     in->state = ST_INSTANTIATED;
     in->t = 0.0;

@@ -5,20 +5,18 @@
  *   random [seed] [n]  random call sequences checked against a model of the state machine
  *   threads            8 instances in 8 threads vs. the same 8 runs serially
  *   singular           the paper's singular path: force limit, or fmi2Discard
+ *   dump <file>        the default 1 s run's outputs to <file> (raw doubles)
+ *   compare <file>     the default run against such a dump: prints the relative difference,
+ *                      fails above 1e-12 (HARNESS_COMPARE_RTOL)
+ *   reload [n] [norss] n (1000) load/instantiate/step/free/unload cycles; RSS growth < 1 MB
+ *                      (norss: not checked, for valgrind)
  *   all                table, bad, random, threads, singular
  * Exit status 0 only if every check passed. Results go to stdout as "key: value" lines. */
 #include <inttypes.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "harness.h"
-
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
 
 int main(int argc, char **argv) {
     if (argc < 3) {
@@ -27,10 +25,17 @@ int main(int argc, char **argv) {
         return 2;
     }
     setvbuf(stdout, NULL, _IOLBF, 0);
-    if (load_fmu(argv[1]) != 0) return 1;
-    printf("loaded %s/binaries/linux64/StewartPlatform.so: all %d functions resolved\n", argv[1],
-           FMI2_NFUNCS);
     const char *mode = argv[2];
+    if (strcmp(mode, "reload") == 0) {
+        /* loads and unloads the library itself */
+        double t = now();
+        int rss = !(argc > 4 && strcmp(argv[4], "norss") == 0);
+        int rc = run_reload(argv[1], argc > 3 ? atoi(argv[3]) : 1000, rss);
+        printf("reload done (%.1f s)\nfailures: %ld\n", now() - t, g_failures);
+        return rc || g_failures ? 1 : 0;
+    }
+    if (load_fmu(argv[1]) != 0) return 1;
+    printf("loaded %s/%s: all %d functions resolved\n", argv[1], LIB_SUBPATH, FMI2_NFUNCS);
     int all = strcmp(mode, "all") == 0;
     int rc = 0;
     double t0;
@@ -73,6 +78,15 @@ int main(int argc, char **argv) {
         t0 = now();
         rc |= run_singular();
         printf("singular: done (%.1f s)\n", now() - t0);
+    }
+    if (strcmp(mode, "dump") == 0 || strcmp(mode, "compare") == 0) {
+        if (argc < 4) {
+            fprintf(stderr, "%s needs a file\n", mode);
+            return 2;
+        }
+        t0 = now();
+        rc |= mode[0] == 'd' ? run_dump(argv[3]) : run_compare(argv[3]);
+        printf("%s: done (%.1f s)\n", mode, now() - t0);
     }
     if (g_failures) rc = 1;
     printf("failures: %ld\n", g_failures);

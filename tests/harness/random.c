@@ -9,7 +9,6 @@
  * A failure prints the seed and the call index; `harness DIR random SEED N` replays it. */
 #include <inttypes.h>
 #include <math.h>
-#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -47,8 +46,7 @@ static volatile long g_call;
 static uint64_t g_seed;
 static char g_desc[1024];
 
-static void on_alarm(int sig) {
-    (void)sig;
+static void on_alarm(void) {
     char buf[512];
     int n = snprintf(buf, sizeof buf,
                      "FAIL random: watchdog expired (hang) at call %ld, seed 0x%" PRIx64
@@ -124,7 +122,7 @@ static int one_call(Slot *s, Rng *r, int forced) {
         if (bad) {
             Env e = {0};
             fmi2CallbackFunctions cb = callbacks_for(&e);
-            fmi2Component x = F.Instantiate("r", rng_below(r, 2) ? fmi2ModelExchange : 7, GUID,
+            fmi2Component x = F.Instantiate("r", rng_below(r, 2) ? fmi2ModelExchange : 7, FMU_GUID,
                                             RESOURCE_URI, &cb, fmi2False, fmi2False);
             if (x) {
                 F.FreeInstance(x);
@@ -544,11 +542,7 @@ static int one_call(Slot *s, Rng *r, int forced) {
 int run_random(uint64_t seed, long ncalls, long *made) {
     g_seed = seed;
     Rng r = {seed};
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_alarm;
-    sigaction(SIGALRM, &sa, NULL);
-    alarm(120);
+    watchdog_arm(120, on_alarm);
     long counts[N_STATES] = {0};
     int rc = 0;
     for (int i = 0; i < NSLOTS; i++) slot_open(&slots[i], &r);
@@ -588,7 +582,7 @@ int run_random(uint64_t seed, long ncalls, long *made) {
             break;
         }
     }
-    alarm(0);
+    watchdog_arm(0, NULL);
     for (int i = 0; i < NSLOTS; i++)
         if (slots[i].live) slot_close(&slots[i]);
     *made = k;

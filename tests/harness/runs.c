@@ -279,3 +279,130 @@ int run_singular(void) {
     rc |= singular_case(0.0);
     return rc;
 }
+
+/* ---- the default run across platforms ---- */
+
+/* The default 1 s run (every parameter at its start value), all outputs after every step. */
+static double *default_run(void) {
+    init_out_vrs();
+    double *rec = calloc((size_t)STEPS * N_OUT, sizeof(double));
+    Inst *in = calloc(1, sizeof *in);
+    if (rec && in && full_run(in, NULL, NULL, 0, STEPS, rec) != 0) {
+        CHECK(0, "default run failed: %s", in->env.last);
+        free(rec);
+        rec = NULL;
+    }
+    free(in);
+    return rec;
+}
+
+int run_dump(const char *file) {
+    long f0 = g_failures;
+    double *rec = default_run();
+    FILE *f = rec ? fopen(file, "wb") : NULL;
+    CHECK(f != NULL, "cannot write %s", file);
+    if (f) {
+        CHECK(fwrite(rec, sizeof(double), (size_t)STEPS * N_OUT, f) == (size_t)STEPS * N_OUT,
+              "short write to %s", file);
+        fclose(f);
+        printf("dump: %d steps x %d outputs of the default run to %s\n", STEPS, N_OUT, file);
+    }
+    free(rec);
+    return g_failures > f0;
+}
+
+/* Each output's difference relative to the largest |value| of that output over the run (so
+ * that an output crossing zero, or one of order 1e-14 such as the tracking error, is measured
+ * on its own scale). */
+int run_compare(const char *file) {
+    long f0 = g_failures;
+    const char *tol_env = getenv("HARNESS_COMPARE_RTOL");
+    double tol = tol_env && *tol_env ? atof(tol_env) : 1e-12;
+    size_t n = (size_t)STEPS * N_OUT;
+    double *rec = default_run(), *ref = calloc(n, sizeof(double));
+    FILE *f = fopen(file, "rb");
+    CHECK(f != NULL, "cannot read %s", file);
+    if (!f || !rec || !ref || fread(ref, sizeof(double), n, f) != n) {
+        CHECK(0, "%s: not a dump of %zu values", file, n);
+        if (f) fclose(f);
+        free(rec);
+        free(ref);
+        return 1;
+    }
+    fclose(f);
+    double worst = 0;
+    long identical = 0;
+    int worst_k = 0;
+    for (int j = 0; j < N_OUT; j++) {
+        double scale = 0;
+        for (int k = 0; k < STEPS; k++) scale = fmax(scale, fabs(ref[(size_t)k * N_OUT + j]));
+        for (int k = 0; k < STEPS; k++) {
+            double a = rec[(size_t)k * N_OUT + j], b = ref[(size_t)k * N_OUT + j];
+            if (memcmp(&a, &b, sizeof a) == 0) {
+                identical++;
+                continue;
+            }
+            double d = scale > 0 ? fabs(a - b) / scale : fabs(a - b);
+            if (!(d <= worst)) {
+                worst = d;
+                worst_k = k * N_OUT + j;
+            }
+        }
+    }
+    printf("compare: max relative difference %.3e against %s (%ld of %zu values bit-identical)\n",
+           worst, file, identical, n);
+    CHECK(worst <= tol, "output %s at step %d differs by %.3e relative (tolerance %.1e)",
+          VAR_NAMES[VR_OUT_FIRST + worst_k % N_OUT], worst_k / N_OUT + 1, worst, tol);
+    free(rec);
+    free(ref);
+    return g_failures > f0;
+}
+
+/* ---- reload: what fmpy's simulate_fmu does on every call ---- */
+
+/* Resident set size in bytes (Linux /proc; 0 where unknown). */
+static double rss_bytes(void) {
+    FILE *f = fopen("/proc/self/statm", "r");
+    long pages = 0, resident = 0;
+    if (!f) return 0;
+    if (fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    fclose(f);
+    return resident * 4096.0;
+}
+
+/* `cycles` times: load the library, instantiate, initialize, step 10 ms, free, unload. RSS is
+ * taken after the first 10 cycles (allocator and loader warmed up) and at the end, and must
+ * grow by less than 1 MB unless `check_rss` is 0 (under valgrind, whose own RSS grows with every
+ * mapping it sees). */
+int run_reload(const char *dir, int cycles, int check_rss) {
+    long f0 = g_failures;
+    init_out_vrs();
+    double rss0 = 0, out[N_OUT];
+    for (int k = 0; k < cycles && g_failures == f0; k++) {
+        if (k == 10 || (cycles <= 10 && k == 0)) rss0 = rss_bytes();
+        if (load_fmu(dir) != 0) {
+            CHECK(0, "load %d failed", k);
+            break;
+        }
+        Inst in = {0};
+        CHECK(inst_new(&in, "reload", 0) == 0, "instantiate %d", k);
+        if (in.c) {
+            F.SetupExperiment(in.c, fmi2False, 0, 0, fmi2True, 1.0);
+            F.EnterInitializationMode(in.c);
+            CHECK(is_ok(F.ExitInitializationMode(in.c)), "exit %d: %s", k, in.env.last);
+            for (int j = 0; j < 10; j++)
+                CHECK(is_ok(F.DoStep(in.c, j * H, H, fmi2True)), "step %d", k);
+            CHECK(F.GetReal(in.c, OUT_VRS, N_OUT, out) == fmi2OK && finite_all(out, N_OUT),
+                  "outputs %d", k);
+            F.Terminate(in.c);
+            inst_free(&in);
+        }
+        CHECK(unload_fmu() == 0, "unload %d", k);
+    }
+    double grown = rss_bytes() - rss0;
+    printf("reload: %d load/instantiate/step/free/unload cycles, RSS grew by %.0f kB\n", cycles,
+           grown / 1024);
+    CHECK(!check_rss || grown < 1024.0 * 1024.0, "RSS grew by %.0f kB over %d reload cycles (limit 1 MB)",
+          grown / 1024, cycles);
+    return g_failures > f0;
+}

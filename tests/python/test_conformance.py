@@ -12,6 +12,15 @@ def test_fmpy_validate_reports_no_problems(fmu_path):
     assert problems == []
 
 
+def test_the_checked_fmus_are_multi_platform(fmu_path):
+    """The validators here and in test_coupling.py see the portable FMUs (scripts/build-fmu)."""
+    import fmpy
+    from conftest import CONTROLLER_FMU, PLANT_FMU, existing
+
+    for path in (fmu_path, existing(PLANT_FMU), existing(CONTROLLER_FMU)):
+        assert sorted(fmpy.supported_platforms(str(path))) == ["linux64", "win64"], path
+
+
 def test_fmutool_check_passes(fmu_path, tmp_path):
     fmutool = pathlib.Path(sys.executable).with_name("fmutool")
     run = subprocess.run(
