@@ -105,9 +105,8 @@ pub fn c_header<S: Slave>(prefix: &str) -> String {
             .map(|(vr, _)| vr.to_string())
             .collect()
     };
-    let real_params = list(&|v| {
-        v.causality == Causality::Parameter && matches!(v.access, Access::Real { .. })
-    });
+    let real_params =
+        list(&|v| v.causality == Causality::Parameter && matches!(v.access, Access::Real { .. }));
     let outputs = list(&|v| v.causality == Causality::Output);
     h += &format!(
         "\n#define {prefix}_VAR_NAMES {{ \\\n{} }}\n",
@@ -121,7 +120,9 @@ pub fn c_header<S: Slave>(prefix: &str) -> String {
         outputs.len()
     );
     if let (Some(first), Some(last)) = (outputs.first(), outputs.last()) {
-        h += &format!("#define {prefix}_VR_OUT_FIRST {first}\n#define {prefix}_VR_OUT_LAST {last}\n");
+        h += &format!(
+            "#define {prefix}_VR_OUT_FIRST {first}\n#define {prefix}_VR_OUT_LAST {last}\n"
+        );
     }
     h + "\n#endif\n"
 }

@@ -114,15 +114,22 @@ pub fn license_files_for(package: &str, targets: &[&str], repo: &Path) -> Result
         let file = if c.local {
             "LICENSE-MIT, LICENSE-APACHE (this project)".to_string()
         } else {
-            let dir = source_dir(&c.name, &c.version)
-                .ok_or_else(|| format!("{} {}: source not in the cargo registry", c.name, c.version))?;
+            let dir = source_dir(&c.name, &c.version).ok_or_else(|| {
+                format!("{} {}: source not in the cargo registry", c.name, c.version)
+            })?;
             let found = license_files(&dir);
             if found.is_empty() {
-                return Err(format!("{} {}: no licence file in {}", c.name, c.version, dir.display()));
+                return Err(format!(
+                    "{} {}: no licence file in {}",
+                    c.name,
+                    c.version,
+                    dir.display()
+                ));
             }
             let mut text = String::new();
             for f in &found {
-                let body = std::fs::read_to_string(f).map_err(|e| format!("{}: {e}", f.display()))?;
+                let body =
+                    std::fs::read_to_string(f).map_err(|e| format!("{}: {e}", f.display()))?;
                 let name = f.file_name().unwrap_or_default().to_string_lossy();
                 text += &format!("==== {} {}: {name}\n\n{body}\n\n", c.name, c.version);
             }
@@ -130,7 +137,10 @@ pub fn license_files_for(package: &str, targets: &[&str], repo: &Path) -> Result
             files.push((name.clone(), text.into_bytes()));
             name
         };
-        index += &format!("{:<28} {:<10} {:<36} {file}\n", c.name, c.version, c.license);
+        index += &format!(
+            "{:<28} {:<10} {:<36} {file}\n",
+            c.name, c.version, c.license
+        );
     }
     files.push(("README.txt".into(), index.into_bytes()));
     Ok(files)

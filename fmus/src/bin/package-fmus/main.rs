@@ -118,8 +118,8 @@ fn run(a: &Args) -> Result<(), String> {
         "stewart-platform-controller-fmu",
         include_str!("../../controller.html"),
     )?;
-    let ssp = srspm_fmus::ssp::write_ssp(&plant, &controller, &a.out)
-        .map_err(|e| format!("ssp: {e}"))?;
+    let ssp =
+        srspm_fmus::ssp::write_ssp(&plant, &controller, &a.out).map_err(|e| format!("ssp: {e}"))?;
     println!("wrote {}", ssp.display());
     if let Some(h) = &a.c_header {
         if let Some(dir) = h.parent() {
