@@ -38,12 +38,12 @@ pub fn reference_csv<S: Slave>() -> Result<String, String> {
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .filter_map(|v| match v.access {
-            Access::Real { get, .. } => Some((v.name, get)),
+            Access::Real { get, .. } => Some((v.name, get, v.index)),
             _ => None,
         })
         .collect();
     let mut csv = String::from("time");
-    for (name, _) in &outputs {
+    for (name, _, _) in &outputs {
         csv += &format!(",{name}");
     }
     csv.push('\n');
@@ -63,8 +63,8 @@ pub fn reference_csv<S: Slave>() -> Result<String, String> {
             }
         }
         csv += &format!("{t}");
-        for (_, get) in &outputs {
-            csv += &format!(",{}", get(&s));
+        for (_, get, index) in &outputs {
+            csv += &format!(",{}", get(&s, *index));
         }
         csv.push('\n');
     }
