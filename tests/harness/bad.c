@@ -84,7 +84,9 @@ static void bad_instantiate(void) {
      * no resources. */
     const char *unusable[][2] = {
         {"http://example.com/resources", "fmuResourceLocation"},
+#ifndef _WIN32 /* on Windows a UNC share, checked below */
         {"file://otherhost/tmp/resources", "fmuResourceLocation"},
+#endif
         {"file:relative/resources", "fmuResourceLocation"},
         {"/tmp/plain/path", "fmuResourceLocation"},
         {"file:///tmp/bad%zzescape", "fmuResourceLocation"},
@@ -106,6 +108,21 @@ static void bad_instantiate(void) {
                   unusable[i][0], env.last, unusable[i][1]);
         F.FreeInstance(c);
     }
+#ifdef _WIN32
+    /* Windows forms of a file URI (issue 9): drive letters, escapes, localhost, a UNC share;
+     * each is taken as it is, without a warning. */
+    const char *usable[] = {"file:///C:/a%20b/resources", "file:/C:/a/resources",
+                            "file://localhost/C:/a/resources", "file://server/share/resources"};
+    for (size_t i = 0; i < sizeof usable / sizeof usable[0]; i++) {
+        env_clear(&env);
+        fmi2Component c =
+            F.Instantiate("x", fmi2CoSimulation, FMU_GUID, usable[i], &cb, fmi2False, fmi2True);
+        tried++;
+        CHECK(c && env.last_status != fmi2Warning && env.count_error == 0,
+              "fmuResourceLocation \"%s\" not taken as it is: %s", usable[i], env.last);
+        if (c) F.FreeInstance(c);
+    }
+#endif
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         env_clear(&env);
         fmi2Component c = F.Instantiate(cases[i].name, cases[i].type, cases[i].guid, cases[i].uri,
