@@ -19,12 +19,14 @@
 
 /// Runs the block on the instance behind `c` through [`crate::boundary::with_instance`]: the
 /// block sees `inst: &mut Ctx<S>` and returns `Result<fmi2Status, Error>`.
+// rustfmt is not idempotent on this body (it moves the `Result<` arguments back and forth).
+#[rustfmt::skip]
 macro_rules! on_instance {
     ($c:expr, $func:expr, $mask:expr, |$inst:ident| $body:block) => {{
         let body = |$inst: &mut $crate::boundary::Ctx<'_, S>| -> Result<
-                                    $crate::types::fmi2Status,
-                                    $crate::boundary::Error,
-                                > { $body };
+                                        $crate::types::fmi2Status,
+                                        $crate::boundary::Error,
+                                    > { $body };
         // SAFETY: the enclosing function's contract (`c` is NULL or a live component made by
         // `instantiate::<S>`) is the one `with_instance` needs.
         unsafe { $crate::boundary::with_instance::<S>($c, $func, $mask, body) }
