@@ -58,8 +58,19 @@
 //! - fmi2SerializeFMUstate needs `size` ≥ the answer of fmi2SerializedFMUstateSize;
 //!   fmi2DeSerializeFMUstate needs exactly that many bytes.
 //! - fmi2Instantiate also refuses a variable table that [`validate`] rejects.
-//! - Numbers in messages are shortest round-trip, in exponent form outside [1e-5, 1e16)
-//!   ([`variables::Num`]).
+//! - Numbers in messages are shortest round-trip, in exponent form outside [1e-4, 1e6)
+//!   ([`variables::Num`]; the same thresholds as the model crate's formatter).
+//! - Outputs a model cannot compute for the inputs as set (an input combination outside the
+//!   model's domain, an overflow) are refused, never answered with a stand-in number: before
+//!   fmi2GetReal/Integer/Boolean read any output they call [`Slave::outputs`], and its
+//!   `Err(msg)` answers fmi2Error with `msg` logged and no value written. fmi2Error, not
+//!   fmi2Discard: FMI 2.0.5 §2.1.3 defines fmi2Discard in Co-Simulation only for fmi2Set*,
+//!   fmi2DoStep and fmi2Get*Status, and a master's reaction to fmi2Error (stop, or restore a
+//!   saved FMU state) is the right one for an answer that does not exist. Errors always reach
+//!   the logger, so the message is shown even without debug logging (a discard's is not,
+//!   §2.1.3). The call is a refusal like a bad argument: the instance keeps its state, and a
+//!   master that sets other inputs may ask again. A model's fmi2DoStep reports the same cause
+//!   as fmi2Discard (the step cannot be taken with these inputs), as for any failed step.
 //! - Build the cdylib with `panic = "unwind"` (the default): with `abort` no panic can be
 //!   caught and turned into fmi2Fatal.
 

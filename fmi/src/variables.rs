@@ -1,14 +1,16 @@
 //! What a model provides: the `Slave` trait, its variable table, units and default experiment.
 
-/// A number in a message: shortest round-trip digits, in plain decimal between 1e-5 and 1e16
-/// and in exponent form outside (`1e300`, never 301 digits).
+/// A number in a message: shortest round-trip digits, in plain decimal for 1e-4 ≤ |x| < 1e6
+/// (and 0) and in exponent form outside (`1e300`, never 301 digits). The thresholds are those
+/// of the model crate's formatter, so that a message mixing both reads alike; this layer keeps
+/// its own because it knows nothing of any model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Num(pub f64);
 
 impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let a = self.0.abs();
-        if a == 0.0 || !a.is_finite() || (1e-5..1e16).contains(&a) {
+        if a == 0.0 || !a.is_finite() || (1e-4..1e6).contains(&a) {
             write!(f, "{}", self.0)
         } else {
             write!(f, "{:e}", self.0)
@@ -492,6 +494,14 @@ pub trait Slave: Clone + Send + Sized + 'static {
     /// finite and within its row's `[min, max]`): the model's own invariants. `Err(msg)` makes
     /// fmi2DeSerializeFMUstate answer fmi2Error with `msg`.
     fn restored(&mut self) -> Result<(), String> {
+        Ok(())
+    }
+    /// Called by fmi2GetReal, fmi2GetInteger and fmi2GetBoolean before they read any output
+    /// (a getter itself cannot fail): compute what the outputs depend on, for the inputs and the
+    /// time as they are now. `Err(msg)` makes the getter answer fmi2Error with `msg` and write
+    /// no value, so a master never reads a number the model refused. `msg` should name the
+    /// inputs, their values and the time.
+    fn outputs(&mut self) -> Result<(), String> {
         Ok(())
     }
 }

@@ -1,13 +1,22 @@
 //! StewartPlatformController.fmu: the computed-torque controller alone (actuated mode), on a measured pose.
+//!
+//! It makes the closed loop's checks on what it is given (`srspm::control::Controller::forces`):
+//! inputs that leave no answer (a leg that cannot reach the pose, a det J sign change while the
+//! forces are unbounded, an overflow) make fmi2GetReal of an output answer fmi2Error and
+//! fmi2DoStep answer fmi2Discard, each with a message naming every input with its value and the
+//! time; never a stand-in force.
 
 use crate::names;
 use crate::rows::{self, input, output, HasParams, Saved, M, M_S, N, ONE, PER_S};
 use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
-use fmi2::{Dependencies, Experiment, Log, Slave, StepError, Unit, Variable};
+use fmi2::{Dependencies, Experiment, Log, Num, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::control::Controller;
 use srspm::kinematics::paper_start;
-use srspm::sim::Params;
+use srspm::params::{Param, ParamError};
+use srspm::sim::{Params, PATH_SAMPLES};
+use srspm::singularity;
+use std::cell::OnceCell;
 
 /// What the controller answers for the inputs as they are now.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -29,6 +38,9 @@ pub struct StewartPlatformController {
     time: f64,
     /// The model as set at initialization.
     model: Option<Controller>,
+    /// The outputs for the inputs and the time as they are, or why there are none; computed when
+    /// first asked for ([`Slave::outputs`]), forgotten when an input or the time changes.
+    out: OnceCell<Result<ControllerOutputs, String>>,
 }
 
 type S = StewartPlatformController;
@@ -43,8 +55,11 @@ impl StewartPlatformController {
             .map_err(|e| names::message(Self::variables(), self, Self::prepared_params, &e))
     }
 
-    /// The control law at the current time and inputs (eqs 18-21; saturated at `control.force_limit`).
-    pub fn outputs(&self) -> ControllerOutputs {
+    /// The control law at the current time and inputs (eqs 18-21; saturated at
+    /// `control.force_limit`), with the closed loop's checks (`Controller::forces`: inputs finite,
+    /// every leg reachable, no det J sign change while the forces are unbounded, finite forces).
+    /// The error names every input with its value, and the time.
+    pub fn law(&self) -> Result<ControllerOutputs, String> {
         let p = &self.params;
         let before = || Controller::unchecked(p.mechanism.clone(), p.trajectory, p.control);
         let c = self.model.as_ref().map_or_else(
@@ -52,19 +67,44 @@ impl StewartPlatformController {
             std::borrow::Cow::Borrowed,
         );
         let reference = c.trajectory.at(self.time).x;
-        // The model refuses what it cannot answer (`srspm::sim::SimError`); until the getters can
-        // report it, a refused law answers zero force, never a NaN.
-        let force = c
+        let out = c
             .forces(self.time, &self.pose, &self.pose_rate)
-            .map_or_else(
-                |_| Vector6::zeros(),
-                |f| Vector6::from(f.fixed_rows::<6>(0)),
-            );
-        ControllerOutputs {
-            force,
-            error_position: (self.pose.fixed_rows::<3>(0) - reference.fixed_rows::<3>(0)).norm(),
-            reference,
-        }
+            .map_err(|e| e.to_string())
+            .map(|f| ControllerOutputs {
+                force: Vector6::from(f.fixed_rows::<6>(0)),
+                error_position: (self.pose.fixed_rows::<3>(0) - reference.fixed_rows::<3>(0))
+                    .norm(),
+                reference,
+            })
+            .and_then(|o| {
+                let all = o.force.iter().chain(&o.reference).chain([&o.error_position]);
+                match all.copied().find(|v| !v.is_finite()) {
+                    Some(v) => Err(format!("an output is {} (an overflow)", Num(v))),
+                    None => Ok(o),
+                }
+            });
+        out.map_err(|why| {
+            let inputs: Vec<String> = INPUTS
+                .iter()
+                .map(|v| format!("{} = {}", v.name, Num(v.value(self))))
+                .collect();
+            format!(
+                "no forces for the inputs {} at t = {} s: {why}",
+                inputs.join(", "),
+                Num(self.start_time + self.time)
+            )
+        })
+    }
+
+    /// The outputs as [`Self::law`] gives them, kept until an input or the time changes.
+    fn cached(&self) -> &Result<ControllerOutputs, String> {
+        self.out.get_or_init(|| self.law())
+    }
+
+    /// An output of the law. The FMI layer reads outputs only after [`Slave::outputs`] succeeded,
+    /// so the NaN of a refused law reaches no master; it is there for a Rust caller that skips it.
+    fn output(&self, f: impl Fn(&ControllerOutputs) -> f64) -> f64 {
+        self.cached().as_ref().map_or(f64::NAN, f)
     }
 }
 
@@ -73,21 +113,23 @@ fn pose(s: &S, i: usize) -> f64 {
 }
 fn set_pose(s: &mut S, i: usize, v: f64) {
     s.pose[i] = v;
+    s.out = OnceCell::new();
 }
 fn pose_rate(s: &S, i: usize) -> f64 {
     s.pose_rate[i]
 }
 fn set_pose_rate(s: &mut S, i: usize, v: f64) {
     s.pose_rate[i] = v;
+    s.out = OnceCell::new();
 }
 fn force(s: &S, i: usize) -> f64 {
-    s.outputs().force[i]
+    s.output(|o| o.force[i])
 }
 fn reference(s: &S, i: usize) -> f64 {
-    s.outputs().reference[i]
+    s.output(|o| o.reference[i])
 }
 fn error_position(s: &S, _: usize) -> f64 {
-    s.outputs().error_position
+    s.output(|o| o.error_position)
 }
 
 #[rustfmt::skip]
@@ -179,6 +221,7 @@ impl Slave for StewartPlatformController {
             start_time: 0.0,
             time: 0.0,
             model: None,
+            out: OnceCell::new(),
         }
     }
 
@@ -186,17 +229,58 @@ impl Slave for StewartPlatformController {
         &mut self,
         start_time: f64,
         _tolerance: Option<f64>,
-        _log: &mut dyn Log,
+        log: &mut dyn Log,
     ) -> Result<(), String> {
-        // The controller's own model and path must be valid; the measured pose is checked when used.
-        self.model = Some(self.controller()?);
+        // The controller's own model and path must be valid, and the path is checked for
+        // singularities as in the closed loop; the measured pose is checked when used.
+        let model = self.controller()?;
+        let report = singularity::check(&model.mechanism, &model.trajectory, PATH_SAMPLES)
+            .map_err(|(t, e)| {
+                let why = format!("the path leaves the workspace at t = {} s: {e}", Num(t));
+                let e = ParamError::new(Param::End(None), why);
+                names::message(Self::variables(), self, Self::prepared_params, &e)
+            })?;
+        if report.is_clean() {
+            log.info(&format!("planned path verified: {report}"));
+        } else {
+            log.warning(&format!("planned path: {report}"));
+        }
+        self.model = Some(model);
         self.start_time = start_time;
         self.time = 0.0;
+        self.out = OnceCell::new();
         Ok(())
     }
 
+    /// The law must answer for the inputs held over the step, at its end (what a master reads
+    /// next); if it cannot, the step is discarded with the law's message and the time stays.
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), StepError> {
+        let before = self.time;
         self.time = t + h - self.start_time;
+        self.out = OnceCell::new();
+        if let Err(e) = self.cached() {
+            let e = e.clone();
+            self.time = before;
+            self.out = OnceCell::new();
+            return Err(StepError::Discard(e));
+        }
+        Ok(())
+    }
+
+    /// Computed afresh on every read: a parameter set in initialization mode changes the law too.
+    fn outputs(&mut self) -> Result<(), String> {
+        self.out = OnceCell::new();
+        self.cached().as_ref().map(|_| ()).map_err(Clone::clone)
+    }
+
+    /// The times must be finite; the inputs passed the layer's checks, and the law checks them
+    /// again when the outputs are read.
+    fn restored(&mut self) -> Result<(), String> {
+        for (what, v) in [("start time", self.start_time), ("time", self.time)] {
+            if !v.is_finite() {
+                return Err(format!("the restored {what} {} is not finite", Num(v)));
+            }
+        }
         Ok(())
     }
 

@@ -489,10 +489,17 @@ impl Saved {
         Ok((s, Saved(values)))
     }
 
+    /// The next record; every one must be finite (a saved flag or time as much as a pose).
     pub fn next(&mut self, what: &str) -> Result<f64, String> {
-        self.0
+        let x = self
+            .0
             .next()
-            .ok_or_else(|| format!("the state ends before {what}"))
+            .ok_or_else(|| format!("the state ends before {what}"))?;
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(format!("{what} is {}: not finite", fmi2::Num(x)))
+        }
     }
 
     pub fn vector6(&mut self, what: &str) -> Result<nalgebra::Vector6<f64>, String> {

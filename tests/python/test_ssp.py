@@ -1,17 +1,22 @@
 """StewartPlatformLoop.ssp (SSP 1.0: SystemStructure.ssd + resources/*.fmu) wires the plant and the
 controller into the closed loop. It is schema-valid, its connections match the FMUs' variables, and two
-SSP masters run it: DNV libcosim (CosimExecution.from_ssp_file) and fmpy.ssp.simulate_ssp. Each runs it
-exactly as the same pair wired by hand under that master's connection timing, and the loop tracks."""
+SSP masters load it: DNV libcosim (CosimExecution.from_ssp_file) and fmpy.ssp.simulate_ssp. libcosim runs it
+exactly as the same pair wired by hand under that master's connection timing, and the loop tracks.
+fmpy.ssp.simulate_ssp starts every connection at zero: the controller refuses that pose, and fmpy raises."""
 
+import re
 import subprocess
 import sys
+from functools import partialmethod
 
 import numpy as np
 import pytest
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd
 
-from conftest import LEG_FORCES, POSE, START_POSE
+from conftest import LEG_FORCES, POSE
 from test_coupling import HALF_WAY_END, MEASURED, couple, libcosim_pair, position_error, run_execution
 
 NS = 1_000_000  # 1 ms
@@ -60,28 +65,42 @@ def test_libcosim_runs_the_ssp_as_the_pair_wired_by_hand(ssp_path, plant_fmu, co
     assert position_error(late, HALF_WAY_END).max() < 2 * 1.093e-6
 
 
-def test_fmpy_ssp_runs_the_ssp_from_zeroed_connections(ssp_path, plant_fmu, controller_fmu, component):
-    """fmpy.ssp.simulate_ssp's master: each step, every component takes its inputs from the connections,
-    steps, gives its outputs; then the connections are copied. So the controller sees the pose one step
-    late, as in libcosim, but every connection starts at 0.0 (no initial exchange): the plant's first
-    step has zero forces and its second the controller's answer to a zero pose and rate (a kick of up to
-    74 kN for 1 ms). Its rows are labelled with the start of the step they end. The loop recovers and
-    tracks: the run is the hand-wired pair under that timing, to rounding."""
-    result = simulate_ssp(ssp_path, stop_time=1.0, step_size=1e-3)
-    assert len(result) == 1000
-    np.testing.assert_allclose(result["time"], np.arange(1000) * 1e-3, rtol=0, atol=1e-12)
-    pose = np.column_stack([result[f"plant.{n}"] for n in POSE])
-    emulated = couple(component, plant_fmu, controller_fmu, 1e-3, late=True, zeroed=True)
-    np.testing.assert_allclose(pose, emulated.pose[1:], rtol=0, atol=1e-12)
-    kick = np.column_stack([result[f"controller.{n}"] for n in LEG_FORCES])[0]
-    assert np.abs(kick).max() > 1e4
-    # Tracks despite the kick: it throws the platform 6.35 mm off (measured), which the critically damped
-    # loop (sqrt(kp) = 44.7 /s) takes out; on the end pose at t_f.
-    error = position_error(emulated, HALF_WAY_END)
-    assert 1e-3 < error.max() < 1e-2
-    assert error[emulated.time > 0.5].max() < 1e-5
-    np.testing.assert_allclose(pose[-1], HALF_WAY_END, rtol=0, atol=1e-5)
-    assert np.abs(pose[0] - START_POSE).max() < 1e-5  # one free-falling millisecond: 5 um
+def test_fmpy_ssp_refuses_the_zeroed_start(ssp_path, plant_fmu, controller_fmu, component, monkeypatch, capfd):
+    """fmpy.ssp.simulate_ssp's master starts every connection at 0.0, with no initial exchange and no
+    start value it would honour (fmpy/ssp/simulation.py zeroes every connector before instantiating, and a
+    parameter set is applied before the connections overwrite the inputs at each step). So the controller's
+    first step holds the all-zero pose: all six legs lie in the base plane, which they cannot reach. The
+    controller makes the closed loop's checks and refuses it, rather than answer a stand-in force (the
+    old answer was a 74 kN kick, and before that zero force with fmi2OK): fmi2DoStep answers fmi2Discard
+    with a message naming each input with its value and the time, and fmpy raises. The product's answer to
+    an fmpy.ssp run is therefore an exception at the first step; libcosim, which exchanges the initial
+    values, runs the SSP (the tests above)."""
+    monkeypatch.setattr(FMU2Slave, "instantiate", partialmethod(FMU2Slave.instantiate, loggingOn=True))
+    with pytest.raises(FMICallException, match=r"fmi2DoStep failed with status 2 \(discard\)"):
+        simulate_ssp(ssp_path, stop_time=1.0, step_size=1e-3)
+    log = capfd.readouterr().out
+    refusal = [line for line in log.splitlines() if line.startswith("[DISCARD]")]
+    assert len(refusal) == 1, log[-3000:]
+    for name in MEASURED:
+        assert re.search(rf" {re.escape(name)} = 0[, ]", refusal[0]), (name, refusal[0])
+    assert "at t = 0.001 s" in refusal[0] and "leg 1 cannot reach it" in refusal[0], refusal[0]
+
+
+def test_the_zeroed_start_wired_by_hand_is_refused_at_the_getter(plant_fmu, controller_fmu, component):
+    """The same zeroed start in the hand-wired master (which reads the forces before stepping): fmi2GetReal
+    of the forces answers fmi2Error, logged without debug logging, naming pose.z = 0 and the time."""
+    made = []
+
+    def recording(packaged, start_values=None, name=None):
+        made.append(component(packaged, start_values, name))
+        return made[-1]
+
+    with pytest.raises(FMICallException, match=r"fmi2GetReal failed with status 3 \(error\)"):
+        couple(recording, plant_fmu, controller_fmu, 1e-3, late=True, zeroed=True)
+    controller = made[-1]
+    text = controller.log_text(min_status=3)
+    assert "fmi2GetReal: the outputs are refused: no forces for the inputs pose.x = 0" in text, text
+    assert "pose.z = 0, " in text and "at t = 0 s" in text and "leg 1 cannot reach it" in text, text
 
 
 LIBCOSIM_OWN_STEP = """

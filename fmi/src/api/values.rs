@@ -65,6 +65,12 @@ unsafe fn get_values<S: Slave, T: Value + CValue>(
             .iter()
             .map(|&r| lookup::<S, T>(func, r))
             .collect::<Result<Vec<_>, _>>()?;
+        if vars.iter().any(|(v, _)| v.causality == Causality::Output) {
+            inst.data
+                .slave
+                .outputs()
+                .map_err(|e| Error(format!("{func}: the outputs are refused: {e}")))?;
+        }
         for (slot, (v, a)) in values.iter_mut().zip(vars) {
             *slot = T::to_c((a.get)(&inst.data.slave, v.index));
         }
