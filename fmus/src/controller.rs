@@ -77,7 +77,11 @@ impl StewartPlatformController {
                 reference,
             })
             .and_then(|o| {
-                let all = o.force.iter().chain(&o.reference).chain([&o.error_position]);
+                let all = o
+                    .force
+                    .iter()
+                    .chain(&o.reference)
+                    .chain([&o.error_position]);
                 match all.copied().find(|v| !v.is_finite()) {
                     Some(v) => Err(format!("an output is {} (an overflow)", Num(v))),
                     None => Ok(o),

@@ -216,7 +216,7 @@ impl Slave for StewartPlatformPlant {
         s.forces = saved.vector6("the forces")?;
         s.params.tolerance = saved.next("the tolerance")?;
         s.start_time = saved.next("the start time")?;
-        let rest = saved.rest();
+        let rest = saved.rest()?;
         if !rest.is_empty() {
             let mut run = OpenLoop::new(s.plant_params())
                 .map_err(|e| names::message(Self::variables(), &s, Self::plant_params, &e))?;

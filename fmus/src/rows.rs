@@ -510,9 +510,17 @@ impl Saved {
         Ok(v)
     }
 
-    /// What is left: the model's own dynamic state, if it was running.
-    pub fn rest(self) -> Vec<f64> {
-        self.0.collect()
+    /// What is left: the model's own dynamic state, if it was running; every record finite
+    /// (even one the model would not read).
+    pub fn rest(self) -> Result<Vec<f64>, String> {
+        let rest: Vec<f64> = self.0.collect();
+        match rest.iter().position(|x| !x.is_finite()) {
+            Some(i) => Err(format!(
+                "record {i} of the model's state is {}: not finite",
+                fmi2::Num(rest[i])
+            )),
+            None => Ok(rest),
+        }
     }
 }
 

@@ -225,7 +225,7 @@ impl Slave for StewartPlatform {
         s.params.tolerance = saved.next("the tolerance")?;
         s.start_time = saved.next("the start time")?;
         s.saturation_logged = saved.next("the saturation flag")? != 0.0;
-        let rest = saved.rest();
+        let rest = saved.rest()?;
         if !rest.is_empty() {
             let mut run = ClosedLoop::new(s.prepared_params())
                 .map_err(|e| names::message(Self::variables(), &s, Self::prepared_params, &e))?;

@@ -6,7 +6,7 @@ use super::{count, Outputs, Params, SimError, PATH_SAMPLES};
 use crate::control::passive_effort;
 use crate::integrate::Stats;
 use crate::kinematics::{leg_jacobian, legs, Vector18};
-use crate::numbers::{Fixed, List};
+use crate::numbers::{Fixed, List, Num};
 use crate::params::{Param, ParamError};
 use crate::rotation::rotation;
 use crate::singularity::{self, condition, Report};
@@ -284,7 +284,8 @@ impl ClosedLoop {
         if saved[1] != self.det_sign {
             return Err(format!(
                 "the saved sign of det J at the start is {}, this loop's is {}",
-                saved[1], self.det_sign
+                Num(saved[1]),
+                Num(self.det_sign)
             ));
         }
         let held = Input::held(Vector18::from_column_slice(&saved[2..HEAD]));

@@ -1,0 +1,86 @@
+/* The hostile suite: well-formed calls with absurd values, and calls in orders real importers
+ * make, against the three packaged FMUs (issue 17). See README.md beside this file. */
+#ifndef HOSTILE_H
+#define HOSTILE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "../harness/fmi2.h"
+
+enum { MAX_VARS = 256 };
+
+/* One ScalarVariable of modelDescription.xml, looked up by name at run time. */
+typedef struct {
+    char name[64];
+    fmi2ValueReference vr;
+    char causality[16];
+    char type[16]; /* Real, Integer, Boolean */
+} Var;
+
+/* One unzipped, dlopened FMU. */
+typedef struct {
+    const char *id; /* model identifier */
+    char guid[64];
+    char resources[4200];
+    Fmi2 f;
+    Var vars[MAX_VARS];
+    int nvars;
+} Fmu;
+
+/* What the logger saw during the current call. */
+typedef struct {
+    char text[16384];
+    int worst; /* highest status logged */
+    int count;
+} Log;
+
+extern Log g_log;
+extern int g_failures;
+extern long g_messages; /* every message logged so far, checked for long digit runs */
+
+int load_fmu(Fmu *fmu, const char *dir, const char *id);
+const Var *var(const Fmu *fmu, const char *name);    /* aborts the probe if missing */
+const Var *find_var(const Fmu *fmu, const char *name); /* NULL if missing */
+fmi2ValueReference vr_of(const Fmu *fmu, const char *name);
+
+/* The logger: records every message in g_log and checks it (item 9). A probe may set a hook
+ * the logger calls for each message (the re-entry probes). */
+extern void (*g_log_hook)(fmi2Component env, fmi2Status status, const char *msg);
+fmi2CallbackFunctions *callbacks(void *env);
+void log_clear(void);
+
+fmi2Component new_instance(const Fmu *fmu, int enter_init);
+fmi2Status set_real(const Fmu *fmu, fmi2Component c, const char *name, double v);
+fmi2Status get_real(const Fmu *fmu, fmi2Component c, const char *name, double *v);
+
+/* Every Real output read at once; an accepted read must give finite values. Returns the status
+ * of fmi2GetReal. */
+fmi2Status check_outputs(const Fmu *fmu, fmi2Component c, const char *what);
+/* fmi2OK or fmi2Warning, then every output finite (or refused as a whole with fmi2Error). */
+int accepted(const Fmu *fmu, fmi2Component c, fmi2Status s, const char *what);
+/* fmi2Discard or fmi2Error, and a message of that call names `name` and `value`. */
+int refused(fmi2Status s, const char *what, const char *name, const char *value);
+
+void fail(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* The serialized state format of fmi/src/state.rs: header, payload of f64 records, FNV-1a 64. */
+typedef struct {
+    size_t payload;   /* offset of the slave payload */
+    size_t npayload;  /* its length in bytes */
+    size_t time_at;   /* offset of the FMU's time (f64) */
+} Layout;
+int state_layout(const unsigned char *b, size_t n, Layout *l);
+void reseal(unsigned char *b, size_t n); /* recompute the checksum */
+
+/* A probe: name, function, and whether it runs in the memory (valgrind) set. */
+typedef struct {
+    const char *name;
+    void (*run)(const char *dir);
+    int memory;
+} Probe;
+
+void probes_values(const Probe **list, int *n);
+void probes_states(const Probe **list, int *n);
+
+#endif

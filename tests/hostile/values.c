@@ -1,0 +1,288 @@
+/* Probes of absurd values: parameters, inputs, tiny steps, re-entry (issue 17, items 1-4, 7-8). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hostile.h"
+
+static const char *IDS[3] = {"StewartPlatform", "StewartPlatformPlant", "StewartPlatformController"};
+static Fmu g_fmu[3];
+
+static const Fmu *fmu(const char *dir, int k) {
+    if (!g_fmu[k].id && !load_fmu(&g_fmu[k], dir, IDS[k])) return NULL;
+    return &g_fmu[k];
+}
+
+/* A parameter set to an absurd value in initialization mode is refused by fmi2SetReal (its
+ * [min, max]) or at fmi2ExitInitializationMode, naming the parameter, the value and the range. */
+static int tried_params;
+static void param_refused(const Fmu *f, const char *name, double v, const char *text) {
+    if (!find_var(f, name)) return;
+    char what[160];
+    snprintf(what, sizeof what, "%s: %s = %s", f->id, name, text);
+    fmi2Component c = new_instance(f, 1);
+    log_clear();
+    fmi2Status s = set_real(f, c, name, v);
+    if (s == fmi2OK) {
+        log_clear();
+        s = f->f.ExitInitializationMode(c);
+    }
+    tried_params++;
+    if (refused(s, what, name, text) && !strstr(g_log.text, "must") &&
+        !strstr(g_log.text, "min =") && !strstr(g_log.text, "max ="))
+        fail("%s: the refusal states no range: %.1000s", what, g_log.text);
+    if (s == fmi2OK || s == fmi2Warning) check_outputs(f, c, what);
+    f->f.FreeInstance(c);
+}
+
+/* Every Real parameter whose name ends with `pattern` (starts with it if it ends in '.'). */
+static void params_matching(const Fmu *f, const char *pattern, double v, const char *text) {
+    size_t lp = strlen(pattern);
+    for (int i = 0; i < f->nvars; i++) {
+        const Var *x = &f->vars[i];
+        size_t ln = strlen(x->name);
+        int match = pattern[lp - 1] == '.' ? strncmp(x->name, pattern, lp) == 0
+                                           : ln >= lp && !strcmp(x->name + ln - lp, pattern);
+        if (match && !strcmp(x->causality, "parameter") && !strcmp(x->type, "Real"))
+            param_refused(f, x->name, v, text);
+    }
+}
+
+/* Item 1 (sample period) and item 7 (absurd parameters), in every FMU that has the parameter. */
+static void item7_parameters(const char *dir) {
+    for (int k = 0; k < 3; k++) {
+        const Fmu *f = fmu(dir, k);
+        if (!f) continue;
+        param_refused(f, "control.sample_period", 1e-9, "1e-9");
+        param_refused(f, "control.sample_period", 1e-300, "1e-300");
+        param_refused(f, "trajectory.duration", 1e-160, "1e-160");
+        param_refused(f, "trajectory.duration", 1e-12, "1e-12");
+        params_matching(f, ".mass", 1e300, "1e300");
+        params_matching(f, "control.k", 1e300, "1e300");
+        param_refused(f, "gravity", 1e300, "1e300");
+        param_refused(f, "gravity", 1e307, "1e307");
+        params_matching(f, "gamma_b", M_PI / 3, "1.0471975511965976");
+        params_matching(f, "gamma_t", M_PI / 3, "1.0471975511965976");
+        params_matching(f, ".com", 1e6, "1e6");
+        param_refused(f, "platform.Izz", 100, "100");
+    }
+    printf("  %d absurd parameter values tried\n", tried_params);
+}
+
+/* The controller, initialized; the pose and rate at its defaults. */
+static fmi2Component controller(const Fmu *f) {
+    fmi2Component c = new_instance(f, 1);
+    if (f->f.ExitInitializationMode(c) > fmi2Warning) fail("controller: ExitInitializationMode");
+    return c;
+}
+
+/* Reading the forces for inputs the law cannot answer: fmi2Error naming the input, never a
+ * number; fmi2DoStep over them: fmi2Discard naming it. An accepted answer is finite and not
+ * the stand-in zero force. */
+static int tried_inputs;
+static void input_probe(const Fmu *f, const char *name, double v, const char *text) {
+    char what[160];
+    snprintf(what, sizeof what, "%s: input %s = %s", f->id, name, text);
+    fmi2Component c = controller(f);
+    if (set_real(f, c, name, v) != fmi2OK) fail("%s: fmi2SetReal refused a finite input", what);
+    log_clear();
+    double force[6];
+    fmi2ValueReference vrs[6];
+    char n[16];
+    for (int i = 0; i < 6; i++) {
+        snprintf(n, sizeof n, "force[%d]", i + 1);
+        vrs[i] = vr_of(f, n);
+    }
+    fmi2Status s = f->f.GetReal(c, vrs, 6, force);
+    tried_inputs++;
+    if (s == fmi2OK || s == fmi2Warning) {
+        int zero = 1;
+        for (int i = 0; i < 6; i++) zero &= force[i] == 0.0;
+        if (zero) fail("%s: zero forces with status %d", what, s);
+        check_outputs(f, c, what);
+    } else {
+        refused(s, what, name, text);
+        if (s != fmi2Error) fail("%s: fmi2GetReal answered %d, expected fmi2Error", what, s);
+        check_outputs(f, c, what);
+        log_clear();
+        s = f->f.DoStep(c, 0.0, 1e-3, fmi2True);
+        refused(s, what, name, text);
+        if (s != fmi2Discard) fail("%s: fmi2DoStep answered %d, expected fmi2Discard", what, s);
+    }
+    f->f.FreeInstance(c);
+}
+
+/* Items 1-3 on the controller's inputs. */
+static void items123_inputs(const char *dir) {
+    const Fmu *f = fmu(dir, 2);
+    if (!f) return;
+    input_probe(f, "pose.c2", 1e154, "1e154");
+    static const char *big[] = {"pose.c1", "pose.c2", "pose.c3", "pose_rate.x", "pose_rate.y",
+                                "pose_rate.z", "pose_rate.c1", "pose_rate.c2", "pose_rate.c3"};
+    for (size_t i = 0; i < sizeof big / sizeof *big; i++) {
+        input_probe(f, big[i], 1e154, "1e154");
+        input_probe(f, big[i], -1e154, "-1e154");
+        input_probe(f, big[i], 1e300, "1e300");
+    }
+    input_probe(f, "pose.z", -1, "-1");
+    input_probe(f, "pose.x", 1e6, "1e6");
+    input_probe(f, "pose.z", 1e154, "1e154");
+    /* Non-finite inputs: refused at fmi2SetReal, naming the input and the value. */
+    static const double bad[] = {NAN, INFINITY, -INFINITY};
+    static const char *bad_text[] = {"NaN", "inf", "-inf"};
+    for (int i = 0; i < 12; i++) {
+        const char *name = i < 6 ? (const char *[]){"pose.x", "pose.y", "pose.z", "pose.c1",
+                                                    "pose.c2", "pose.c3"}[i]
+                                 : (const char *[]){"pose_rate.x", "pose_rate.y", "pose_rate.z",
+                                                    "pose_rate.c1", "pose_rate.c2",
+                                                    "pose_rate.c3"}[i - 6];
+        for (int b = 0; b < 3; b++) {
+            fmi2Component c = controller(f);
+            log_clear();
+            char what[120];
+            snprintf(what, sizeof what, "%s: fmi2SetReal %s = %s", f->id, name, bad_text[b]);
+            refused(set_real(f, c, name, bad[b]), what, name, bad_text[b]);
+            accepted(f, c, fmi2OK, what); /* the outputs stay those of the old inputs */
+            f->f.FreeInstance(c);
+            tried_inputs++;
+        }
+    }
+    printf("  %d absurd controller inputs tried\n", tried_inputs);
+}
+
+/* Item 3: the controller on the paper's path (trajectory.end.c = 0.4/0.6/0.9), its pose set to
+ * its own reference at each step: a warning at initialization, then a refusal naming the
+ * singularity when the pose crosses it (t = 0.766205 s), never a huge force with OK. */
+static void item3_path_singularity(const char *dir) {
+    const Fmu *f = fmu(dir, 2);
+    if (!f) return;
+    fmi2Component c = new_instance(f, 1);
+    set_real(f, c, "trajectory.end.c1", 0.4);
+    set_real(f, c, "trajectory.end.c2", 0.6);
+    set_real(f, c, "trajectory.end.c3", 0.9);
+    log_clear();
+    fmi2Status s = f->f.ExitInitializationMode(c);
+    if (s != fmi2Warning || !strstr(g_log.text, "singularity"))
+        fail("controller on the paper's path: ExitInitializationMode %d without the path warning: %.500s", s,
+             g_log.text);
+    const char *pose[6] = {"pose.x", "pose.y", "pose.z", "pose.c1", "pose.c2", "pose.c3"};
+    const char *ref[6] = {"reference.x", "reference.y", "reference.z", "reference.c1",
+                          "reference.c2", "reference.c3"};
+    double r[6], prev[6];
+    fmi2ValueReference pv[6], rv[6];
+    for (int i = 0; i < 6; i++) pv[i] = vr_of(f, pose[i]), rv[i] = vr_of(f, ref[i]);
+    double h = 1e-3, refused_at = -1;
+    f->f.GetReal(c, rv, 6, prev);
+    for (int k = 0; k < 1000; k++) {
+        f->f.SetReal(c, pv, 6, prev);
+        log_clear();
+        s = f->f.GetReal(c, rv, 6, r);
+        if (s != fmi2OK) {
+            refused_at = k * h;
+            refused(s, "controller at the path singularity", "singularity", "t = ");
+            refused(s, "controller at the path singularity", "pose.c3", "=");
+            break;
+        }
+        check_outputs(f, c, "controller on the paper's path");
+        memcpy(prev, r, sizeof r);
+        s = f->f.DoStep(c, k * h, h, fmi2True);
+        if (s != fmi2OK) {
+            refused_at = k * h;
+            refused(s, "controller step at the path singularity", "singularity", "t = ");
+            break;
+        }
+    }
+    if (!(refused_at > 0.765 && refused_at < 0.770))
+        fail("controller on the paper's path: refused at t = %g, expected just after 0.766205", refused_at);
+    else
+        printf("  controller refuses the path singularity at t = %.3f s\n", refused_at);
+    f->f.FreeInstance(c);
+}
+
+/* Item 4: DoStep(0, 1e-14) then DoStep(1e-14, 1e-3), both accepted, in every FMU. */
+static void item4_tiny_first_step(const char *dir) {
+    for (int k = 0; k < 3; k++) {
+        const Fmu *f = fmu(dir, k);
+        if (!f) continue;
+        fmi2Component c = new_instance(f, 1);
+        accepted(f, c, f->f.ExitInitializationMode(c), "ExitInitializationMode");
+        log_clear();
+        accepted(f, c, f->f.DoStep(c, 0.0, 1e-14, fmi2True), "DoStep(0, 1e-14)");
+        log_clear();
+        accepted(f, c, f->f.DoStep(c, 1e-14, 1e-3, fmi2True), "DoStep(1e-14, 1e-3)");
+        for (int i = 0; i < 5; i++)
+            accepted(f, c, f->f.DoStep(c, 1e-14 + 1e-3 * (i + 1), 1e-3, fmi2True), "a later step");
+        f->f.FreeInstance(c);
+    }
+}
+
+/* Item 8: a logger that re-enters the instance: every nested call answers fmi2Error, a nested
+ * FreeInstance frees nothing, and the instance goes on after the outer call. */
+static const Fmu *g_reenter_fmu;
+static int g_nested, g_nested_bad;
+static void reenter(fmi2Component env, fmi2Status status, const char *msg) {
+    (void)status;
+    (void)msg;
+    static int inside;
+    if (inside || !env) return;
+    inside = 1;
+    const Fmu *f = g_reenter_fmu;
+    double x;
+    g_nested += 3;
+    if (f->f.DoStep(env, 0.0, 1e-3, fmi2True) != fmi2Error) g_nested_bad++;
+    f->f.FreeInstance(env);
+    if (get_real(f, env, f->vars[0].name, &x) != fmi2Error) g_nested_bad++;
+    fmi2FMUstate st = NULL;
+    if (f->f.GetFMUstate(env, &st) != fmi2Error) g_nested_bad++;
+    inside = 0;
+}
+
+static fmi2Component g_current;
+static void reenter_current(fmi2Component env, fmi2Status status, const char *msg) {
+    (void)env;
+    reenter(g_current, status, msg);
+}
+
+static void item8_reentry(const char *dir) {
+    for (int k = 0; k < 3; k++) {
+        const Fmu *f = fmu(dir, k);
+        if (!f) continue;
+        g_reenter_fmu = f;
+        g_current = new_instance(f, 1);
+        if (k != 1) { /* the paper's path: a warning at ExitInitializationMode */
+            set_real(f, g_current, "trajectory.end.c1", 0.4);
+            set_real(f, g_current, "trajectory.end.c2", 0.6);
+            set_real(f, g_current, "trajectory.end.c3", 0.9);
+        }
+        g_log_hook = reenter_current;
+        log_clear();
+        fmi2Status s = f->f.ExitInitializationMode(g_current);
+        /* the plant warns of nothing at initialization: a refused call logs an error */
+        set_real(f, g_current, f->vars[0].name, NAN);
+        double bad = NAN;
+        fmi2ValueReference r = 999999;
+        f->f.SetReal(g_current, &r, 1, &bad);
+        g_log_hook = NULL;
+        if (k != 1 && s != fmi2Warning) fail("%s: re-entry: ExitInitializationMode %d", f->id, s);
+        for (int i = 0; i < 10; i++)
+            accepted(f, g_current, f->f.DoStep(g_current, 1e-3 * i, 1e-3, fmi2True),
+                     "a step after the re-entering logger");
+        f->f.FreeInstance(g_current);
+    }
+    if (g_nested == 0) fail("re-entry: the logger never re-entered");
+    if (g_nested_bad) fail("re-entry: %d nested calls were not answered fmi2Error", g_nested_bad);
+    printf("  %d nested calls from a re-entering logger, %d not refused\n", g_nested, g_nested_bad);
+}
+
+static const Probe PROBES[] = {
+    {"item7-absurd-parameters", item7_parameters, 0},
+    {"items1-3-controller-inputs", items123_inputs, 0},
+    {"item3-path-singularity", item3_path_singularity, 0},
+    {"item4-tiny-first-step", item4_tiny_first_step, 0},
+    {"item8-reentry", item8_reentry, 1},
+};
+
+void probes_values(const Probe **list, int *n) {
+    *list = PROBES;
+    *n = sizeof PROBES / sizeof *PROBES;
+}
