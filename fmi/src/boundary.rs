@@ -60,6 +60,9 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> &str {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Error(pub String);
 
+/// What a body answers: a status, or why the call failed.
+pub type Answer = Result<fmi2Status, Error>;
+
 impl From<String> for Error {
     fn from(msg: String) -> Self {
         Error(msg)

@@ -7,16 +7,27 @@ fmpy.ssp.simulate_ssp starts every connection at zero: the controller refuses th
 import re
 import subprocess
 import sys
+from ctypes import byref
 from functools import partialmethod
 
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi2 import (
+    FMU2Slave,
+    calloc,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2Discard,
+    free,
+)
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd
 
 from conftest import LEG_FORCES, POSE
+from srspm_reference import addLoggerProxy
 from test_coupling import HALF_WAY_END, MEASURED, couple, libcosim_pair, position_error, run_execution
 
 NS = 1_000_000  # 1 ms
@@ -65,7 +76,7 @@ def test_libcosim_runs_the_ssp_as_the_pair_wired_by_hand(ssp_path, plant_fmu, co
     assert position_error(late, HALF_WAY_END).max() < 2 * 1.093e-6
 
 
-def test_fmpy_ssp_refuses_the_zeroed_start(ssp_path, plant_fmu, controller_fmu, component, monkeypatch, capfd):
+def test_fmpy_ssp_refuses_the_zeroed_start(ssp_path, monkeypatch):
     """fmpy.ssp.simulate_ssp's master starts every connection at 0.0, with no initial exchange and no
     start value it would honour (fmpy/ssp/simulation.py zeroes every connector before instantiating, and a
     parameter set is applied before the connections overwrite the inputs at each step). So the controller's
@@ -75,12 +86,21 @@ def test_fmpy_ssp_refuses_the_zeroed_start(ssp_path, plant_fmu, controller_fmu, 
     with a message naming each input with its value and the time, and fmpy raises. The product's answer to
     an fmpy.ssp run is therefore an exception at the first step; libcosim, which exchanges the initial
     values, runs the SSP (the tests above)."""
-    monkeypatch.setattr(FMU2Slave, "instantiate", partialmethod(FMU2Slave.instantiate, loggingOn=True))
+    # fmpy's default callbacks go through its logger proxy, which keeps only the last logger registered
+    # (a freed one after other tests): give simulate_ssp's FMUs a logger of this test, with logging on.
+    messages = []
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: messages.append((status, msg)))
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    if addLoggerProxy is not None:
+        addLoggerProxy(byref(callbacks))
+    instantiate = partialmethod(FMU2Slave.instantiate, callbacks=callbacks, loggingOn=True)
+    monkeypatch.setattr(FMU2Slave, "instantiate", instantiate)
     with pytest.raises(FMICallException, match=r"fmi2DoStep failed with status 2 \(discard\)"):
         simulate_ssp(ssp_path, stop_time=1.0, step_size=1e-3)
-    log = capfd.readouterr().out
-    refusal = [line for line in log.splitlines() if line.startswith("[DISCARD]")]
-    assert len(refusal) == 1, log[-3000:]
+    refusal = [msg.decode() for status, msg in messages if status == fmi2Discard]
+    assert len(refusal) == 1, messages
     for name in MEASURED:
         assert re.search(rf" {re.escape(name)} = 0[, ]", refusal[0]), (name, refusal[0])
     assert "at t = 0.001 s" in refusal[0] and "leg 1 cannot reach it" in refusal[0], refusal[0]

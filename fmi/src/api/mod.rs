@@ -21,10 +21,7 @@
 /// block sees `inst: &mut Ctx<S>` and returns `Result<fmi2Status, Error>`.
 macro_rules! on_instance {
     ($c:expr, $func:expr, $mask:expr, |$inst:ident| $body:block) => {{
-        let body = |$inst: &mut $crate::boundary::Ctx<'_, S>| -> Result<
-                                            $crate::types::fmi2Status,
-                                            $crate::boundary::Error,
-                                        > { $body };
+        let body = |$inst: &mut $crate::boundary::Ctx<'_, S>| -> $crate::boundary::Answer { $body };
         // SAFETY: the enclosing function's contract (`c` is NULL or a live component made by
         // `instantiate::<S>`) is the one `with_instance` needs.
         unsafe { $crate::boundary::with_instance::<S>($c, $func, $mask, body) }
