@@ -147,6 +147,30 @@ fn non_finite_and_out_of_range_values_are_refused_by_name_and_nothing_is_applied
 }
 
 #[test]
+fn refused_outputs_answer_error_with_the_message_and_write_nothing() {
+    let f = Fmu::in_state("stepComplete");
+    assert_eq!(f.set_real(&[U], &[REFUSED_U]), fmi2OK);
+    f.clear();
+    let (s, v) = f.get_real(&[P_TUN, Y]);
+    assert_eq!(s, fmi2Error);
+    assert!(v.iter().all(|x| x.is_nan()), "a value was written: {v:?}");
+    assert!(
+        has(
+            &f,
+            "fmi2GetReal: the outputs are refused: no y for the input u = -4.25"
+        ),
+        "{:?}",
+        f.texts()
+    );
+    // Reading no output does not ask the model; the instance keeps its state and answers again
+    // once the input is one it can answer.
+    assert_eq!(f.get_real(&[P_TUN, U]), (fmi2OK, vec![2.0, REFUSED_U]));
+    assert_eq!(f.set_real(&[U], &[1.0]), fmi2OK);
+    assert_eq!(f.get_real(&[Y]).0, fmi2OK);
+    assert_eq!(f.step(0.0, 0.1), fmi2OK);
+}
+
+#[test]
 fn set_rules_follow_causality_variability_and_state() {
     // instantiated: parameters and inputs.
     let f = Fmu::in_state("instantiated");

@@ -13,16 +13,7 @@ from functools import partialmethod
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (
-    FMU2Slave,
-    calloc,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    fmi2Discard,
-    free,
-)
+import fmpy.fmi2 as fmi2
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd
 
@@ -81,25 +72,26 @@ def test_fmpy_ssp_refuses_the_zeroed_start(ssp_path, monkeypatch):
     start value it would honour (fmpy/ssp/simulation.py zeroes every connector before instantiating, and a
     parameter set is applied before the connections overwrite the inputs at each step). So the controller's
     first step holds the all-zero pose: all six legs lie in the base plane, which they cannot reach. The
-    controller makes the closed loop's checks and refuses it, rather than answer a stand-in force (the
-    old answer was a 74 kN kick, and before that zero force with fmi2OK): fmi2DoStep answers fmi2Discard
+    controller makes the closed loop's checks and refuses it, rather than answer a stand-in force (earlier
+    builds answered zero force with fmi2OK, or a 74 kN kick): fmi2DoStep answers fmi2Discard
     with a message naming each input with its value and the time, and fmpy raises. The product's answer to
     an fmpy.ssp run is therefore an exception at the first step; libcosim, which exchanges the initial
     values, runs the SSP (the tests above)."""
-    # fmpy's default callbacks go through its logger proxy, which keeps only the last logger registered
-    # (a freed one after other tests): give simulate_ssp's FMUs a logger of this test, with logging on.
+    # simulate_ssp instantiates with fmpy's default callbacks and logging off. Logging on through those
+    # callbacks printed nothing, or crashed, once other tests' instances had gone (fmpy's C logger proxy),
+    # so simulate_ssp's FMUs get a logger of this test, with logging on.
     messages = []
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: messages.append((status, msg)))
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    callbacks = fmi2.fmi2CallbackFunctions()
+    callbacks.logger = fmi2.fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: messages.append((status, msg)))
+    callbacks.allocateMemory = fmi2.fmi2CallbackAllocateMemoryTYPE(fmi2.calloc)
+    callbacks.freeMemory = fmi2.fmi2CallbackFreeMemoryTYPE(fmi2.free)
     if addLoggerProxy is not None:
         addLoggerProxy(byref(callbacks))
-    instantiate = partialmethod(FMU2Slave.instantiate, callbacks=callbacks, loggingOn=True)
-    monkeypatch.setattr(FMU2Slave, "instantiate", instantiate)
+    instantiate = partialmethod(fmi2.FMU2Slave.instantiate, callbacks=callbacks, loggingOn=True)
+    monkeypatch.setattr(fmi2.FMU2Slave, "instantiate", instantiate)
     with pytest.raises(FMICallException, match=r"fmi2DoStep failed with status 2 \(discard\)"):
         simulate_ssp(ssp_path, stop_time=1.0, step_size=1e-3)
-    refusal = [msg.decode() for status, msg in messages if status == fmi2Discard]
+    refusal = [msg.decode() for status, msg in messages if status == fmi2.fmi2Discard]
     assert len(refusal) == 1, messages
     for name in MEASURED:
         assert re.search(rf" {re.escape(name)} = 0[, ]", refusal[0]), (name, refusal[0])
@@ -108,7 +100,7 @@ def test_fmpy_ssp_refuses_the_zeroed_start(ssp_path, monkeypatch):
 
 def test_the_zeroed_start_wired_by_hand_is_refused_at_the_getter(plant_fmu, controller_fmu, component):
     """The same zeroed start in the hand-wired master (which reads the forces before stepping): fmi2GetReal
-    of the forces answers fmi2Error, logged without debug logging, naming pose.z = 0 and the time."""
+    of the forces answers fmi2Error, naming pose.z = 0 and the time."""
     made = []
 
     def recording(packaged, start_values=None, name=None):

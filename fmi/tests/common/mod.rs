@@ -41,6 +41,8 @@ pub const COUNT: u32 = 7;
 pub const T_SEEN: u32 = 8;
 pub const IPAR: u32 = 9;
 pub const BPAR: u32 = 10;
+/// The input value for which `Probe::outputs` refuses.
+pub const REFUSED_U: f64 = -4.25;
 
 use Causality::*;
 use Variability::*;
@@ -231,6 +233,13 @@ impl Slave for Probe {
         // Something whose bits depend on the whole history.
         self.acc = (self.acc + self.p_tun * self.u * h).sin() * 1.000001 + 1e-3 * t.cos();
         self.count += 1;
+        Ok(())
+    }
+    /// Outputs refused for one input value, as a model outside its domain would.
+    fn outputs(&mut self) -> Result<(), String> {
+        if self.u == REFUSED_U {
+            return Err(format!("no y for the input u = {}", self.u));
+        }
         Ok(())
     }
     fn serialize(&self, out: &mut Vec<u8>) {
