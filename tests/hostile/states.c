@@ -201,7 +201,7 @@ MUTATE(2, 2)
 
 static const Probe PROBES[] = {
     {"item5-freed-states", item5_freed_states, 1},
-    {"item6-non-finite-records", item6_non_finite_records, 0},
+    {"item6-non-finite-records", item6_non_finite_records, 1},
     {"item1-mutated-states-StewartPlatform-1", mutate_0_0, 0},
     {"item1-mutated-states-StewartPlatform-2", mutate_0_1, 0},
     {"item1-mutated-states-StewartPlatform-3", mutate_0_2, 0},
