@@ -8,7 +8,7 @@
 
 use crate::names;
 use crate::rows::{self, input, output, HasParams, Saved, M, M_S, N, ONE, PER_S};
-use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
+use crate::{has_params, inputs_text, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Num, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::control::Controller;
@@ -88,13 +88,9 @@ impl StewartPlatformController {
                 }
             });
         out.map_err(|why| {
-            let inputs: Vec<String> = INPUTS
-                .iter()
-                .map(|v| format!("{} = {}", v.name, Num(v.value(self))))
-                .collect();
             format!(
                 "no forces for the inputs {} at t = {} s: {why}",
-                inputs.join(", "),
+                inputs_text(Self::variables(), self),
                 Num(self.start_time + self.time)
             )
         })

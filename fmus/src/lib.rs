@@ -55,6 +55,16 @@ const fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Unit {
 }
 
 /// Plain little-endian f64 records, for `Slave::serialize`.
+/// Every input of `s` as "name = value, …", for a message about what the model was given.
+pub fn inputs_text<S: 'static>(table: &[fmi2::Variable<S>], s: &S) -> String {
+    let inputs: Vec<String> = table
+        .iter()
+        .filter(|v| v.causality == fmi2::Causality::Input)
+        .map(|v| format!("{} = {}", v.name, fmi2::Num(v.value(s))))
+        .collect();
+    inputs.join(", ")
+}
+
 pub fn put_f64s(out: &mut Vec<u8>, values: impl IntoIterator<Item = f64>) {
     for v in values {
         out.extend_from_slice(&v.to_le_bytes());

@@ -4,7 +4,7 @@ use crate::names;
 use crate::rows::{
     self, input, output, param, HasParams, Path, Rate, Saved, M, M_S, N, ONE, PER_S,
 };
-use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
+use crate::{has_params, inputs_text, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Experiment, Log, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::sim::{OpenLoop, Params, PlantOutputs, PlantParams};
@@ -195,11 +195,17 @@ impl Slave for StewartPlatformPlant {
             .run
             .as_mut()
             .ok_or_else(|| StepError::Error("not initialized".into()))?;
-        run.set_leg_forces(&self.forces)
-            .map_err(|e| StepError::Discard(e.to_string()))?;
-        let result = run.advance(t + h - self.start_time);
+        let result = run
+            .set_leg_forces(&self.forces)
+            .and_then(|()| run.advance(t + h - self.start_time));
         self.out = OnceCell::new();
-        result.map_err(|e| StepError::Discard(e.to_string()))
+        // The message names what the plant was given: the forces are the likely cause.
+        result.map_err(|e| {
+            StepError::Discard(format!(
+                "{e} (inputs {})",
+                inputs_text(Self::variables(), self)
+            ))
+        })
     }
 
     fn serialize(&self, out: &mut Vec<u8>) {

@@ -85,6 +85,7 @@ static void input_probe(const Fmu *f, const char *name, double v, const char *te
     snprintf(what, sizeof what, "%s: input %s = %s", f->id, name, text);
     fmi2Component c = controller(f);
     if (set_real(f, c, name, v) != fmi2OK) fail("%s: fmi2SetReal refused a finite input", what);
+    check_outputs(f, c, what);
     log_clear();
     double force[6];
     fmi2ValueReference vrs[6];
@@ -148,6 +149,37 @@ static void items123_inputs(const char *dir) {
         }
     }
     printf("  %d absurd controller inputs tried\n", tried_inputs);
+}
+
+/* Items 2-3 on the plant's inputs: huge forces give a step that ends (the watchdog) with finite
+ * outputs, or a refusal naming the force and its value. */
+static void items23_plant_inputs(const char *dir) {
+    const Fmu *f = fmu(dir, 1);
+    if (!f) return;
+    static const double big[] = {1e154, -1e154, 1e300, -1e300, 1e9};
+    static const char *text[] = {"1e154", "-1e154", "1e300", "-1e300", "1e9"};
+    int tried = 0, refusals = 0;
+    for (int i = 1; i <= 6; i++)
+        for (int b = 0; b < 5; b++) {
+            char name[16], what[96];
+            snprintf(name, sizeof name, "force[%d]", i);
+            snprintf(what, sizeof what, "%s: input %s = %s", f->id, name, text[b]);
+            fmi2Component c = new_instance(f, 1);
+            accepted(f, c, f->f.ExitInitializationMode(c), what);
+            accepted(f, c, set_real(f, c, name, big[b]), what);
+            log_clear();
+            fmi2Status s = f->f.DoStep(c, 0.0, 1e-3, fmi2True);
+            tried++;
+            if (s == fmi2OK || s == fmi2Warning) {
+                check_outputs(f, c, what);
+            } else {
+                refusals++;
+                refused(s, what, name, text[b]);
+                check_outputs(f, c, what);
+            }
+            f->f.FreeInstance(c);
+        }
+    printf("  %d absurd plant forces tried, %d refused\n", tried, refusals);
 }
 
 /* Item 3: the controller on the paper's path (trajectory.end.c = 0.4/0.6/0.9), its pose set to
@@ -277,6 +309,7 @@ static void item8_reentry(const char *dir) {
 static const Probe PROBES[] = {
     {"item7-absurd-parameters", item7_parameters, 0},
     {"items1-3-controller-inputs", items123_inputs, 0},
+    {"items2-3-plant-inputs", items23_plant_inputs, 0},
     {"item3-path-singularity", item3_path_singularity, 0},
     {"item4-tiny-first-step", item4_tiny_first_step, 0},
     {"item8-reentry", item8_reentry, 1},
