@@ -176,7 +176,9 @@ static void mutate(const char *dir, int k, int chunk) {
         double now;
         memcpy(&now, m + l.time_at, 8);
         fmi2Status ds = f.f.DoStep(c, now, 1e-3, fmi2True);
-        if (ds <= fmi2Warning && check_outputs(&f, c, what) <= fmi2Warning) ok_outputs++;
+        /* after a discarded step too: the outputs a master may still read are finite or refused */
+        fmi2Status gs = check_outputs(&f, c, what);
+        if (ds <= fmi2Warning && gs <= fmi2Warning) ok_outputs++;
         f.f.FreeFMUstate(c, &s);
     }
     printf("  %s chunk %d: %d mutated states, %d refused at deserialize, %d ran (%d with a "

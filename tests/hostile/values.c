@@ -260,7 +260,7 @@ static void reenter(fmi2Component env, fmi2Status status, const char *msg) {
     inside = 1;
     const Fmu *f = g_reenter_fmu;
     double x;
-    g_nested += 3;
+    g_nested += 4; /* FreeInstance answers nothing: the calls after it show it freed nothing */
     if (f->f.DoStep(env, 0.0, 1e-3, fmi2True) != fmi2Error) g_nested_bad++;
     f->f.FreeInstance(env);
     if (get_real(f, env, f->vars[0].name, &x) != fmi2Error) g_nested_bad++;
