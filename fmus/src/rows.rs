@@ -489,10 +489,17 @@ impl Saved {
         Ok((s, Saved(values)))
     }
 
+    /// The next record; every one must be finite (a saved flag or time as much as a pose).
     pub fn next(&mut self, what: &str) -> Result<f64, String> {
-        self.0
+        let x = self
+            .0
             .next()
-            .ok_or_else(|| format!("the state ends before {what}"))
+            .ok_or_else(|| format!("the state ends before {what}"))?;
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(format!("{what} is {}: not finite", fmi2::Num(x)))
+        }
     }
 
     pub fn vector6(&mut self, what: &str) -> Result<nalgebra::Vector6<f64>, String> {
@@ -503,9 +510,17 @@ impl Saved {
         Ok(v)
     }
 
-    /// What is left: the model's own dynamic state, if it was running.
-    pub fn rest(self) -> Vec<f64> {
-        self.0.collect()
+    /// What is left: the model's own dynamic state, if it was running; every record finite
+    /// (even one the model would not read).
+    pub fn rest(self) -> Result<Vec<f64>, String> {
+        let rest: Vec<f64> = self.0.collect();
+        match rest.iter().position(|x| !x.is_finite()) {
+            Some(i) => Err(format!(
+                "record {i} of the model's state is {}: not finite",
+                fmi2::Num(rest[i])
+            )),
+            None => Ok(rest),
+        }
     }
 }
 
