@@ -2,14 +2,23 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatform"
-  guid="{15b93d31-aaa0-8cfb-a3fb-60092910b181}"
+  guid="{37deaa6b-ec1a-845e-b08a-699b8e3c1609}"
   description="Semi-regular Stewart platform under computed-torque trajectory tracking (Anwar &amp; Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics"
   author="SRSPM contributors"
   version="0.1.0"
   license="MIT OR Apache-2.0"
   generationTool="srspm fmi2 0.1.0"
   variableNamingConvention="structured"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="1">
+  <ModelExchange
+    modelIdentifier="StewartPlatform"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>
   <CoSimulation
     modelIdentifier="StewartPlatform"
     canHandleVariableCommunicationStepSize="true"
@@ -801,40 +810,186 @@
       initial="calculated">
       <Real/>
     </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable
+      name="pose_rate.x"
+      valueReference="74"
+      description="Time derivative of the pose: platform centre x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s" derivative="45"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable
+      name="pose_rate.y"
+      valueReference="75"
+      description="Time derivative of the pose: platform centre y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s" derivative="46"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable
+      name="pose_rate.z"
+      valueReference="76"
+      description="Time derivative of the pose: platform centre z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s" derivative="47"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable
+      name="pose_rate.c1"
+      valueReference="77"
+      description="Time derivative of the pose: Rodrigues parameter c1"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s" derivative="48"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable
+      name="pose_rate.c2"
+      valueReference="78"
+      description="Time derivative of the pose: Rodrigues parameter c2"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s" derivative="49"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable
+      name="pose_rate.c3"
+      valueReference="79"
+      description="Time derivative of the pose: Rodrigues parameter c3"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s" derivative="50"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable
+      name="pose_acc.x"
+      valueReference="80"
+      description="Second time derivative of the pose: platform centre x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2" derivative="75"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable
+      name="pose_acc.y"
+      valueReference="81"
+      description="Second time derivative of the pose: platform centre y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2" derivative="76"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable
+      name="pose_acc.z"
+      valueReference="82"
+      description="Second time derivative of the pose: platform centre z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2" derivative="77"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable
+      name="pose_acc.c1"
+      valueReference="83"
+      description="Second time derivative of the pose: Rodrigues parameter c1"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s2" derivative="78"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable
+      name="pose_acc.c2"
+      valueReference="84"
+      description="Second time derivative of the pose: Rodrigues parameter c2"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s2" derivative="79"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable
+      name="pose_acc.c3"
+      valueReference="85"
+      description="Second time derivative of the pose: Rodrigues parameter c3"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s2" derivative="80"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
+      <Unknown index="45" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="45"/>
       <Unknown index="46"/>
@@ -866,6 +1021,18 @@
       <Unknown index="72"/>
       <Unknown index="73"/>
       <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

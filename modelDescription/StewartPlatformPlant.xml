@@ -2,14 +2,23 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformPlant"
-  guid="{635951ee-5f67-850a-9cc9-07733ff8f859}"
+  guid="{7d0c99f6-363e-89b8-916d-016699e8a689}"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
   version="0.1.0"
   license="MIT OR Apache-2.0"
   generationTool="srspm fmi2 0.1.0"
   variableNamingConvention="structured"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="1">
+  <ModelExchange
+    modelIdentifier="StewartPlatformPlant"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>
   <CoSimulation
     modelIdentifier="StewartPlatformPlant"
     canHandleVariableCommunicationStepSize="true"
@@ -503,7 +512,7 @@
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="39"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable
@@ -513,7 +522,7 @@
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="40"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable
@@ -523,7 +532,7 @@
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="41"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable
@@ -533,7 +542,7 @@
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s"/>
+      <Real unit="1/s" derivative="42"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable
@@ -543,7 +552,7 @@
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s"/>
+      <Real unit="1/s" derivative="43"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable
@@ -553,7 +562,7 @@
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s"/>
+      <Real unit="1/s" derivative="44"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable
@@ -695,36 +704,116 @@
       initial="calculated">
       <Real/>
     </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable
+      name="pose_acc.x"
+      valueReference="64"
+      description="Second time derivative of the pose: platform centre x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2" derivative="45"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable
+      name="pose_acc.y"
+      valueReference="65"
+      description="Second time derivative of the pose: platform centre y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2" derivative="46"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable
+      name="pose_acc.z"
+      valueReference="66"
+      description="Second time derivative of the pose: platform centre z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2" derivative="47"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable
+      name="pose_acc.c1"
+      valueReference="67"
+      description="Second time derivative of the pose: Rodrigues parameter c1"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s2" derivative="48"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable
+      name="pose_acc.c2"
+      valueReference="68"
+      description="Second time derivative of the pose: Rodrigues parameter c2"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s2" derivative="49"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable
+      name="pose_acc.c3"
+      valueReference="69"
+      description="Second time derivative of the pose: Rodrigues parameter c3"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1/s2" derivative="50"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
+      <Unknown index="39" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="39"/>
       <Unknown index="40"/>
@@ -752,6 +841,12 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -264,6 +264,15 @@ impl Dynamics {
         self.pose_acceleration(&twist_rate)
     }
 
+    /// ∂ẍ/∂w · δw: forward dynamics is affine in the wrench, and this is its linear part, exactly.
+    pub fn acceleration_change(&self, wrench_change: &Vector6<f64>) -> Vector6<f64> {
+        let dt = spd_solve(&self.mass, wrench_change).unwrap_or_else(|| Vector6::repeat(f64::NAN));
+        let d_omega: Vector3<f64> = dt.fixed_rows::<3>(3).into();
+        let mut dx = dt;
+        dx.fixed_rows_mut::<3>(3).copy_from(&h_inverse_times(&self.c, &d_omega));
+        dx
+    }
+
     /// Inverse dynamics: the wrench that gives ẍ.
     pub fn required_wrench(&self, x_ddot: &Vector6<f64>) -> Vector6<f64> {
         self.mass * self.twist_rate(x_ddot) + self.bias

@@ -76,6 +76,8 @@ impl From<&str> for Error {
 pub struct Ctx<'a, S> {
     pub logger: &'a Logger,
     pub resource_dir: Option<&'a Path>,
+    /// The instance runs the Model Exchange state machine.
+    pub model_exchange: bool,
     pub body: &'a mut Body<S>,
 }
 
@@ -161,6 +163,7 @@ pub unsafe fn with_instance<S: Slave>(
             let mut ctx = Ctx {
                 logger: &inst.logger,
                 resource_dir: inst.resource_dir.as_deref(),
+                model_exchange: inst.model_exchange,
                 // SAFETY: as above: this call is the only one inside the body.
                 body: unsafe { &mut *cell },
             };

@@ -1,8 +1,8 @@
 //! Generic FMI 2.0 Co-Simulation layer. Knows nothing of any particular model.
 //!
 //! A model crate implements [`Slave`] with a static table of [`Variable`]s; a cdylib crate
-//! writes `fmi2::export_fmu!(MyType);`, which expands to the 34 `extern "C"` functions of
-//! the FMI 2.0 common and Co-Simulation API. The same table generates modelDescription.xml,
+//! writes `fmi2::export_fmu!(MyType);`, which expands to the 44 `extern "C"` functions of
+//! the FMI 2.0 common, Co-Simulation and Model Exchange API. The same table generates modelDescription.xml,
 //! so value references, start values, units and causalities cannot disagree.
 //!
 //! Module layout:
@@ -18,7 +18,7 @@
 //!   picks the answer to a panic), NULL/magic/re-entry/state checks, and
 //!   [`boundary::with_instance`], whose bodies return `Result<fmi2Status, Error>`.
 //! - [`api`]: one generic `unsafe fn` per C function (`api::do_step::<S>` for `fmi2DoStep`,
-//!   ...), with the C argument list; [`export_fmu!`] holds the one list of the 34 signatures
+//!   ...), with the C argument list; [`export_fmu!`] holds the one list of the 44 signatures
 //!   and forwards each symbol to its function.
 //! - [`resource`]: `fmuResourceLocation` URIs as paths, for Windows and Unix.
 //! - [`mod@model_description`]: modelDescription.xml from the table ([`model_description()`]).
@@ -66,6 +66,7 @@
 pub mod api;
 pub mod boundary;
 pub mod model_description;
+pub mod model_exchange;
 pub mod package;
 pub mod resource;
 pub mod state;
@@ -73,13 +74,16 @@ pub mod types;
 pub mod variables;
 
 pub use model_description::model_description;
+pub use model_exchange::{EventUpdate, ModelExchange, ModelExchangeFns};
 pub use package::write_fmu;
 pub use variables::{
     table, table_len, validate, Access, Causality, Dependencies, Experiment, Log, Num, Slave,
     StepError, Unit, Variability, Variable,
 };
 
-/// Exports the 34 FMI 2.0 Co-Simulation functions for slave type `$t` (use once per cdylib).
+/// Exports the 44 FMI 2.0 functions (common, Co-Simulation, Model Exchange) for slave type `$t`
+/// (use once per cdylib). A model without `Slave::MODEL_EXCHANGE` exports the ME functions
+/// too, as importers resolve every symbol; they answer fmi2Error.
 /// This is the one list of their C signatures: each line gives the symbol, the function of
 /// [`api`] it forwards to, and the C arguments.
 #[macro_export]
@@ -120,6 +124,16 @@ macro_rules! export_fmu {
             generic fmi2GetIntegerStatus = get_integer_status(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status;
             generic fmi2GetBooleanStatus = get_boolean_status(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status;
             generic fmi2GetStringStatus = get_string_status(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status;
+            generic fmi2EnterEventMode = enter_event_mode(c: fmi2Component) -> fmi2Status;
+            generic fmi2NewDiscreteStates = new_discrete_states(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status;
+            generic fmi2EnterContinuousTimeMode = enter_continuous_time_mode(c: fmi2Component) -> fmi2Status;
+            generic fmi2CompletedIntegratorStep = completed_integrator_step(c: fmi2Component, no_prior: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) -> fmi2Status;
+            generic fmi2SetTime = set_time(c: fmi2Component, time: fmi2Real) -> fmi2Status;
+            generic fmi2SetContinuousStates = set_continuous_states(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status;
+            generic fmi2GetDerivatives = get_derivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status;
+            generic fmi2GetEventIndicators = get_event_indicators(c: fmi2Component, z: *mut fmi2Real, ni: usize) -> fmi2Status;
+            generic fmi2GetContinuousStates = get_continuous_states(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status;
+            generic fmi2GetNominalsOfContinuousStates = get_nominals_of_continuous_states(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status;
         }
     };
 }

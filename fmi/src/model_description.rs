@@ -4,6 +4,7 @@
 use std::fmt::Write;
 
 use crate::state::CATEGORIES;
+use crate::model_exchange::{derivative_rows, state_rows};
 use crate::variables::{validate, Access, Causality, Dependencies, Slave};
 
 /// XML attribute/text escaping; control characters other than tab/LF/CR become spaces.
@@ -71,9 +72,16 @@ pub fn model_description<S: Slave>() -> String {
     }
     let _ = write!(
         x,
-        "\n  generationTool=\"srspm fmi2 {}\"\n  variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">\n",
-        env!("CARGO_PKG_VERSION")
+        "\n  generationTool=\"srspm fmi2 {}\"\n  variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"{}\">\n",
+        env!("CARGO_PKG_VERSION"),
+        S::MODEL_EXCHANGE.map_or(0, |me| me.event_indicators)
     );
+    if S::MODEL_EXCHANGE.is_some() {
+        let _ = writeln!(
+            x,
+            "  <ModelExchange\n    modelIdentifier=\"{id}\"\n    needsExecutionTool=\"false\"\n    completedIntegratorStepNotNeeded=\"true\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"true\"/>"
+        );
+    }
     let _ = writeln!(
         x,
         "  <CoSimulation\n    modelIdentifier=\"{id}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>"
@@ -150,6 +158,9 @@ pub fn model_description<S: Slave>() -> String {
                 if let Some(m) = v.max {
                     let _ = write!(x, " max=\"{}\"", real(m));
                 }
+                if let Some(j) = v.derivative.and_then(|n| vars.iter().position(|o| o.name == n)) {
+                    let _ = write!(x, " derivative=\"{}\"", j + 1);
+                }
             }
             Access::Integer { get, .. } => {
                 if with_start {
@@ -174,6 +185,11 @@ pub fn model_description<S: Slave>() -> String {
     x.push_str("  </ModelVariables>\n");
 
     x.push_str("  <ModelStructure>\n");
+    let states: Vec<usize> = if S::MODEL_EXCHANGE.is_some() {
+        state_rows(vars).collect()
+    } else {
+        Vec::new()
+    };
     let outputs: Vec<usize> = (0..vars.len())
         .filter(|&i| vars[i].causality == Causality::Output)
         .collect();
@@ -183,11 +199,18 @@ pub fn model_description<S: Slave>() -> String {
             let _ = write!(x, "      <Unknown index=\"{}\"", i + 1);
             match vars[i].dependencies {
                 Dependencies::All => {}
-                Dependencies::None => x.push_str(" dependencies=\"\""),
-                Dependencies::On(names) => {
+                Dependencies::None if states.is_empty() => x.push_str(" dependencies=\"\""),
+                Dependencies::None | Dependencies::On(_) => {
+                    let names = match vars[i].dependencies {
+                        Dependencies::On(names) => names,
+                        _ => &[],
+                    };
+                    // With Model Exchange the continuous states are knowns too: an output
+                    // may depend on any of them.
                     let mut idx: Vec<usize> = names
                         .iter()
                         .filter_map(|n| vars.iter().position(|v| v.name == *n))
+                        .chain(states.iter().copied())
                         .map(|j| j + 1)
                         .collect();
                     idx.sort_unstable();
@@ -206,6 +229,13 @@ pub fn model_description<S: Slave>() -> String {
             x.push_str("/>\n");
         }
         x.push_str("    </Outputs>\n");
+    }
+    if S::MODEL_EXCHANGE.is_some() {
+        x.push_str("    <Derivatives>\n");
+        for i in derivative_rows(vars) {
+            let _ = writeln!(x, "      <Unknown index=\"{}\"/>", i + 1);
+        }
+        x.push_str("    </Derivatives>\n");
     }
     // Exactly the outputs with initial="calculated" (all outputs here), in index order;
     // no dependencies attribute = depends on all knowns.

@@ -10,8 +10,11 @@ use std::sync::atomic::AtomicU32;
 use crate::types::*;
 use crate::variables::{Access, Causality, Log, Num, Slave};
 
-/// The states of the FMI 2.0.5 Co-Simulation state machine (§4.2.4). `StepInProgress` and
-/// `StepCanceled` are not reachable: steps are synchronous (canRunAsynchronuously=false).
+/// The states of the FMI 2.0.5 Co-Simulation state machine (§4.2.4) and of the Model Exchange
+/// one (§3.2.3: `EventMode`, `ContinuousTimeMode`; the others are shared). An instance only
+/// reaches the states of its own type. `StepInProgress` and `StepCanceled` are not reachable:
+/// steps are synchronous (canRunAsynchronuously=false). The ME states come last, so the byte
+/// of a serialized CS state is what it was.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum State {
     Instantiated,
@@ -23,6 +26,8 @@ pub enum State {
     Terminated,
     Error,
     Fatal,
+    EventMode,
+    ContinuousTimeMode,
 }
 
 impl State {
@@ -40,9 +45,11 @@ impl State {
             State::Terminated => "terminated",
             State::Error => "error",
             State::Fatal => "fatal",
+            State::EventMode => "eventMode",
+            State::ContinuousTimeMode => "continuousTimeMode",
         }
     }
-    pub const ALL: [State; 9] = [
+    pub const ALL: [State; 11] = [
         State::Instantiated,
         State::InitializationMode,
         State::StepComplete,
@@ -52,11 +59,26 @@ impl State {
         State::Terminated,
         State::Error,
         State::Fatal,
+        State::EventMode,
+        State::ContinuousTimeMode,
     ];
+    /// Whether this state belongs to the Model Exchange machine only.
+    pub const fn is_model_exchange(self) -> bool {
+        matches!(self, State::EventMode | State::ContinuousTimeMode)
+    }
+    /// Whether this state belongs to the Co-Simulation machine only.
+    pub const fn is_co_simulation(self) -> bool {
+        matches!(
+            self,
+            State::StepComplete | State::StepInProgress | State::StepFailed | State::StepCanceled
+        )
+    }
 }
 
-/// Which states allow which function: the columns of the table in §4.2.4, one mask per
-/// row. (fmi2GetTypesPlatform/fmi2GetVersion take no instance; fmi2Instantiate creates one.)
+/// Which states allow which function: the columns of the tables in §4.2.4 (CS) and §3.2.3
+/// (ME), one mask per row. The two machines share instantiated, initializationMode,
+/// terminated and error, where both tables agree, so one mask serves both.
+/// (fmi2GetTypesPlatform/fmi2GetVersion take no instance; fmi2Instantiate creates one.)
 pub mod allowed {
     use super::State::*;
     const fn m(states: &[super::State]) -> u16 {
@@ -69,6 +91,8 @@ pub mod allowed {
         bits
     }
     pub const SET_DEBUG_LOGGING: u16 = m(&[
+        EventMode,
+        ContinuousTimeMode,
         Instantiated,
         InitializationMode,
         StepComplete,
@@ -81,6 +105,8 @@ pub mod allowed {
     /// The table excludes `fatal`, but after fmi2Fatal the master can only free the
     /// instance, so the layer allows it to release the memory.
     pub const FREE_INSTANCE: u16 = m(&[
+        EventMode,
+        ContinuousTimeMode,
         Instantiated,
         InitializationMode,
         StepComplete,
@@ -93,9 +119,11 @@ pub mod allowed {
     pub const SETUP_EXPERIMENT: u16 = m(&[Instantiated]);
     pub const ENTER_INITIALIZATION_MODE: u16 = m(&[Instantiated]);
     pub const EXIT_INITIALIZATION_MODE: u16 = m(&[InitializationMode]);
-    pub const TERMINATE: u16 = m(&[StepComplete, StepFailed]);
+    pub const TERMINATE: u16 = m(&[StepComplete, StepFailed, EventMode, ContinuousTimeMode]);
     /// Also fmi2Get/Set/FreeFMUstate and the three (de)serialization functions.
     pub const RESET: u16 = m(&[
+        EventMode,
+        ContinuousTimeMode,
         Instantiated,
         InitializationMode,
         StepComplete,
@@ -107,6 +135,8 @@ pub mod allowed {
     pub const FMU_STATE: u16 = RESET;
     /// fmi2GetReal/Integer/Boolean/String; also fmi2GetDirectionalDerivative.
     pub const GET: u16 = m(&[
+        EventMode,
+        ContinuousTimeMode,
         InitializationMode,
         StepComplete,
         StepFailed,
@@ -115,7 +145,13 @@ pub mod allowed {
         Error,
     ]);
     /// fmi2SetReal/...; which variable may be set in which of them is checked per variable.
-    pub const SET: u16 = m(&[Instantiated, InitializationMode, StepComplete]);
+    pub const SET: u16 = m(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        EventMode,
+        ContinuousTimeMode,
+    ]);
     pub const SET_REAL_INPUT_DERIVATIVES: u16 =
         m(&[Instantiated, InitializationMode, StepComplete]);
     pub const GET_REAL_OUTPUT_DERIVATIVES: u16 =
@@ -124,6 +160,29 @@ pub mod allowed {
     pub const CANCEL_STEP: u16 = m(&[StepInProgress]);
     /// fmi2GetStatus and the four typed variants.
     pub const GET_STATUS: u16 = m(&[StepComplete, StepInProgress, StepFailed, Terminated]);
+    // Model Exchange only (§3.2.3).
+    pub const ENTER_EVENT_MODE: u16 = m(&[EventMode, ContinuousTimeMode]);
+    pub const NEW_DISCRETE_STATES: u16 = m(&[EventMode]);
+    pub const ENTER_CONTINUOUS_TIME_MODE: u16 = m(&[EventMode]);
+    pub const COMPLETED_INTEGRATOR_STEP: u16 = m(&[ContinuousTimeMode]);
+    pub const SET_TIME: u16 = m(&[EventMode, ContinuousTimeMode]);
+    pub const SET_CONTINUOUS_STATES: u16 = m(&[ContinuousTimeMode]);
+    /// fmi2GetEventIndicators and fmi2GetContinuousStates.
+    pub const GET_EVENT_INDICATORS: u16 = m(&[
+        InitializationMode,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+        Error,
+    ]);
+    pub const GET_DERIVATIVES: u16 = m(&[EventMode, ContinuousTimeMode, Terminated, Error]);
+    pub const GET_NOMINALS: u16 = m(&[
+        Instantiated,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+        Error,
+    ]);
 }
 
 /// Everything of an instance that an FMU state captures: the slave, the machine state and
@@ -260,16 +319,19 @@ pub struct Instance<S> {
     pub logger: Logger,
     /// The path of `fmuResourceLocation`, if the master gave a usable one.
     pub resource_dir: Option<PathBuf>,
+    /// Instantiated as fmi2ModelExchange (else fmi2CoSimulation): which state machine it runs.
+    pub model_exchange: bool,
     pub body: UnsafeCell<Body<S>>,
 }
 
 impl<S: Slave> Instance<S> {
-    pub fn new(logger: Logger, resource_dir: Option<PathBuf>) -> Self {
+    pub fn new(logger: Logger, resource_dir: Option<PathBuf>, model_exchange: bool) -> Self {
         Instance {
             magic: INSTANCE_MAGIC,
             depth: AtomicU32::new(0),
             logger,
             resource_dir,
+            model_exchange,
             body: UnsafeCell::new(Body {
                 data: Data::fresh(),
                 states: Vec::new(),

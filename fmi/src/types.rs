@@ -96,3 +96,15 @@ pub struct fmi2CallbackFunctions {
 
 pub const fmi2TypesPlatform: &std::ffi::CStr = c"default";
 pub const fmi2Version: &std::ffi::CStr = c"2.0";
+
+/// `fmi2EventInfo` of fmi2NewDiscreteStates (Model Exchange, FMI 2.0.5 §3.2.2).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}

@@ -189,6 +189,11 @@ pub struct Variable<S: 'static> {
     pub index: usize,
     /// Ignored unless `causality` is `Output`.
     pub dependencies: Dependencies,
+    /// Model Exchange: the name of the continuous state this row is the time derivative of
+    /// (the XML's `derivative` attribute). The rows that have one, in table order, are
+    /// ModelStructure/Derivatives, and the states they name, in that order, are the
+    /// continuous state vector.
+    pub derivative: Option<&'static str>,
 }
 
 impl<S> Clone for Variable<S> {
@@ -219,7 +224,13 @@ impl<S: 'static> Variable<S> {
             access,
             index: 0,
             dependencies: Dependencies::All,
+            derivative: None,
         }
+    }
+    /// This row is der(`state`) (Model Exchange).
+    pub const fn derivative_of(mut self, state: &'static str) -> Self {
+        self.derivative = Some(state);
+        self
     }
     pub const fn unit(mut self, unit: &'static str) -> Self {
         self.unit = Some(unit);
@@ -373,6 +384,9 @@ pub const fn fingerprint<S>(model_identifier: &str, vars: &[Variable<S>]) -> [u8
                 h
             }
         };
+        if let Some(state) = v.derivative {
+            h = fnv(fnv(h, b"derivative"), state.as_bytes());
+        }
         vr += 1;
     }
     // Version 8 (custom) and the RFC variant bits.
@@ -465,6 +479,9 @@ pub trait Slave: Clone + Send + Sized + 'static {
     const DEFAULT_EXPERIMENT: Experiment;
     /// Every unit a variable names must be here.
     const UNITS: &'static [Unit];
+    /// `Some(ModelExchangeFns::of())` for a model that implements
+    /// [`crate::ModelExchange`]: the FMU then also offers Model Exchange.
+    const MODEL_EXCHANGE: Option<crate::model_exchange::ModelExchangeFns<Self>> = None;
 
     /// Value reference = index in this slice, for every type.
     fn variables() -> &'static [Variable<Self>];
@@ -603,6 +620,9 @@ pub fn validate<S: Slave>() -> Result<(), String> {
                     Num(start)
                 ));
             }
+        }
+        if let Some(state) = v.derivative {
+            crate::model_exchange::check_derivative(vars, vr, state, &mut problems);
         }
         if v.causality == Causality::Output {
             if let Dependencies::On(names) = v.dependencies {

@@ -5,6 +5,7 @@
 
 pub mod controller;
 pub mod documentation;
+pub mod exchange;
 pub mod names;
 pub mod plant;
 pub mod rows;

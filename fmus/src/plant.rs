@@ -1,11 +1,12 @@
 //! StewartPlatformPlant.fmu: the platform alone, moved by six actuator forces held over each step.
 
+use crate::exchange::{self, Derivative};
 use crate::names;
 use crate::rows::{
     self, input, output, param, HasParams, Path, Rate, Saved, M, M_S, N, ONE, PER_S,
 };
 use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
-use fmi2::{Experiment, Log, Slave, StepError, Unit, Variable};
+use fmi2::{EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
 use srspm::sim::{OpenLoop, Params, PlantOutputs, PlantParams};
 use std::cell::OnceCell;
@@ -21,6 +22,8 @@ pub struct StewartPlatformPlant {
     run: Option<OpenLoop>,
     /// The outputs at the current state, computed when first asked for.
     out: OnceCell<PlantOutputs>,
+    /// ẏ at the current state and forces, computed when first asked for.
+    derivative: Derivative,
 }
 
 type S = StewartPlatformPlant;
@@ -30,8 +33,17 @@ has_params!(StewartPlatformPlant);
 fn force(s: &S, i: usize) -> f64 {
     s.forces[i]
 }
+/// The forces reach the running plant at once: in Model Exchange they enter the derivatives.
 fn set_force(s: &mut S, i: usize, v: f64) {
     s.forces[i] = v;
+    s.changed();
+    if let Some(run) = &mut s.run {
+        // The layer has checked `v` finite, so this cannot fail; a failure keeps the old forces.
+        let _ = run.set_leg_forces(&s.forces);
+    }
+}
+fn pose_acc(s: &S, i: usize) -> f64 {
+    s.derivative().as_ref().map_or(f64::NAN, |d| d[6 + i])
 }
 fn pose(s: &S, i: usize) -> f64 {
     s.out().pose[i]
@@ -78,18 +90,7 @@ const FORCES: [Variable<S>; 6] = [
     input("force[6]", N, "Actuator force in leg 6, positive extending, held over the step", force, set_force, 5),
 ];
 
-// The forces act through the dynamics only: no output depends directly on them (the rows'
-// `Dependencies::None`).
-#[rustfmt::skip]
-const RATES: [Variable<S>; 6] = [
-    output("pose_rate.x", M_S, "Time derivative of the pose: platform centre x", pose_rate, 0),
-    output("pose_rate.y", M_S, "Time derivative of the pose: platform centre y", pose_rate, 1),
-    output("pose_rate.z", M_S, "Time derivative of the pose: platform centre z", pose_rate, 2),
-    output("pose_rate.c1", PER_S, "Time derivative of the pose: Rodrigues parameter c1", pose_rate, 3),
-    output("pose_rate.c2", PER_S, "Time derivative of the pose: Rodrigues parameter c2", pose_rate, 4),
-    output("pose_rate.c3", PER_S, "Time derivative of the pose: Rodrigues parameter c3", pose_rate, 5),
-];
-
+// The forces act through the dynamics only: no output but `pose_acc.*` depends directly on them.
 #[rustfmt::skip]
 const VELOCITIES: [Variable<S>; 6] = [
     output("leg[1].velocity", M_S, "Extension rate of leg 1", leg_velocity, 0),
@@ -106,10 +107,11 @@ const PARTS: &[&[Variable<S>]] = &[
     &INITIAL,
     &FORCES,
     &rows::pose::<S>(pose),
-    &RATES,
+    &rows::pose_rate::<S>(pose_rate),
     &rows::leg_length::<S>(leg_length),
     &VELOCITIES,
     &rows::condition_and_residual::<S>(condition, residual),
+    &rows::pose_acc::<S>(pose_acc),
 ];
 
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
@@ -138,6 +140,21 @@ impl StewartPlatformPlant {
         }
     }
 
+    fn derivative(&self) -> &Result<[f64; 12], String> {
+        exchange::derivative(&self.derivative, || self.run.as_ref().map(OpenLoop::derivative))
+    }
+
+    /// The state or the forces changed: the cached outputs no longer hold.
+    fn changed(&mut self) {
+        self.out = OnceCell::new();
+        self.derivative = OnceCell::new();
+    }
+
+    fn run_mut(&mut self) -> Result<&mut OpenLoop, String> {
+        self.changed();
+        self.run.as_mut().ok_or_else(|| "not initialized".into())
+    }
+
     fn out(&self) -> &PlantOutputs {
         match &self.run {
             Some(run) => self.out.get_or_init(|| run.outputs()),
@@ -157,6 +174,7 @@ impl Slave for StewartPlatformPlant {
     const LICENSE: &'static str = crate::LICENSE;
     const DEFAULT_EXPERIMENT: Experiment = DEFAULT_EXPERIMENT;
     const UNITS: &'static [Unit] = UNITS;
+    const MODEL_EXCHANGE: Option<ModelExchangeFns<Self>> = Some(ModelExchangeFns::of());
 
     fn variables() -> &'static [Variable<Self>] {
         &VARIABLES
@@ -170,6 +188,7 @@ impl Slave for StewartPlatformPlant {
             start_time: 0.0,
             run: None,
             out: OnceCell::new(),
+            derivative: OnceCell::new(),
         }
     }
 
@@ -182,9 +201,10 @@ impl Slave for StewartPlatformPlant {
         if let Some(tol) = tolerance {
             self.params.tolerance = tol;
         }
-        let run = OpenLoop::new(self.plant_params())
+        let mut run = OpenLoop::new(self.plant_params())
             .map_err(|e| names::message(Self::variables(), self, Self::plant_params, &e))?;
-        self.out = OnceCell::new();
+        run.set_leg_forces(&self.forces).map_err(|e| e.to_string())?;
+        self.changed();
         self.start_time = start_time;
         self.run = Some(run);
         Ok(())
@@ -198,7 +218,7 @@ impl Slave for StewartPlatformPlant {
         run.set_leg_forces(&self.forces)
             .map_err(|e| StepError::Discard(e.to_string()))?;
         let result = run.advance(t + h - self.start_time);
-        self.out = OnceCell::new();
+        self.changed();
         result.map_err(|e| StepError::Discard(e.to_string()))
     }
 
@@ -221,9 +241,61 @@ impl Slave for StewartPlatformPlant {
             let mut run = OpenLoop::new(s.plant_params())
                 .map_err(|e| names::message(Self::variables(), &s, Self::plant_params, &e))?;
             run.load(&rest)?;
-            s.out = OnceCell::new();
+            s.changed();
             s.run = Some(run);
         }
         Ok(s)
+    }
+}
+
+/// Model Exchange: the importer integrates the 12 states (x, ẋ); the forces enter the derivatives
+/// directly; det J changing sign is a state event (the plant goes on: no controller to stop).
+impl ModelExchange for StewartPlatformPlant {
+    const EVENT_INDICATORS: usize = 1;
+
+    fn start_model_exchange(&mut self) -> Result<(), String> {
+        exchange::check_formulation(self.params.formulation)
+    }
+
+    fn states(&self, x: &mut [f64]) -> Result<(), String> {
+        let run = self.run.as_ref().ok_or("not initialized")?;
+        exchange::copy(x, run.motion().state())
+    }
+
+    fn set_time(&mut self, t: f64) -> Result<(), String> {
+        let t = t - self.start_time;
+        let run = self.run_mut()?;
+        let y = run.motion().state().to_vec();
+        run.set_state(t, &y).map_err(|e| e.to_string())
+    }
+
+    fn set_states(&mut self, x: &[f64]) -> Result<(), String> {
+        let run = self.run_mut()?;
+        run.set_state(run.time(), x).map_err(|e| e.to_string())
+    }
+
+    fn derivatives(&self, dx: &mut [f64]) -> Result<(), String> {
+        exchange::copy(dx, self.derivative().as_ref()?)
+    }
+
+    fn event_indicators(&self, z: &mut [f64]) -> Result<(), String> {
+        let run = self.run.as_ref().ok_or("not initialized")?;
+        exchange::copy(z, &[run.det_j()])
+    }
+
+    fn next_time_event(&self) -> Option<f64> {
+        None
+    }
+
+    fn event_update(&mut self, _log: &mut dyn Log) -> Result<EventUpdate, String> {
+        Ok(EventUpdate::default())
+    }
+
+    /// The state part by Richardson-extrapolated central differences, the force part exactly.
+    fn directional_derivative(&self, dx: &[f64], du: &[f64], out: &mut [f64]) -> Result<(), String> {
+        let run = self.run.as_ref().ok_or("not initialized")?;
+        let df = Vector6::from_column_slice(du);
+        let d = run.directional(dx, &df).map_err(|e| e.to_string())?;
+        exchange::copy(out, &d)
     }
 }

@@ -397,6 +397,34 @@ pub const fn pose<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
     ]
 }
 
+/// `pose_rate.x` … `pose_rate.c3`: ẋ, element `i` of `get`; der(`pose.*`) in Model Exchange.
+#[rustfmt::skip]
+pub const fn pose_rate<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
+    [
+        output("pose_rate.x", M_S, "Time derivative of the pose: platform centre x", get, 0).derivative_of("pose.x"),
+        output("pose_rate.y", M_S, "Time derivative of the pose: platform centre y", get, 1).derivative_of("pose.y"),
+        output("pose_rate.z", M_S, "Time derivative of the pose: platform centre z", get, 2).derivative_of("pose.z"),
+        output("pose_rate.c1", PER_S, "Time derivative of the pose: Rodrigues parameter c1", get, 3).derivative_of("pose.c1"),
+        output("pose_rate.c2", PER_S, "Time derivative of the pose: Rodrigues parameter c2", get, 4).derivative_of("pose.c2"),
+        output("pose_rate.c3", PER_S, "Time derivative of the pose: Rodrigues parameter c3", get, 5).derivative_of("pose.c3"),
+    ]
+}
+
+/// `pose_acc.x` … `pose_acc.c3`: ẍ, element `i` of `get`; der(`pose_rate.*`) in Model Exchange. It
+/// depends on every input directly (the plant's forces).
+#[rustfmt::skip]
+pub const fn pose_acc<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
+    const ALL: Dependencies = Dependencies::All;
+    [
+        output("pose_acc.x", M_S2, "Second time derivative of the pose: platform centre x", get, 0).derivative_of("pose_rate.x").depends_on(ALL),
+        output("pose_acc.y", M_S2, "Second time derivative of the pose: platform centre y", get, 1).derivative_of("pose_rate.y").depends_on(ALL),
+        output("pose_acc.z", M_S2, "Second time derivative of the pose: platform centre z", get, 2).derivative_of("pose_rate.z").depends_on(ALL),
+        output("pose_acc.c1", PER_S2, "Second time derivative of the pose: Rodrigues parameter c1", get, 3).derivative_of("pose_rate.c1").depends_on(ALL),
+        output("pose_acc.c2", PER_S2, "Second time derivative of the pose: Rodrigues parameter c2", get, 4).derivative_of("pose_rate.c2").depends_on(ALL),
+        output("pose_acc.c3", PER_S2, "Second time derivative of the pose: Rodrigues parameter c3", get, 5).derivative_of("pose_rate.c3").depends_on(ALL),
+    ]
+}
+
 /// `reference.x` … `reference.c3`: the planned pose, element `i` of `get`.
 #[rustfmt::skip]
 pub const fn reference<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {

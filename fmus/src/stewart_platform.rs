@@ -1,9 +1,10 @@
 //! StewartPlatform.fmu: the closed loop (trajectory → computed-torque controller → platform dynamics).
 
+use crate::exchange::{self, Derivative};
 use crate::names;
 use crate::rows::{self, output, param, HasParams, Offset, Saved, M, N, ONE, RAD};
 use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
-use fmi2::{Experiment, Log, Slave, StepError, Unit, Variable};
+use fmi2::{EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError, Unit, Variable};
 use srspm::sim::{ClosedLoop, Outputs, Params};
 use std::cell::OnceCell;
 use std::sync::OnceLock;
@@ -16,6 +17,8 @@ pub struct StewartPlatform {
     run: Option<ClosedLoop>,
     /// The outputs at the current state, computed when first asked for.
     out: OnceCell<Outputs>,
+    /// ẏ at the current state, computed when first asked for.
+    derivative: Derivative,
     /// The saturation warning has been logged.
     saturation_logged: bool,
 }
@@ -47,6 +50,14 @@ fn error_p1_x(s: &S, _: usize) -> f64 {
 }
 fn effort_passive(s: &S, _: usize) -> f64 {
     s.out().effort_passive
+}
+fn pose_rate(s: &S, i: usize) -> f64 {
+    s.run
+        .as_ref()
+        .map_or(s.params.initial_rate[i], |run| run.pose().1[i])
+}
+fn pose_acc(s: &S, i: usize) -> f64 {
+    s.derivative().as_ref().map_or(f64::NAN, |d| d[6 + i])
 }
 fn condition(s: &S, _: usize) -> f64 {
     s.out().jacobian_condition
@@ -103,6 +114,8 @@ const PARTS: &[&[Variable<S>]] = &[
     &FORCES,
     &ERRORS,
     &rows::condition_and_residual::<S>(condition, residual),
+    &rows::pose_rate::<S>(pose_rate),
+    &rows::pose_acc::<S>(pose_acc),
 ];
 
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
@@ -127,6 +140,21 @@ impl StewartPlatform {
         }
     }
 
+    fn derivative(&self) -> &Result<[f64; 12], String> {
+        exchange::derivative(&self.derivative, || self.run.as_ref().map(ClosedLoop::derivative))
+    }
+
+    /// The state changed: the cached outputs no longer hold.
+    fn changed(&mut self) {
+        self.out = OnceCell::new();
+        self.derivative = OnceCell::new();
+    }
+
+    fn run_mut(&mut self) -> Result<&mut ClosedLoop, String> {
+        self.changed();
+        self.run.as_mut().ok_or_else(|| "not initialized".into())
+    }
+
     /// The running loop (after initialization).
     pub fn closed_loop(&self) -> Option<&ClosedLoop> {
         self.run.as_ref()
@@ -143,6 +171,7 @@ impl Slave for StewartPlatform {
     const LICENSE: &'static str = crate::LICENSE;
     const DEFAULT_EXPERIMENT: Experiment = DEFAULT_EXPERIMENT;
     const UNITS: &'static [Unit] = UNITS;
+    const MODEL_EXCHANGE: Option<ModelExchangeFns<Self>> = Some(ModelExchangeFns::of());
 
     fn variables() -> &'static [Variable<Self>] {
         &VARIABLES
@@ -155,6 +184,7 @@ impl Slave for StewartPlatform {
             start_time: 0.0,
             run: None,
             out: OnceCell::new(),
+            derivative: OnceCell::new(),
             saturation_logged: false,
         }
     }
@@ -177,7 +207,7 @@ impl Slave for StewartPlatform {
         } else {
             log.warning(&format!("planned path: {report}"));
         }
-        self.out = OnceCell::new();
+        self.changed();
         self.start_time = start_time;
         self.run = Some(run);
         self.saturation_logged = false;
@@ -190,7 +220,7 @@ impl Slave for StewartPlatform {
             .as_mut()
             .ok_or_else(|| StepError::Error("not initialized".into()))?;
         let result = run.advance(t + h - self.start_time);
-        self.out = OnceCell::new();
+        self.changed();
         let limit = self.params.control.force_limit;
         if limit > 0.0 && !self.saturation_logged && self.out().leg_force.amax() >= limit {
             self.saturation_logged = true;
@@ -230,9 +260,74 @@ impl Slave for StewartPlatform {
             let mut run = ClosedLoop::new(s.prepared_params())
                 .map_err(|e| names::message(Self::variables(), &s, Self::prepared_params, &e))?;
             run.load(&rest)?;
-            s.out = OnceCell::new();
+            s.changed();
             s.run = Some(run);
         }
         Ok(s)
+    }
+}
+
+/// Model Exchange: the importer integrates the 12 states (x, ẋ) of the reduced formulation; the
+/// sampled controller updates at time events, and det J changing sign is a state event.
+impl ModelExchange for StewartPlatform {
+    const EVENT_INDICATORS: usize = 1;
+
+    fn start_model_exchange(&mut self) -> Result<(), String> {
+        exchange::check_formulation(self.params.formulation)
+    }
+
+    fn states(&self, x: &mut [f64]) -> Result<(), String> {
+        let run = self.run.as_ref().ok_or("not initialized")?;
+        exchange::copy(x, run.motion().state())
+    }
+
+    fn set_time(&mut self, t: f64) -> Result<(), String> {
+        let t = t - self.start_time;
+        let run = self.run_mut()?;
+        let y = run.motion().state().to_vec();
+        run.set_state(t, &y).map_err(|e| e.to_string())
+    }
+
+    fn set_states(&mut self, x: &[f64]) -> Result<(), String> {
+        let run = self.run_mut()?;
+        run.set_state(run.time(), x).map_err(|e| e.to_string())
+    }
+
+    fn derivatives(&self, dx: &mut [f64]) -> Result<(), String> {
+        exchange::copy(dx, self.derivative().as_ref()?)
+    }
+
+    fn event_indicators(&self, z: &mut [f64]) -> Result<(), String> {
+        let run = self.run.as_ref().ok_or("not initialized")?;
+        exchange::copy(z, &[run.det_j()])
+    }
+
+    fn next_time_event(&self) -> Option<f64> {
+        Some(self.run.as_ref()?.next_sample()? + self.start_time)
+    }
+
+    /// A due sample is taken; past a singularity of the unbounded actuated law the run stops.
+    fn event_update(&mut self, log: &mut dyn Log) -> Result<EventUpdate, String> {
+        let start = self.start_time;
+        let run = self.run_mut()?;
+        run.sample_if_due().map_err(|e| e.to_string())?;
+        let Some(e) = run.singularity() else {
+            return Ok(EventUpdate::default());
+        };
+        log.warning(&format!(
+            "terminating at t = {} s: {e}",
+            fmi2::Num(run.time() + start)
+        ));
+        Ok(EventUpdate {
+            terminate: true,
+            states_changed: false,
+        })
+    }
+
+    /// The state part by Richardson-extrapolated central differences (no inputs).
+    fn directional_derivative(&self, dx: &[f64], _du: &[f64], out: &mut [f64]) -> Result<(), String> {
+        let run = self.run.as_ref().ok_or("not initialized")?;
+        let d = run.state_directional(dx).map_err(|e| e.to_string())?;
+        exchange::copy(out, &d)
     }
 }

@@ -321,3 +321,61 @@ impl ClosedLoop {
         Ok(())
     }
 }
+
+/// For a model-exchange importer, which integrates the motion itself and handles the events.
+impl ClosedLoop {
+    /// Sets the time and the continuous state (checked, see `Motion::set_state`).
+    pub fn set_state(&mut self, time: f64, y: &[f64]) -> Result<(), SimError> {
+        self.motion.set_state(&self.params.mechanism, time, y)
+    }
+
+    /// ẏ at the current time and state, under the held sample or the continuous law.
+    pub fn derivative(&self) -> Result<Vec<f64>, SimError> {
+        self.motion.derivative(&self.params.mechanism, &self.drive())
+    }
+
+    /// (∂ẏ/∂y) d, see `exchange::state_directional` (the held sample stays held).
+    pub fn state_directional(&self, d: &[f64]) -> Result<Vec<f64>, SimError> {
+        let m = &self.params.mechanism;
+        let drive = self.drive();
+        let time = self.time();
+        super::exchange::state_directional(
+            &self.motion,
+            d,
+            |motion| motion.derivative(m, &drive),
+            |motion, y| motion.set_state(m, time, y),
+        )
+    }
+
+    /// det J: its sign change is the singularity event.
+    pub fn det_j(&self) -> f64 {
+        self.motion.det_j(&self.params.mechanism)
+    }
+
+    /// Takes the controller's sample if one is due at the current time; true if it did.
+    pub fn sample_if_due(&mut self) -> Result<bool, SimError> {
+        let time = self.time();
+        match self.sampler.next() {
+            Some(next) if next <= time + 1e-12 * next.max(1.0) => {
+                self.sample()?;
+                Ok(true)
+            }
+            _ => Ok(false),
+        }
+    }
+
+    /// The singularity error if det J has changed sign while the actuated forces are unbounded (what
+    /// CS discards a step for), located at the current time, with cond J there.
+    pub fn singularity(&self) -> Option<SimError> {
+        let sign = self.guard()?;
+        let det = self.det_j();
+        (det.signum() != sign || det == 0.0).then(|| {
+            let x = self.pose().0;
+            SimError::Singular {
+                time: self.time(),
+                step_end: self.time(),
+                cond: condition(&leg_jacobian(&self.params.mechanism, &x)),
+            }
+        })
+    }
+}

@@ -7,6 +7,7 @@
 //! - `closed_loop`: Motion + the sampler + the path; `open_loop`: Motion + the held forces.
 
 mod closed_loop;
+mod exchange;
 mod motion;
 mod open_loop;
 mod plant;

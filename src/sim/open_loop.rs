@@ -166,3 +166,40 @@ impl OpenLoop {
         Ok(())
     }
 }
+
+/// For a model-exchange importer, which integrates the motion itself.
+impl OpenLoop {
+    /// Sets the time and the continuous state (checked, see `Motion::set_state`).
+    pub fn set_state(&mut self, time: f64, y: &[f64]) -> Result<(), SimError> {
+        self.motion.set_state(&self.params.mechanism, time, y)
+    }
+
+    /// ẏ at the current time and state under the leg forces.
+    pub fn derivative(&self) -> Result<Vec<f64>, SimError> {
+        self.motion.derivative(&self.params.mechanism, &self.drive())
+    }
+
+    /// (∂ẏ/∂y) d + (∂ẏ/∂f) df: the state part by `exchange::state_directional`, the force part
+    /// exactly (reduced formulation).
+    pub fn directional(&self, d: &[f64], df: &Vector6<f64>) -> Result<Vec<f64>, SimError> {
+        let m = &self.params.mechanism;
+        let drive = self.drive();
+        let time = self.time();
+        let mut out = super::exchange::state_directional(
+            &self.motion,
+            d,
+            |motion| motion.derivative(m, &drive),
+            |motion, y| motion.set_state(m, time, y),
+        )?;
+        let by_force = super::exchange::leg_force_directional(m, &self.motion, df);
+        for (o, f) in out.iter_mut().zip(by_force) {
+            *o += f;
+        }
+        Ok(out)
+    }
+
+    /// det J at the current pose.
+    pub fn det_j(&self) -> f64 {
+        self.motion.det_j(&self.params.mechanism)
+    }
+}

@@ -12,20 +12,6 @@ unsafe fn unsupported<S: Slave>(c: fmi2Component, func: &str, mask: u16, why: &s
     })
 }
 
-pub unsafe fn get_directional_derivative<S: Slave>(
-    c: fmi2Component,
-    _v_unknown_ref: *const fmi2ValueReference,
-    _n_unknown: usize,
-    _v_known_ref: *const fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const fmi2Real,
-    _dv_unknown: *mut fmi2Real,
-) -> fmi2Status {
-    let why = "providesDirectionalDerivative=\"false\"";
-    // SAFETY: forwarded contract.
-    unsafe { unsupported::<S>(c, "fmi2GetDirectionalDerivative", allowed::GET, why) }
-}
-
 pub unsafe fn set_real_input_derivatives<S: Slave>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,

@@ -58,9 +58,16 @@ fn check_instantiate<S: Slave>(
     if name.is_empty() {
         return Err(format!("{F}: instanceName is empty").into());
     }
-    if fmu_type != fmi2CoSimulation {
+    let model_exchange = S::MODEL_EXCHANGE.is_some();
+    if fmu_type == fmi2ModelExchange && !model_exchange {
         return Err(format!(
-            "{F}: fmuType {fmu_type} is not fmi2CoSimulation; this FMU only supports Co-Simulation"
+            "{F}: fmuType fmi2ModelExchange: this FMU only supports Co-Simulation"
+        )
+        .into());
+    }
+    if fmu_type != fmi2CoSimulation && fmu_type != fmi2ModelExchange {
+        return Err(format!(
+            "{F}: fmuType {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
         )
         .into());
     }
@@ -124,7 +131,8 @@ pub unsafe fn instantiate<S: Slave>(
                 None
             }
         };
-        Box::into_raw(Box::new(Instance::<S>::new(logger, resource_dir))) as fmi2Component
+        let me = fmu_type == fmi2ModelExchange;
+        Box::into_raw(Box::new(Instance::<S>::new(logger, resource_dir, me))) as fmi2Component
     })
 }
 
@@ -209,7 +217,17 @@ pub unsafe fn exit_initialization_mode<S: Slave>(c: fmi2Component) -> fmi2Status
             d.state = State::Error;
             return Err(format!("{F}: {msg}").into());
         }
-        d.state = State::StepComplete;
+        // Model Exchange: the model refuses here what only its own integrator can do.
+        let start_me = S::MODEL_EXCHANGE.filter(|_| inst.model_exchange);
+        if let Some(Err(msg)) = start_me.map(|me| (me.start)(&mut d.slave)) {
+            d.state = State::Error;
+            return Err(format!("{F}: {msg}").into());
+        }
+        d.state = if start_me.is_some() {
+            State::EventMode
+        } else {
+            State::StepComplete
+        };
         d.time = d.start_time;
         d.terminated = false;
         d.last_successful_time = d.start_time;

@@ -1,4 +1,4 @@
-//! The 34 functions of the FMI 2.0 common and Co-Simulation API as generic Rust functions,
+//! The 44 functions of the FMI 2.0 common, Co-Simulation and Model Exchange API as generic Rust functions,
 //! one per C function, with the C argument list. `export_fmu!` forwards each exported
 //! symbol to the function here of the same name (snake case); the list of signatures lives
 //! once, in [`crate::for_each_function`].
@@ -33,12 +33,14 @@ macro_rules! on_instance {
 
 mod cs;
 mod lifecycle;
+mod me;
 mod state;
 mod values;
 
 pub use crate::resource::resource_path;
 pub use cs::*;
 pub use lifecycle::*;
+pub use me::*;
 pub use state::*;
 pub use values::*;
 

@@ -167,6 +167,14 @@ pub unsafe fn deserialize_fmu_state<S: Slave>(
             snapshot(inst, *slot, F)?;
         }
         let data = state::decode::<S>(bytes).map_err(|e| format!("{F}: {e}"))?;
+        let (me, s) = (inst.model_exchange, data.state);
+        if (me && s.is_co_simulation()) || (!me && s.is_model_exchange()) {
+            return Err(Error(format!(
+                "{F}: the serialized state is in state {}, which a {} instance never reaches",
+                s.name(),
+                if me { "Model Exchange" } else { "Co-Simulation" }
+            )));
+        }
         store(inst, slot, data, F)?;
         Ok(fmi2OK)
     })

@@ -36,8 +36,17 @@ fn settable<S, T>(
             "{who} has causality {} and cannot be set",
             v.causality.as_str()
         )),
-        (Causality::Parameter, Variability::Fixed, State::StepComplete, _) => Err(format!(
+        (
+            Causality::Parameter,
+            Variability::Fixed,
+            State::StepComplete | State::EventMode | State::ContinuousTimeMode,
+            _,
+        ) => Err(format!(
             "{who} is a fixed parameter and cannot be set after initialization"
+        )),
+        (Causality::Parameter, _, State::ContinuousTimeMode, _)
+        | (_, Variability::Discrete, State::ContinuousTimeMode, _) => Err(format!(
+            "{who} can only be set in eventMode, not in continuousTimeMode (FMI 2.0.5 §3.2.3)"
         )),
         (.., None) => Err(format!("{who} has no setter in the model's table")),
         (.., Some(set)) => Ok(set),

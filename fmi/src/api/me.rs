@@ -1,0 +1,288 @@
+//! The FMI 2.0 Model Exchange functions (§3.2) and fmi2GetDirectionalDerivative, generic over
+//! [`Slave`]: a model without [`Slave::MODEL_EXCHANGE`] never reaches the ME states (its
+//! fmi2Instantiate refuses fmi2ModelExchange), so every call answers fmi2Error there.
+
+use crate::boundary::{out, slice, slice_mut, Ctx, Error};
+use crate::model_exchange::{derivative_rows, input_rows, state_rows, ModelExchangeFns};
+use crate::state::{allowed, ModelLog, State};
+use crate::types::*;
+use crate::variables::{Num, Slave};
+
+/// The model's ME functions, or why there are none.
+fn fns<S: Slave>(func: &str) -> Result<ModelExchangeFns<S>, Error> {
+    S::MODEL_EXCHANGE
+        .ok_or_else(|| Error(format!("{func}: this FMU only supports Co-Simulation")))
+}
+
+/// How many continuous states the table defines.
+pub fn state_count<S: Slave>() -> usize {
+    derivative_rows(S::variables()).count()
+}
+
+/// `n` as the length the model needs, else a message naming the argument.
+fn check_len(func: &str, arg: &str, n: usize, needed: usize) -> Result<(), Error> {
+    if n == needed {
+        Ok(())
+    } else {
+        Err(Error(format!("{func}: {arg} = {n}, but the FMU has {needed}")))
+    }
+}
+
+/// Sets the state and answers fmi2OK.
+fn go<S>(inst: &mut Ctx<'_, S>, state: State) -> Result<fmi2Status, Error> {
+    inst.data.state = state;
+    Ok(fmi2OK)
+}
+
+pub unsafe fn enter_event_mode<S: Slave>(c: fmi2Component) -> fmi2Status {
+    on_instance!(c, "fmi2EnterEventMode", allowed::ENTER_EVENT_MODE, |inst| {
+        go(inst, State::EventMode)
+    })
+}
+
+pub unsafe fn enter_continuous_time_mode<S: Slave>(c: fmi2Component) -> fmi2Status {
+    const F: &str = "fmi2EnterContinuousTimeMode";
+    on_instance!(c, F, allowed::ENTER_CONTINUOUS_TIME_MODE, |inst| {
+        go(inst, State::ContinuousTimeMode)
+    })
+}
+
+/// The model's event update; `terminateSimulation` comes with a message from the model.
+pub unsafe fn new_discrete_states<S: Slave>(
+    c: fmi2Component,
+    event_info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    const F: &str = "fmi2NewDiscreteStates";
+    on_instance!(c, F, allowed::NEW_DISCRETE_STATES, |inst| {
+        let me = fns::<S>(F)?;
+        // SAFETY: `event_info` is NULL or valid for a write of one fmi2EventInfo.
+        let info = unsafe { out(event_info, F, "fmi2eventInfo") }?;
+        let mut log = ModelLog {
+            logger: inst.logger,
+            warned: false,
+        };
+        let d = &mut inst.body.data;
+        let update = (me.event_update)(&mut d.slave, &mut log).map_err(|e| format!("{F}: {e}"))?;
+        let next = (me.next_time_event)(&d.slave).filter(|t| t.is_finite());
+        *info = fmi2EventInfo {
+            newDiscreteStatesNeeded: fmi2False,
+            terminateSimulation: fmi2Boolean::from(update.terminate),
+            nominalsOfContinuousStatesChanged: fmi2False,
+            valuesOfContinuousStatesChanged: fmi2Boolean::from(update.states_changed),
+            nextEventTimeDefined: fmi2Boolean::from(next.is_some() && !update.terminate),
+            nextEventTime: next.unwrap_or(0.0),
+        };
+        d.terminated = update.terminate;
+        Ok(if log.warned { fmi2Warning } else { fmi2OK })
+    })
+}
+
+/// No step events: both answers are always false.
+pub unsafe fn completed_integrator_step<S: Slave>(
+    c: fmi2Component,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2CompletedIntegratorStep";
+    on_instance!(c, F, allowed::COMPLETED_INTEGRATOR_STEP, |_inst| {
+        // SAFETY: both are NULL or valid for a write of one fmi2Boolean.
+        let (event, stop) = unsafe {
+            (
+                out(enter_event_mode, F, "enterEventMode")?,
+                out(terminate_simulation, F, "terminateSimulation")?,
+            )
+        };
+        (*event, *stop) = (fmi2False, fmi2False);
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn set_time<S: Slave>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    const F: &str = "fmi2SetTime";
+    on_instance!(c, F, allowed::SET_TIME, |inst| {
+        let me = fns::<S>(F)?;
+        if !time.is_finite() || time < inst.data.start_time {
+            return Err(Error(format!(
+                "{F}: time = {} must be finite and >= the startTime {}",
+                Num(time),
+                Num(inst.data.start_time)
+            )));
+        }
+        (me.set_time)(&mut inst.data.slave, time).map_err(|e| format!("{F}: {e}"))?;
+        inst.data.time = time;
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn set_continuous_states<S: Slave>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SetContinuousStates";
+    on_instance!(c, F, allowed::SET_CONTINUOUS_STATES, |inst| {
+        let me = fns::<S>(F)?;
+        check_len(F, "nx", nx, state_count::<S>())?;
+        // SAFETY: the importer passes `nx` values at `x`.
+        let x = unsafe { slice(x, nx, F, "x") }?;
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return Err(Error(format!("{F}: x[{k}] = {} is not finite", Num(x[k]))));
+        }
+        (me.set_states)(&mut inst.data.slave, x).map_err(|e| format!("{F}: {e}"))?;
+        Ok(fmi2OK)
+    })
+}
+
+/// Shared body of the four functions that fill an array of the model's.
+unsafe fn fill<S: Slave>(
+    c: fmi2Component,
+    func: &'static str,
+    mask: u16,
+    arg: (&str, &str),
+    values: *mut fmi2Real,
+    n: usize,
+    needed: impl FnOnce(&ModelExchangeFns<S>) -> usize,
+    write: impl FnOnce(&ModelExchangeFns<S>, &S, &mut [f64]) -> Result<(), String>,
+) -> fmi2Status {
+    on_instance!(c, func, mask, |inst| {
+        let me = fns::<S>(func)?;
+        check_len(func, arg.1, n, needed(&me))?;
+        // SAFETY: the importer passes room for `n` values.
+        let values = unsafe { slice_mut(values, n, func, arg.0) }?;
+        write(&me, &inst.data.slave, values).map_err(|e| format!("{func}: {e}"))?;
+        if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+            return Err(Error(format!(
+                "{func}: {}[{k}] = {} is not finite",
+                arg.0,
+                Num(values[k])
+            )));
+        }
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn get_derivatives<S: Slave>(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let (f, mask) = ("fmi2GetDerivatives", allowed::GET_DERIVATIVES);
+    let n = |_: &ModelExchangeFns<S>| state_count::<S>();
+    // SAFETY: forwarded contract.
+    unsafe {
+        fill::<S>(c, f, mask, ("derivatives", "nx"), derivatives, nx, n, |me, s, v| {
+            (me.derivatives)(s, v)
+        })
+    }
+}
+
+pub unsafe fn get_event_indicators<S: Slave>(
+    c: fmi2Component,
+    indicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    let (f, mask) = ("fmi2GetEventIndicators", allowed::GET_EVENT_INDICATORS);
+    let n = |me: &ModelExchangeFns<S>| me.event_indicators;
+    // SAFETY: forwarded contract.
+    unsafe {
+        fill::<S>(c, f, mask, ("eventIndicators", "ni"), indicators, ni, n, |me, s, v| {
+            (me.indicators)(s, v)
+        })
+    }
+}
+
+pub unsafe fn get_continuous_states<S: Slave>(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let (f, mask) = ("fmi2GetContinuousStates", allowed::GET_EVENT_INDICATORS);
+    let n = |_: &ModelExchangeFns<S>| state_count::<S>();
+    // SAFETY: forwarded contract.
+    unsafe { fill::<S>(c, f, mask, ("x", "nx"), x, nx, n, |me, s, v| (me.states)(s, v)) }
+}
+
+pub unsafe fn get_nominals_of_continuous_states<S: Slave>(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let (f, mask) = ("fmi2GetNominalsOfContinuousStates", allowed::GET_NOMINALS);
+    let n = |_: &ModelExchangeFns<S>| state_count::<S>();
+    // SAFETY: forwarded contract.
+    unsafe {
+        fill::<S>(c, f, mask, ("x_nominal", "nx"), x_nominal, nx, n, |me, s, v| {
+            (me.nominals)(s, v);
+            Ok(())
+        })
+    }
+}
+
+/// Partial derivatives of the derivatives with respect to the states and the Real inputs
+/// (providesDirectionalDerivative="true" in ModelExchange only): the unknowns must be
+/// derivatives, the knowns states or inputs.
+pub unsafe fn get_directional_derivative<S: Slave>(
+    c: fmi2Component,
+    v_unknown_ref: *const fmi2ValueReference,
+    n_unknown: usize,
+    v_known_ref: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetDirectionalDerivative";
+    on_instance!(c, F, allowed::GET, |inst| {
+        let me = fns::<S>(F)?;
+        if !inst.model_exchange || !inst.data.state.is_model_exchange() {
+            return Err(Error(format!(
+                "{F}: only in eventMode or continuousTimeMode of a Model Exchange instance \
+                 (providesDirectionalDerivative=\"false\" in CoSimulation)"
+            )));
+        }
+        // SAFETY: the importer passes the arrays with the lengths given.
+        let (unknowns, knowns, seed, result) = unsafe {
+            (
+                slice(v_unknown_ref, n_unknown, F, "vUnknown_ref")?,
+                slice(v_known_ref, n_known, F, "vKnown_ref")?,
+                slice(dv_known, n_known, F, "dvKnown")?,
+                slice_mut(dv_unknown, n_unknown, F, "dvUnknown")?,
+            )
+        };
+        let vars = S::variables();
+        let states: Vec<usize> = state_rows(vars).collect();
+        let inputs: Vec<usize> = input_rows(vars).collect();
+        let (mut dx, mut du) = (vec![0.0; states.len()], vec![0.0; inputs.len()]);
+        for (&vr, &v) in knowns.iter().zip(seed) {
+            let r = vr as usize;
+            if !v.is_finite() {
+                return Err(Error(format!("{F}: dvKnown for value reference {vr} is not finite")));
+            }
+            match (states.iter().position(|&i| i == r), inputs.iter().position(|&i| i == r)) {
+                (Some(k), _) => dx[k] += v,
+                (None, Some(k)) => du[k] += v,
+                _ => {
+                    return Err(Error(format!(
+                        "{F}: value reference {vr} is neither a continuous state nor a Real input"
+                    )))
+                }
+            }
+        }
+        let derivatives: Vec<usize> = derivative_rows(vars).collect();
+        let picks = unknowns
+            .iter()
+            .map(|&vr| {
+                derivatives.iter().position(|&i| i == vr as usize).ok_or_else(|| {
+                    Error(format!("{F}: value reference {vr} is not a state derivative"))
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut all = vec![0.0; derivatives.len()];
+        (me.directional_derivative)(&inst.data.slave, &dx, &du, &mut all)
+            .map_err(|e| format!("{F}: {e}"))?;
+        for (slot, k) in result.iter_mut().zip(picks) {
+            *slot = all[k];
+        }
+        Ok(fmi2OK)
+    })
+}
