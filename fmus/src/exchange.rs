@@ -41,3 +41,10 @@ pub fn copy(dst: &mut [f64], src: &[f64]) -> Result<(), String> {
     dst.copy_from_slice(src);
     Ok(())
 }
+
+/// Typical magnitudes of the states, the importer's scale for its absolute error: 0.1 for all 12
+/// (the paths move the pose by about 0.1 m and 0.1 in the Rodrigues parameters, at rates of about
+/// 0.1 per second). With fmpy's CVode at 1e-10 this halves its error against the CS runs.
+pub fn nominals(x: &mut [f64]) {
+    x.fill(0.1);
+}

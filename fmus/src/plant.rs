@@ -291,6 +291,10 @@ impl ModelExchange for StewartPlatformPlant {
         Ok(EventUpdate::default())
     }
 
+    fn nominals(&self, x: &mut [f64]) {
+        exchange::nominals(x);
+    }
+
     /// The state part by Richardson-extrapolated central differences, the force part exactly.
     fn directional_derivative(&self, dx: &[f64], du: &[f64], out: &mut [f64]) -> Result<(), String> {
         let run = self.run.as_ref().ok_or("not initialized")?;

@@ -324,6 +324,10 @@ impl ModelExchange for StewartPlatform {
         })
     }
 
+    fn nominals(&self, x: &mut [f64]) {
+        exchange::nominals(x);
+    }
+
     /// The state part by Richardson-extrapolated central differences (no inputs).
     fn directional_derivative(&self, dx: &[f64], _du: &[f64], out: &mut [f64]) -> Result<(), String> {
         let run = self.run.as_ref().ok_or("not initialized")?;
