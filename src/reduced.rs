@@ -269,7 +269,8 @@ impl Dynamics {
         let dt = spd_solve(&self.mass, wrench_change).unwrap_or_else(|| Vector6::repeat(f64::NAN));
         let d_omega: Vector3<f64> = dt.fixed_rows::<3>(3).into();
         let mut dx = dt;
-        dx.fixed_rows_mut::<3>(3).copy_from(&h_inverse_times(&self.c, &d_omega));
+        dx.fixed_rows_mut::<3>(3)
+            .copy_from(&h_inverse_times(&self.c, &d_omega));
         dx
     }
 

@@ -3,8 +3,8 @@
 
 use std::fmt::Write;
 
-use crate::state::CATEGORIES;
 use crate::model_exchange::{derivative_rows, state_rows};
+use crate::state::CATEGORIES;
 use crate::variables::{validate, Access, Causality, Dependencies, Slave};
 
 /// XML attribute/text escaping; control characters other than tab/LF/CR become spaces.
@@ -158,7 +158,10 @@ pub fn model_description<S: Slave>() -> String {
                 if let Some(m) = v.max {
                     let _ = write!(x, " max=\"{}\"", real(m));
                 }
-                if let Some(j) = v.derivative.and_then(|n| vars.iter().position(|o| o.name == n)) {
+                if let Some(j) = v
+                    .derivative
+                    .and_then(|n| vars.iter().position(|o| o.name == n))
+                {
                     let _ = write!(x, " derivative=\"{}\"", j + 1);
                 }
             }

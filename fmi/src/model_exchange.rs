@@ -105,7 +105,9 @@ pub fn derivative_rows<S>(vars: &[Variable<S>]) -> impl Iterator<Item = usize> +
 pub fn state_rows<S>(vars: &[Variable<S>]) -> impl Iterator<Item = usize> + '_ {
     derivative_rows(vars).map(|i| {
         let name = vars[i].derivative.unwrap_or_default();
-        vars.iter().position(|v| v.name == name).unwrap_or(usize::MAX)
+        vars.iter()
+            .position(|v| v.name == name)
+            .unwrap_or(usize::MAX)
     })
 }
 
@@ -137,7 +139,9 @@ pub(crate) fn check_derivative<S>(
         ));
     }
     match vars.iter().position(|v| v.name == state) {
-        None => problems.push(format!("{who}: derivative of {state:?}, which is no variable")),
+        None => problems.push(format!(
+            "{who}: derivative of {state:?}, which is no variable"
+        )),
         Some(j) if !continuous_real(&vars[j]) => problems.push(format!(
             "{who}: the state {state:?} must be a continuous Real output or local"
         )),

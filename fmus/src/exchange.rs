@@ -27,16 +27,23 @@ pub fn derivative<'a>(
     cell.get_or_init(|| match derivative() {
         None => Err("not initialized".into()),
         Some(Err(e)) => Err(e.to_string()),
-        Some(Ok(v)) => v
-            .try_into()
-            .map_err(|v: Vec<f64>| format!("{} derivatives, expected 12 (model.formulation = 1)", v.len())),
+        Some(Ok(v)) => v.try_into().map_err(|v: Vec<f64>| {
+            format!(
+                "{} derivatives, expected 12 (model.formulation = 1)",
+                v.len()
+            )
+        }),
     })
 }
 
 /// Copies `src` into `dst`, which must have its length.
 pub fn copy(dst: &mut [f64], src: &[f64]) -> Result<(), String> {
     if dst.len() != src.len() {
-        return Err(format!("{} values expected, {} given", src.len(), dst.len()));
+        return Err(format!(
+            "{} values expected, {} given",
+            src.len(),
+            dst.len()
+        ));
     }
     dst.copy_from_slice(src);
     Ok(())

@@ -6,7 +6,9 @@ use crate::rows::{
     self, input, output, param, HasParams, Path, Rate, Saved, M, M_S, N, ONE, PER_S,
 };
 use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
-use fmi2::{EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError, Unit, Variable};
+use fmi2::{
+    EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError, Unit, Variable,
+};
 use nalgebra::Vector6;
 use srspm::sim::{OpenLoop, Params, PlantOutputs, PlantParams};
 use std::cell::OnceCell;
@@ -141,7 +143,9 @@ impl StewartPlatformPlant {
     }
 
     fn derivative(&self) -> &Result<[f64; 12], String> {
-        exchange::derivative(&self.derivative, || self.run.as_ref().map(OpenLoop::derivative))
+        exchange::derivative(&self.derivative, || {
+            self.run.as_ref().map(OpenLoop::derivative)
+        })
     }
 
     /// The state or the forces changed: the cached outputs no longer hold.
@@ -203,7 +207,8 @@ impl Slave for StewartPlatformPlant {
         }
         let mut run = OpenLoop::new(self.plant_params())
             .map_err(|e| names::message(Self::variables(), self, Self::plant_params, &e))?;
-        run.set_leg_forces(&self.forces).map_err(|e| e.to_string())?;
+        run.set_leg_forces(&self.forces)
+            .map_err(|e| e.to_string())?;
         self.changed();
         self.start_time = start_time;
         self.run = Some(run);
@@ -296,7 +301,12 @@ impl ModelExchange for StewartPlatformPlant {
     }
 
     /// The state part by Richardson-extrapolated central differences, the force part exactly.
-    fn directional_derivative(&self, dx: &[f64], du: &[f64], out: &mut [f64]) -> Result<(), String> {
+    fn directional_derivative(
+        &self,
+        dx: &[f64],
+        du: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
         let run = self.run.as_ref().ok_or("not initialized")?;
         let df = Vector6::from_column_slice(du);
         let d = run.directional(dx, &df).map_err(|e| e.to_string())?;

@@ -4,7 +4,9 @@ use crate::exchange::{self, Derivative};
 use crate::names;
 use crate::rows::{self, output, param, HasParams, Offset, Saved, M, N, ONE, RAD};
 use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
-use fmi2::{EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError, Unit, Variable};
+use fmi2::{
+    EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError, Unit, Variable,
+};
 use srspm::sim::{ClosedLoop, Outputs, Params};
 use std::cell::OnceCell;
 use std::sync::OnceLock;
@@ -141,7 +143,9 @@ impl StewartPlatform {
     }
 
     fn derivative(&self) -> &Result<[f64; 12], String> {
-        exchange::derivative(&self.derivative, || self.run.as_ref().map(ClosedLoop::derivative))
+        exchange::derivative(&self.derivative, || {
+            self.run.as_ref().map(ClosedLoop::derivative)
+        })
     }
 
     /// The state changed: the cached outputs no longer hold.
@@ -329,7 +333,12 @@ impl ModelExchange for StewartPlatform {
     }
 
     /// The state part by Richardson-extrapolated central differences (no inputs).
-    fn directional_derivative(&self, dx: &[f64], _du: &[f64], out: &mut [f64]) -> Result<(), String> {
+    fn directional_derivative(
+        &self,
+        dx: &[f64],
+        _du: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
         let run = self.run.as_ref().ok_or("not initialized")?;
         let d = run.state_directional(dx).map_err(|e| e.to_string())?;
         exchange::copy(out, &d)

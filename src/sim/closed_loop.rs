@@ -331,7 +331,8 @@ impl ClosedLoop {
 
     /// ẏ at the current time and state, under the held sample or the continuous law.
     pub fn derivative(&self) -> Result<Vec<f64>, SimError> {
-        self.motion.derivative(&self.params.mechanism, &self.drive())
+        self.motion
+            .derivative(&self.params.mechanism, &self.drive())
     }
 
     /// (∂ẏ/∂y) d, see `exchange::state_directional` (the held sample stays held).

@@ -176,7 +176,8 @@ impl OpenLoop {
 
     /// ẏ at the current time and state under the leg forces.
     pub fn derivative(&self) -> Result<Vec<f64>, SimError> {
-        self.motion.derivative(&self.params.mechanism, &self.drive())
+        self.motion
+            .derivative(&self.params.mechanism, &self.drive())
     }
 
     /// (∂ẏ/∂y) d + (∂ẏ/∂f) df: the state part by `exchange::state_directional`, the force part

@@ -61,7 +61,7 @@ fn check_instantiate<S: Slave>(
     let model_exchange = S::MODEL_EXCHANGE.is_some();
     if fmu_type == fmi2ModelExchange && !model_exchange {
         return Err(format!(
-            "{F}: fmuType fmi2ModelExchange: this FMU only supports Co-Simulation"
+            "{F}: fmuType {fmu_type} is not fmi2CoSimulation; this FMU only supports Co-Simulation"
         )
         .into());
     }

@@ -10,8 +10,7 @@ use crate::variables::{Num, Slave};
 
 /// The model's ME functions, or why there are none.
 fn fns<S: Slave>(func: &str) -> Result<ModelExchangeFns<S>, Error> {
-    S::MODEL_EXCHANGE
-        .ok_or_else(|| Error(format!("{func}: this FMU only supports Co-Simulation")))
+    S::MODEL_EXCHANGE.ok_or_else(|| Error(format!("{func}: this FMU only supports Co-Simulation")))
 }
 
 /// How many continuous states the table defines.
@@ -24,7 +23,9 @@ fn check_len(func: &str, arg: &str, n: usize, needed: usize) -> Result<(), Error
     if n == needed {
         Ok(())
     } else {
-        Err(Error(format!("{func}: {arg} = {n}, but the FMU has {needed}")))
+        Err(Error(format!(
+            "{func}: {arg} = {n}, but the FMU has {needed}"
+        )))
     }
 }
 
@@ -171,9 +172,16 @@ pub unsafe fn get_derivatives<S: Slave>(
     let n = |_: &ModelExchangeFns<S>| state_count::<S>();
     // SAFETY: forwarded contract.
     unsafe {
-        fill::<S>(c, f, mask, ("derivatives", "nx"), derivatives, nx, n, |me, s, v| {
-            (me.derivatives)(s, v)
-        })
+        fill::<S>(
+            c,
+            f,
+            mask,
+            ("derivatives", "nx"),
+            derivatives,
+            nx,
+            n,
+            |me, s, v| (me.derivatives)(s, v),
+        )
     }
 }
 
@@ -186,9 +194,16 @@ pub unsafe fn get_event_indicators<S: Slave>(
     let n = |me: &ModelExchangeFns<S>| me.event_indicators;
     // SAFETY: forwarded contract.
     unsafe {
-        fill::<S>(c, f, mask, ("eventIndicators", "ni"), indicators, ni, n, |me, s, v| {
-            (me.indicators)(s, v)
-        })
+        fill::<S>(
+            c,
+            f,
+            mask,
+            ("eventIndicators", "ni"),
+            indicators,
+            ni,
+            n,
+            |me, s, v| (me.indicators)(s, v),
+        )
     }
 }
 
@@ -200,7 +215,11 @@ pub unsafe fn get_continuous_states<S: Slave>(
     let (f, mask) = ("fmi2GetContinuousStates", allowed::GET_EVENT_INDICATORS);
     let n = |_: &ModelExchangeFns<S>| state_count::<S>();
     // SAFETY: forwarded contract.
-    unsafe { fill::<S>(c, f, mask, ("x", "nx"), x, nx, n, |me, s, v| (me.states)(s, v)) }
+    unsafe {
+        fill::<S>(c, f, mask, ("x", "nx"), x, nx, n, |me, s, v| {
+            (me.states)(s, v)
+        })
+    }
 }
 
 pub unsafe fn get_nominals_of_continuous_states<S: Slave>(
@@ -212,10 +231,19 @@ pub unsafe fn get_nominals_of_continuous_states<S: Slave>(
     let n = |_: &ModelExchangeFns<S>| state_count::<S>();
     // SAFETY: forwarded contract.
     unsafe {
-        fill::<S>(c, f, mask, ("x_nominal", "nx"), x_nominal, nx, n, |me, s, v| {
-            (me.nominals)(s, v);
-            Ok(())
-        })
+        fill::<S>(
+            c,
+            f,
+            mask,
+            ("x_nominal", "nx"),
+            x_nominal,
+            nx,
+            n,
+            |me, s, v| {
+                (me.nominals)(s, v);
+                Ok(())
+            },
+        )
     }
 }
 
@@ -233,11 +261,15 @@ pub unsafe fn get_directional_derivative<S: Slave>(
 ) -> fmi2Status {
     const F: &str = "fmi2GetDirectionalDerivative";
     on_instance!(c, F, allowed::GET, |inst| {
-        let me = fns::<S>(F)?;
-        if !inst.model_exchange || !inst.data.state.is_model_exchange() {
+        let Some(me) = S::MODEL_EXCHANGE.filter(|_| inst.model_exchange) else {
             return Err(Error(format!(
-                "{F}: only in eventMode or continuousTimeMode of a Model Exchange instance \
-                 (providesDirectionalDerivative=\"false\" in CoSimulation)"
+                "{F}: not supported in Co-Simulation (providesDirectionalDerivative=\"false\")"
+            )));
+        };
+        if !inst.data.state.is_model_exchange() {
+            return Err(Error(format!(
+                "{F}: only in eventMode or continuousTimeMode (state {})",
+                inst.data.state.name()
             )));
         }
         // SAFETY: the importer passes the arrays with the lengths given.
@@ -256,9 +288,14 @@ pub unsafe fn get_directional_derivative<S: Slave>(
         for (&vr, &v) in knowns.iter().zip(seed) {
             let r = vr as usize;
             if !v.is_finite() {
-                return Err(Error(format!("{F}: dvKnown for value reference {vr} is not finite")));
+                return Err(Error(format!(
+                    "{F}: dvKnown for value reference {vr} is not finite"
+                )));
             }
-            match (states.iter().position(|&i| i == r), inputs.iter().position(|&i| i == r)) {
+            match (
+                states.iter().position(|&i| i == r),
+                inputs.iter().position(|&i| i == r),
+            ) {
                 (Some(k), _) => dx[k] += v,
                 (None, Some(k)) => du[k] += v,
                 _ => {
@@ -272,9 +309,14 @@ pub unsafe fn get_directional_derivative<S: Slave>(
         let picks = unknowns
             .iter()
             .map(|&vr| {
-                derivatives.iter().position(|&i| i == vr as usize).ok_or_else(|| {
-                    Error(format!("{F}: value reference {vr} is not a state derivative"))
-                })
+                derivatives
+                    .iter()
+                    .position(|&i| i == vr as usize)
+                    .ok_or_else(|| {
+                        Error(format!(
+                            "{F}: value reference {vr} is not a state derivative"
+                        ))
+                    })
             })
             .collect::<Result<Vec<_>, _>>()?;
         let mut all = vec![0.0; derivatives.len()];

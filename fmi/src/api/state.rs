@@ -172,7 +172,11 @@ pub unsafe fn deserialize_fmu_state<S: Slave>(
             return Err(Error(format!(
                 "{F}: the serialized state is in state {}, which a {} instance never reaches",
                 s.name(),
-                if me { "Model Exchange" } else { "Co-Simulation" }
+                if me {
+                    "Model Exchange"
+                } else {
+                    "Co-Simulation"
+                }
             )));
         }
         store(inst, slot, data, F)?;
