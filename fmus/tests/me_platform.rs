@@ -1,0 +1,238 @@
+//! Model Exchange of StewartPlatform and StewartPlatformPlant through the C API: the directional
+//! derivatives against central differences of fmi2GetDerivatives, the continuous states against the
+//! table's `pose.*`/`pose_rate.*`, and the paper's formulation refused with its reason.
+// The unsafe blocks are calls of the FMI functions with the arguments the test means to pass.
+#![allow(clippy::undocumented_unsafe_blocks)]
+
+use fmi2::types::*;
+use fmi2::{api, Causality, Slave};
+use srspm_fmus::{StewartPlatform, StewartPlatformPlant};
+use std::ffi::{CStr, CString};
+use std::sync::Mutex;
+
+static LOG: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+unsafe extern "C" fn record(
+    _: fmi2ComponentEnvironment,
+    _: fmi2String,
+    _: fmi2Status,
+    _: fmi2String,
+    message: fmi2String,
+) {
+    let text = unsafe { CStr::from_ptr(message) }
+        .to_string_lossy()
+        .into_owned();
+    LOG.lock().unwrap().push(text);
+}
+
+fn vr<S: Slave>(name: &str) -> u32 {
+    let i = S::variables().iter().position(|v| v.name == name);
+    u32::try_from(i.unwrap_or_else(|| panic!("no {name}"))).unwrap()
+}
+
+/// An ME instance of `S` with `reals` set, initialized and in continuous-time mode; `None` (and the
+/// log) if initialization fails.
+fn instance<S: Slave>(
+    reals: &[(&str, f64)],
+    ints: &[(&str, i32)],
+) -> Result<fmi2Component, String> {
+    let plain: fmi2CallbackLoggerFixed = record;
+    let cb = fmi2CallbackFunctions {
+        logger: unsafe { fixed_logger(plain) },
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let (name, guid) = (CString::new("me").unwrap(), CString::new(S::GUID).unwrap());
+    let c = unsafe {
+        api::instantiate::<S>(
+            name.as_ptr(),
+            fmi2ModelExchange,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    unsafe {
+        assert_eq!(api::setup_experiment::<S>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        for (n, v) in reals {
+            assert_eq!(api::set_real::<S>(c, &vr::<S>(n), 1, v), fmi2OK, "{n}");
+        }
+        for (n, v) in ints {
+            assert_eq!(api::set_integer::<S>(c, &vr::<S>(n), 1, v), fmi2OK, "{n}");
+        }
+        assert_eq!(api::enter_initialization_mode::<S>(c), fmi2OK);
+        if api::exit_initialization_mode::<S>(c) > fmi2Warning {
+            api::free_instance::<S>(c);
+            return Err(LOG.lock().unwrap().join("\n"));
+        }
+        assert_eq!(api::enter_continuous_time_mode::<S>(c), fmi2OK);
+    }
+    Ok(c)
+}
+
+fn derivatives<S: Slave>(c: fmi2Component, x: &[f64]) -> Vec<f64> {
+    let mut dx = vec![0.0; 12];
+    unsafe {
+        assert_eq!(api::set_continuous_states::<S>(c, x.as_ptr(), 12), fmi2OK);
+        assert_eq!(api::get_derivatives::<S>(c, dx.as_mut_ptr(), 12), fmi2OK);
+    }
+    dx
+}
+
+fn names(prefix: &str) -> Vec<String> {
+    ["x", "y", "z", "c1", "c2", "c3"]
+        .iter()
+        .map(|c| format!("{prefix}.{c}"))
+        .collect()
+}
+
+/// Column j of ∂ẏ/∂(known) by fmi2GetDirectionalDerivative against central differences with the
+/// step `h` (fourth-order: (−f(2h) + 8 f(h) − 8 f(−h) + f(−2h)) / 12h), to 1e-6 of the column's
+/// largest entry. `perturb(h)` applies the known at +h and returns ẏ there.
+fn check_column<S: Slave>(c: fmi2Component, known: u32, h: f64, perturb: &dyn Fn(f64) -> Vec<f64>) {
+    let unknowns: Vec<u32> = names("pose_rate")
+        .iter()
+        .chain(&names("pose_acc"))
+        .map(|n| vr::<S>(n))
+        .collect();
+    let mut exact = vec![0.0; 12];
+    let st = unsafe {
+        api::get_directional_derivative::<S>(
+            c,
+            unknowns.as_ptr(),
+            12,
+            &known,
+            1,
+            &1.0,
+            exact.as_mut_ptr(),
+        )
+    };
+    assert_eq!(st, fmi2OK, "{:?}", LOG.lock().unwrap());
+    let (p2, p1, m1, m2) = (perturb(2.0 * h), perturb(h), perturb(-h), perturb(-2.0 * h));
+    perturb(0.0);
+    let fd: Vec<f64> = (0..12)
+        .map(|i| (-p2[i] + 8.0 * p1[i] - 8.0 * m1[i] + m2[i]) / (12.0 * h))
+        .collect();
+    let scale = fd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let name = &S::variables()[known as usize].name;
+    assert!(scale > 0.0, "{name}: a zero column tests nothing");
+    for i in 0..12 {
+        assert!(
+            (exact[i] - fd[i]).abs() <= 1e-6 * scale,
+            "∂ẏ[{i}]/∂{name}: {} vs central differences {} (column scale {scale})",
+            exact[i],
+            fd[i]
+        );
+    }
+}
+
+/// Every state column at a state off the path and moving, and (the plant) every force column.
+fn check_jacobian<S: Slave>(c: fmi2Component, forces: &[(&str, f64)]) {
+    let mut x = vec![0.0; 12];
+    unsafe { api::get_continuous_states::<S>(c, x.as_mut_ptr(), 12) };
+    let offset = [
+        0.004, -0.003, 0.005, 0.01, -0.02, 0.015, 0.05, -0.04, 0.03, 0.2, -0.1, 0.15,
+    ];
+    let y: Vec<f64> = x.iter().zip(offset).map(|(a, b)| a + b).collect();
+    derivatives::<S>(c, &y);
+    let states: Vec<String> = names("pose")
+        .into_iter()
+        .chain(names("pose_rate"))
+        .collect();
+    for (j, name) in states.iter().enumerate() {
+        check_column::<S>(c, vr::<S>(name), 1e-4, &|h| {
+            let mut z = y.clone();
+            z[j] += h;
+            derivatives::<S>(c, &z)
+        });
+    }
+    for &(name, f) in forces {
+        check_column::<S>(c, vr::<S>(name), 1.0, &|h| {
+            unsafe { api::set_real::<S>(c, &vr::<S>(name), 1, &(f + h)) };
+            derivatives::<S>(c, &y)
+        });
+    }
+}
+
+#[test]
+fn platform_directional_derivatives_match_central_differences() {
+    let c = instance::<StewartPlatform>(&[], &[]).unwrap();
+    check_jacobian::<StewartPlatform>(c, &[]);
+    unsafe { api::free_instance::<StewartPlatform>(c) };
+}
+
+#[test]
+fn plant_directional_derivatives_match_central_differences() {
+    let forces = [
+        ("force[1]", 900.0),
+        ("force[2]", 40.0),
+        ("force[3]", 170.0),
+        ("force[4]", -140.0),
+        ("force[5]", 800.0),
+        ("force[6]", -970.0),
+    ];
+    let c = instance::<StewartPlatformPlant>(&forces, &[]).unwrap();
+    check_jacobian::<StewartPlatformPlant>(c, &forces);
+    unsafe { api::free_instance::<StewartPlatformPlant>(c) };
+}
+
+#[test]
+fn the_continuous_states_are_the_pose_and_its_rate() {
+    let c = instance::<StewartPlatformPlant>(
+        &[("initial.rate.z", 0.1), ("initial.rate.c2", -0.2)],
+        &[],
+    )
+    .unwrap();
+    let mut x = vec![0.0; 12];
+    unsafe { api::get_continuous_states::<StewartPlatformPlant>(c, x.as_mut_ptr(), 12) };
+    let table: Vec<f64> = names("pose")
+        .iter()
+        .chain(&names("pose_rate"))
+        .map(|n| {
+            let mut v = f64::NAN;
+            unsafe {
+                api::get_real::<StewartPlatformPlant>(c, &vr::<StewartPlatformPlant>(n), 1, &mut v)
+            };
+            v
+        })
+        .collect();
+    assert_eq!(x, table);
+    assert_eq!((x[2], x[8], x[10]), (1.704, 0.1, -0.2));
+    // The derivatives' first half is the rate; the outputs pose_acc.* are the second half.
+    let dx = derivatives::<StewartPlatformPlant>(c, &x);
+    assert_eq!(dx[..6], x[6..]);
+    let mut acc = f64::NAN;
+    unsafe {
+        api::get_real::<StewartPlatformPlant>(
+            c,
+            &vr::<StewartPlatformPlant>("pose_acc.z"),
+            1,
+            &mut acc,
+        )
+    };
+    assert_eq!(acc, dx[8]);
+    unsafe { api::free_instance::<StewartPlatformPlant>(c) };
+}
+
+#[test]
+fn the_papers_formulation_is_refused_in_model_exchange() {
+    let e = instance::<StewartPlatform>(&[], &[("model.formulation", 2)]).unwrap_err();
+    assert!(
+        e.contains("cannot project") && e.contains("model.formulation = 1"),
+        "{e}"
+    );
+    let e = instance::<StewartPlatformPlant>(&[], &[("model.formulation", 2)]).unwrap_err();
+    assert!(e.contains("cannot project"), "{e}");
+    // The outputs that are states are continuous Real outputs.
+    for v in StewartPlatform::variables()
+        .iter()
+        .filter(|v| v.derivative.is_some())
+    {
+        assert_eq!(v.causality, Causality::Output);
+    }
+}
