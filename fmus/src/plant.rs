@@ -11,6 +11,7 @@ use fmi2::{
 };
 use nalgebra::Vector6;
 use srspm::sim::{OpenLoop, Params, PlantOutputs, PlantParams};
+use std::borrow::Cow;
 use std::cell::OnceCell;
 use std::sync::OnceLock;
 
@@ -154,6 +155,14 @@ impl StewartPlatformPlant {
         self.derivative = OnceCell::new();
     }
 
+    /// The running loop, or in initialization mode the one the parameters would start.
+    fn running(&self) -> Result<Cow<'_, OpenLoop>, String> {
+        match &self.run {
+            Some(run) => Ok(Cow::Borrowed(run)),
+            None => OpenLoop::new(self.plant_params()).map(Cow::Owned).map_err(|e| e.to_string()),
+        }
+    }
+
     fn run_mut(&mut self) -> Result<&mut OpenLoop, String> {
         self.changed();
         self.run.as_mut().ok_or_else(|| "not initialized".into())
@@ -263,8 +272,7 @@ impl ModelExchange for StewartPlatformPlant {
     }
 
     fn states(&self, x: &mut [f64]) -> Result<(), String> {
-        let run = self.run.as_ref().ok_or("not initialized")?;
-        exchange::copy(x, run.motion().state())
+        exchange::copy(x, self.running()?.motion().state())
     }
 
     fn set_time(&mut self, t: f64) -> Result<(), String> {
@@ -284,8 +292,7 @@ impl ModelExchange for StewartPlatformPlant {
     }
 
     fn event_indicators(&self, z: &mut [f64]) -> Result<(), String> {
-        let run = self.run.as_ref().ok_or("not initialized")?;
-        exchange::copy(z, &[run.det_j()])
+        exchange::copy(z, &[self.running()?.det_j()])
     }
 
     fn next_time_event(&self) -> Option<f64> {

@@ -8,6 +8,7 @@ use fmi2::{
     EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError, Unit, Variable,
 };
 use srspm::sim::{ClosedLoop, Outputs, Params};
+use std::borrow::Cow;
 use std::cell::OnceCell;
 use std::sync::OnceLock;
 
@@ -154,6 +155,14 @@ impl StewartPlatform {
         self.derivative = OnceCell::new();
     }
 
+    /// The running loop, or in initialization mode the one the parameters would start.
+    fn running(&self) -> Result<Cow<'_, ClosedLoop>, String> {
+        match &self.run {
+            Some(run) => Ok(Cow::Borrowed(run)),
+            None => ClosedLoop::new(self.prepared_params()).map(Cow::Owned).map_err(|e| e.to_string()),
+        }
+    }
+
     fn run_mut(&mut self) -> Result<&mut ClosedLoop, String> {
         self.changed();
         self.run.as_mut().ok_or_else(|| "not initialized".into())
@@ -281,8 +290,7 @@ impl ModelExchange for StewartPlatform {
     }
 
     fn states(&self, x: &mut [f64]) -> Result<(), String> {
-        let run = self.run.as_ref().ok_or("not initialized")?;
-        exchange::copy(x, run.motion().state())
+        exchange::copy(x, self.running()?.motion().state())
     }
 
     fn set_time(&mut self, t: f64) -> Result<(), String> {
@@ -302,8 +310,7 @@ impl ModelExchange for StewartPlatform {
     }
 
     fn event_indicators(&self, z: &mut [f64]) -> Result<(), String> {
-        let run = self.run.as_ref().ok_or("not initialized")?;
-        exchange::copy(z, &[run.det_j()])
+        exchange::copy(z, &[self.running()?.det_j()])
     }
 
     fn next_time_event(&self) -> Option<f64> {
