@@ -19,6 +19,8 @@
 
 /// Runs the block on the instance behind `c` through [`crate::boundary::with_instance`]: the
 /// block sees `inst: &mut Ctx<S>` and returns `Result<fmi2Status, Error>`.
+// rustfmt is not idempotent on this body (it moves the `Result<` arguments back and forth).
+#[rustfmt::skip]
 macro_rules! on_instance {
     ($c:expr, $func:expr, $mask:expr, |$inst:ident| $body:block) => {{
         let body = |$inst: &mut $crate::boundary::Ctx<'_, S>| -> Result<
