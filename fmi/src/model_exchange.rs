@@ -54,6 +54,9 @@ pub trait ModelExchange: Slave {
     }
 }
 
+/// `out` = (∂f/∂x) `dx` + (∂f/∂u) `du` of model `S`.
+pub type DirectionalFn<S> = fn(&S, &[f64], &[f64], &mut [f64]) -> Result<(), String>;
+
 /// The methods of a [`ModelExchange`] model as plain function pointers, so that the FMI
 /// layers, generic over [`Slave`] alone, reach them through [`Slave::MODEL_EXCHANGE`].
 pub struct ModelExchangeFns<S> {
@@ -66,7 +69,7 @@ pub struct ModelExchangeFns<S> {
     pub indicators: fn(&S, &mut [f64]) -> Result<(), String>,
     pub next_time_event: fn(&S) -> Option<f64>,
     pub event_update: fn(&mut S, &mut dyn Log) -> Result<EventUpdate, String>,
-    pub directional_derivative: fn(&S, &[f64], &[f64], &mut [f64]) -> Result<(), String>,
+    pub directional_derivative: DirectionalFn<S>,
     pub nominals: fn(&S, &mut [f64]),
 }
 

@@ -189,10 +189,7 @@ pub struct Variable<S: 'static> {
     pub index: usize,
     /// Ignored unless `causality` is `Output`.
     pub dependencies: Dependencies,
-    /// Model Exchange: the name of the continuous state this row is the time derivative of
-    /// (the XML's `derivative` attribute). The rows that have one, in table order, are
-    /// ModelStructure/Derivatives, and the states they name, in that order, are the
-    /// continuous state vector.
+    /// The state this row is der() of (Model Exchange; see [`crate::model_exchange`]).
     pub derivative: Option<&'static str>,
 }
 
@@ -479,8 +476,7 @@ pub trait Slave: Clone + Send + Sized + 'static {
     const DEFAULT_EXPERIMENT: Experiment;
     /// Every unit a variable names must be here.
     const UNITS: &'static [Unit];
-    /// `Some(ModelExchangeFns::of())` for a model that implements
-    /// [`crate::ModelExchange`]: the FMU then also offers Model Exchange.
+    /// `Some(ModelExchangeFns::of())` if `Self: ModelExchange`: the FMU also offers ME.
     const MODEL_EXCHANGE: Option<crate::model_exchange::ModelExchangeFns<Self>> = None;
 
     /// Value reference = index in this slice, for every type.

@@ -20,10 +20,10 @@ pub fn check_formulation(formulation: Formulation) -> Result<(), String> {
 pub type Derivative = OnceCell<Result<[f64; 12], String>>;
 
 /// ẏ from `derivative` (the reduced formulation's 12 numbers), cached in `cell`.
-pub fn derivative<'a>(
-    cell: &'a Derivative,
+pub fn derivative(
+    cell: &Derivative,
     derivative: impl FnOnce() -> Option<Result<Vec<f64>, SimError>>,
-) -> &'a Result<[f64; 12], String> {
+) -> &Result<[f64; 12], String> {
     cell.get_or_init(|| match derivative() {
         None => Err("not initialized".into()),
         Some(Err(e)) => Err(e.to_string()),

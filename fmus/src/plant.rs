@@ -159,7 +159,9 @@ impl StewartPlatformPlant {
     fn running(&self) -> Result<Cow<'_, OpenLoop>, String> {
         match &self.run {
             Some(run) => Ok(Cow::Borrowed(run)),
-            None => OpenLoop::new(self.plant_params()).map(Cow::Owned).map_err(|e| e.to_string()),
+            None => OpenLoop::new(self.plant_params())
+                .map(Cow::Owned)
+                .map_err(|e| e.to_string()),
         }
     }
 

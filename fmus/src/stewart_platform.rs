@@ -159,7 +159,9 @@ impl StewartPlatform {
     fn running(&self) -> Result<Cow<'_, ClosedLoop>, String> {
         match &self.run {
             Some(run) => Ok(Cow::Borrowed(run)),
-            None => ClosedLoop::new(self.prepared_params()).map(Cow::Owned).map_err(|e| e.to_string()),
+            None => ClosedLoop::new(self.prepared_params())
+                .map(Cow::Owned)
+                .map_err(|e| e.to_string()),
         }
     }
 
