@@ -16,8 +16,12 @@ from conftest import CONTROLLER_FMU, FMU_NAME, LOOP_SSP, PLANT_FMU, REPO, existi
 FMUS = [FMU_NAME, PLANT_FMU, CONTROLLER_FMU]
 LINUX_LIBS = {"libc.so.6", "libm.so.6", "libpthread.so.0", "libdl.so.2", "librt.so.1", "ld-linux-x86-64.so.2"}
 WIN_SYSTEM = re.compile(r"^(kernel32|ntdll|msvcrt|ucrtbase|bcryptprimitives|api-ms-win-[a-z0-9-]+)\.dll$", re.I)
-# The 34 functions of FMI 2.0 CS, as the C harness resolves them.
-FMI2_FUNCTIONS = set(re.findall(r'"(fmi2\w+)"', (REPO / "tests/harness/common.c").read_text()))
+# The 44 functions of FMI 2.0: the 34 of CS as the C harness resolves them, and the ME ones as the
+# ME harness does (every FMU exports all: importers resolve every symbol).
+FMI2_FUNCTIONS = set(re.findall(r'"(fmi2\w+)"', (REPO / "tests/harness/common.c").read_text())) | {
+    f"fmi2{name}" for name in re.findall(r"SYM\(([A-Z]\w+)\)", (REPO / "tests/harness/me/me.c").read_text())
+}
+assert len(FMI2_FUNCTIONS) == 44, sorted(FMI2_FUNCTIONS)
 
 
 def tool(name):
