@@ -45,8 +45,19 @@ fn set_force(s: &mut S, i: usize, v: f64) {
         let _ = run.set_leg_forces(&s.forces);
     }
 }
+/// Before initialization: that of the default parameters, as every output (`default_outputs`).
 fn pose_acc(s: &S, i: usize) -> f64 {
-    s.derivative().as_ref().map_or(f64::NAN, |d| d[6 + i])
+    // Plain numbers: a static holds no heap memory.
+    static DEFAULT: OnceLock<[f64; 12]> = OnceLock::new();
+    match &s.run {
+        Some(_) => s.derivative().as_ref().map_or(f64::NAN, |d| d[6 + i]),
+        None => DEFAULT.get_or_init(|| {
+            let run =
+                OpenLoop::new(PlantParams::default()).expect("the default parameters are valid");
+            let d = exchange::derivative(&OnceCell::new(), || Some(run.derivative())).clone();
+            d.unwrap_or([f64::NAN; 12])
+        })[6 + i],
+    }
 }
 fn pose(s: &S, i: usize) -> f64 {
     s.out().pose[i]

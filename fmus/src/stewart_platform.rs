@@ -59,8 +59,18 @@ fn pose_rate(s: &S, i: usize) -> f64 {
         .as_ref()
         .map_or(s.params.initial_rate[i], |run| run.pose().1[i])
 }
+/// Before initialization: that of the default parameters, as every output (`default_outputs`).
 fn pose_acc(s: &S, i: usize) -> f64 {
-    s.derivative().as_ref().map_or(f64::NAN, |d| d[6 + i])
+    // Plain numbers: a static holds no heap memory.
+    static DEFAULT: OnceLock<[f64; 12]> = OnceLock::new();
+    match &s.run {
+        Some(_) => s.derivative().as_ref().map_or(f64::NAN, |d| d[6 + i]),
+        None => DEFAULT.get_or_init(|| {
+            let run = ClosedLoop::new(Params::default()).expect("the default parameters are valid");
+            let d = exchange::derivative(&OnceCell::new(), || Some(run.derivative())).clone();
+            d.unwrap_or([f64::NAN; 12])
+        })[6 + i],
+    }
 }
 fn condition(s: &S, _: usize) -> f64 {
     s.out().jacobian_condition
