@@ -315,6 +315,15 @@ const STATES: [&str; 6] = [
 
 type Call = fn(&Me) -> fmi2Status;
 
+/// Where fmi2GetReal, fmi2GetEventIndicators and fmi2GetContinuousStates are allowed.
+const GETTERS: &[&str] = &[
+    "initializationMode",
+    "eventMode",
+    "continuousTimeMode",
+    "terminated",
+    "error",
+];
+
 /// §3.2.3, one row per function: the states it is allowed in.
 fn rows() -> Vec<(&'static str, &'static [&'static str], Call)> {
     vec![
@@ -348,34 +357,14 @@ fn rows() -> Vec<(&'static str, &'static [&'static str], Call)> {
             &["continuousTimeMode"],
             |f| unsafe { api::set_continuous_states::<Osc>(f.c, [0.5, 0.0].as_ptr(), 2) },
         ),
-        (
-            "fmi2GetEventIndicators",
-            &[
-                "initializationMode",
-                "eventMode",
-                "continuousTimeMode",
-                "terminated",
-                "error",
-            ],
-            |f| unsafe {
-                let mut z = [0.0];
-                api::get_event_indicators::<Osc>(f.c, z.as_mut_ptr(), 1)
-            },
-        ),
-        (
-            "fmi2GetContinuousStates",
-            &[
-                "initializationMode",
-                "eventMode",
-                "continuousTimeMode",
-                "terminated",
-                "error",
-            ],
-            |f| unsafe {
-                let mut x = [0.0; 2];
-                api::get_continuous_states::<Osc>(f.c, x.as_mut_ptr(), 2)
-            },
-        ),
+        ("fmi2GetEventIndicators", GETTERS, |f| unsafe {
+            let mut z = [0.0];
+            api::get_event_indicators::<Osc>(f.c, z.as_mut_ptr(), 1)
+        }),
+        ("fmi2GetContinuousStates", GETTERS, |f| unsafe {
+            let mut x = [0.0; 2];
+            api::get_continuous_states::<Osc>(f.c, x.as_mut_ptr(), 2)
+        }),
         (
             "fmi2GetDerivatives",
             &["eventMode", "continuousTimeMode", "terminated", "error"],
@@ -403,20 +392,10 @@ fn rows() -> Vec<(&'static str, &'static [&'static str], Call)> {
             &["eventMode", "continuousTimeMode"],
             |f| unsafe { api::terminate::<Osc>(f.c) },
         ),
-        (
-            "fmi2GetReal",
-            &[
-                "initializationMode",
-                "eventMode",
-                "continuousTimeMode",
-                "terminated",
-                "error",
-            ],
-            |f| unsafe {
-                let mut v = 0.0;
-                api::get_real::<Osc>(f.c, &X, 1, &mut v)
-            },
-        ),
+        ("fmi2GetReal", GETTERS, |f| unsafe {
+            let mut v = 0.0;
+            api::get_real::<Osc>(f.c, &X, 1, &mut v)
+        }),
         (
             "fmi2SetReal",
             &[

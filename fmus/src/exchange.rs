@@ -55,3 +55,44 @@ pub fn copy(dst: &mut [f64], src: &[f64]) -> Result<(), String> {
 pub fn nominals(x: &mut [f64]) {
     x.fill(0.1);
 }
+
+/// The `ModelExchange` methods both FMUs share, for a type with `params`, `start_time`, `running()`
+/// (the loop, or the one the parameters would start), `run_mut()` (the loop, caches dropped) and
+/// `derivative()` (the cached ẏ): the formulation check, the states, the time, the derivatives, det J
+/// as the event indicator and the nominals.
+#[macro_export]
+macro_rules! model_exchange_states {
+    () => {
+        fn start_model_exchange(&mut self) -> Result<(), String> {
+            $crate::exchange::check_formulation(self.params.formulation)
+        }
+
+        fn states(&self, x: &mut [f64]) -> Result<(), String> {
+            $crate::exchange::copy(x, self.running()?.motion().state())
+        }
+
+        fn set_time(&mut self, t: f64) -> Result<(), String> {
+            let t = t - self.start_time;
+            let run = self.run_mut()?;
+            let y = run.motion().state().to_vec();
+            run.set_state(t, &y).map_err(|e| e.to_string())
+        }
+
+        fn set_states(&mut self, x: &[f64]) -> Result<(), String> {
+            let run = self.run_mut()?;
+            run.set_state(run.time(), x).map_err(|e| e.to_string())
+        }
+
+        fn derivatives(&self, dx: &mut [f64]) -> Result<(), String> {
+            $crate::exchange::copy(dx, self.derivative().as_ref()?)
+        }
+
+        fn event_indicators(&self, z: &mut [f64]) -> Result<(), String> {
+            $crate::exchange::copy(z, &[self.running()?.det_j()])
+        }
+
+        fn nominals(&self, x: &mut [f64]) {
+            $crate::exchange::nominals(x);
+        }
+    };
+}

@@ -280,33 +280,7 @@ impl Slave for StewartPlatformPlant {
 impl ModelExchange for StewartPlatformPlant {
     const EVENT_INDICATORS: usize = 1;
 
-    fn start_model_exchange(&mut self) -> Result<(), String> {
-        exchange::check_formulation(self.params.formulation)
-    }
-
-    fn states(&self, x: &mut [f64]) -> Result<(), String> {
-        exchange::copy(x, self.running()?.motion().state())
-    }
-
-    fn set_time(&mut self, t: f64) -> Result<(), String> {
-        let t = t - self.start_time;
-        let run = self.run_mut()?;
-        let y = run.motion().state().to_vec();
-        run.set_state(t, &y).map_err(|e| e.to_string())
-    }
-
-    fn set_states(&mut self, x: &[f64]) -> Result<(), String> {
-        let run = self.run_mut()?;
-        run.set_state(run.time(), x).map_err(|e| e.to_string())
-    }
-
-    fn derivatives(&self, dx: &mut [f64]) -> Result<(), String> {
-        exchange::copy(dx, self.derivative().as_ref()?)
-    }
-
-    fn event_indicators(&self, z: &mut [f64]) -> Result<(), String> {
-        exchange::copy(z, &[self.running()?.det_j()])
-    }
+    crate::model_exchange_states!();
 
     fn next_time_event(&self) -> Option<f64> {
         None
@@ -314,10 +288,6 @@ impl ModelExchange for StewartPlatformPlant {
 
     fn event_update(&mut self, _log: &mut dyn Log) -> Result<EventUpdate, String> {
         Ok(EventUpdate::default())
-    }
-
-    fn nominals(&self, x: &mut [f64]) {
-        exchange::nominals(x);
     }
 
     /// The state part by Richardson-extrapolated central differences, the force part exactly.

@@ -297,33 +297,7 @@ impl Slave for StewartPlatform {
 impl ModelExchange for StewartPlatform {
     const EVENT_INDICATORS: usize = 1;
 
-    fn start_model_exchange(&mut self) -> Result<(), String> {
-        exchange::check_formulation(self.params.formulation)
-    }
-
-    fn states(&self, x: &mut [f64]) -> Result<(), String> {
-        exchange::copy(x, self.running()?.motion().state())
-    }
-
-    fn set_time(&mut self, t: f64) -> Result<(), String> {
-        let t = t - self.start_time;
-        let run = self.run_mut()?;
-        let y = run.motion().state().to_vec();
-        run.set_state(t, &y).map_err(|e| e.to_string())
-    }
-
-    fn set_states(&mut self, x: &[f64]) -> Result<(), String> {
-        let run = self.run_mut()?;
-        run.set_state(run.time(), x).map_err(|e| e.to_string())
-    }
-
-    fn derivatives(&self, dx: &mut [f64]) -> Result<(), String> {
-        exchange::copy(dx, self.derivative().as_ref()?)
-    }
-
-    fn event_indicators(&self, z: &mut [f64]) -> Result<(), String> {
-        exchange::copy(z, &[self.running()?.det_j()])
-    }
+    crate::model_exchange_states!();
 
     fn next_time_event(&self) -> Option<f64> {
         Some(self.run.as_ref()?.next_sample()? + self.start_time)
@@ -345,10 +319,6 @@ impl ModelExchange for StewartPlatform {
             terminate: true,
             states_changed: false,
         })
-    }
-
-    fn nominals(&self, x: &mut [f64]) {
-        exchange::nominals(x);
     }
 
     /// The state part by Richardson-extrapolated central differences (no inputs).
