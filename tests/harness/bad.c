@@ -71,7 +71,7 @@ static void bad_instantiate(void) {
     } cases[] = {
         {NULL, fmi2CoSimulation, FMU_GUID, RESOURCE_URI, "instanceName"},
         {"", fmi2CoSimulation, FMU_GUID, RESOURCE_URI, "instanceName"},
-        {"x", fmi2ModelExchange, FMU_GUID, RESOURCE_URI, "fmuType"},
+        {"x", -1, FMU_GUID, RESOURCE_URI, "fmuType"},
         {"x", 7, FMU_GUID, RESOURCE_URI, "fmuType"},
         {"x", fmi2CoSimulation, "{00000000-0000-0000-0000-000000000000}", RESOURCE_URI, "fmuGUID"},
         {"x", fmi2CoSimulation, "", RESOURCE_URI, "fmuGUID"},

@@ -122,7 +122,7 @@ static int one_call(Slot *s, Rng *r, int forced) {
         if (bad) {
             Env e = {0};
             fmi2CallbackFunctions cb = callbacks_for(&e);
-            fmi2Component x = F.Instantiate("r", rng_below(r, 2) ? fmi2ModelExchange : 7, FMU_GUID,
+            fmi2Component x = F.Instantiate("r", rng_below(r, 2) ? -1 : 7, FMU_GUID,
                                             RESOURCE_URI, &cb, fmi2False, fmi2False);
             if (x) {
                 F.FreeInstance(x);
