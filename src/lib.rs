@@ -4,6 +4,7 @@
 //! Platform Manipulator"; equation numbers in comments refer to it.
 
 pub mod control;
+pub mod cues;
 pub mod geometry;
 pub mod integrate;
 pub mod kinematics;
@@ -15,4 +16,5 @@ pub mod reduced;
 pub mod rotation;
 pub mod sim;
 pub mod singularity;
+pub mod stroke;
 pub mod trajectory;

@@ -2,6 +2,7 @@
 
 use crate::geometry::Geometry;
 use crate::numbers::Num;
+use crate::stroke::Stroke;
 use nalgebra::Vector3;
 use std::borrow::Cow;
 
@@ -102,12 +103,14 @@ impl Points {
 pub struct Mechanism {
     pub geometry: Geometry,
     pub mass: MassData,
+    /// The legs' limits (docs/model.md, "Stroke limits").
+    pub stroke: Stroke,
     points: Points,
 }
 
 impl PartialEq for Mechanism {
     fn eq(&self, other: &Self) -> bool {
-        self.geometry == other.geometry && self.mass == other.mass
+        self.geometry == other.geometry && self.mass == other.mass && self.stroke == other.stroke
     }
 }
 
@@ -117,6 +120,7 @@ impl Mechanism {
             points: Points::of(geometry),
             geometry,
             mass,
+            stroke: Stroke::default(),
         }
     }
 
@@ -177,6 +181,12 @@ pub enum Param {
     LegCom(Part),
     LegInertia(Part, usize),
     Gravity,
+    /// The legs' limits.
+    StrokeMin,
+    StrokeMax,
+    VelocityMax,
+    /// The motion reference point (platform frame), x, y, z (0, 1, 2).
+    Mrp(usize),
     /// The path's start pose.
     Start(Option<usize>),
     /// The path's end pose.
@@ -231,6 +241,10 @@ impl std::fmt::Display for Param {
             Param::LegCom(p) => write!(f, "mass.{}.com", part(p)),
             Param::LegInertia(p, i) => write!(f, "mass.{}.body.inertia[{i}]", part(p)),
             Param::Gravity => write!(f, "mass.gravity"),
+            Param::StrokeMin => write!(f, "stroke.min"),
+            Param::StrokeMax => write!(f, "stroke.max"),
+            Param::VelocityMax => write!(f, "stroke.velocity_max"),
+            Param::Mrp(i) => write!(f, "mrp[{i}]"),
             Param::Start(i) => vector(f, "trajectory.start", i),
             Param::End(i) => vector(f, "trajectory.end", i),
             Param::Duration => write!(f, "trajectory.duration"),
@@ -271,6 +285,9 @@ impl Parameters for Mechanism {
             Param::LegCom(p) => part(p).com,
             Param::LegInertia(p, i) => *part(p).body.inertia.get(i)?,
             Param::Gravity => m.gravity,
+            Param::StrokeMin => self.stroke.min,
+            Param::StrokeMax => self.stroke.max,
+            Param::VelocityMax => self.stroke.velocity_max,
             _ => return None,
         })
     }
@@ -414,6 +431,7 @@ impl Mechanism {
                 ));
             }
         }
+        self.stroke.validate()?;
         let m = &self.mass;
         positive(Param::PlatformMass, m.platform.mass, limits::MASS, " kg")?;
         inertia(Param::PlatformInertia, &m.platform.inertia, true)?;

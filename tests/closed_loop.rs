@@ -7,7 +7,7 @@ use srspm::integrate::{Dopri5, Tolerance};
 use srspm::kinematics::{paper_end, paper_start};
 use srspm::params::{MassData, Mechanism, Param};
 use srspm::reduced::Dynamics;
-use srspm::sim::{ClosedLoop, Params, SimError};
+use srspm::sim::{ClosedLoop, Formulation, Params, SimError};
 use srspm::trajectory::Trajectory;
 
 /// Runs the loop in 1 ms steps to `t_end`, calling `each` after every step.
@@ -229,11 +229,14 @@ fn paper_mode_and_a_force_limit_pass_the_singularity() {
             ..Control::default()
         },
     ] {
-        let params = Params {
+        let mut params = Params {
             trajectory: papers_path(1.0),
             control,
             ..Params::default()
         };
+        // Saturated near the singularity, the loop strays past the default stroke (2.40 m): this
+        // test is about the singularity, so the legs get room.
+        params.mechanism.stroke.max = 2.6;
         let mut peak = 0.0f64;
         let lp = run(params, 1.0, |lp| {
             let o = lp.outputs();
@@ -354,4 +357,35 @@ fn a_heavier_platform_raises_the_static_forces_as_statics_predicts() {
         (delta - extra).norm() < 1e-9 * extra.norm(),
         "{delta} vs {extra}"
     );
+}
+
+/// A stroke limit inside the path's range stops the run where the planned path reaches it: the
+/// loop tracks the path to ~1e-13 m, so the crossing located inside the integrator step agrees with
+/// the path's own (bisected on exact leg lengths).
+#[test]
+fn a_leg_leaving_its_stroke_stops_the_run_at_the_path_crossing() {
+    for formulation in [Formulation::Reduced, Formulation::Paper] {
+        let mut params = Params {
+            formulation,
+            ..Params::default()
+        };
+        params.mechanism.stroke.max = 2.28;
+        let mut lp = ClosedLoop::new(params).unwrap();
+        let planned = lp.check_stroke().expect("the path crosses 2.28 m");
+        let mut k = 0;
+        let err = loop {
+            k += 1;
+            if let Err(e) = lp.advance(k as f64 * 1e-3) {
+                break e;
+            }
+            assert!(k < 1000, "the run never left the stroke");
+        };
+        let SimError::Stroke(c) = err else {
+            panic!("{err}")
+        };
+        assert_eq!((c.leg, planned.leg), (5, 5), "{c}");
+        assert!((c.time - planned.time).abs() < 1e-9, "{c} vs {planned}");
+        assert!(lp.time() <= c.time && c.time <= c.step_end);
+        assert!(lp.outputs().stroke_margin > 0.0);
+    }
 }

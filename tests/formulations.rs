@@ -132,7 +132,7 @@ fn the_paper_formulation_tracks_the_half_way_path() {
 fn closed_loops_of_both_formulations_agree() {
     let mut trajectories = Vec::new();
     for formulation in [Formulation::Reduced, Formulation::Paper] {
-        let params = Params {
+        let mut params = Params {
             trajectory: Trajectory {
                 end: paper_start() + Vector6::new(0.1, -0.05, 0.08, 0.05, 0.1, 0.1),
                 ..Params::default().trajectory
@@ -140,6 +140,8 @@ fn closed_loops_of_both_formulations_agree() {
             formulation,
             ..Params::default()
         };
+        // Leg 3 reaches the default stroke's 2.40 m at 0.89 s on this path: the legs get room.
+        params.mechanism.stroke.max = 2.6;
         let mut legs = Vec::new();
         run(params, 1.0, |lp| {
             let o = lp.outputs();

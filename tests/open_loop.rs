@@ -8,14 +8,17 @@ use srspm::sim::{ClosedLoop, Formulation, OpenLoop, Params, PlantParams};
 use srspm::trajectory::Trajectory;
 
 fn translating() -> Params {
-    Params {
+    let mut p = Params {
         trajectory: Trajectory {
             end: paper_start() + Vector6::new(0.1, -0.05, 0.08, 0.05, 0.1, 0.1),
             ..Params::default().trajectory
         },
         initial_offset: Vector6::new(0.003, 0.0, -0.002, 0.0, 0.01, 0.0),
         ..Params::default()
-    }
+    };
+    // Leg 3 reaches the default stroke's 2.40 m at 0.89 s on this path: the legs get room.
+    p.mechanism.stroke.max = 2.6;
+    p
 }
 
 /// The plant of the loop's parameters, starting where the loop starts.
@@ -26,6 +29,7 @@ fn plant_of(params: &Params, formulation: Formulation) -> PlantParams {
         initial_rate: params.initial_rate,
         formulation,
         tolerance: params.tolerance,
+        mrp: params.mrp,
     }
 }
 

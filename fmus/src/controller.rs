@@ -131,6 +131,16 @@ fn reference(s: &S, i: usize) -> f64 {
 fn error_position(s: &S, _: usize) -> f64 {
     s.output(|o| o.error_position)
 }
+/// From the measured pose, with the controller's model of the legs.
+fn stroke_margin(s: &S, _: usize) -> f64 {
+    let m = s
+        .model
+        .as_ref()
+        .map_or_else(|| s.prepared_params().mechanism, |c| c.mechanism.clone());
+    let zero = Vector6::zeros();
+    let legs = srspm::kinematics::legs(&m, &s.pose, &zero, &zero);
+    m.stroke.margin(&Vector6::from_fn(|i, _| legs[i].l))
+}
 
 #[rustfmt::skip]
 const INPUTS: [Variable<S>; 12] = [
@@ -186,6 +196,7 @@ const ERROR: Variable<S> = output(
 
 const PARTS: &[&[Variable<S>]] = &[
     &rows::mechanism::<S>(),
+    &crate::coupling::stroke::<S>(),
     &rows::trajectory::<S>(),
     &rows::gains::<S>(),
     &[rows::force_limit::<S>()],
@@ -193,6 +204,12 @@ const PARTS: &[&[Variable<S>]] = &[
     &FORCES,
     &rows::reference::<S>(reference),
     &[ERROR],
+    &[crate::coupling::stroke_margin::<S>(
+        stroke_margin,
+        Dependencies::On(&[
+            "pose.x", "pose.y", "pose.z", "pose.c1", "pose.c2", "pose.c3",
+        ]),
+    )],
 ];
 
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
@@ -244,6 +261,10 @@ impl Slave for StewartPlatformController {
             log.info(&format!("planned path verified: {report}"));
         } else {
             log.warning(&format!("planned path: {report}"));
+        }
+        let m = &model.mechanism;
+        if let Some(c) = m.stroke.check_path(m, &model.trajectory, PATH_SAMPLES) {
+            log.warning(&format!("planned path: {c}"));
         }
         self.model = Some(model);
         self.start_time = start_time;

@@ -58,8 +58,8 @@ pub fn nominals(x: &mut [f64]) {
 
 /// The `ModelExchange` methods both FMUs share, for a type with `params`, `start_time`, `running()`
 /// (the loop, or the one the parameters would start), `run_mut()` (the loop, caches dropped) and
-/// `derivative()` (the cached ẏ): the formulation check, the states, the time, the derivatives, det J
-/// as the event indicator and the nominals.
+/// `derivative()` (the cached ẏ): the formulation check, the states, the time, the derivatives, the
+/// event indicators (det J, the stroke margin, the velocity margin) and the nominals.
 #[macro_export]
 macro_rules! model_exchange_states {
     () => {
@@ -88,7 +88,7 @@ macro_rules! model_exchange_states {
         }
 
         fn event_indicators(&self, z: &mut [f64]) -> Result<(), String> {
-            $crate::exchange::copy(z, &[self.running()?.det_j()])
+            $crate::exchange::copy(z, &self.running()?.indicators())
         }
 
         fn nominals(&self, x: &mut [f64]) {

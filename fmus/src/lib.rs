@@ -4,6 +4,7 @@
 //! source of value references, start values (read back from the defaults), units and modelDescription.xml.
 
 pub mod controller;
+pub mod coupling;
 pub mod documentation;
 pub mod exchange;
 pub mod names;
@@ -43,6 +44,8 @@ pub const UNITS: &[Unit] = &[
     unit("N", 1, 1, -2, 0),
     unit("1/s", 0, 0, -1, 0),
     unit("1/s2", 0, 0, -2, 0),
+    unit("rad/s", 0, 0, -1, 1),
+    unit("rad/s2", 0, 0, -2, 1),
 ];
 
 const fn unit(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Unit {

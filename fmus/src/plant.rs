@@ -1,5 +1,6 @@
 //! StewartPlatformPlant.fmu: the platform alone, moved by six actuator forces held over each step.
 
+use crate::coupling;
 use crate::exchange::{self, Derivative};
 use crate::names;
 use crate::rows::{
@@ -7,7 +8,8 @@ use crate::rows::{
 };
 use crate::{has_params, inputs_text, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{
-    EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError, Unit, Variable,
+    Dependencies, EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError,
+    Unit, Variable,
 };
 use nalgebra::Vector6;
 use srspm::sim::{OpenLoop, Params, PlantOutputs, PlantParams};
@@ -71,6 +73,14 @@ fn leg_length(s: &S, i: usize) -> f64 {
 fn leg_velocity(s: &S, i: usize) -> f64 {
     s.out().leg_velocity[i]
 }
+fn cue(s: &S, i: usize) -> f64 {
+    let o = s.out();
+    let x_ddot = Vector6::from_fn(|k, _| pose_acc(s, k));
+    coupling::cue(&s.params, &o.pose, &o.pose_rate, &x_ddot, i)
+}
+fn stroke_margin(s: &S, _: usize) -> f64 {
+    s.out().stroke_margin
+}
 fn condition(s: &S, _: usize) -> f64 {
     s.out().jacobian_condition
 }
@@ -117,6 +127,8 @@ const VELOCITIES: [Variable<S>; 6] = [
 
 const PARTS: &[&[Variable<S>]] = &[
     &rows::mechanism::<S>(),
+    &coupling::stroke::<S>(),
+    &coupling::mrp::<S>(),
     &[rows::formulation::<S>()],
     &INITIAL,
     &FORCES,
@@ -126,6 +138,11 @@ const PARTS: &[&[Variable<S>]] = &[
     &VELOCITIES,
     &rows::condition_and_residual::<S>(condition, residual),
     &rows::pose_acc::<S>(pose_acc),
+    &[coupling::stroke_margin::<S>(
+        stroke_margin,
+        Dependencies::None,
+    )],
+    &coupling::cues::<S>(cue),
 ];
 
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
@@ -151,6 +168,7 @@ impl StewartPlatformPlant {
             initial_rate: p.initial_rate,
             formulation: p.formulation,
             tolerance: p.tolerance,
+            mrp: p.mrp,
         }
     }
 
@@ -282,9 +300,10 @@ impl Slave for StewartPlatformPlant {
 }
 
 /// Model Exchange: the importer integrates the 12 states (x, ẋ); the forces enter the derivatives
-/// directly; det J changing sign is a state event (the plant goes on: no controller to stop).
+/// directly; det J changing sign is a state event (the plant goes on: no controller to stop), and a
+/// leg reaching a limit (the stroke margin, the velocity margin) is one that stops the run.
 impl ModelExchange for StewartPlatformPlant {
-    const EVENT_INDICATORS: usize = 1;
+    const EVENT_INDICATORS: usize = 3;
 
     crate::model_exchange_states!();
 
@@ -292,8 +311,21 @@ impl ModelExchange for StewartPlatformPlant {
         None
     }
 
-    fn event_update(&mut self, _log: &mut dyn Log) -> Result<EventUpdate, String> {
-        Ok(EventUpdate::default())
+    /// A leg outside its limits stops the run.
+    fn event_update(&mut self, log: &mut dyn Log) -> Result<EventUpdate, String> {
+        let start = self.start_time;
+        let run = self.run_mut()?;
+        let Some(e) = run.stroke() else {
+            return Ok(EventUpdate::default());
+        };
+        log.warning(&format!(
+            "terminating at t = {} s: {e}",
+            fmi2::Num(run.time() + start)
+        ));
+        Ok(EventUpdate {
+            terminate: true,
+            states_changed: false,
+        })
     }
 
     /// The state part by Richardson-extrapolated central differences, the force part exactly.

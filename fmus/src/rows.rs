@@ -11,7 +11,7 @@ use std::iter::once;
 use fmi2::{Access, Causality, Dependencies, Variability, Variable};
 use srspm::control::{Control, Mode};
 use srspm::geometry::Geometry;
-use srspm::params::{MassData, Mechanism};
+use srspm::params::MassData;
 use srspm::sim::{Formulation, Params};
 use srspm::trajectory::Trajectory;
 
@@ -23,7 +23,7 @@ pub trait HasParams: 'static {
     /// The parameters as the model needs them: the attachment points follow the geometry as set.
     fn prepared_params(&self) -> Params {
         let mut p = self.params().clone();
-        p.mechanism = Mechanism::new(p.mechanism.geometry, p.mechanism.mass);
+        p.mechanism.refresh();
         p
     }
 }

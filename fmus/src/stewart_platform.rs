@@ -1,12 +1,15 @@
 //! StewartPlatform.fmu: the closed loop (trajectory → computed-torque controller → platform dynamics).
 
+use crate::coupling;
 use crate::exchange::{self, Derivative};
 use crate::names;
 use crate::rows::{self, output, param, HasParams, Offset, Saved, M, N, ONE, RAD};
 use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{
-    EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError, Unit, Variable,
+    Dependencies, EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError,
+    Unit, Variable,
 };
+use nalgebra::Vector6;
 use srspm::sim::{ClosedLoop, Outputs, Params};
 use std::borrow::Cow;
 use std::cell::OnceCell;
@@ -72,6 +75,15 @@ fn pose_acc(s: &S, i: usize) -> f64 {
         })[6 + i],
     }
 }
+fn cue(s: &S, i: usize) -> f64 {
+    let o = s.out();
+    let x_dot = Vector6::from_fn(|k, _| pose_rate(s, k));
+    let x_ddot = Vector6::from_fn(|k, _| pose_acc(s, k));
+    coupling::cue(&s.params, &o.pose, &x_dot, &x_ddot, i)
+}
+fn stroke_margin(s: &S, _: usize) -> f64 {
+    s.out().stroke_margin
+}
 fn condition(s: &S, _: usize) -> f64 {
     s.out().jacobian_condition
 }
@@ -117,6 +129,8 @@ const ERRORS: [Variable<S>; 4] = [
 
 const PARTS: &[&[Variable<S>]] = &[
     &rows::mechanism::<S>(),
+    &coupling::stroke::<S>(),
+    &coupling::mrp::<S>(),
     &rows::trajectory::<S>(),
     &OWN,
     &rows::gains::<S>(),
@@ -129,6 +143,11 @@ const PARTS: &[&[Variable<S>]] = &[
     &rows::condition_and_residual::<S>(condition, residual),
     &rows::pose_rate::<S>(pose_rate),
     &rows::pose_acc::<S>(pose_acc),
+    &[coupling::stroke_margin::<S>(
+        stroke_margin,
+        Dependencies::None,
+    )],
+    &coupling::cues::<S>(cue),
 ];
 
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
@@ -232,6 +251,9 @@ impl Slave for StewartPlatform {
         } else {
             log.warning(&format!("planned path: {report}"));
         }
+        if let Some(c) = run.check_stroke() {
+            log.warning(&format!("planned path: {c}; the run will stop there"));
+        }
         self.changed();
         self.start_time = start_time;
         self.run = Some(run);
@@ -293,9 +315,10 @@ impl Slave for StewartPlatform {
 }
 
 /// Model Exchange: the importer integrates the 12 states (x, ẋ) of the reduced formulation; the
-/// sampled controller updates at time events, and det J changing sign is a state event.
+/// sampled controller updates at time events; det J changing sign, and a leg reaching a limit
+/// (the stroke margin, the velocity margin), are state events.
 impl ModelExchange for StewartPlatform {
-    const EVENT_INDICATORS: usize = 1;
+    const EVENT_INDICATORS: usize = 3;
 
     crate::model_exchange_states!();
 
@@ -303,12 +326,13 @@ impl ModelExchange for StewartPlatform {
         Some(self.run.as_ref()?.next_sample()? + self.start_time)
     }
 
-    /// A due sample is taken; past a singularity of the unbounded actuated law the run stops.
+    /// A due sample is taken; past a singularity of the unbounded actuated law, or with a leg
+    /// outside its limits, the run stops.
     fn event_update(&mut self, log: &mut dyn Log) -> Result<EventUpdate, String> {
         let start = self.start_time;
         let run = self.run_mut()?;
         run.sample_if_due().map_err(|e| e.to_string())?;
-        let Some(e) = run.singularity() else {
+        let Some(e) = run.singularity().or_else(|| run.stroke()) else {
             return Ok(EventUpdate::default());
         };
         log.warning(&format!(

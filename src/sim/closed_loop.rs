@@ -10,6 +10,7 @@ use crate::numbers::{Fixed, List, Num};
 use crate::params::{Param, ParamError};
 use crate::rotation::rotation;
 use crate::singularity::{self, condition, Report};
+use crate::stroke::Crossing;
 use nalgebra::{Vector3, Vector6};
 
 /// Samples one `advance` call may take: a communication step should need far fewer.
@@ -113,6 +114,14 @@ impl ClosedLoop {
                 ),
             )
         })
+    }
+
+    /// The first place where the planned path leaves the legs' limits, to warn of where it is started.
+    pub fn check_stroke(&self) -> Option<Crossing> {
+        let p = &self.params;
+        p.mechanism
+            .stroke
+            .check_path(&p.mechanism, &p.trajectory, PATH_SAMPLES)
     }
 
     pub fn params(&self) -> &Params {
@@ -232,6 +241,7 @@ impl ClosedLoop {
             effort_passive: passive_effort(&f),
             jacobian_condition: condition(&leg_jacobian(m, &x)),
             constraint_residual: self.motion.residual(m),
+            stroke_margin: m.stroke.margin(&self.motion.leg_lengths(m)),
         }
     }
 
@@ -349,9 +359,17 @@ impl ClosedLoop {
         )
     }
 
-    /// det J: its sign change is the singularity event.
-    pub fn det_j(&self) -> f64 {
-        self.motion.det_j(&self.params.mechanism)
+    /// The event indicators: det J (the singularity), the stroke margin (m) and the velocity
+    /// margin (m/s, 1 if there is no velocity limit).
+    pub fn indicators(&self) -> [f64; 3] {
+        let m = &self.params.mechanism;
+        let [a, b] = self.motion.stroke_indicators(m);
+        [self.motion.det_j(m), a, b]
+    }
+
+    /// The stroke error if a leg is outside its limits now (what CS discards a step for).
+    pub fn stroke(&self) -> Option<SimError> {
+        self.motion.stroke(&self.params.mechanism)
     }
 
     /// Takes the controller's sample if one is due at the current time; true if it did.
@@ -370,7 +388,7 @@ impl ClosedLoop {
     /// CS discards a step for), located at the current time, with cond J there.
     pub fn singularity(&self) -> Option<SimError> {
         let sign = self.guard()?;
-        let det = self.det_j();
+        let det = self.motion.det_j(&self.params.mechanism);
         (det.signum() != sign || det == 0.0).then(|| {
             let x = self.pose().0;
             SimError::Singular {

@@ -21,6 +21,7 @@ use crate::control::Control;
 use crate::kinematics::{check_pose, halfway_end, legs, paper_start, Unreachable};
 use crate::numbers::{Fixed, List, Num};
 use crate::params::{limits, within, Mechanism, Param, ParamError, Parameters};
+use crate::stroke::Crossing;
 use crate::trajectory::Trajectory;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 
@@ -49,6 +50,8 @@ pub struct Params {
     pub formulation: Formulation,
     /// Relative and absolute local error per integrator step.
     pub tolerance: f64,
+    /// The motion reference point (platform frame, m) whose specific force is shown.
+    pub mrp: Vector3<f64>,
 }
 
 impl Default for Params {
@@ -66,6 +69,7 @@ impl Default for Params {
             control: Control::default(),
             formulation: Formulation::Reduced,
             tolerance: 1e-10,
+            mrp: Vector3::zeros(),
         }
     }
 }
@@ -83,12 +87,32 @@ fn check_start(
     let zero = Vector6::zeros();
     let lengths = legs(m, x0, &zero, &zero).map(|l| l.l);
     m.check_legs_hold(&lengths, "the initial pose")?;
+    let s = &m.stroke;
+    if s.margin(&Vector6::from(lengths)) < 0.0 {
+        return Err(ParamError::new(
+            pose,
+            format!(
+                "puts a leg outside its stroke [{}, {}] m: leg lengths {}",
+                Num(s.min),
+                Num(s.max),
+                List(&lengths)
+            ),
+        ));
+    }
     for (i, v) in rate.iter().enumerate() {
         let p = Param::InitialRate(Some(i));
         within(p, *v, -limits::RATE, limits::RATE, " (m/s or 1/s)")?;
     }
     let (lo, hi) = limits::TOLERANCE;
     within(Param::Tolerance, tolerance, lo, hi, "")
+}
+
+/// The motion reference point: each coordinate within `limits::LENGTH`.
+fn check_mrp(mrp: &Vector3<f64>) -> Result<(), ParamError> {
+    for (i, v) in mrp.iter().enumerate() {
+        within(Param::Mrp(i), *v, -limits::LENGTH, limits::LENGTH, " m")?;
+    }
+    Ok(())
 }
 
 fn vector_value(v: &Vector6<f64>, i: Option<usize>) -> Option<f64> {
@@ -107,6 +131,7 @@ impl Params {
             let p = Param::InitialOffset(Some(i));
             within(p, *v, -limits::RODRIGUES, limits::RODRIGUES, "")?;
         }
+        check_mrp(&self.mrp)?;
         let x0 = self.trajectory.start + self.initial_offset;
         check_start(
             m,
@@ -133,6 +158,7 @@ impl Parameters for Params {
             Param::SamplePeriod => Some(c.sample_period),
             Param::Tolerance => Some(self.tolerance),
             Param::InitialPose(_) => None,
+            Param::Mrp(i) => self.mrp.get(i).copied(),
             _ => self.mechanism.value(p),
         }
     }
@@ -146,6 +172,8 @@ pub struct PlantParams {
     pub initial_rate: Vector6<f64>,
     pub formulation: Formulation,
     pub tolerance: f64,
+    /// The motion reference point (platform frame, m).
+    pub mrp: Vector3<f64>,
 }
 
 impl Default for PlantParams {
@@ -158,6 +186,7 @@ impl Default for PlantParams {
             initial_rate: p.initial_rate,
             formulation: p.formulation,
             tolerance: p.tolerance,
+            mrp: p.mrp,
         }
     }
 }
@@ -165,6 +194,7 @@ impl Default for PlantParams {
 impl PlantParams {
     pub fn validate(&self) -> Result<(), ParamError> {
         self.mechanism.validate()?;
+        check_mrp(&self.mrp)?;
         check_start(
             &self.mechanism,
             Param::InitialPose(None),
@@ -181,6 +211,7 @@ impl Parameters for PlantParams {
             Param::InitialPose(i) => vector_value(&self.initial_pose, i),
             Param::InitialRate(i) => vector_value(&self.initial_rate, i),
             Param::Tolerance => Some(self.tolerance),
+            Param::Mrp(i) => self.mrp.get(i).copied(),
             _ => self.mechanism.value(p),
         }
     }
@@ -192,6 +223,8 @@ pub enum SimError {
     /// det J changed sign within the step ending at `step_end`, near `time` (linear in det J between
     /// the step's ends); cond J at the step's end. The actuated forces are unbounded there.
     Singular { time: f64, step_end: f64, cond: f64 },
+    /// A leg left its stroke or passed the velocity limit.
+    Stroke(Crossing),
     /// The platform left the workspace.
     Unreachable { time: f64, why: Unreachable },
     /// The integrator could not meet the tolerance.
@@ -217,6 +250,7 @@ impl std::fmt::Display for SimError {
                 cond,
                 Fixed(*step_end, 6)
             ),
+            Self::Stroke(c) => write!(f, "{c}"),
             Self::Unreachable { time, why } => write!(
                 f,
                 "at t = {} s the platform left the workspace: {why}",
@@ -264,6 +298,8 @@ pub struct Outputs {
     pub jacobian_condition: f64,
     /// |η(q)|: zero by construction in the reduced formulation.
     pub constraint_residual: f64,
+    /// The smallest distance of any leg to a stroke limit (m).
+    pub stroke_margin: f64,
 }
 
 /// What the platform alone shows.
@@ -275,6 +311,8 @@ pub struct PlantOutputs {
     pub leg_velocity: Vector6<f64>,
     pub jacobian_condition: f64,
     pub constraint_residual: f64,
+    /// The smallest distance of any leg to a stroke limit (m).
+    pub stroke_margin: f64,
 }
 
 /// The rotation angle between two Rodrigues vectors, accurate near zero.

@@ -10,6 +10,7 @@ use crate::linalg::finite;
 use crate::numbers::Num;
 use crate::params::Mechanism;
 use crate::singularity::condition;
+use crate::stroke::Limit;
 use crate::trajectory::Trajectory;
 use nalgebra::{SVector, Vector6};
 
@@ -256,6 +257,37 @@ impl Motion {
         })
     }
 
+    /// The stroke margin (m) and the velocity margin (m/s): the state events of the limits.
+    pub fn stroke_indicators(&self, m: &Mechanism) -> [f64; 2] {
+        [
+            m.stroke.margin(&self.leg_lengths(m)),
+            m.stroke.velocity_margin(&self.leg_rates(m)),
+        ]
+    }
+
+    /// The limit a leg is past now, as an error at the current time (within `EVENT_SLACK`: a state
+    /// event is located on either side of the crossing).
+    pub fn stroke(&self, m: &Mechanism) -> Option<SimError> {
+        let [a, b] = self.stroke_indicators(m);
+        if a > EVENT_SLACK && b > EVENT_SLACK {
+            return None;
+        }
+        let mut s = m.stroke;
+        s.min += EVENT_SLACK;
+        s.max -= EVENT_SLACK;
+        if s.velocity_max > 0.0 {
+            s.velocity_max -= EVENT_SLACK;
+        }
+        let now = (self.time, self.leg_lengths(m), self.leg_rates(m));
+        let mut c = s.locate(&now, &now)?;
+        c.bound = match c.limit {
+            Limit::Min => m.stroke.min,
+            Limit::Max => m.stroke.max,
+            Limit::Velocity => m.stroke.velocity_max,
+        };
+        Some(SimError::Stroke(c))
+    }
+
     /// Advances to `t_end` under `drive`. With `guard` = sign(det J) at the start, a change of sign
     /// stops the motion. On failure the motion keeps its last good state and time.
     pub fn advance(
@@ -298,11 +330,18 @@ impl Motion {
         if guard.is_some() {
             previous.1 = self.det_j(m);
         }
+        let mut inside = (self.time, self.leg_lengths(m), self.leg_rates(m));
         let result = ode.integrate_fsal(
             |t, y| rhs::<P, N>(m, drive, t, y),
             |t, y| {
                 let corrected = P::project(m, y);
-                check(m, t, P::position(m, y), guard, &mut previous).map(|_| corrected)
+                check(m, t, P::position(m, y), guard, &mut previous)?;
+                let now = (t, P::leg_lengths(m, y), P::leg_rates(m, y));
+                if let Some(c) = m.stroke.locate(&inside, &now) {
+                    return Err(SimError::Stroke(c));
+                }
+                inside = now;
+                Ok(corrected)
             },
             self.time,
             y,
@@ -400,6 +439,9 @@ impl Motion {
         Ok(())
     }
 }
+
+/// How far past a limit a located state event may lie (m or m/s).
+const EVENT_SLACK: f64 = 1e-9;
 
 /// The largest step size a restored state may carry (s).
 const MAX_STEP: f64 = 1e3;

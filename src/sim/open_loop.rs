@@ -117,6 +117,7 @@ impl OpenLoop {
             leg_velocity: self.motion.leg_rates(m),
             jacobian_condition: condition(&leg_jacobian(m, &pose)),
             constraint_residual: self.motion.residual(m),
+            stroke_margin: m.stroke.margin(&self.motion.leg_lengths(m)),
         }
     }
 
@@ -199,8 +200,15 @@ impl OpenLoop {
         Ok(out)
     }
 
-    /// det J at the current pose.
-    pub fn det_j(&self) -> f64 {
-        self.motion.det_j(&self.params.mechanism)
+    /// The event indicators: det J, the stroke margin (m) and the velocity margin (m/s).
+    pub fn indicators(&self) -> [f64; 3] {
+        let m = &self.params.mechanism;
+        let [a, b] = self.motion.stroke_indicators(m);
+        [self.motion.det_j(m), a, b]
+    }
+
+    /// The stroke error if a leg is outside its limits now.
+    pub fn stroke(&self) -> Option<SimError> {
+        self.motion.stroke(&self.params.mechanism)
     }
 }
