@@ -2,14 +2,14 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatform"
-  guid="{37deaa6b-ec1a-845e-b08a-699b8e3c1609}"
+  guid="{674d5ae4-29fe-886c-9440-e267a91e3f23}"
   description="Semi-regular Stewart platform under computed-torque trajectory tracking (Anwar &amp; Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics"
   author="SRSPM contributors"
   version="0.1.0"
   license="MIT OR Apache-2.0"
   generationTool="srspm fmi2 0.1.0"
   variableNamingConvention="structured"
-  numberOfEventIndicators="1">
+  numberOfEventIndicators="3">
   <ModelExchange
     modelIdentifier="StewartPlatform"
     needsExecutionTool="false"
@@ -60,6 +60,12 @@
     </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -262,69 +268,69 @@
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable
-      name="trajectory.start.x"
+      name="leg.stroke.min"
       valueReference="19"
-      description="Start pose: platform centre x"
+      description="Shortest leg length; a leg reaching it ends the run (fmi2Discard, terminated)"
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.352" unit="m"/>
+      <Real start="1.55" unit="m"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable
-      name="trajectory.start.y"
+      name="leg.stroke.max"
       valueReference="20"
-      description="Start pose: platform centre y"
+      description="Longest leg length; a leg reaching it ends the run (fmi2Discard, terminated)"
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.704" unit="m"/>
+      <Real start="2.4" unit="m"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable
-      name="trajectory.start.z"
+      name="leg.velocity.max"
       valueReference="21"
-      description="Start pose: platform centre z"
+      description="Largest leg extension rate |dl/dt|; 0 = none"
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.704" unit="m"/>
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable
-      name="trajectory.start.c1"
+      name="mrp.x"
       valueReference="22"
-      description="Start pose: Rodrigues parameter c1"
+      description="Motion reference point in the platform frame: x"
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.2056"/>
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable
-      name="trajectory.start.c2"
+      name="mrp.y"
       valueReference="23"
-      description="Start pose: Rodrigues parameter c2"
+      description="Motion reference point in the platform frame: y"
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.3408"/>
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable
-      name="trajectory.start.c3"
+      name="mrp.z"
       valueReference="24"
-      description="Start pose: Rodrigues parameter c3"
+      description="Motion reference point in the platform frame: z"
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.576"/>
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable
-      name="trajectory.end.x"
+      name="trajectory.start.x"
       valueReference="25"
-      description="End pose: platform centre x"
+      description="Start pose: platform centre x"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -332,9 +338,9 @@
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable
-      name="trajectory.end.y"
+      name="trajectory.start.y"
       valueReference="26"
-      description="End pose: platform centre y"
+      description="Start pose: platform centre y"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -342,9 +348,9 @@
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable
-      name="trajectory.end.z"
+      name="trajectory.start.z"
       valueReference="27"
-      description="End pose: platform centre z"
+      description="Start pose: platform centre z"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -352,229 +358,229 @@
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable
-      name="trajectory.end.c1"
+      name="trajectory.start.c1"
       valueReference="28"
+      description="Start pose: Rodrigues parameter c1"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.2056"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable
+      name="trajectory.start.c2"
+      valueReference="29"
+      description="Start pose: Rodrigues parameter c2"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.3408"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable
+      name="trajectory.start.c3"
+      valueReference="30"
+      description="Start pose: Rodrigues parameter c3"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.576"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable
+      name="trajectory.end.x"
+      valueReference="31"
+      description="End pose: platform centre x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.352" unit="m"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable
+      name="trajectory.end.y"
+      valueReference="32"
+      description="End pose: platform centre y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.704" unit="m"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable
+      name="trajectory.end.z"
+      valueReference="33"
+      description="End pose: platform centre z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.704" unit="m"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable
+      name="trajectory.end.c1"
+      valueReference="34"
       description="End pose: Rodrigues parameter c1 (the paper&apos;s end pose: 0.4)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.3028"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 36 -->
     <ScalarVariable
       name="trajectory.end.c2"
-      valueReference="29"
+      valueReference="35"
       description="End pose: Rodrigues parameter c2 (the paper&apos;s end pose: 0.6)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.4704"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 37 -->
     <ScalarVariable
       name="trajectory.end.c3"
-      valueReference="30"
+      valueReference="36"
       description="End pose: Rodrigues parameter c3 (the paper&apos;s end pose: 0.9)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.738"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 38 -->
     <ScalarVariable
       name="trajectory.duration"
-      valueReference="31"
+      valueReference="37"
       description="Duration t_f of the cubic path (1 s fast, 2 s slow)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="1.0" unit="s"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 39 -->
     <ScalarVariable
       name="initial.offset.x"
-      valueReference="32"
+      valueReference="38"
       description="Actual pose at t = 0 minus the path&apos;s start: x"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 40 -->
     <ScalarVariable
       name="initial.offset.y"
-      valueReference="33"
+      valueReference="39"
       description="Actual pose at t = 0 minus the path&apos;s start: y"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 41 -->
     <ScalarVariable
       name="initial.offset.z"
-      valueReference="34"
+      valueReference="40"
       description="Actual pose at t = 0 minus the path&apos;s start: z"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 42 -->
     <ScalarVariable
       name="initial.offset.c1"
-      valueReference="35"
+      valueReference="41"
       description="Actual pose at t = 0 minus the path&apos;s start: c1"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 43 -->
     <ScalarVariable
       name="initial.offset.c2"
-      valueReference="36"
+      valueReference="42"
       description="Actual pose at t = 0 minus the path&apos;s start: c2"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 44 -->
     <ScalarVariable
       name="initial.offset.c3"
-      valueReference="37"
+      valueReference="43"
       description="Actual pose at t = 0 minus the path&apos;s start: c3"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 45 -->
     <ScalarVariable
       name="control.kp"
-      valueReference="38"
+      valueReference="44"
       description="Proportional gain, K_p = kp I (eq 23)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="2000.0" unit="1/s2"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 46 -->
     <ScalarVariable
       name="control.kv"
-      valueReference="39"
+      valueReference="45"
       description="Derivative gain, K_v = kv I; critically damped at 2 sqrt(kp)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="89.44271909999159" unit="1/s"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 47 -->
     <ScalarVariable
       name="control.mode"
-      valueReference="40"
+      valueReference="46"
       description="1 = actuated (only the six prismatic joints are driven), 2 = paper (minimum-norm F over all 18 coordinates, eq 17)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 48 -->
     <ScalarVariable
       name="model.formulation"
-      valueReference="41"
+      valueReference="47"
       description="1 = reduced (6 platform coordinates), 2 = the paper&apos;s 18 coordinates with 12 loop closures"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 49 -->
     <ScalarVariable
       name="control.force_limit"
-      valueReference="42"
+      valueReference="48"
       description="Leg force saturation; 0 = none"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="N" min="0.0"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 50 -->
     <ScalarVariable
       name="control.sample_period"
-      valueReference="43"
+      valueReference="49"
       description="Control sample period (zero-order hold); 0 = continuous"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="s" min="0.0"/>
     </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable
-      name="pose.x"
-      valueReference="44"
-      description="Platform pose: platform centre x"
-      causality="output"
-      variability="continuous"
-      initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable
-      name="pose.y"
-      valueReference="45"
-      description="Platform pose: platform centre y"
-      causality="output"
-      variability="continuous"
-      initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable
-      name="pose.z"
-      valueReference="46"
-      description="Platform pose: platform centre z"
-      causality="output"
-      variability="continuous"
-      initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable
-      name="pose.c1"
-      valueReference="47"
-      description="Platform pose: Rodrigues parameter c1"
-      causality="output"
-      variability="continuous"
-      initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable
-      name="pose.c2"
-      valueReference="48"
-      description="Platform pose: Rodrigues parameter c2"
-      causality="output"
-      variability="continuous"
-      initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable
-      name="pose.c3"
-      valueReference="49"
-      description="Platform pose: Rodrigues parameter c3"
-      causality="output"
-      variability="continuous"
-      initial="calculated">
-      <Real/>
-    </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable
-      name="reference.x"
+      name="pose.x"
       valueReference="50"
-      description="Planned pose: platform centre x"
+      description="Platform pose: platform centre x"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -582,9 +588,9 @@
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable
-      name="reference.y"
+      name="pose.y"
       valueReference="51"
-      description="Planned pose: platform centre y"
+      description="Platform pose: platform centre y"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -592,9 +598,9 @@
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable
-      name="reference.z"
+      name="pose.z"
       valueReference="52"
-      description="Planned pose: platform centre z"
+      description="Platform pose: platform centre z"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -602,9 +608,9 @@
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable
-      name="reference.c1"
+      name="pose.c1"
       valueReference="53"
-      description="Planned pose: Rodrigues parameter c1"
+      description="Platform pose: Rodrigues parameter c1"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -612,9 +618,9 @@
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable
-      name="reference.c2"
+      name="pose.c2"
       valueReference="54"
-      description="Planned pose: Rodrigues parameter c2"
+      description="Platform pose: Rodrigues parameter c2"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -622,9 +628,9 @@
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable
-      name="reference.c3"
+      name="pose.c3"
       valueReference="55"
-      description="Planned pose: Rodrigues parameter c3"
+      description="Platform pose: Rodrigues parameter c3"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -632,9 +638,9 @@
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable
-      name="leg[1].length"
+      name="reference.x"
       valueReference="56"
-      description="Length of leg 1"
+      description="Planned pose: platform centre x"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -642,9 +648,9 @@
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable
-      name="leg[2].length"
+      name="reference.y"
       valueReference="57"
-      description="Length of leg 2"
+      description="Planned pose: platform centre y"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -652,9 +658,9 @@
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable
-      name="leg[3].length"
+      name="reference.z"
       valueReference="58"
-      description="Length of leg 3"
+      description="Planned pose: platform centre z"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -662,341 +668,505 @@
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable
-      name="leg[4].length"
+      name="reference.c1"
       valueReference="59"
+      description="Planned pose: Rodrigues parameter c1"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable
+      name="reference.c2"
+      valueReference="60"
+      description="Planned pose: Rodrigues parameter c2"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable
+      name="reference.c3"
+      valueReference="61"
+      description="Planned pose: Rodrigues parameter c3"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable
+      name="leg[1].length"
+      valueReference="62"
+      description="Length of leg 1"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable
+      name="leg[2].length"
+      valueReference="63"
+      description="Length of leg 2"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable
+      name="leg[3].length"
+      valueReference="64"
+      description="Length of leg 3"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable
+      name="leg[4].length"
+      valueReference="65"
       description="Length of leg 4"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 67 -->
     <ScalarVariable
       name="leg[5].length"
-      valueReference="60"
+      valueReference="66"
       description="Length of leg 5"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 68 -->
     <ScalarVariable
       name="leg[6].length"
-      valueReference="61"
+      valueReference="67"
       description="Length of leg 6"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 69 -->
     <ScalarVariable
       name="leg[1].force"
-      valueReference="62"
+      valueReference="68"
       description="Actuator force in leg 1, positive extending"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 70 -->
     <ScalarVariable
       name="leg[2].force"
-      valueReference="63"
+      valueReference="69"
       description="Actuator force in leg 2, positive extending"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 71 -->
     <ScalarVariable
       name="leg[3].force"
-      valueReference="64"
+      valueReference="70"
       description="Actuator force in leg 3, positive extending"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 72 -->
     <ScalarVariable
       name="leg[4].force"
-      valueReference="65"
+      valueReference="71"
       description="Actuator force in leg 4, positive extending"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 73 -->
     <ScalarVariable
       name="leg[5].force"
-      valueReference="66"
+      valueReference="72"
       description="Actuator force in leg 5, positive extending"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 74 -->
     <ScalarVariable
       name="leg[6].force"
-      valueReference="67"
+      valueReference="73"
       description="Actuator force in leg 6, positive extending"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 75 -->
     <ScalarVariable
       name="error.position"
-      valueReference="68"
+      valueReference="74"
       description="Tracking error |p - p_ref|"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 76 -->
     <ScalarVariable
       name="error.orientation"
-      valueReference="69"
+      valueReference="75"
       description="Rotation angle of R_ref^T R"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 77 -->
     <ScalarVariable
       name="error.p1_x"
-      valueReference="70"
+      valueReference="76"
       description="x error of leg 1&apos;s top joint (the paper&apos;s Fig. 4d)"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 78 -->
     <ScalarVariable
       name="effort.passive"
-      valueReference="71"
+      valueReference="77"
       description="Norm of the generalized force on the 12 passive U-joint coordinates (N.m; zero in actuated mode)"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 79 -->
     <ScalarVariable
       name="jacobian.condition"
-      valueReference="72"
+      valueReference="78"
       description="Condition number of the 6x6 leg Jacobian"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 80 -->
     <ScalarVariable
       name="constraint.residual"
-      valueReference="73"
+      valueReference="79"
       description="Norm of the 12 loop-closure residuals (zero by construction in the reduced formulation)"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 81 -->
     <ScalarVariable
       name="pose_rate.x"
-      valueReference="74"
+      valueReference="80"
       description="Time derivative of the pose: platform centre x"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s" derivative="45"/>
+      <Real unit="m/s" derivative="51"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 82 -->
     <ScalarVariable
       name="pose_rate.y"
-      valueReference="75"
+      valueReference="81"
       description="Time derivative of the pose: platform centre y"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s" derivative="46"/>
+      <Real unit="m/s" derivative="52"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 83 -->
     <ScalarVariable
       name="pose_rate.z"
-      valueReference="76"
+      valueReference="82"
       description="Time derivative of the pose: platform centre z"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s" derivative="47"/>
+      <Real unit="m/s" derivative="53"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 84 -->
     <ScalarVariable
       name="pose_rate.c1"
-      valueReference="77"
+      valueReference="83"
       description="Time derivative of the pose: Rodrigues parameter c1"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s" derivative="48"/>
+      <Real unit="1/s" derivative="54"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 85 -->
     <ScalarVariable
       name="pose_rate.c2"
-      valueReference="78"
+      valueReference="84"
       description="Time derivative of the pose: Rodrigues parameter c2"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s" derivative="49"/>
+      <Real unit="1/s" derivative="55"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 86 -->
     <ScalarVariable
       name="pose_rate.c3"
-      valueReference="79"
+      valueReference="85"
       description="Time derivative of the pose: Rodrigues parameter c3"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s" derivative="50"/>
+      <Real unit="1/s" derivative="56"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 87 -->
     <ScalarVariable
       name="pose_acc.x"
-      valueReference="80"
+      valueReference="86"
       description="Second time derivative of the pose: platform centre x"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s2" derivative="75"/>
+      <Real unit="m/s2" derivative="81"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 88 -->
     <ScalarVariable
       name="pose_acc.y"
-      valueReference="81"
+      valueReference="87"
       description="Second time derivative of the pose: platform centre y"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s2" derivative="76"/>
+      <Real unit="m/s2" derivative="82"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 89 -->
     <ScalarVariable
       name="pose_acc.z"
-      valueReference="82"
+      valueReference="88"
       description="Second time derivative of the pose: platform centre z"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s2" derivative="77"/>
+      <Real unit="m/s2" derivative="83"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 90 -->
     <ScalarVariable
       name="pose_acc.c1"
-      valueReference="83"
+      valueReference="89"
       description="Second time derivative of the pose: Rodrigues parameter c1"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s2" derivative="78"/>
+      <Real unit="1/s2" derivative="84"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 91 -->
     <ScalarVariable
       name="pose_acc.c2"
-      valueReference="84"
+      valueReference="90"
       description="Second time derivative of the pose: Rodrigues parameter c2"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s2" derivative="79"/>
+      <Real unit="1/s2" derivative="85"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 92 -->
     <ScalarVariable
       name="pose_acc.c3"
-      valueReference="85"
+      valueReference="91"
       description="Second time derivative of the pose: Rodrigues parameter c3"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s2" derivative="80"/>
+      <Real unit="1/s2" derivative="86"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable
+      name="stroke.margin"
+      valueReference="92"
+      description="Smallest distance of any leg to a stroke limit (negative outside)"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable
+      name="mrp.specific_force.x"
+      valueReference="93"
+      description="Specific force R^T (a - g) at the motion reference point, platform x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable
+      name="mrp.specific_force.y"
+      valueReference="94"
+      description="Specific force R^T (a - g) at the motion reference point, platform y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable
+      name="mrp.specific_force.z"
+      valueReference="95"
+      description="Specific force R^T (a - g) at the motion reference point, platform z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable
+      name="platform.omega.x"
+      valueReference="96"
+      description="Angular velocity in the platform frame: x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable
+      name="platform.omega.y"
+      valueReference="97"
+      description="Angular velocity in the platform frame: y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable
+      name="platform.omega.z"
+      valueReference="98"
+      description="Angular velocity in the platform frame: z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable
+      name="platform.alpha.x"
+      valueReference="99"
+      description="Angular acceleration in the platform frame: x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable
+      name="platform.alpha.y"
+      valueReference="100"
+      description="Angular acceleration in the platform frame: y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable
+      name="platform.alpha.z"
+      valueReference="101"
+      description="Angular acceleration in the platform frame: z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="46" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="49" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="45 46 47 48 49 50 75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
+      <Unknown index="51" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
       <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
@@ -1033,6 +1203,22 @@
       <Unknown index="84"/>
       <Unknown index="85"/>
       <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformController"
-  guid="{e22bfb40-6e3f-8f47-bad4-421753fa7e3f}"
+  guid="{9ce2082a-c0e6-8459-89e9-b7a68ab34edd}"
   description="Computed-torque trajectory-tracking controller for the semi-regular Stewart platform (Anwar &amp; Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces"
   author="SRSPM contributors"
   version="0.1.0"
@@ -51,6 +51,12 @@
     </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -253,307 +259,307 @@
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable
-      name="trajectory.start.x"
+      name="leg.stroke.min"
       valueReference="19"
+      description="Shortest leg length; a leg reaching it ends the run (fmi2Discard, terminated)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.55" unit="m"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable
+      name="leg.stroke.max"
+      valueReference="20"
+      description="Longest leg length; a leg reaching it ends the run (fmi2Discard, terminated)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="2.4" unit="m"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable
+      name="leg.velocity.max"
+      valueReference="21"
+      description="Largest leg extension rate |dl/dt|; 0 = none"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable
+      name="trajectory.start.x"
+      valueReference="22"
       description="Start pose: platform centre x"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.352" unit="m"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 24 -->
     <ScalarVariable
       name="trajectory.start.y"
-      valueReference="20"
+      valueReference="23"
       description="Start pose: platform centre y"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.704" unit="m"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 25 -->
     <ScalarVariable
       name="trajectory.start.z"
-      valueReference="21"
+      valueReference="24"
       description="Start pose: platform centre z"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="1.704" unit="m"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 26 -->
     <ScalarVariable
       name="trajectory.start.c1"
-      valueReference="22"
+      valueReference="25"
       description="Start pose: Rodrigues parameter c1"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.2056"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 27 -->
     <ScalarVariable
       name="trajectory.start.c2"
-      valueReference="23"
+      valueReference="26"
       description="Start pose: Rodrigues parameter c2"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.3408"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 28 -->
     <ScalarVariable
       name="trajectory.start.c3"
-      valueReference="24"
+      valueReference="27"
       description="Start pose: Rodrigues parameter c3"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.576"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 29 -->
     <ScalarVariable
       name="trajectory.end.x"
-      valueReference="25"
+      valueReference="28"
       description="End pose: platform centre x"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.352" unit="m"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 30 -->
     <ScalarVariable
       name="trajectory.end.y"
-      valueReference="26"
+      valueReference="29"
       description="End pose: platform centre y"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.704" unit="m"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 31 -->
     <ScalarVariable
       name="trajectory.end.z"
-      valueReference="27"
+      valueReference="30"
       description="End pose: platform centre z"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="1.704" unit="m"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 32 -->
     <ScalarVariable
       name="trajectory.end.c1"
-      valueReference="28"
+      valueReference="31"
       description="End pose: Rodrigues parameter c1 (the paper&apos;s end pose: 0.4)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.3028"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 33 -->
     <ScalarVariable
       name="trajectory.end.c2"
-      valueReference="29"
+      valueReference="32"
       description="End pose: Rodrigues parameter c2 (the paper&apos;s end pose: 0.6)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.4704"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 34 -->
     <ScalarVariable
       name="trajectory.end.c3"
-      valueReference="30"
+      valueReference="33"
       description="End pose: Rodrigues parameter c3 (the paper&apos;s end pose: 0.9)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.738"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 35 -->
     <ScalarVariable
       name="trajectory.duration"
-      valueReference="31"
+      valueReference="34"
       description="Duration t_f of the cubic path (1 s fast, 2 s slow)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="1.0" unit="s"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 36 -->
     <ScalarVariable
       name="control.kp"
-      valueReference="32"
+      valueReference="35"
       description="Proportional gain, K_p = kp I (eq 23)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="2000.0" unit="1/s2"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 37 -->
     <ScalarVariable
       name="control.kv"
-      valueReference="33"
+      valueReference="36"
       description="Derivative gain, K_v = kv I; critically damped at 2 sqrt(kp)"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="89.44271909999159" unit="1/s"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 38 -->
     <ScalarVariable
       name="control.force_limit"
-      valueReference="34"
+      valueReference="37"
       description="Leg force saturation; 0 = none"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="N" min="0.0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 39 -->
     <ScalarVariable
       name="pose.x"
-      valueReference="35"
+      valueReference="38"
       description="Measured pose: platform centre x"
       causality="input"
       variability="continuous">
       <Real start="0.352" unit="m"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 40 -->
     <ScalarVariable
       name="pose.y"
-      valueReference="36"
+      valueReference="39"
       description="Measured pose: platform centre y"
       causality="input"
       variability="continuous">
       <Real start="0.704" unit="m"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 41 -->
     <ScalarVariable
       name="pose.z"
-      valueReference="37"
+      valueReference="40"
       description="Measured pose: platform centre z"
       causality="input"
       variability="continuous">
       <Real start="1.704" unit="m"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 42 -->
     <ScalarVariable
       name="pose.c1"
-      valueReference="38"
+      valueReference="41"
       description="Measured pose: Rodrigues parameter c1"
       causality="input"
       variability="continuous">
       <Real start="0.2056"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 43 -->
     <ScalarVariable
       name="pose.c2"
-      valueReference="39"
+      valueReference="42"
       description="Measured pose: Rodrigues parameter c2"
       causality="input"
       variability="continuous">
       <Real start="0.3408"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 44 -->
     <ScalarVariable
       name="pose.c3"
-      valueReference="40"
+      valueReference="43"
       description="Measured pose: Rodrigues parameter c3"
       causality="input"
       variability="continuous">
       <Real start="0.576"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 45 -->
     <ScalarVariable
       name="pose_rate.x"
-      valueReference="41"
+      valueReference="44"
       description="Measured time derivative of the pose: platform centre x"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 46 -->
     <ScalarVariable
       name="pose_rate.y"
-      valueReference="42"
+      valueReference="45"
       description="Measured time derivative of the pose: platform centre y"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 47 -->
     <ScalarVariable
       name="pose_rate.z"
-      valueReference="43"
+      valueReference="46"
       description="Measured time derivative of the pose: platform centre z"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 48 -->
     <ScalarVariable
       name="pose_rate.c1"
-      valueReference="44"
+      valueReference="47"
       description="Measured time derivative of the pose: Rodrigues parameter c1"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="1/s"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 49 -->
     <ScalarVariable
       name="pose_rate.c2"
-      valueReference="45"
+      valueReference="48"
       description="Measured time derivative of the pose: Rodrigues parameter c2"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="1/s"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 50 -->
     <ScalarVariable
       name="pose_rate.c3"
-      valueReference="46"
+      valueReference="49"
       description="Measured time derivative of the pose: Rodrigues parameter c3"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="1/s"/>
     </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable
-      name="force[1]"
-      valueReference="47"
-      description="Commanded actuator force in leg 1, positive extending"
-      causality="output"
-      variability="continuous"
-      initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable
-      name="force[2]"
-      valueReference="48"
-      description="Commanded actuator force in leg 2, positive extending"
-      causality="output"
-      variability="continuous"
-      initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable
-      name="force[3]"
-      valueReference="49"
-      description="Commanded actuator force in leg 3, positive extending"
-      causality="output"
-      variability="continuous"
-      initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable
-      name="force[4]"
+      name="force[1]"
       valueReference="50"
-      description="Commanded actuator force in leg 4, positive extending"
+      description="Commanded actuator force in leg 1, positive extending"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -561,9 +567,9 @@
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable
-      name="force[5]"
+      name="force[2]"
       valueReference="51"
-      description="Commanded actuator force in leg 5, positive extending"
+      description="Commanded actuator force in leg 2, positive extending"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -571,9 +577,9 @@
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable
-      name="force[6]"
+      name="force[3]"
       valueReference="52"
-      description="Commanded actuator force in leg 6, positive extending"
+      description="Commanded actuator force in leg 3, positive extending"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -581,69 +587,109 @@
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable
-      name="reference.x"
+      name="force[4]"
       valueReference="53"
+      description="Commanded actuator force in leg 4, positive extending"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable
+      name="force[5]"
+      valueReference="54"
+      description="Commanded actuator force in leg 5, positive extending"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable
+      name="force[6]"
+      valueReference="55"
+      description="Commanded actuator force in leg 6, positive extending"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable
+      name="reference.x"
+      valueReference="56"
       description="Planned pose: platform centre x"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 58 -->
     <ScalarVariable
       name="reference.y"
-      valueReference="54"
+      valueReference="57"
       description="Planned pose: platform centre y"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 59 -->
     <ScalarVariable
       name="reference.z"
-      valueReference="55"
+      valueReference="58"
       description="Planned pose: platform centre z"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 60 -->
     <ScalarVariable
       name="reference.c1"
-      valueReference="56"
+      valueReference="59"
       description="Planned pose: Rodrigues parameter c1"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 61 -->
     <ScalarVariable
       name="reference.c2"
-      valueReference="57"
+      valueReference="60"
       description="Planned pose: Rodrigues parameter c2"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 62 -->
     <ScalarVariable
       name="reference.c3"
-      valueReference="58"
+      valueReference="61"
       description="Planned pose: Rodrigues parameter c3"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 63 -->
     <ScalarVariable
       name="error.position"
-      valueReference="59"
+      valueReference="62"
       description="Tracking error |p - p_ref| of the measured pose"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable
+      name="stroke.margin"
+      valueReference="63"
+      description="Smallest distance of any leg to a stroke limit (negative outside)"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -652,24 +698,22 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="48" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="49" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="36 37 38 39 40 41 42 43 44 45 46 47" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
+      <Unknown index="51" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies="36 37 38" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies="39 40 41" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="64" dependencies="39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
@@ -680,6 +724,10 @@
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

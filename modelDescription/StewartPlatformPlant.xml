@@ -2,14 +2,14 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformPlant"
-  guid="{7d0c99f6-363e-89b8-916d-016699e8a689}"
+  guid="{2e73e4ff-9a31-8d83-aa9e-f2a081a212dd}"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
   version="0.1.0"
   license="MIT OR Apache-2.0"
   generationTool="srspm fmi2 0.1.0"
   variableNamingConvention="structured"
-  numberOfEventIndicators="1">
+  numberOfEventIndicators="3">
   <ModelExchange
     modelIdentifier="StewartPlatformPlant"
     needsExecutionTool="false"
@@ -60,6 +60,12 @@
     </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -262,565 +268,729 @@
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable
-      name="model.formulation"
+      name="leg.stroke.min"
       valueReference="19"
+      description="Shortest leg length; a leg reaching it ends the run (fmi2Discard, terminated)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="1.55" unit="m"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable
+      name="leg.stroke.max"
+      valueReference="20"
+      description="Longest leg length; a leg reaching it ends the run (fmi2Discard, terminated)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="2.4" unit="m"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable
+      name="leg.velocity.max"
+      valueReference="21"
+      description="Largest leg extension rate |dl/dt|; 0 = none"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable
+      name="mrp.x"
+      valueReference="22"
+      description="Motion reference point in the platform frame: x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable
+      name="mrp.y"
+      valueReference="23"
+      description="Motion reference point in the platform frame: y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable
+      name="mrp.z"
+      valueReference="24"
+      description="Motion reference point in the platform frame: z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable
+      name="model.formulation"
+      valueReference="25"
       description="1 = reduced (6 platform coordinates), 2 = the paper&apos;s 18 coordinates with 12 loop closures"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 27 -->
     <ScalarVariable
       name="initial.x"
-      valueReference="20"
+      valueReference="26"
       description="Initial pose: platform centre x"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.352" unit="m"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 28 -->
     <ScalarVariable
       name="initial.y"
-      valueReference="21"
+      valueReference="27"
       description="Initial pose: platform centre y"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.704" unit="m"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 29 -->
     <ScalarVariable
       name="initial.z"
-      valueReference="22"
+      valueReference="28"
       description="Initial pose: platform centre z"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="1.704" unit="m"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 30 -->
     <ScalarVariable
       name="initial.c1"
-      valueReference="23"
+      valueReference="29"
       description="Initial pose: Rodrigues parameter c1"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.2056"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 31 -->
     <ScalarVariable
       name="initial.c2"
-      valueReference="24"
+      valueReference="30"
       description="Initial pose: Rodrigues parameter c2"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.3408"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 32 -->
     <ScalarVariable
       name="initial.c3"
-      valueReference="25"
+      valueReference="31"
       description="Initial pose: Rodrigues parameter c3"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.576"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 33 -->
     <ScalarVariable
       name="initial.rate.x"
-      valueReference="26"
+      valueReference="32"
       description="Initial rate of the platform centre x"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 34 -->
     <ScalarVariable
       name="initial.rate.y"
-      valueReference="27"
+      valueReference="33"
       description="Initial rate of the platform centre y"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 35 -->
     <ScalarVariable
       name="initial.rate.z"
-      valueReference="28"
+      valueReference="34"
       description="Initial rate of the platform centre z"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 36 -->
     <ScalarVariable
       name="initial.rate.c1"
-      valueReference="29"
+      valueReference="35"
       description="Initial rate of c1"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="1/s"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 37 -->
     <ScalarVariable
       name="initial.rate.c2"
-      valueReference="30"
+      valueReference="36"
       description="Initial rate of c2"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="1/s"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 38 -->
     <ScalarVariable
       name="initial.rate.c3"
-      valueReference="31"
+      valueReference="37"
       description="Initial rate of c3"
       causality="parameter"
       variability="fixed"
       initial="exact">
       <Real start="0.0" unit="1/s"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 39 -->
     <ScalarVariable
       name="force[1]"
-      valueReference="32"
+      valueReference="38"
       description="Actuator force in leg 1, positive extending, held over the step"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 40 -->
     <ScalarVariable
       name="force[2]"
-      valueReference="33"
+      valueReference="39"
       description="Actuator force in leg 2, positive extending, held over the step"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 41 -->
     <ScalarVariable
       name="force[3]"
-      valueReference="34"
+      valueReference="40"
       description="Actuator force in leg 3, positive extending, held over the step"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 42 -->
     <ScalarVariable
       name="force[4]"
-      valueReference="35"
+      valueReference="41"
       description="Actuator force in leg 4, positive extending, held over the step"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 43 -->
     <ScalarVariable
       name="force[5]"
-      valueReference="36"
+      valueReference="42"
       description="Actuator force in leg 5, positive extending, held over the step"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 44 -->
     <ScalarVariable
       name="force[6]"
-      valueReference="37"
+      valueReference="43"
       description="Actuator force in leg 6, positive extending, held over the step"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 45 -->
     <ScalarVariable
       name="pose.x"
-      valueReference="38"
+      valueReference="44"
       description="Platform pose: platform centre x"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 46 -->
     <ScalarVariable
       name="pose.y"
-      valueReference="39"
+      valueReference="45"
       description="Platform pose: platform centre y"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 47 -->
     <ScalarVariable
       name="pose.z"
-      valueReference="40"
+      valueReference="46"
       description="Platform pose: platform centre z"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 48 -->
     <ScalarVariable
       name="pose.c1"
-      valueReference="41"
+      valueReference="47"
       description="Platform pose: Rodrigues parameter c1"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 49 -->
     <ScalarVariable
       name="pose.c2"
-      valueReference="42"
+      valueReference="48"
       description="Platform pose: Rodrigues parameter c2"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 50 -->
     <ScalarVariable
       name="pose.c3"
-      valueReference="43"
+      valueReference="49"
       description="Platform pose: Rodrigues parameter c3"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 51 -->
     <ScalarVariable
       name="pose_rate.x"
-      valueReference="44"
+      valueReference="50"
       description="Time derivative of the pose: platform centre x"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s" derivative="39"/>
+      <Real unit="m/s" derivative="45"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 52 -->
     <ScalarVariable
       name="pose_rate.y"
-      valueReference="45"
+      valueReference="51"
       description="Time derivative of the pose: platform centre y"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s" derivative="40"/>
+      <Real unit="m/s" derivative="46"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 53 -->
     <ScalarVariable
       name="pose_rate.z"
-      valueReference="46"
+      valueReference="52"
       description="Time derivative of the pose: platform centre z"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s" derivative="41"/>
+      <Real unit="m/s" derivative="47"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 54 -->
     <ScalarVariable
       name="pose_rate.c1"
-      valueReference="47"
+      valueReference="53"
       description="Time derivative of the pose: Rodrigues parameter c1"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s" derivative="42"/>
+      <Real unit="1/s" derivative="48"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 55 -->
     <ScalarVariable
       name="pose_rate.c2"
-      valueReference="48"
+      valueReference="54"
       description="Time derivative of the pose: Rodrigues parameter c2"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s" derivative="43"/>
+      <Real unit="1/s" derivative="49"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 56 -->
     <ScalarVariable
       name="pose_rate.c3"
-      valueReference="49"
+      valueReference="55"
       description="Time derivative of the pose: Rodrigues parameter c3"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s" derivative="44"/>
+      <Real unit="1/s" derivative="50"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 57 -->
     <ScalarVariable
       name="leg[1].length"
-      valueReference="50"
+      valueReference="56"
       description="Length of leg 1"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 58 -->
     <ScalarVariable
       name="leg[2].length"
-      valueReference="51"
+      valueReference="57"
       description="Length of leg 2"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 59 -->
     <ScalarVariable
       name="leg[3].length"
-      valueReference="52"
+      valueReference="58"
       description="Length of leg 3"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 60 -->
     <ScalarVariable
       name="leg[4].length"
-      valueReference="53"
+      valueReference="59"
       description="Length of leg 4"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 61 -->
     <ScalarVariable
       name="leg[5].length"
-      valueReference="54"
+      valueReference="60"
       description="Length of leg 5"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 62 -->
     <ScalarVariable
       name="leg[6].length"
-      valueReference="55"
+      valueReference="61"
       description="Length of leg 6"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 63 -->
     <ScalarVariable
       name="leg[1].velocity"
-      valueReference="56"
+      valueReference="62"
       description="Extension rate of leg 1"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 64 -->
     <ScalarVariable
       name="leg[2].velocity"
-      valueReference="57"
+      valueReference="63"
       description="Extension rate of leg 2"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 65 -->
     <ScalarVariable
       name="leg[3].velocity"
-      valueReference="58"
+      valueReference="64"
       description="Extension rate of leg 3"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 66 -->
     <ScalarVariable
       name="leg[4].velocity"
-      valueReference="59"
+      valueReference="65"
       description="Extension rate of leg 4"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 67 -->
     <ScalarVariable
       name="leg[5].velocity"
-      valueReference="60"
+      valueReference="66"
       description="Extension rate of leg 5"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 68 -->
     <ScalarVariable
       name="leg[6].velocity"
-      valueReference="61"
+      valueReference="67"
       description="Extension rate of leg 6"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 69 -->
     <ScalarVariable
       name="jacobian.condition"
-      valueReference="62"
+      valueReference="68"
       description="Condition number of the 6x6 leg Jacobian"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 70 -->
     <ScalarVariable
       name="constraint.residual"
-      valueReference="63"
+      valueReference="69"
       description="Norm of the 12 loop-closure residuals (zero by construction in the reduced formulation)"
       causality="output"
       variability="continuous"
       initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 71 -->
     <ScalarVariable
       name="pose_acc.x"
-      valueReference="64"
+      valueReference="70"
       description="Second time derivative of the pose: platform centre x"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s2" derivative="45"/>
+      <Real unit="m/s2" derivative="51"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 72 -->
     <ScalarVariable
       name="pose_acc.y"
-      valueReference="65"
+      valueReference="71"
       description="Second time derivative of the pose: platform centre y"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s2" derivative="46"/>
+      <Real unit="m/s2" derivative="52"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 73 -->
     <ScalarVariable
       name="pose_acc.z"
-      valueReference="66"
+      valueReference="72"
       description="Second time derivative of the pose: platform centre z"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="m/s2" derivative="47"/>
+      <Real unit="m/s2" derivative="53"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 74 -->
     <ScalarVariable
       name="pose_acc.c1"
-      valueReference="67"
+      valueReference="73"
       description="Second time derivative of the pose: Rodrigues parameter c1"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s2" derivative="48"/>
+      <Real unit="1/s2" derivative="54"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 75 -->
     <ScalarVariable
       name="pose_acc.c2"
-      valueReference="68"
+      valueReference="74"
       description="Second time derivative of the pose: Rodrigues parameter c2"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s2" derivative="49"/>
+      <Real unit="1/s2" derivative="55"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 76 -->
     <ScalarVariable
       name="pose_acc.c3"
-      valueReference="69"
+      valueReference="75"
       description="Second time derivative of the pose: Rodrigues parameter c3"
       causality="output"
       variability="continuous"
       initial="calculated">
-      <Real unit="1/s2" derivative="50"/>
+      <Real unit="1/s2" derivative="56"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable
+      name="stroke.margin"
+      valueReference="76"
+      description="Smallest distance of any leg to a stroke limit (negative outside)"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable
+      name="mrp.specific_force.x"
+      valueReference="77"
+      description="Specific force R^T (a - g) at the motion reference point, platform x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable
+      name="mrp.specific_force.y"
+      valueReference="78"
+      description="Specific force R^T (a - g) at the motion reference point, platform y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable
+      name="mrp.specific_force.z"
+      valueReference="79"
+      description="Specific force R^T (a - g) at the motion reference point, platform z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable
+      name="platform.omega.x"
+      valueReference="80"
+      description="Angular velocity in the platform frame: x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable
+      name="platform.omega.y"
+      valueReference="81"
+      description="Angular velocity in the platform frame: y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable
+      name="platform.omega.z"
+      valueReference="82"
+      description="Angular velocity in the platform frame: z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable
+      name="platform.alpha.x"
+      valueReference="83"
+      description="Angular acceleration in the platform frame: x"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable
+      name="platform.alpha.y"
+      valueReference="84"
+      description="Angular acceleration in the platform frame: y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable
+      name="platform.alpha.z"
+      valueReference="85"
+      description="Angular acceleration in the platform frame: z"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="39" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="40" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="41" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="42" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="46" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="49" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
+      <Unknown index="45" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="45 46 47 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
@@ -847,6 +1017,22 @@
       <Unknown index="68"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -77,17 +77,19 @@ const RAD_S: Option<&str> = Some("rad/s");
 const RAD_S2: Option<&str> = Some("rad/s2");
 
 /// `mrp.specific_force.*`, `platform.omega.*`, `platform.alpha.*`: element `i` of [`cue`]. Like
-/// `pose_acc.*` they need the acceleration, so they depend on every input directly.
+/// `pose_acc.*` the specific force and α need the acceleration, so they depend on every input
+/// directly; ω only on the state, as `pose_rate.*`.
 #[rustfmt::skip]
 pub const fn cues<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 9] {
     const ALL: Dependencies = Dependencies::All;
+    const NONE: Dependencies = Dependencies::None;
     [
         output("mrp.specific_force.x", M_S2, "Specific force R^T (a - g) at the motion reference point, platform x", get, 0).depends_on(ALL),
         output("mrp.specific_force.y", M_S2, "Specific force R^T (a - g) at the motion reference point, platform y", get, 1).depends_on(ALL),
         output("mrp.specific_force.z", M_S2, "Specific force R^T (a - g) at the motion reference point, platform z", get, 2).depends_on(ALL),
-        output("platform.omega.x", RAD_S, "Angular velocity in the platform frame: x", get, 3).depends_on(ALL),
-        output("platform.omega.y", RAD_S, "Angular velocity in the platform frame: y", get, 4).depends_on(ALL),
-        output("platform.omega.z", RAD_S, "Angular velocity in the platform frame: z", get, 5).depends_on(ALL),
+        output("platform.omega.x", RAD_S, "Angular velocity in the platform frame: x", get, 3).depends_on(NONE),
+        output("platform.omega.y", RAD_S, "Angular velocity in the platform frame: y", get, 4).depends_on(NONE),
+        output("platform.omega.z", RAD_S, "Angular velocity in the platform frame: z", get, 5).depends_on(NONE),
         output("platform.alpha.x", RAD_S2, "Angular acceleration in the platform frame: x", get, 6).depends_on(ALL),
         output("platform.alpha.y", RAD_S2, "Angular acceleration in the platform frame: y", get, 7).depends_on(ALL),
         output("platform.alpha.z", RAD_S2, "Angular acceleration in the platform frame: z", get, 8).depends_on(ALL),

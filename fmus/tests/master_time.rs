@@ -112,9 +112,10 @@ fn an_adding_master_with_a_shortened_last_step_reads_the_outputs_of_an_n_h_maste
     assert_eq!(t_exact, t_f);
     assert_eq!(t_adding, t_f);
     for ((name, a), (_, b)) in adding.iter().zip(&exact) {
-        // pose_acc.* come from a solve with forces of 1e3 N: where they are near zero their rounding
-        // is ~1e-14, so their floor is their own scale (1 m/s²) times 1e-3.
-        let floor = if name.starts_with("pose_acc") {
+        // pose_acc.* (and the cues made of them) come from a solve with forces of 1e3 N: where they
+        // are near zero their rounding is ~1e-14, so their floor is their own scale (1 m/s²) times 1e-3.
+        let from_acc = ["pose_acc", "platform.alpha", "mrp.specific_force"];
+        let floor = if from_acc.iter().any(|p| name.starts_with(p)) {
             1e-3
         } else {
             1e-6
