@@ -144,7 +144,7 @@ def test_the_plant_holds_still_under_the_controllers_static_forces(component, co
 def test_the_states_and_derivatives_are_declared(name):
     md = read_model_description(str(existing(name)))
     assert md.modelExchange is not None and md.coSimulation is not None
-    assert md.numberOfEventIndicators == 1
+    assert md.numberOfEventIndicators == 3  # det J, the stroke margin, the velocity margin
     by_index = md.modelVariables
     derivatives = [d.variable for d in md.derivatives]
     assert [d.name for d in derivatives] == POSE_RATE + [n.replace("pose_rate", "pose_acc") for n in POSE_RATE]

@@ -103,8 +103,12 @@ def test_simulate_fmu_ends_at_the_last_successful_time(simulate, geometry):
     assert crossing - 2e-3 < r["time"][-1] < crossing
 
 
+# Saturated near the singularity, the loop strays past the default stroke (2.40 m): the legs get room.
+ROOM = {"leg.stroke.max": 2.6}
+
+
 def test_force_limit_lets_the_actuated_paper_case_complete(simulate):
-    r = simulate({**PAPER_END, **ACTUATED_MODE, "control.force_limit": 5000.0})
+    r = simulate({**PAPER_END, **ACTUATED_MODE, "control.force_limit": 5000.0, **ROOM})
     assert r["time"][-1] == 1.0
     f = forces(r)
     assert np.abs(f).max() <= 5000.0
@@ -115,7 +119,7 @@ def test_force_limit_lets_the_actuated_paper_case_complete(simulate):
 
 
 def test_force_limit_saturation_is_logged_once_as_a_warning(slave):
-    s = slave({**PAPER_END, **ACTUATED_MODE, "control.force_limit": 5000.0})
+    s = slave({**PAPER_END, **ACTUATED_MODE, "control.force_limit": 5000.0, **ROOM})
     s.run_to(1.0, ["leg[1].force"])
     warnings = [m for status, _, m in s.messages if status == fmi2Warning and "saturates" in m]
     assert len(warnings) == 1

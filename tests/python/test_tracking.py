@@ -14,6 +14,8 @@ TRANSLATING_END = {
     "trajectory.end.x": START_POSE[0] + 0.1,
     "trajectory.end.y": START_POSE[1] - 0.05,
     "trajectory.end.z": START_POSE[2] + 0.08,
+    # Leg 3 reaches the default stroke's 2.40 m at 0.89 s on this path: the legs get room.
+    "leg.stroke.max": 2.6,
 }
 HALFWAY_END_C = (0.3028, 0.4704, 0.7380)
 
