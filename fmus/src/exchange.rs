@@ -36,6 +36,23 @@ pub fn derivative(
     })
 }
 
+/// The event update's answer: with `error` (a singularity, a leg outside its limits) the run stops,
+/// logged with the time.
+pub fn stop_if(
+    error: Option<srspm::sim::SimError>,
+    time: f64,
+    log: &mut dyn fmi2::Log,
+) -> fmi2::EventUpdate {
+    let Some(e) = error else {
+        return fmi2::EventUpdate::default();
+    };
+    log.warning(&format!("terminating at t = {} s: {e}", fmi2::Num(time)));
+    fmi2::EventUpdate {
+        terminate: true,
+        states_changed: false,
+    }
+}
+
 /// Copies `src` into `dst`, which must have its length.
 pub fn copy(dst: &mut [f64], src: &[f64]) -> Result<(), String> {
     if dst.len() != src.len() {

@@ -315,17 +315,8 @@ impl ModelExchange for StewartPlatformPlant {
     fn event_update(&mut self, log: &mut dyn Log) -> Result<EventUpdate, String> {
         let start = self.start_time;
         let run = self.run_mut()?;
-        let Some(e) = run.stroke() else {
-            return Ok(EventUpdate::default());
-        };
-        log.warning(&format!(
-            "terminating at t = {} s: {e}",
-            fmi2::Num(run.time() + start)
-        ));
-        Ok(EventUpdate {
-            terminate: true,
-            states_changed: false,
-        })
+        let error = run.stroke();
+        Ok(exchange::stop_if(error, run.time() + start, log))
     }
 
     /// The state part by Richardson-extrapolated central differences, the force part exactly.

@@ -332,17 +332,8 @@ impl ModelExchange for StewartPlatform {
         let start = self.start_time;
         let run = self.run_mut()?;
         run.sample_if_due().map_err(|e| e.to_string())?;
-        let Some(e) = run.singularity().or_else(|| run.stroke()) else {
-            return Ok(EventUpdate::default());
-        };
-        log.warning(&format!(
-            "terminating at t = {} s: {e}",
-            fmi2::Num(run.time() + start)
-        ));
-        Ok(EventUpdate {
-            terminate: true,
-            states_changed: false,
-        })
+        let error = run.singularity().or_else(|| run.stroke());
+        Ok(exchange::stop_if(error, run.time() + start, log))
     }
 
     /// The state part by Richardson-extrapolated central differences (no inputs).

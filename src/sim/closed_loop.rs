@@ -359,12 +359,9 @@ impl ClosedLoop {
         )
     }
 
-    /// The event indicators: det J (the singularity), the stroke margin (m) and the velocity
-    /// margin (m/s, 1 if there is no velocity limit).
+    /// The event indicators, see `Motion::indicators`.
     pub fn indicators(&self) -> [f64; 3] {
-        let m = &self.params.mechanism;
-        let [a, b] = self.motion.stroke_indicators(m);
-        [self.motion.det_j(m), a, b]
+        self.motion.indicators(&self.params.mechanism)
     }
 
     /// The stroke error if a leg is outside its limits now (what CS discards a step for).

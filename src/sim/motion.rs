@@ -257,8 +257,14 @@ impl Motion {
         })
     }
 
-    /// The stroke margin (m) and the velocity margin (m/s): the state events of the limits.
-    pub fn stroke_indicators(&self, m: &Mechanism) -> [f64; 2] {
+    /// The event indicators: det J (the singularity), the stroke margin (m) and the velocity
+    /// margin (m/s, 1 if there is no velocity limit).
+    pub fn indicators(&self, m: &Mechanism) -> [f64; 3] {
+        let [a, b] = self.stroke_indicators(m);
+        [self.det_j(m), a, b]
+    }
+
+    fn stroke_indicators(&self, m: &Mechanism) -> [f64; 2] {
         [
             m.stroke.margin(&self.leg_lengths(m)),
             m.stroke.velocity_margin(&self.leg_rates(m)),

@@ -200,11 +200,9 @@ impl OpenLoop {
         Ok(out)
     }
 
-    /// The event indicators: det J, the stroke margin (m) and the velocity margin (m/s).
+    /// The event indicators, see `Motion::indicators`.
     pub fn indicators(&self) -> [f64; 3] {
-        let m = &self.params.mechanism;
-        let [a, b] = self.motion.stroke_indicators(m);
-        [self.motion.det_j(m), a, b]
+        self.motion.indicators(&self.params.mechanism)
     }
 
     /// The stroke error if a leg is outside its limits now.
