@@ -47,6 +47,7 @@ fn main() {
     let d = Dynamics::new(&m, &x, &x_dot);
     let t = median(51, 20_000, || {
         black_box(control.forces(
+            &m,
             black_box(&d),
             &control.pd((&x, &x_dot, &x_ddot), &x, &x_dot),
         ))
@@ -54,13 +55,21 @@ fn main() {
     });
     println!("  control law, reduced, actuated       {:8.3} µs", t * 1e6);
     let paper_mode = Control {
-        mode: Mode::Paper,
+        mode: Mode::MinNorm,
         ..control
     };
     let t = median(51, 20_000, || {
-        black_box(paper_mode.forces(black_box(&d), &x_ddot)).unwrap();
+        black_box(paper_mode.forces(&m, black_box(&d), &x_ddot)).unwrap();
     });
-    println!("  control law, reduced, paper mode     {:8.3} µs", t * 1e6);
+    println!("  control law, reduced, min-norm       {:8.3} µs", t * 1e6);
+    let eq17 = Control {
+        mode: Mode::Eq17,
+        ..control
+    };
+    let t = median(51, 2_000, || {
+        black_box(eq17.forces(&m, black_box(&d), &x_ddot)).unwrap();
+    });
+    println!("  control law, reduced, eq 17          {:8.3} µs", t * 1e6);
     let terms = paper::terms(&m, &q, &q_dot);
     let t = median(51, 2_000, || {
         black_box(paper::control_actuated(black_box(&terms), &q_ddot));
@@ -76,16 +85,16 @@ fn main() {
         for (name, end, duration, mode) in [
             ("half-way, actuated", None, 1.0, Mode::Actuated),
             (
-                "fast (1 s), paper mode",
+                "fast (1 s), min-norm",
                 Some(paper_end()),
                 1.0,
-                Mode::Paper,
+                Mode::MinNorm,
             ),
             (
-                "slow (2 s), paper mode",
+                "slow (2 s), min-norm",
                 Some(paper_end()),
                 2.0,
-                Mode::Paper,
+                Mode::MinNorm,
             ),
         ] {
             for formulation in [Formulation::Reduced, Formulation::Paper] {

@@ -1,4 +1,4 @@
-//! Every control law: computed-torque control with PD (eqs 18-23) in two actuation modes, in the pose
+//! Every control law: computed-torque control with PD (eqs 18-23) in three modes, in the pose
 //! coordinates of the reduced plant and in the paper's 18 coordinates; and the controller alone, on a
 //! measured pose, with the checks the closed loop makes.
 
@@ -17,8 +17,20 @@ use nalgebra::{SVector, Vector6};
 pub enum Mode {
     /// Only the six prismatic joints are driven: the U and S joints receive no generalized force.
     Actuated = 1,
-    /// F = B^#(…) of eqs 17-19: the minimum-norm vector over all 18 generalized forces.
-    Paper = 2,
+    /// Eq 17 as printed: F = B^#(M q̈ + J_ηᵀ A⁻¹ J̇_η q̇) + C q̇ + G, so that F − C q̇ − G is the
+    /// minimum-norm part (docs/model.md, "Control modes").
+    Eq17 = 2,
+    /// The minimum-norm F over all 18 generalized forces: argmin |F| subject to eq 18.
+    MinNorm = 3,
+}
+
+impl Mode {
+    /// The mode of its `control.mode` number, if there is one.
+    pub fn from_number(v: i32) -> Option<Self> {
+        [Self::Actuated, Self::Eq17, Self::MinNorm]
+            .into_iter()
+            .find(|m| *m as i32 == v)
+    }
 }
 
 /// The controller's settings.
@@ -101,9 +113,15 @@ impl Control {
         }
     }
 
-    /// The generalized forces that give the reduced plant the pose acceleration ẍ_cmd (eqs 18-19 in
-    /// pose coordinates); `None` if they are not finite (an overflow, or no solution).
-    pub fn forces(&self, d: &Dynamics, x_ddot_cmd: &Vector6<f64>) -> Option<Vector18> {
+    /// The generalized forces that give the reduced plant `d` of mechanism `m` the pose acceleration
+    /// ẍ_cmd (eqs 18-19 in pose coordinates); `None` if they are not finite (an overflow, or no
+    /// solution).
+    pub fn forces(
+        &self,
+        m: &Mechanism,
+        d: &Dynamics,
+        x_ddot_cmd: &Vector6<f64>,
+    ) -> Option<Vector18> {
         let w = d.required_wrench(x_ddot_cmd);
         let mut f = match self.mode {
             Mode::Actuated => {
@@ -120,7 +138,8 @@ impl Control {
                 };
                 paper::leg_forces(&legs)
             }
-            Mode::Paper => d.min_norm_forces(&w),
+            Mode::Eq17 => eq17_forces(m, d, &w),
+            Mode::MinNorm => d.min_norm_forces(&w),
         };
         self.saturate(&mut f);
         finite(&f).then_some(f)
@@ -129,6 +148,7 @@ impl Control {
     /// The reduced plant's law at time t on the path: PD on the pose (eq 21), then `forces`.
     pub fn pose_law(
         &self,
+        m: &Mechanism,
         path: &Trajectory,
         t: f64,
         d: &Dynamics,
@@ -136,7 +156,7 @@ impl Control {
         x_dot: &Vector6<f64>,
     ) -> Option<Vector18> {
         let r = path.at(t);
-        self.forces(d, &self.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot))
+        self.forces(m, d, &self.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot))
     }
 
     /// The paper plant's law at time t on the path: PD on q (eqs 20-21), then eqs 17-19 in the 18
@@ -155,14 +175,26 @@ impl Control {
         let f_prime = self.pd((&q_d, &q_d_dot, &q_d_ddot), q, q_dot); // eqs 20-21
         let mut f = match self.mode {
             Mode::Actuated => paper::leg_forces(&paper::control_actuated(terms, &f_prime)),
-            Mode::Paper => paper::control_min_norm(terms, &f_prime),
+            Mode::Eq17 => paper::control_eq17(terms, &f_prime),
+            Mode::MinNorm => paper::control_min_norm(terms, &f_prime),
         };
         self.saturate(&mut f);
         finite(&f).then_some(f)
     }
 }
 
-/// |F| over the twelve passive coordinates (φ, ψ).
+/// Eq 17 as printed for the reduced plant, to the same result as in the paper's 18 coordinates: C q̇ + G
+/// of the paper's model at the joint state of the pose (inverse kinematics, eqs 1-2), and the F closest
+/// to it with Q_tᵀ F = w. The set of F with B F = eq 18's right-hand side is that of Q_tᵀ F = w, and
+/// B^# picks in it the F − C q̇ − G of least norm: F = C q̇ + G + Q_t (Q_tᵀ Q_t)⁻¹ (w − Q_tᵀ (C q̇ + G)).
+fn eq17_forces(m: &Mechanism, d: &Dynamics, w: &Vector6<f64>) -> Vector18 {
+    let (q, q_dot, _) = joint_coordinates(&d.legs);
+    let t = paper::terms(m, &q, &q_dot);
+    let b = t.coriolis + t.gravity;
+    b + d.min_norm_forces(&(w - d.wrench_of(&b)))
+}
+
+/// |F| over the twelve passive coordinates (φ, ψ), in either mode that drives them (2 and 3).
 pub fn passive_effort(f: &Vector18) -> f64 {
     f.fixed_rows::<12>(6).norm()
 }
@@ -244,7 +276,7 @@ impl Controller {
         }
         let d = Dynamics::new(m, x, x_dot);
         self.control
-            .pose_law(&self.trajectory, t, &d, x, x_dot)
+            .pose_law(m, &self.trajectory, t, &d, x, x_dot)
             .ok_or_else(|| SimError::NotFinite {
                 time: t,
                 what: "control law's forces",

@@ -550,10 +550,19 @@ fn eq18_rhs(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
     t.mass * q_ddot_cmd - m_q0 + b_apply(t, &(m_q0 + t.coriolis + t.gravity))
 }
 
-/// Paper mode, eqs 18-19: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G)), the minimum-norm vector over
-/// all 18 generalized forces.
+/// Minimum-norm mode, eqs 18-19: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G)), argmin |F| over
+/// all 18 generalized forces subject to eq 18.
 pub fn control_min_norm(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
     b_pinv(t, &eq18_rhs(t, q_ddot_cmd))
+}
+
+/// Eq 17 as printed: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇) + C q̇ + G. It satisfies eq 18 as the
+/// minimum-norm F does, since B B^# projects onto range(B), which holds B (C q̇ + G); of all such F it
+/// is the one with the least |F − C q̇ − G|.
+pub fn control_eq17(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
+    let m_q0 = t.mass * particular(t);
+    let y = t.mass * q_ddot_cmd - m_q0 + b_apply(t, &m_q0);
+    b_pinv(t, &y) + t.coriolis + t.gravity
 }
 
 /// Actuated mode: leg forces τ solving B S τ = rhs (eq 18) in least squares, S selecting the leg lengths.

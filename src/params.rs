@@ -43,10 +43,10 @@ impl Default for MassData {
             },
             lower: LegPart {
                 body: Body {
-                    mass: 1.15719,
-                    inertia: Vector3::new(0.024313, 0.024313, 0.00040863),
+                    mass: 2.31437,
+                    inertia: Vector3::new(0.193273, 0.193273, 0.000817263),
                 },
-                com: 0.25,
+                com: 0.5,
             },
             upper: LegPart {
                 body: Body {

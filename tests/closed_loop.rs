@@ -139,7 +139,7 @@ fn energy_balance_closes_under_actuation() {
         let xd: Vector6<f64> = y.fixed_rows::<6>(6).into();
         let r = path.at(t);
         let f = control
-            .forces(d, &control.pd((&r.x, &r.x_dot, &r.x_ddot), &x, &xd))
+            .forces(&m, d, &control.pd((&r.x, &r.x_dot, &r.x_ddot), &x, &xd))
             .unwrap();
         Vector6::from(f.fixed_rows::<6>(0))
     };
@@ -218,10 +218,14 @@ fn the_actuated_loop_stops_at_the_papers_singularity() {
 }
 
 #[test]
-fn paper_mode_and_a_force_limit_pass_the_singularity() {
+fn modes_2_and_3_and_a_force_limit_pass_the_singularity() {
     for control in [
         Control {
-            mode: Mode::Paper,
+            mode: Mode::Eq17,
+            ..Control::default()
+        },
+        Control {
+            mode: Mode::MinNorm,
             ..Control::default()
         },
         Control {

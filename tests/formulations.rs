@@ -32,6 +32,11 @@ fn both_formulations_give_the_same_accelerations_and_forces() {
     let m = Mechanism::default();
     let mut rng = Rng(2024);
     let (mut worst_acc, mut worst_force, mut worst_min_norm) = (0.0f64, 0.0f64, 0.0f64);
+    let mut worst_eq17 = 0.0f64;
+    let eq17 = Control {
+        mode: Mode::Eq17,
+        ..Control::default()
+    };
     for _ in 0..200 {
         let x = paper_start() + rng.vector6(0.15);
         let x_dot = rng.vector6(0.5);
@@ -57,7 +62,14 @@ fn both_formulations_give_the_same_accelerations_and_forces() {
             &paper::control_min_norm(&terms, &q_ddot),
             &min_reduced,
         ));
+        // Eq 17 as printed: the reduced plant through the inverse kinematics, the paper's directly.
+        let eq17_reduced = eq17.forces(&m, &d, &x_ddot).unwrap();
+        worst_eq17 = worst_eq17.max(relative(
+            &paper::control_eq17(&terms, &q_ddot),
+            &eq17_reduced,
+        ));
     }
+    assert!(worst_eq17 <= 1e-9, "eq 17 forces differ by {worst_eq17:e}");
     assert!(worst_acc <= 1e-9, "accelerations differ by {worst_acc:e}");
     assert!(
         worst_force <= 1e-9,
@@ -101,7 +113,8 @@ fn papers_fast_path() -> Trajectory {
 #[test]
 fn constraint_residual_stays_below_1e_10() {
     for params in [
-        paper_formulation(papers_fast_path(), Mode::Paper),
+        paper_formulation(papers_fast_path(), Mode::Eq17),
+        paper_formulation(papers_fast_path(), Mode::MinNorm),
         paper_formulation(Params::default().trajectory, Mode::Actuated),
     ] {
         let mut worst = 0.0f64;

@@ -196,14 +196,18 @@ fn the_controller_refuses_what_the_closed_loop_refuses() {
         c.forces(0.9, &past, &zero),
         Err(SimError::Singular { .. })
     ));
-    // With a force limit, or in paper mode, the forces there are bounded and answered.
+    // With a force limit, or in modes 2 and 3, the forces there are bounded and answered.
     for control in [
         Control {
             force_limit: 5000.0,
             ..Control::default()
         },
         Control {
-            mode: Mode::Paper,
+            mode: Mode::Eq17,
+            ..Control::default()
+        },
+        Control {
+            mode: Mode::MinNorm,
             ..Control::default()
         },
     ] {
@@ -218,13 +222,13 @@ fn the_controller_refuses_what_the_closed_loop_refuses() {
 fn an_overflowing_law_gives_no_forces() {
     let m = srspm::params::Mechanism::default();
     let d = Dynamics::new(&m, &paper_start(), &Vector6::zeros());
-    for mode in [Mode::Actuated, Mode::Paper] {
+    for mode in [Mode::Actuated, Mode::Eq17, Mode::MinNorm] {
         let c = Control {
             mode,
             ..Control::default()
         };
-        assert!(c.forces(&d, &Vector6::repeat(1e308)).is_none());
-        assert!(c.forces(&d, &Vector6::repeat(1.0)).is_some());
+        assert!(c.forces(&m, &d, &Vector6::repeat(1e308)).is_none());
+        assert!(c.forces(&m, &d, &Vector6::repeat(1.0)).is_some());
     }
 }
 

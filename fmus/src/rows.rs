@@ -351,7 +351,7 @@ fn get_mode<T: HasParams>(s: &T, _: usize) -> i32 {
 }
 
 fn set_mode<T: HasParams>(s: &mut T, _: usize, v: i32) {
-    s.params_mut().control.mode = if v == 2 { Mode::Paper } else { Mode::Actuated };
+    s.params_mut().control.mode = Mode::from_number(v).unwrap_or(Mode::Actuated);
 }
 
 fn get_formulation<T: HasParams>(s: &T, _: usize) -> i32 {
@@ -369,10 +369,11 @@ fn set_formulation<T: HasParams>(s: &mut T, _: usize, v: i32) {
 pub const fn mode<T: HasParams>() -> Variable<T> {
     integer(
         "control.mode",
-        "1 = actuated (only the six prismatic joints are driven), 2 = paper (minimum-norm F over all 18 coordinates, eq 17)",
+        "1 = actuated (only the six prismatic joints are driven), 2 = eq 17 as printed (B^# of the inertial part, C q' + G added in full), 3 = the minimum-norm F over all 18 coordinates (argmin |F| subject to eq 18)",
         get_mode::<T>,
         set_mode::<T>,
     )
+    .max(3.0)
 }
 
 pub const fn formulation<T: HasParams>() -> Variable<T> {

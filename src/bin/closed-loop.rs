@@ -1,7 +1,8 @@
 //! Runs one closed loop and prints its summary; the target of the callgrind count in `scripts/bench`.
 //!
-//! `closed-loop [halfway|fast|slow] [reduced|paper] [actuated|paper] [step] [tolerance]`: step =
-//! communication step in s (0 = the whole run in one call).
+//! `closed-loop [halfway|fast|slow] [reduced|paper] [actuated|eq17|min-norm] [step] [tolerance]`:
+//! the control mode (docs/model.md, "Control modes"); step = communication step in s (0 = the whole run
+//! in one call).
 
 use srspm::control::Mode;
 use srspm::kinematics::paper_end;
@@ -22,9 +23,11 @@ fn main() {
     if arg(1, "reduced") == "paper" {
         params.formulation = Formulation::Paper;
     }
-    if arg(2, "actuated") == "paper" {
-        params.control.mode = Mode::Paper;
-    }
+    params.control.mode = match arg(2, "actuated").as_str() {
+        "eq17" => Mode::Eq17,
+        "min-norm" => Mode::MinNorm,
+        _ => Mode::Actuated,
+    };
     let step: f64 = arg(3, "0").parse().expect("step in s");
     params.tolerance = arg(4, &params.tolerance.to_string())
         .parse()

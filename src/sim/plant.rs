@@ -78,7 +78,7 @@ impl Plant<12> for ReducedPlant {
     }
 
     fn control(
-        _: &Mechanism,
+        m: &Mechanism,
         path: &Trajectory,
         control: &Control,
         t: f64,
@@ -86,7 +86,7 @@ impl Plant<12> for ReducedPlant {
         d: &Dynamics,
     ) -> Option<Vector18> {
         let (x, x_dot) = halves(y);
-        control.pose_law(path, t, d, &x, &x_dot)
+        control.pose_law(m, path, t, d, &x, &x_dot)
     }
 
     fn derivative(
