@@ -1,7 +1,7 @@
 //! The closed loop against independent expectations: tracking, the critically damped closed form,
 //! energy balance, the singularity, sampled control and exact continuation.
 
-use nalgebra::{SVector, Vector6};
+use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use srspm::control::{Control, Mode};
 use srspm::integrate::{Dopri5, Tolerance};
 use srspm::kinematics::{paper_end, paper_start};
@@ -340,6 +340,27 @@ fn bad_parameters_are_named() {
     assert_eq!(ClosedLoop::new(p).unwrap_err().param, Param::Start(Some(3)));
 }
 
+/// The leg Jacobian at the pose x, built here from the geometry: rows [u_iᵀ, ((R a_i) × u_i)ᵀ], with R
+/// the Rodrigues rotation R(c) = ((1 − cᵀc) I + 2 c cᵀ + 2 [c]×) / (1 + cᵀc) (docs/model.md, "Geometry",
+/// "Rotation").
+fn independent_leg_jacobian(m: &Mechanism, x: &Vector6<f64>) -> Matrix6<f64> {
+    let p = Vector3::new(x[0], x[1], x[2]);
+    let c = Vector3::new(x[3], x[4], x[5]);
+    let cc = c.norm_squared();
+    let rot = ((1.0 - cc) * Matrix3::identity() + 2.0 * c * c.transpose() + 2.0 * c.cross_matrix())
+        / (1.0 + cc);
+    let (a, b) = (m.a(), m.b());
+    Matrix6::from_fn(|i, k| {
+        let r = rot * a[i];
+        let u = (p + r - b[i]).normalize();
+        if k < 3 {
+            u[k]
+        } else {
+            r.cross(&u)[k - 3]
+        }
+    })
+}
+
 #[test]
 fn a_heavier_platform_raises_the_static_forces_as_statics_predicts() {
     let forces = |mass: f64| {
@@ -348,12 +369,22 @@ fn a_heavier_platform_raises_the_static_forces_as_statics_predicts() {
         p.mechanism.mass.platform.mass = mass;
         ClosedLoop::new(p).unwrap().outputs().leg_force
     };
+    // 10 kg more on the platform: Jᵀ Δf = (0, 0, 10 g, 0, 0, 0).
     let m = Mechanism::default();
-    let d = Dynamics::new(&m, &paper_start(), &Vector6::zeros());
-    let extra = d
-        .leg_forces(&Vector6::new(0.0, 0.0, 10.0 * 9.81, 0.0, 0.0, 0.0))
+    let j = independent_leg_jacobian(&m, &paper_start());
+    let extra = j
+        .transpose()
+        .lu()
+        .solve(&Vector6::new(
+            0.0,
+            0.0,
+            10.0 * m.mass.gravity,
+            0.0,
+            0.0,
+            0.0,
+        ))
         .unwrap();
-    let delta = forces(34.5846) - forces(24.5846);
+    let delta = forces(m.mass.platform.mass + 10.0) - forces(m.mass.platform.mass);
     assert!(
         (delta - extra).norm() < 1e-9 * extra.norm(),
         "{delta} vs {extra}"

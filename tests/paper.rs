@@ -182,6 +182,8 @@ fn jacobians_match_finite_differences() {
     println!("jacobians: worst abs error vs central differences {worst:e}");
 }
 
+/// `terms().j_eta` and `constraint_jacobian()` come from the same `closure()`, so their agreement is
+/// structural and not tested; each is checked against central differences of η here.
 #[test]
 fn constraint_jacobian_and_its_rate_match_finite_differences() {
     let m = Mechanism::default();
@@ -192,7 +194,8 @@ fn constraint_jacobian_and_its_rate_match_finite_differences() {
         let fd: Matrix12x18 = fd_jac(|q| paper::constraints(&m, q), &q);
         let e = (t.j_eta - fd).amax();
         assert!(e < 1e-8, "J_η {e:e}");
-        assert!((t.j_eta - paper::constraint_jacobian(&m, &q)).amax() < 1e-15);
+        let e1 = (paper::constraint_jacobian(&m, &q) - fd).amax();
+        assert!(e1 < 1e-8, "constraint_jacobian {e1:e}");
         let fd_dot: Vector12 = fd_along(|q| paper::constraint_jacobian(&m, q) * qd, &q, &qd);
         let e2 = (t.j_eta_dot_q_dot - fd_dot).amax();
         assert!(e2 < 1e-7, "J̇_η q̇ {e2:e}");
