@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatform"
-  guid="{15b93d31-aaa0-8cfb-a3fb-60092910b181}"
+  guid="{af858136-c345-8459-8f5e-8484fa3bbc49}"
   description="Semi-regular Stewart platform under computed-torque trajectory tracking (Anwar &amp; Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics"
   author="SRSPM contributors"
   version="0.1.0"
@@ -149,7 +149,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.15719" unit="kg"/>
+      <Real start="2.31437" unit="kg"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable
@@ -159,7 +159,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.25" unit="m"/>
+      <Real start="0.5" unit="m"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable
@@ -169,7 +169,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.024313" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable
@@ -179,7 +179,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.024313" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable
@@ -189,7 +189,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.00040863" unit="kg.m2"/>
+      <Real start="0.000817263" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable
@@ -465,11 +465,11 @@
     <ScalarVariable
       name="control.mode"
       valueReference="40"
-      description="1 = actuated (only the six prismatic joints are driven), 2 = paper (minimum-norm F over all 18 coordinates, eq 17)"
+      description="1 = actuated (only the six prismatic joints are driven), 2 = eq 17 as printed (B^# of the inertial part, C q&apos; + G added in full), 3 = the minimum-norm F over all 18 coordinates (argmin |F| subject to eq 18)"
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Integer start="1" min="1" max="2"/>
+      <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable

@@ -149,7 +149,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.15719" unit="kg"/>
+      <Real start="2.31437" unit="kg"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable
@@ -159,7 +159,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.25" unit="m"/>
+      <Real start="0.5" unit="m"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable
@@ -169,7 +169,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.024313" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable
@@ -179,7 +179,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.024313" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable
@@ -189,7 +189,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.00040863" unit="kg.m2"/>
+      <Real start="0.000817263" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable
