@@ -63,13 +63,7 @@ def test_parameter_defaults_are_the_reference_data(variables):
         assert float(variables[name].start) == value, name
 
 
-# The model's defaults still hold the earlier 0.5 m tube; docs/model.md, "Mass data" gives the 1.0 m one.
-OLD_TUBE = pytest.mark.xfail(strict=True, reason="the model's defaults still hold the 0.5 m tube: update them")
-
-
-@pytest.mark.parametrize(
-    "name", [pytest.param(n, marks=OLD_TUBE) if n.startswith("leg.lower") else n for n in mass_data()]
-)
+@pytest.mark.parametrize("name", list(mass_data()))
 def test_mass_defaults_are_the_stand_ins_derived_from_their_dimensions(variables, name):
     """Each stand-in body's mass, centre of mass and inertia as derived in scripts/srspm_reference.py from
     its dimensions and density (docs/model.md, "Mass data"); the table rounds to 5-6 digits."""
