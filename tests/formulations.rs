@@ -69,6 +69,10 @@ fn both_formulations_give_the_same_accelerations_and_forces() {
             &eq17_reduced,
         ));
     }
+    println!(
+        "reduced vs paper's: accelerations {worst_acc:e}, actuator forces {worst_force:e}, minimum-norm \
+         {worst_min_norm:e}, eq 17 {worst_eq17:e}"
+    );
     assert!(worst_eq17 <= 1e-9, "eq 17 forces differ by {worst_eq17:e}");
     assert!(worst_acc <= 1e-9, "accelerations differ by {worst_acc:e}");
     assert!(

@@ -211,7 +211,7 @@ impl std::fmt::Display for SimError {
             Self::Singular { time, step_end, cond } => write!(
                 f,
                 "platform singularity at t = {} s (cond J = {:.3e} at t = {} s): det J changed sign, so the \
-                 actuated leg forces are unbounded; set control.force_limit, or use control.mode = 2 (paper)",
+                 actuated leg forces are unbounded; set control.force_limit, or use control.mode = 2 or 3 (forces on all 18 coordinates)",
                 Fixed(*time, 6),
                 cond,
                 Fixed(*step_end, 6)
