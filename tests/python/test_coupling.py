@@ -146,8 +146,8 @@ def sampled_loop(slave, h, values, stop_time=1.0):
 
 STEPS = (1e-2, 1e-3, 1e-4)
 # Max tracking error over the 1 s path (m) measured at the three steps, for the record:
-#   half-way     3.1220e-06  3.6062e-07  3.6509e-08   per decade 0.938, 0.994
-#   translating  8.9183e-05  7.3992e-06  7.2968e-07   per decade 1.081, 1.006
+#   half-way     3.1247e-06  3.6062e-07  3.6543e-08   per decade 0.938, 0.994
+#   translating  6.0132e-06  6.9563e-07  7.0506e-08   per decade 0.937, 0.994
 # First order, as a zero-order hold of period h predicts; the coarse decade is off by a few per cent.
 ORDER_TOLERANCE = 0.1
 
@@ -272,7 +272,7 @@ def test_libcosim_timing_puts_the_platform_one_step_ahead(plant_fmu, controller_
     """Fed the pose of t_{k-1} against the reference of t_k, the controller drives the platform to where
     the reference will be one step later: the tracking error is about the path's speed times h, so peaks
     at the cubic's top speed 1.5 |dp| / t_f times h (2.25e-4 m on the translating path at 1 ms; measured
-    2.266e-4 m), 30 times the synchronous master's 7.4e-6 m. A master that feeds a direct-feedthrough
+    2.266e-4 m), about 300 times the synchronous master's 7.0e-7 m. A master that feeds a direct-feedthrough
     controller should wire it before stepping (as couple() does), or set its step well below the path's
     time scale."""
     times, pose = libcosim_pair(plant_fmu, controller_fmu, 1e-3, controller=TRANSLATING)
@@ -294,10 +294,10 @@ KP, G = 2000.0, 9.81
 # mass matrix in pose coordinates, which is at least the platform's own, diag(m, m, m, ...)); so the
 # platform sits low, by at most dm g / (kp m) = 0.2 g / kp = 0.98 mm.
 SAG_BOUND = 0.2 * G / KP
-# Measured at 1 ms over 3 s (the path 1 s, then held): max error.position 0.3187 mm half-way (0.3306 mm
-# translating, during the acceleration); at rest the platform sits 0.3160 mm (0.3105 mm) low. Asserted
+# Measured at 1 ms over 3 s (the path 1 s, then held): max error.position 0.3163 mm half-way (0.3280 mm
+# translating, during the acceleration); at rest the platform sits 0.3138 mm (0.3087 mm) low. Asserted
 # with 2x margin on the max.
-MISMATCH_MAX = {"half-way": 3.187e-4, "translating": 3.306e-4}
+MISMATCH_MAX = {"half-way": 3.163e-4, "translating": 3.280e-4}
 
 
 @pytest.mark.parametrize("path", PATHS, ids=list(PATHS))
