@@ -2,7 +2,7 @@
 //! eq 18 written out with M⁻¹, and the dependence of mode 2 on how the pose is extended off the
 //! constraint manifold (docs/model.md, "Control modes").
 
-use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
+use nalgebra::{Matrix3, SMatrix, Vector3};
 use srspm::control::passive_effort;
 use srspm::kinematics::{
     self, joint_coordinates, legs, paper_end, paper_start, top_point, Vector18,
@@ -12,24 +12,8 @@ use srspm::paper::{self, Matrix18, Terms};
 use srspm::params::{Body, MassData, Mechanism};
 use srspm::trajectory::Trajectory;
 
-/// xorshift64*, uniform in [−1, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let v = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-        (v >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-    fn v6(&mut self, s: f64) -> Vector6<f64> {
-        Vector6::from_fn(|_, _| s * self.next())
-    }
-    fn v12(&mut self, s: f64) -> SMatrix<f64, 12, 1> {
-        SMatrix::from_fn(|_, _| s * self.next())
-    }
-}
+mod common;
+use common::{eq16, Rng};
 
 fn rel(a: &Vector18, b: &Vector18) -> f64 {
     (a - b).norm() / b.norm()
@@ -47,15 +31,6 @@ fn eq18_residual(t: &Terms, f: &Vector18, q_ddot: &Vector18) -> Vector18 {
         + t.j_eta.transpose() * a_inv * t.j_eta_dot_q_dot
         + b * (t.coriolis + t.gravity);
     b * f - rhs
-}
-
-/// Eq 16 written out: q̈ under F.
-fn eq16(t: &Terms, f: &Vector18) -> Vector18 {
-    let m_inv = t.mass.try_inverse().unwrap();
-    let f = f - t.coriolis - t.gravity;
-    let a = t.j_eta * m_inv * t.j_eta.transpose();
-    let lam = a.try_inverse().unwrap() * (t.j_eta_dot_q_dot + t.j_eta * m_inv * f);
-    m_inv * (f - t.j_eta.transpose() * lam)
 }
 
 #[test]

@@ -2,28 +2,12 @@
 
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 use srspm::kinematics::{self, l_index, leg_direction, phi_index, psi_index, top_point, Vector18};
-use srspm::paper::{self, Matrix12x18, Matrix18, Matrix3x18, Terms, Vector12};
+use srspm::paper::{self, Matrix12x18, Matrix18, Matrix3x18, Vector12};
 use srspm::params::{MassData, Mechanism};
 use srspm::rotation::{omega_map, omega_map_rate};
 
-/// xorshift64*, uniform in [−1, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let v = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-        (v >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-    fn v6(&mut self, s: f64) -> Vector6<f64> {
-        Vector6::from_fn(|_, _| s * self.next())
-    }
-    fn v18(&mut self, s: f64) -> Vector18 {
-        Vector18::from_fn(|_, _| s * self.next())
-    }
-}
+mod common;
+use common::{eq16, Rng};
 
 /// A random pose near the paper's start, with a random rate.
 fn random_pose(rng: &mut Rng) -> (Vector6<f64>, Vector6<f64>) {
@@ -252,15 +236,6 @@ fn kinematic_q_ddot(
     let c_ddot = omega_map(&c).try_inverse().unwrap() * (w_dot - omega_map_rate(&c, &cd) * cd);
     let xdd = Vector6::new(p_ddot.x, p_ddot.y, p_ddot.z, c_ddot.x, c_ddot.y, c_ddot.z);
     kinematics::joint_coordinates(&kinematics::legs(m, x, xd, &xdd)).2
-}
-
-/// Eq 16 literally, with M⁻¹ and A = J_η M⁻¹ J_ηᵀ.
-fn eq16(t: &Terms, f_ext: &Vector18) -> Vector18 {
-    let m_inv = t.mass.try_inverse().unwrap();
-    let f = f_ext - t.coriolis - t.gravity;
-    let a = t.j_eta * m_inv * t.j_eta.transpose();
-    let lam = a.try_inverse().unwrap() * (t.j_eta_dot_q_dot + t.j_eta * m_inv * f);
-    m_inv * (f - t.j_eta.transpose() * lam)
 }
 
 #[test]

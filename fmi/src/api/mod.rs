@@ -22,9 +22,9 @@
 macro_rules! on_instance {
     ($c:expr, $func:expr, $mask:expr, |$inst:ident| $body:block) => {{
         let body = |$inst: &mut $crate::boundary::Ctx<'_, S>| -> Result<
-                                                            $crate::types::fmi2Status,
-                                                            $crate::boundary::Error,
-                                                        > { $body };
+                                                                    $crate::types::fmi2Status,
+                                                                    $crate::boundary::Error,
+                                                                > { $body };
         // SAFETY: the enclosing function's contract (`c` is NULL or a live component made by
         // `instantiate::<S>`) is the one `with_instance` needs.
         unsafe { $crate::boundary::with_instance::<S>($c, $func, $mask, body) }
