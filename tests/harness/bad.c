@@ -285,12 +285,12 @@ static void bad_values(void) {
     BAD(in, fmi2Error, "unknown value reference", "4", F.SetInteger(c, &vr_real, 1, &i1));
     BAD(in, fmi2Error, "unknown value reference", "4", F.SetBoolean(c, &vr_real, 1, &i1));
     BAD(in, fmi2Error, "pose.x", "44", F.SetReal(c, &vr_out, 1, &x1));
-    /* Integer range: control.mode and model.formulation are 1..2 */
-    int badint[] = {0, 3, -1, 2147483647};
+    /* Integer range: control.mode is 1..3, model.formulation 1..2 */
+    int badmode[] = {0, 4, -1, 2147483647}, badform[] = {0, 3, -1, 2147483647};
     for (size_t k = 0; k < 4; k++) {
         fmi2ValueReference m = VR_MODE, f = VR_FORMULATION;
-        BAD(in, fmi2Error, "control.mode", "40", F.SetInteger(c, &m, 1, &badint[k]));
-        BAD(in, fmi2Error, "model.formulation", "41", F.SetInteger(c, &f, 1, &badint[k]));
+        BAD(in, fmi2Error, "control.mode", "40", F.SetInteger(c, &m, 1, &badmode[k]));
+        BAD(in, fmi2Error, "model.formulation", "41", F.SetInteger(c, &f, 1, &badform[k]));
     }
     /* min = 0 */
     fmi2ValueReference vr_fl = VR_FORCE_LIMIT, vr_sp = VR_SAMPLE_PERIOD;

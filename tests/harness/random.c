@@ -297,7 +297,7 @@ static int one_call(Slot *s, Rng *r, int forced) {
     }
     case 15:
         vr = VR_MODE;
-        ix = bad ? 3 : 1;
+        ix = bad ? 4 : 1; /* control.mode is 1..3 */
         got = F.SetInteger(c, &vr, 1, &ix);
         if (bad || m->state == ST_STEPCOMPLETE) want = WANT_ERROR;
         break;
