@@ -1,0 +1,98 @@
+//! What both Model Exchange FMUs share: the refusal of the paper's formulation, and the derivative
+//! cache behind the `pose_acc.*` outputs.
+
+use srspm::sim::{Formulation, SimError};
+use std::cell::OnceCell;
+
+/// Refuses `model.formulation = 2` in Model Exchange (at fmi2ExitInitializationMode).
+pub fn check_formulation(formulation: Formulation) -> Result<(), String> {
+    if formulation == Formulation::Paper {
+        return Err("model.formulation = 2 (the paper's 18 coordinates with 12 loop closures) cannot run as \
+             Model Exchange: the importer's integrator cannot project the state back onto the loop \
+             closures after its steps, so the closures would drift; use model.formulation = 1 (the \
+             reduced 6-coordinate form, the same dynamics without constraints)"
+            .into());
+    }
+    Ok(())
+}
+
+/// ẏ = (ẋ, ẍ) at the current state, computed when first asked for.
+pub type Derivative = OnceCell<Result<[f64; 12], String>>;
+
+/// ẏ from `derivative` (the reduced formulation's 12 numbers), cached in `cell`.
+pub fn derivative(
+    cell: &Derivative,
+    derivative: impl FnOnce() -> Option<Result<Vec<f64>, SimError>>,
+) -> &Result<[f64; 12], String> {
+    cell.get_or_init(|| match derivative() {
+        None => Err("not initialized".into()),
+        Some(Err(e)) => Err(e.to_string()),
+        Some(Ok(v)) => v.try_into().map_err(|v: Vec<f64>| {
+            format!(
+                "{} derivatives, expected 12 (model.formulation = 1)",
+                v.len()
+            )
+        }),
+    })
+}
+
+/// Copies `src` into `dst`, which must have its length.
+pub fn copy(dst: &mut [f64], src: &[f64]) -> Result<(), String> {
+    if dst.len() != src.len() {
+        return Err(format!(
+            "{} values expected, {} given",
+            src.len(),
+            dst.len()
+        ));
+    }
+    dst.copy_from_slice(src);
+    Ok(())
+}
+
+/// Typical magnitudes of the states, the importer's scale for its absolute error: 0.1 for all 12
+/// (the paths move the pose by about 0.1 m and 0.1 in the Rodrigues parameters, at rates of about
+/// 0.1 per second). With fmpy's CVode at 1e-10 this halves its error against the CS runs.
+pub fn nominals(x: &mut [f64]) {
+    x.fill(0.1);
+}
+
+/// The `ModelExchange` methods both FMUs share, for a type with `params`, `start_time`, `running()`
+/// (the loop, or the one the parameters would start), `run_mut()` (the loop, caches dropped) and
+/// `derivative()` (the cached ẏ): the formulation check, the states, the time, the derivatives, det J
+/// as the event indicator and the nominals.
+#[macro_export]
+macro_rules! model_exchange_states {
+    () => {
+        fn start_model_exchange(&mut self) -> Result<(), String> {
+            $crate::exchange::check_formulation(self.params.formulation)
+        }
+
+        fn states(&self, x: &mut [f64]) -> Result<(), String> {
+            $crate::exchange::copy(x, self.running()?.motion().state())
+        }
+
+        fn set_time(&mut self, t: f64) -> Result<(), String> {
+            let t = t - self.start_time;
+            let run = self.run_mut()?;
+            let y = run.motion().state().to_vec();
+            run.set_state(t, &y).map_err(|e| e.to_string())
+        }
+
+        fn set_states(&mut self, x: &[f64]) -> Result<(), String> {
+            let run = self.run_mut()?;
+            run.set_state(run.time(), x).map_err(|e| e.to_string())
+        }
+
+        fn derivatives(&self, dx: &mut [f64]) -> Result<(), String> {
+            $crate::exchange::copy(dx, self.derivative().as_ref()?)
+        }
+
+        fn event_indicators(&self, z: &mut [f64]) -> Result<(), String> {
+            $crate::exchange::copy(z, &[self.running()?.det_j()])
+        }
+
+        fn nominals(&self, x: &mut [f64]) {
+            $crate::exchange::nominals(x);
+        }
+    };
+}
