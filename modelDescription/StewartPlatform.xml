@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatform"
-  guid="{37deaa6b-ec1a-845e-b08a-699b8e3c1609}"
+  guid="{19bcf099-c948-8b60-9418-e7e92ff3a511}"
   description="Semi-regular Stewart platform under computed-torque trajectory tracking (Anwar &amp; Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics"
   author="SRSPM contributors"
   version="0.1.0"
@@ -158,7 +158,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.15719" unit="kg"/>
+      <Real start="2.31437" unit="kg"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable
@@ -168,7 +168,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.25" unit="m"/>
+      <Real start="0.5" unit="m"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable
@@ -178,7 +178,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.024313" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable
@@ -188,7 +188,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.024313" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable
@@ -198,7 +198,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.00040863" unit="kg.m2"/>
+      <Real start="0.000817263" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable
@@ -474,11 +474,11 @@
     <ScalarVariable
       name="control.mode"
       valueReference="40"
-      description="1 = actuated (only the six prismatic joints are driven), 2 = paper (minimum-norm F over all 18 coordinates, eq 17)"
+      description="1 = actuated (only the six prismatic joints are driven), 2 = eq 17 as printed (B^# of the inertial part, C q&apos; + G added in full), 3 = the minimum-norm F over all 18 coordinates (argmin |F| subject to eq 18)"
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Integer start="1" min="1" max="2"/>
+      <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable
