@@ -164,7 +164,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.15719" unit="kg"/>
+      <Real start="2.31437" unit="kg"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable
@@ -174,7 +174,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.25" unit="m"/>
+      <Real start="0.5" unit="m"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable
@@ -184,7 +184,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.024313" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable
@@ -194,7 +194,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.024313" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable
@@ -204,7 +204,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.00040863" unit="kg.m2"/>
+      <Real start="0.000817263" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable
