@@ -281,22 +281,30 @@ static void bad_values(void) {
         BAD(in, fmi2Error, "unknown value reference", vrtext, F.SetString(c, &unknown[k], 1, &s1));
     }
     fmi2ValueReference vr_int = VR_MODE, vr_real = VR_MASS, vr_out = VR_OUT_FIRST;
-    BAD(in, fmi2Error, "unknown value reference", "40", F.SetReal(c, &vr_int, 1, &x1));
-    BAD(in, fmi2Error, "unknown value reference", "4", F.SetInteger(c, &vr_real, 1, &i1));
-    BAD(in, fmi2Error, "unknown value reference", "4", F.SetBoolean(c, &vr_real, 1, &i1));
-    BAD(in, fmi2Error, "pose.x", "44", F.SetReal(c, &vr_out, 1, &x1));
+    /* The value references as the messages print them (from the generated header). */
+    char t_mode[16], t_mass[16], t_out[16], t_form[16], t_fl[16], t_sp[16];
+    snprintf(t_mode, sizeof t_mode, "%u", (unsigned)VR_MODE);
+    snprintf(t_mass, sizeof t_mass, "%u", (unsigned)VR_MASS);
+    snprintf(t_out, sizeof t_out, "%u", (unsigned)VR_OUT_FIRST);
+    snprintf(t_form, sizeof t_form, "%u", (unsigned)VR_FORMULATION);
+    snprintf(t_fl, sizeof t_fl, "%u", (unsigned)VR_FORCE_LIMIT);
+    snprintf(t_sp, sizeof t_sp, "%u", (unsigned)VR_SAMPLE_PERIOD);
+    BAD(in, fmi2Error, "unknown value reference", t_mode, F.SetReal(c, &vr_int, 1, &x1));
+    BAD(in, fmi2Error, "unknown value reference", t_mass, F.SetInteger(c, &vr_real, 1, &i1));
+    BAD(in, fmi2Error, "unknown value reference", t_mass, F.SetBoolean(c, &vr_real, 1, &i1));
+    BAD(in, fmi2Error, "pose.x", t_out, F.SetReal(c, &vr_out, 1, &x1));
     /* Integer range: control.mode is 1..3, model.formulation 1..2 */
     int badmode[] = {0, 4, -1, 2147483647}, badform[] = {0, 3, -1, 2147483647};
     for (size_t k = 0; k < 4; k++) {
         fmi2ValueReference m = VR_MODE, f = VR_FORMULATION;
-        BAD(in, fmi2Error, "control.mode", "40", F.SetInteger(c, &m, 1, &badmode[k]));
-        BAD(in, fmi2Error, "model.formulation", "41", F.SetInteger(c, &f, 1, &badform[k]));
+        BAD(in, fmi2Error, "control.mode", t_mode, F.SetInteger(c, &m, 1, &badmode[k]));
+        BAD(in, fmi2Error, "model.formulation", t_form, F.SetInteger(c, &f, 1, &badform[k]));
     }
     /* min = 0 */
     fmi2ValueReference vr_fl = VR_FORCE_LIMIT, vr_sp = VR_SAMPLE_PERIOD;
     double neg = -1.0;
-    BAD(in, fmi2Error, "control.force_limit", "42", F.SetReal(c, &vr_fl, 1, &neg));
-    BAD(in, fmi2Error, "control.sample_period", "43", F.SetReal(c, &vr_sp, 1, &neg));
+    BAD(in, fmi2Error, "control.force_limit", t_fl, F.SetReal(c, &vr_fl, 1, &neg));
+    BAD(in, fmi2Error, "control.sample_period", t_sp, F.SetReal(c, &vr_sp, 1, &neg));
 
     /* --- initializationMode: getters, NaN / Inf for every Real parameter --- */
     CHECK(F.SetupExperiment(c, fmi2False, 0, 0, fmi2False, 0) == fmi2OK, "setup");
@@ -322,8 +330,8 @@ static void bad_values(void) {
         BAD(in, fmi2Error, "unknown value reference", vrtext,
             F.GetInteger(c, &unknown[k], 1, &i1));
     }
-    BAD(in, fmi2Error, "unknown value reference", "40", F.GetReal(c, &vr_int, 1, &xv));
-    BAD(in, fmi2Error, "unknown value reference", "4", F.GetInteger(c, &vr_real, 1, &i1));
+    BAD(in, fmi2Error, "unknown value reference", t_mode, F.GetReal(c, &vr_int, 1, &xv));
+    BAD(in, fmi2Error, "unknown value reference", t_mass, F.GetInteger(c, &vr_real, 1, &i1));
     BAD(in, fmi2Error, "unknown value reference", "5", F.GetBoolean(c, &vb, 1, &i1));
     BAD(in, fmi2Error, "unknown value reference", "5", F.GetString(c, &vb, 1, &sv));
     /* a good VR next to an unknown one: the whole call is refused */

@@ -236,7 +236,7 @@ static int one_call(Slot *s, Rng *r, int forced) {
         for (int i = 0; i < N_OUT; i++) vrs[n++] = VR_OUT_FIRST + i;
         vrs[n++] = VR_KP;
         vrs[n++] = VR_MASS;
-        if (bad) vrs[rng_below(r, (uint64_t)n)] = rng_below(r, 2) ? 40 : 1000 + (unsigned)rng_below(r, 9);
+        if (bad) vrs[rng_below(r, (uint64_t)n)] = rng_below(r, 2) ? VR_MODE : 1000 + (unsigned)rng_below(r, 9);
         got = F.GetReal(c, vrs, (size_t)n, (bad && rng_below(r, 3) == 0) ? NULL : outv);
         if (bad) want = WANT_ERROR;
         else check_outputs = 1;

@@ -207,11 +207,14 @@ static int singular_case(double force_limit) {
     Inst *in = calloc(1, sizeof *in);
     CHECK(inst_new(in, "singular", 1) == 0, "instantiate");
     fmi2Component c = in->c;
-    fmi2ValueReference vrs[4] = {VR_END_C1, VR_END_C2, VR_END_C3, VR_FORCE_LIMIT};
-    double vals[4] = {0.4, 0.6, 0.9, force_limit};
+    /* Saturated near the singularity, the loop strays past the default stroke (2.40 m): the legs
+     * get room (this case is about the singularity). */
+    fmi2ValueReference vrs[5] = {VR_END_C1, VR_END_C2, VR_END_C3, VR_FORCE_LIMIT,
+                                 SP_VR_leg_stroke_max};
+    double vals[5] = {0.4, 0.6, 0.9, force_limit, 2.6};
     int mode = 1;
     fmi2ValueReference vmode = VR_MODE;
-    CHECK(F.SetReal(c, vrs, 4, vals) == fmi2OK, "set: %s", in->env.last);
+    CHECK(F.SetReal(c, vrs, 5, vals) == fmi2OK, "set: %s", in->env.last);
     CHECK(F.SetInteger(c, &vmode, 1, &mode) == fmi2OK, "actuated mode");
     CHECK(F.SetupExperiment(c, fmi2False, 0, 0, fmi2True, 1.0) == fmi2OK, "setup");
     CHECK(F.EnterInitializationMode(c) == fmi2OK, "enter");

@@ -12,6 +12,9 @@ static const char *IDS[3] = {"StewartPlatform", "StewartPlatformPlant", "Stewart
 /* An initialized instance stepped `steps` times by 1 ms, and its serialized state. */
 static fmi2Component stepped(const Fmu *f, int steps, unsigned char **bytes, size_t *n) {
     fmi2Component c = new_instance(f, 1);
+    /* The unforced plant falls: past 0.2 s its legs leave the default stroke, so they get room. */
+    if (find_var(f, "leg.stroke.min") && set_real(f, c, "leg.stroke.min", 0.05) != fmi2OK)
+        fail("%s: set leg.stroke.min", f->id);
     if (f->f.ExitInitializationMode(c) > fmi2Warning) fail("%s: ExitInitializationMode", f->id);
     for (int k = 0; k < steps; k++)
         if (f->f.DoStep(c, 1e-3 * k, 1e-3, fmi2True) > fmi2Warning) fail("%s: DoStep", f->id);
