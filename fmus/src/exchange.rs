@@ -36,6 +36,23 @@ pub fn derivative(
     })
 }
 
+/// The event update's answer: with `error` (a singularity, a leg outside its limits) the run stops,
+/// logged with the time.
+pub fn stop_if(
+    error: Option<srspm::sim::SimError>,
+    time: f64,
+    log: &mut dyn fmi2::Log,
+) -> fmi2::EventUpdate {
+    let Some(e) = error else {
+        return fmi2::EventUpdate::default();
+    };
+    log.warning(&format!("terminating at t = {} s: {e}", fmi2::Num(time)));
+    fmi2::EventUpdate {
+        terminate: true,
+        states_changed: false,
+    }
+}
+
 /// Copies `src` into `dst`, which must have its length.
 pub fn copy(dst: &mut [f64], src: &[f64]) -> Result<(), String> {
     if dst.len() != src.len() {
@@ -58,8 +75,8 @@ pub fn nominals(x: &mut [f64]) {
 
 /// The `ModelExchange` methods both FMUs share, for a type with `params`, `start_time`, `running()`
 /// (the loop, or the one the parameters would start), `run_mut()` (the loop, caches dropped) and
-/// `derivative()` (the cached ẏ): the formulation check, the states, the time, the derivatives, det J
-/// as the event indicator and the nominals.
+/// `derivative()` (the cached ẏ): the formulation check, the states, the time, the derivatives, the
+/// event indicators (det J, the stroke margin, the velocity margin) and the nominals.
 #[macro_export]
 macro_rules! model_exchange_states {
     () => {
@@ -88,7 +105,7 @@ macro_rules! model_exchange_states {
         }
 
         fn event_indicators(&self, z: &mut [f64]) -> Result<(), String> {
-            $crate::exchange::copy(z, &[self.running()?.det_j()])
+            $crate::exchange::copy(z, &self.running()?.indicators())
         }
 
         fn nominals(&self, x: &mut [f64]) {

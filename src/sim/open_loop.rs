@@ -117,6 +117,7 @@ impl OpenLoop {
             leg_velocity: self.motion.leg_rates(m),
             jacobian_condition: condition(&leg_jacobian(m, &pose)),
             constraint_residual: self.motion.residual(m),
+            stroke_margin: m.stroke.margin(&self.motion.leg_lengths(m)),
         }
     }
 
@@ -199,8 +200,13 @@ impl OpenLoop {
         Ok(out)
     }
 
-    /// det J at the current pose.
-    pub fn det_j(&self) -> f64 {
-        self.motion.det_j(&self.params.mechanism)
+    /// The event indicators, see `Motion::indicators`.
+    pub fn indicators(&self) -> [f64; 3] {
+        self.motion.indicators(&self.params.mechanism)
+    }
+
+    /// The stroke error if a leg is outside its limits now.
+    pub fn stroke(&self) -> Option<SimError> {
+        self.motion.stroke(&self.params.mechanism)
     }
 }
