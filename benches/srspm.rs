@@ -137,7 +137,7 @@ fn main() {
     let t = median(11, 1, || {
         let mut lp = ClosedLoop::new(params.clone()).unwrap();
         for k in 1..=1000 {
-            lp.advance(k as f64 * 1e-3).unwrap();
+            lp.advance(f64::from(k) * 1e-3).unwrap();
         }
     });
     println!(

@@ -285,9 +285,15 @@ mod tests {
         });
         let mut y = Vector2::new(1.0, 0.0);
         for n in 1..=100 {
-            let t0 = (n - 1) as f64 * 0.01;
-            ode.integrate(oscillator, |_, _| Ok(false), t0, &mut y, n as f64 * 0.01)
-                .unwrap();
+            let t0 = f64::from(n - 1) * 0.01;
+            ode.integrate(
+                oscillator,
+                |_, _| Ok(false),
+                t0,
+                &mut y,
+                f64::from(n) * 0.01,
+            )
+            .unwrap();
         }
         assert!((y[0] - 1f64.cos()).abs() < 1e-9);
     }

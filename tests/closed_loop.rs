@@ -117,9 +117,9 @@ fn passive_motion_conserves_kinetic_energy() {
         ode.integrate(
             |_, y| Ok::<_, ()>(plant(&m, y, |_| Vector6::zeros())),
             |_, _| Ok(false),
-            (k - 1) as f64 * 0.01,
+            f64::from(k - 1) * 0.01,
             &mut y,
-            k as f64 * 0.01,
+            f64::from(k) * 0.01,
         )
         .unwrap();
         worst = worst.max((energy(&m, &y) - e0).abs() / e0);
@@ -194,7 +194,7 @@ fn the_actuated_loop_stops_at_the_papers_singularity() {
     assert_eq!(report.crossings.len(), 1);
     let mut err = None;
     for k in 1..=1000 {
-        if let Err(e) = lp.advance(k as f64 * 1e-3) {
+        if let Err(e) = lp.advance(f64::from(k) * 1e-3) {
             err = Some(e);
             break;
         }
@@ -274,7 +274,7 @@ fn sampled_control_tracks_to_the_order_of_the_hold() {
         };
         let mut worst = 0.0f64;
         run(params, 1.0, |lp| {
-            worst = worst.max(lp.outputs().error_position)
+            worst = worst.max(lp.outputs().error_position);
         });
         errors.push(worst);
     }
@@ -313,7 +313,7 @@ fn a_restored_continuous_run_continues_bit_identically() {
     };
     let mut a = ClosedLoop::new(params.clone()).unwrap();
     for k in 1..=37 {
-        a.advance(k as f64 * 0.0123457).unwrap();
+        a.advance(f64::from(k) * 0.0123457).unwrap();
     }
     let mut b = ClosedLoop::restore(params, &a.save()).unwrap();
     a.advance(0.6).unwrap();
@@ -410,7 +410,7 @@ fn a_leg_leaving_its_stroke_stops_the_run_at_the_path_crossing() {
         let mut k = 0;
         let err = loop {
             k += 1;
-            if let Err(e) = lp.advance(k as f64 * 1e-3) {
+            if let Err(e) = lp.advance(f64::from(k) * 1e-3) {
                 break e;
             }
             assert!(k < 1000, "the run never left the stroke");

@@ -123,7 +123,7 @@ fn constraint_residual_stays_below_1e_10() {
     ] {
         let mut worst = 0.0f64;
         let lp = run(params, 1.0, |lp| {
-            worst = worst.max(lp.outputs().constraint_residual)
+            worst = worst.max(lp.outputs().constraint_residual);
         });
         assert!(worst <= 1e-10, "residual {worst:e}");
         assert!((lp.outputs().pose - lp.params().trajectory.end).amax() < 1e-8);
@@ -197,7 +197,7 @@ fn paper_formulation_offset_decay_is_critically_damped_to_second_order() {
         let e0 = reference_lengths(&lp.outputs()) - lp.outputs().leg_length;
         let mut worst = 0.0f64;
         for k in 1..=300 {
-            lp.advance(k as f64 * 1e-3).unwrap();
+            lp.advance(f64::from(k) * 1e-3).unwrap();
             let t = lp.time();
             let o = lp.outputs();
             let e = reference_lengths(&o) - o.leg_length;
