@@ -158,8 +158,13 @@ pub unsafe fn with_instance<S: Slave>(
         // can make one until `_busy` drops.
         let state = unsafe { (*cell).data.state };
         if state.bit() & mask == 0 {
+            let name = if inst.fmi3 {
+                state.fmi3_name()
+            } else {
+                state.name()
+            };
             inst.logger
-                .error(&format!("{func}: not allowed in state {}", state.name()));
+                .error(&format!("{func}: not allowed in state {name}"));
             return fmi2Error;
         }
         let run = || {

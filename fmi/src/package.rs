@@ -78,6 +78,30 @@ pub fn write_fmu_with<S: Slave>(
             S::MODEL_IDENTIFIER
         ))
     })?;
+    let libraries: Vec<(&str, &str, &Path)> = binaries
+        .iter()
+        .map(|(p, path)| (p.folder(), p.extension(), *path))
+        .collect();
+    write_archive(
+        S::MODEL_IDENTIFIER,
+        &model_description::<S>(),
+        &libraries,
+        out_dir,
+        files,
+    )
+}
+
+/// The zip of any FMI version: `out_dir/<id>.fmu` holding `xml` as modelDescription.xml, for
+/// each `(folder, extension, library)` a copy of `library` as
+/// `binaries/<folder>/<id>.<extension>`, and `files` (relative paths outside `binaries/`). Entries
+/// carry a fixed timestamp, so the same inputs give the same bytes.
+pub fn write_archive(
+    id: &str,
+    xml: &str,
+    binaries: &[(&str, &str, &Path)],
+    out_dir: &Path,
+    files: &[(String, Vec<u8>)],
+) -> io::Result<PathBuf> {
     for (name, _) in files {
         let relative = !name.is_empty()
             && Path::new(name)
@@ -90,29 +114,22 @@ pub fn write_fmu_with<S: Slave>(
         }
     }
     let mut libraries = Vec::with_capacity(binaries.len());
-    for (platform, path) in binaries {
-        if binaries.iter().filter(|(p, _)| p == platform).count() > 1 {
-            return Err(invalid(format!("two libraries for {}", platform.folder())));
+    for (folder, extension, path) in binaries {
+        if binaries.iter().filter(|(f, ..)| f == folder).count() > 1 {
+            return Err(invalid(format!("two libraries for {folder}")));
         }
         let bytes = fs::read(path)
             .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", path.display())))?;
-        let name = format!(
-            "binaries/{}/{}.{}",
-            platform.folder(),
-            S::MODEL_IDENTIFIER,
-            platform.extension()
-        );
-        libraries.push((name, bytes));
+        libraries.push((format!("binaries/{folder}/{id}.{extension}"), bytes));
     }
     fs::create_dir_all(out_dir)?;
-    let path = out_dir.join(format!("{}.fmu", S::MODEL_IDENTIFIER));
+    let path = out_dir.join(format!("{id}.fmu"));
     let file = fs::File::create(&path)?;
     let mut zip = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default())
         .unix_permissions(0o644);
-    let xml = model_description::<S>();
     zip.start_file("modelDescription.xml", options)
         .map_err(io::Error::other)?;
     zip.write_all(xml.as_bytes())?;

@@ -62,6 +62,24 @@ impl State {
         State::EventMode,
         State::ContinuousTimeMode,
     ];
+    /// The name of the state in FMI 3.0's machine (§2.3): `StepComplete` is its Step Mode,
+    /// and `StepFailed` Step Mode after a discarded step (only fmi3Terminate, the getters and
+    /// the FMU-state functions are allowed there).
+    pub const fn fmi3_name(self) -> &'static str {
+        match self {
+            State::Instantiated => "Instantiated",
+            State::InitializationMode => "Initialization Mode",
+            State::StepComplete => "Step Mode",
+            State::StepInProgress => "Step Mode (a step in progress)",
+            State::StepFailed => "Step Mode (after a discarded step)",
+            State::StepCanceled => "Step Mode (after a canceled step)",
+            State::Terminated => "Terminated",
+            State::Error => "Model Error (error)",
+            State::Fatal => "Model Error (fatal)",
+            State::EventMode => "Event Mode",
+            State::ContinuousTimeMode => "Continuous-Time Mode",
+        }
+    }
     /// Whether this state belongs to the Model Exchange machine only.
     pub const fn is_model_exchange(self) -> bool {
         matches!(self, State::EventMode | State::ContinuousTimeMode)
@@ -231,9 +249,29 @@ const LOG_WARNING: usize = 1;
 const LOG_DISCARD: usize = 2;
 pub const LOG_ALL: usize = 3;
 
+/// FMI 3.0's `fmi3LogMessageCallback(instanceEnvironment, status, category, message)`: no
+/// instance name, and the message is plain text, not a printf format.
+pub type PlainLogger = unsafe extern "C" fn(
+    *mut std::os::raw::c_void,
+    std::os::raw::c_int,
+    *const c_char,
+    *const c_char,
+);
+
+/// Where an instance's messages go: FMI 2.0's callback struct (a printf-format logger with the
+/// instance name), or FMI 3.0's one function and its environment pointer.
+#[derive(Clone, Copy, Debug)]
+pub enum Sink {
+    Fmi2(fmi2CallbackFunctions),
+    Plain {
+        log: Option<PlainLogger>,
+        environment: *mut std::os::raw::c_void,
+    },
+}
+
 /// The master's logger and the instance's logging settings.
 pub struct Logger {
-    callbacks: fmi2CallbackFunctions,
+    sink: Sink,
     name: CString,
     /// A `Cell`: fmi2SetDebugLogging changes it while a nested call may read it.
     pub enabled: Cell<[bool; CATEGORIES.len()]>,
@@ -247,8 +285,12 @@ pub fn format_escape(msg: &str) -> CString {
 
 impl Logger {
     pub fn new(callbacks: fmi2CallbackFunctions, name: &str, logging_on: bool) -> Self {
+        Self::with_sink(Sink::Fmi2(callbacks), name, logging_on)
+    }
+
+    pub fn with_sink(sink: Sink, name: &str, logging_on: bool) -> Self {
         Logger {
-            callbacks,
+            sink,
             name: CString::new(name.replace('\0', "?")).unwrap_or_default(),
             enabled: Cell::new([logging_on; CATEGORIES.len()]),
         }
@@ -267,22 +309,35 @@ impl Logger {
         if category != LOG_ERROR && !(enabled[category] || enabled[LOG_ALL]) {
             return;
         }
-        let Some(logger) = self.callbacks.logger else {
-            return;
-        };
         let cat = CString::new(CATEGORIES[category].0).unwrap_or_default();
-        let text = format_escape(msg);
-        // SAFETY: the master promised a valid logger; all strings are NUL-terminated and live
-        // for the call; no variadic argument is passed because `%` is escaped.
-        unsafe {
-            logger(
-                self.callbacks.componentEnvironment,
-                self.name.as_ptr() as *const c_char,
-                status,
-                cat.as_ptr(),
-                text.as_ptr(),
-            );
-        };
+        match self.sink {
+            Sink::Fmi2(callbacks) => {
+                let Some(logger) = callbacks.logger else {
+                    return;
+                };
+                let text = format_escape(msg);
+                // SAFETY: the master promised a valid logger; all strings are NUL-terminated
+                // and live for the call; no variadic argument is passed because `%` is escaped.
+                unsafe {
+                    logger(
+                        callbacks.componentEnvironment,
+                        self.name.as_ptr() as *const c_char,
+                        status,
+                        cat.as_ptr(),
+                        text.as_ptr(),
+                    );
+                };
+            }
+            Sink::Plain { log, environment } => {
+                let Some(log) = log else {
+                    return;
+                };
+                let text = CString::new(msg.replace('\0', "?")).unwrap_or_default();
+                // SAFETY: the master promised a valid callback; the strings are NUL-terminated
+                // and live for the call.
+                unsafe { log(environment, status.0, cat.as_ptr(), text.as_ptr()) };
+            }
+        }
     }
 
     pub fn error(&self, msg: &str) {
@@ -321,6 +376,8 @@ pub struct Instance<S> {
     pub resource_dir: Option<PathBuf>,
     /// Instantiated as fmi2ModelExchange (else fmi2CoSimulation): which state machine it runs.
     pub model_exchange: bool,
+    /// Made by the FMI 3.0 layer: messages name its states ([`State::fmi3_name`]).
+    pub fmi3: bool,
     pub body: UnsafeCell<Body<S>>,
 }
 
@@ -332,6 +389,7 @@ impl<S: Slave> Instance<S> {
             logger,
             resource_dir,
             model_exchange,
+            fmi3: false,
             body: UnsafeCell::new(Body {
                 data: Data::fresh(),
                 states: Vec::new(),

@@ -23,11 +23,30 @@ pub unsafe fn set_debug_logging<S: Slave>(
     n_categories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetDebugLogging";
-    on_instance!(c, F, allowed::SET_DEBUG_LOGGING, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe {
+        set_debug_logging_as::<S>(
+            "fmi2SetDebugLogging",
+            c,
+            logging_on,
+            n_categories,
+            categories,
+        )
+    }
+}
+
+/// [`set_debug_logging`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn set_debug_logging_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::SET_DEBUG_LOGGING, |inst| {
         let on = logging_on != fmi2False;
         // SAFETY: the master passes `n_categories` strings at `categories`.
-        let names = unsafe { slice(categories, n_categories, F, "categories") }?;
+        let names = unsafe { slice(categories, n_categories, func, "categories") }?;
         let mut enabled = inst.logger.enabled.get();
         if names.is_empty() {
             enabled = [on; state::CATEGORIES.len()];
@@ -35,11 +54,11 @@ pub unsafe fn set_debug_logging<S: Slave>(
         for (i, &p) in names.iter().enumerate() {
             // SAFETY: each entry is NULL or a NUL-terminated string.
             let name =
-                unsafe { c_str(p) }.ok_or_else(|| null_arg(F, &format!("categories[{i}]")))?;
+                unsafe { c_str(p) }.ok_or_else(|| null_arg(func, &format!("categories[{i}]")))?;
             let k = state::CATEGORIES
                 .iter()
                 .position(|(n, _)| *n == name)
-                .ok_or_else(|| format!("{F}: unknown log category {name:?}"))?;
+                .ok_or_else(|| format!("{func}: unknown log category {name:?}"))?;
             enabled[k] = on;
         }
         inst.logger.enabled.set(enabled);
@@ -139,8 +158,14 @@ pub unsafe fn instantiate<S: Slave>(
 /// Refused (fmi2Error logged, nothing freed) when called from inside another call on the same
 /// instance, e.g. by its logger: the outer call still uses the memory.
 pub unsafe fn free_instance<S: Slave>(c: fmi2Component) {
+    // SAFETY: forwarded contract.
+    unsafe { free_instance_as::<S>("fmi2FreeInstance", c) }
+}
+
+/// [`free_instance`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn free_instance_as<S: Slave>(func: &'static str, c: fmi2Component) {
     let mut accepted = false;
-    let _ = on_instance!(c, "fmi2FreeInstance", allowed::FREE_INSTANCE, |_inst| {
+    let _ = on_instance!(c, func, allowed::FREE_INSTANCE, |_inst| {
         accepted = true;
         Ok(fmi2OK)
     });
@@ -166,19 +191,42 @@ pub unsafe fn setup_experiment<S: Slave>(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetupExperiment";
-    on_instance!(c, F, allowed::SETUP_EXPERIMENT, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe {
+        setup_experiment_as::<S>(
+            "fmi2SetupExperiment",
+            c,
+            tolerance_defined,
+            tolerance,
+            start_time,
+            stop_time_defined,
+            stop_time,
+        )
+    }
+}
+
+/// [`setup_experiment`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn setup_experiment_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::SETUP_EXPERIMENT, |inst| {
         let tolerance = (tolerance_defined != fmi2False).then_some(tolerance);
         let stop_time = (stop_time_defined != fmi2False).then_some(stop_time);
         if !start_time.is_finite() {
-            return Err(format!("{F}: startTime = {} is not finite", Num(start_time)).into());
+            return Err(format!("{func}: startTime = {} is not finite", Num(start_time)).into());
         }
         if let Some(tol) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
-            return Err(format!("{F}: tolerance = {} must be finite and > 0", Num(tol)).into());
+            return Err(format!("{func}: tolerance = {} must be finite and > 0", Num(tol)).into());
         }
         if let Some(stop) = stop_time.filter(|s| !(s.is_finite() && *s >= start_time)) {
             return Err(format!(
-                "{F}: stopTime = {} must be finite and >= startTime = {}",
+                "{func}: stopTime = {} must be finite and >= startTime = {}",
                 Num(stop),
                 Num(start_time)
             )
@@ -195,16 +243,32 @@ pub unsafe fn setup_experiment<S: Slave>(
 }
 
 pub unsafe fn enter_initialization_mode<S: Slave>(c: fmi2Component) -> fmi2Status {
-    const F: &str = "fmi2EnterInitializationMode";
-    on_instance!(c, F, allowed::ENTER_INITIALIZATION_MODE, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe { enter_initialization_mode_as::<S>("fmi2EnterInitializationMode", c) }
+}
+
+/// [`enter_initialization_mode`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn enter_initialization_mode_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::ENTER_INITIALIZATION_MODE, |inst| {
         inst.data.state = State::InitializationMode;
         Ok(fmi2OK)
     })
 }
 
 pub unsafe fn exit_initialization_mode<S: Slave>(c: fmi2Component) -> fmi2Status {
-    const F: &str = "fmi2ExitInitializationMode";
-    on_instance!(c, F, allowed::EXIT_INITIALIZATION_MODE, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe { exit_initialization_mode_as::<S>("fmi2ExitInitializationMode", c) }
+}
+
+/// [`exit_initialization_mode`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn exit_initialization_mode_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::EXIT_INITIALIZATION_MODE, |inst| {
         let mut log = ModelLog {
             logger: inst.logger,
             warned: false,
@@ -215,13 +279,13 @@ pub unsafe fn exit_initialization_mode<S: Slave>(c: fmi2Component) -> fmi2Status
             .exit_initialization(d.start_time, d.tolerance, &mut log)
         {
             d.state = State::Error;
-            return Err(format!("{F}: {msg}").into());
+            return Err(format!("{func}: {msg}").into());
         }
         // Model Exchange: the model refuses here what only its own integrator can do.
         let start_me = S::MODEL_EXCHANGE.filter(|_| inst.model_exchange);
         if let Some(Err(msg)) = start_me.map(|me| (me.start)(&mut d.slave)) {
             d.state = State::Error;
-            return Err(format!("{F}: {msg}").into());
+            return Err(format!("{func}: {msg}").into());
         }
         d.state = if start_me.is_some() {
             State::EventMode
@@ -236,14 +300,26 @@ pub unsafe fn exit_initialization_mode<S: Slave>(c: fmi2Component) -> fmi2Status
 }
 
 pub unsafe fn terminate<S: Slave>(c: fmi2Component) -> fmi2Status {
-    on_instance!(c, "fmi2Terminate", allowed::TERMINATE, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe { terminate_as::<S>("fmi2Terminate", c) }
+}
+
+/// [`terminate`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn terminate_as<S: Slave>(func: &'static str, c: fmi2Component) -> fmi2Status {
+    on_instance!(c, func, allowed::TERMINATE, |inst| {
         inst.data.state = State::Terminated;
         Ok(fmi2OK)
     })
 }
 
 pub unsafe fn reset<S: Slave>(c: fmi2Component) -> fmi2Status {
-    on_instance!(c, "fmi2Reset", allowed::RESET, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe { reset_as::<S>("fmi2Reset", c) }
+}
+
+/// [`reset`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn reset_as<S: Slave>(func: &'static str, c: fmi2Component) -> fmi2Status {
+    on_instance!(c, func, allowed::RESET, |inst| {
         inst.data = Data::fresh();
         Ok(fmi2OK)
     })

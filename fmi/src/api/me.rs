@@ -36,14 +36,28 @@ fn go<S>(inst: &mut Ctx<'_, S>, state: State) -> Result<fmi2Status, Error> {
 }
 
 pub unsafe fn enter_event_mode<S: Slave>(c: fmi2Component) -> fmi2Status {
-    on_instance!(c, "fmi2EnterEventMode", allowed::ENTER_EVENT_MODE, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe { enter_event_mode_as::<S>("fmi2EnterEventMode", c) }
+}
+
+/// [`enter_event_mode`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn enter_event_mode_as<S: Slave>(func: &'static str, c: fmi2Component) -> fmi2Status {
+    on_instance!(c, func, allowed::ENTER_EVENT_MODE, |inst| {
         go(inst, State::EventMode)
     })
 }
 
 pub unsafe fn enter_continuous_time_mode<S: Slave>(c: fmi2Component) -> fmi2Status {
-    const F: &str = "fmi2EnterContinuousTimeMode";
-    on_instance!(c, F, allowed::ENTER_CONTINUOUS_TIME_MODE, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe { enter_continuous_time_mode_as::<S>("fmi2EnterContinuousTimeMode", c) }
+}
+
+/// [`enter_continuous_time_mode`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn enter_continuous_time_mode_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::ENTER_CONTINUOUS_TIME_MODE, |inst| {
         go(inst, State::ContinuousTimeMode)
     })
 }
@@ -53,17 +67,27 @@ pub unsafe fn new_discrete_states<S: Slave>(
     c: fmi2Component,
     event_info: *mut fmi2EventInfo,
 ) -> fmi2Status {
-    const F: &str = "fmi2NewDiscreteStates";
-    on_instance!(c, F, allowed::NEW_DISCRETE_STATES, |inst| {
-        let me = fns::<S>(F)?;
+    // SAFETY: forwarded contract.
+    unsafe { new_discrete_states_as::<S>("fmi2NewDiscreteStates", c, event_info) }
+}
+
+/// [`new_discrete_states`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn new_discrete_states_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    event_info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::NEW_DISCRETE_STATES, |inst| {
+        let me = fns::<S>(func)?;
         // SAFETY: `event_info` is NULL or valid for a write of one fmi2EventInfo.
-        let info = unsafe { out(event_info, F, "fmi2eventInfo") }?;
+        let info = unsafe { out(event_info, func, "fmi2eventInfo") }?;
         let mut log = ModelLog {
             logger: inst.logger,
             warned: false,
         };
         let d = &mut inst.body.data;
-        let update = (me.event_update)(&mut d.slave, &mut log).map_err(|e| format!("{F}: {e}"))?;
+        let update =
+            (me.event_update)(&mut d.slave, &mut log).map_err(|e| format!("{func}: {e}"))?;
         let next = (me.next_time_event)(&d.slave).filter(|t| t.is_finite());
         *info = fmi2EventInfo {
             newDiscreteStatesNeeded: fmi2False,
@@ -85,13 +109,32 @@ pub unsafe fn completed_integrator_step<S: Slave>(
     enter_event_mode: *mut fmi2Boolean,
     terminate_simulation: *mut fmi2Boolean,
 ) -> fmi2Status {
-    const F: &str = "fmi2CompletedIntegratorStep";
-    on_instance!(c, F, allowed::COMPLETED_INTEGRATOR_STEP, |_inst| {
+    // SAFETY: forwarded contract.
+    unsafe {
+        completed_integrator_step_as::<S>(
+            "fmi2CompletedIntegratorStep",
+            c,
+            _no_set_fmu_state_prior_to_current_point,
+            enter_event_mode,
+            terminate_simulation,
+        )
+    }
+}
+
+/// [`completed_integrator_step`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn completed_integrator_step_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::COMPLETED_INTEGRATOR_STEP, |_inst| {
         // SAFETY: both are NULL or valid for a write of one fmi2Boolean.
         let (event, stop) = unsafe {
             (
-                out(enter_event_mode, F, "enterEventMode")?,
-                out(terminate_simulation, F, "terminateSimulation")?,
+                out(enter_event_mode, func, "enterEventMode")?,
+                out(terminate_simulation, func, "terminateSimulation")?,
             )
         };
         (*event, *stop) = (fmi2False, fmi2False);
@@ -100,17 +143,26 @@ pub unsafe fn completed_integrator_step<S: Slave>(
 }
 
 pub unsafe fn set_time<S: Slave>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    const F: &str = "fmi2SetTime";
-    on_instance!(c, F, allowed::SET_TIME, |inst| {
-        let me = fns::<S>(F)?;
+    // SAFETY: forwarded contract.
+    unsafe { set_time_as::<S>("fmi2SetTime", c, time) }
+}
+
+/// [`set_time`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn set_time_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    time: fmi2Real,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::SET_TIME, |inst| {
+        let me = fns::<S>(func)?;
         if !time.is_finite() || time < inst.data.start_time {
             return Err(Error(format!(
-                "{F}: time = {} must be finite and >= the startTime {}",
+                "{func}: time = {} must be finite and >= the startTime {}",
                 Num(time),
                 Num(inst.data.start_time)
             )));
         }
-        (me.set_time)(&mut inst.data.slave, time).map_err(|e| format!("{F}: {e}"))?;
+        (me.set_time)(&mut inst.data.slave, time).map_err(|e| format!("{func}: {e}"))?;
         inst.data.time = time;
         Ok(fmi2OK)
     })
@@ -121,16 +173,29 @@ pub unsafe fn set_continuous_states<S: Slave>(
     x: *const fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetContinuousStates";
-    on_instance!(c, F, allowed::SET_CONTINUOUS_STATES, |inst| {
-        let me = fns::<S>(F)?;
-        check_len(F, "nx", nx, state_count::<S>())?;
+    // SAFETY: forwarded contract.
+    unsafe { set_continuous_states_as::<S>("fmi2SetContinuousStates", c, x, nx) }
+}
+
+/// [`set_continuous_states`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn set_continuous_states_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::SET_CONTINUOUS_STATES, |inst| {
+        let me = fns::<S>(func)?;
+        check_len(func, "nx", nx, state_count::<S>())?;
         // SAFETY: the importer passes `nx` values at `x`.
-        let x = unsafe { slice(x, nx, F, "x") }?;
+        let x = unsafe { slice(x, nx, func, "x") }?;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
-            return Err(Error(format!("{F}: x[{k}] = {} is not finite", Num(x[k]))));
+            return Err(Error(format!(
+                "{func}: x[{k}] = {} is not finite",
+                Num(x[k])
+            )));
         }
-        (me.set_states)(&mut inst.data.slave, x).map_err(|e| format!("{F}: {e}"))?;
+        (me.set_states)(&mut inst.data.slave, x).map_err(|e| format!("{func}: {e}"))?;
         Ok(fmi2OK)
     })
 }
@@ -168,7 +233,18 @@ pub unsafe fn get_derivatives<S: Slave>(
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    let (f, mask) = ("fmi2GetDerivatives", allowed::GET_DERIVATIVES);
+    // SAFETY: forwarded contract.
+    unsafe { get_derivatives_as::<S>("fmi2GetDerivatives", c, derivatives, nx) }
+}
+
+/// [`get_derivatives`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn get_derivatives_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let (f, mask) = (func, allowed::GET_DERIVATIVES);
     let n = |_: &ModelExchangeFns<S>| state_count::<S>();
     // SAFETY: forwarded contract.
     unsafe {
@@ -190,7 +266,18 @@ pub unsafe fn get_event_indicators<S: Slave>(
     indicators: *mut fmi2Real,
     ni: usize,
 ) -> fmi2Status {
-    let (f, mask) = ("fmi2GetEventIndicators", allowed::GET_EVENT_INDICATORS);
+    // SAFETY: forwarded contract.
+    unsafe { get_event_indicators_as::<S>("fmi2GetEventIndicators", c, indicators, ni) }
+}
+
+/// [`get_event_indicators`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn get_event_indicators_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    indicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    let (f, mask) = (func, allowed::GET_EVENT_INDICATORS);
     let n = |me: &ModelExchangeFns<S>| me.event_indicators;
     // SAFETY: forwarded contract.
     unsafe {
@@ -212,7 +299,18 @@ pub unsafe fn get_continuous_states<S: Slave>(
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    let (f, mask) = ("fmi2GetContinuousStates", allowed::GET_EVENT_INDICATORS);
+    // SAFETY: forwarded contract.
+    unsafe { get_continuous_states_as::<S>("fmi2GetContinuousStates", c, x, nx) }
+}
+
+/// [`get_continuous_states`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn get_continuous_states_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let (f, mask) = (func, allowed::GET_EVENT_INDICATORS);
     let n = |_: &ModelExchangeFns<S>| state_count::<S>();
     // SAFETY: forwarded contract.
     unsafe {
@@ -227,7 +325,25 @@ pub unsafe fn get_nominals_of_continuous_states<S: Slave>(
     x_nominal: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    let (f, mask) = ("fmi2GetNominalsOfContinuousStates", allowed::GET_NOMINALS);
+    // SAFETY: forwarded contract.
+    unsafe {
+        get_nominals_of_continuous_states_as::<S>(
+            "fmi2GetNominalsOfContinuousStates",
+            c,
+            x_nominal,
+            nx,
+        )
+    }
+}
+
+/// [`get_nominals_of_continuous_states`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn get_nominals_of_continuous_states_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let (f, mask) = (func, allowed::GET_NOMINALS);
     let n = |_: &ModelExchangeFns<S>| state_count::<S>();
     // SAFETY: forwarded contract.
     unsafe {
@@ -259,26 +375,51 @@ pub unsafe fn get_directional_derivative<S: Slave>(
     dv_known: *const fmi2Real,
     dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetDirectionalDerivative";
-    on_instance!(c, F, allowed::GET, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe {
+        get_directional_derivative_as::<S>(
+            "fmi2GetDirectionalDerivative",
+            c,
+            v_unknown_ref,
+            n_unknown,
+            v_known_ref,
+            n_known,
+            dv_known,
+            dv_unknown,
+        )
+    }
+}
+
+/// [`get_directional_derivative`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn get_directional_derivative_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    v_unknown_ref: *const fmi2ValueReference,
+    n_unknown: usize,
+    v_known_ref: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::GET, |inst| {
         let Some(me) = S::MODEL_EXCHANGE.filter(|_| inst.model_exchange) else {
             return Err(Error(format!(
-                "{F}: not supported in Co-Simulation (providesDirectionalDerivative=\"false\")"
+                "{func}: not supported in Co-Simulation (providesDirectionalDerivative=\"false\")"
             )));
         };
         if !inst.data.state.is_model_exchange() {
             return Err(Error(format!(
-                "{F}: only in eventMode or continuousTimeMode (state {})",
+                "{func}: only in eventMode or continuousTimeMode (state {})",
                 inst.data.state.name()
             )));
         }
         // SAFETY: the importer passes the arrays with the lengths given.
         let (unknowns, knowns, seed, result) = unsafe {
             (
-                slice(v_unknown_ref, n_unknown, F, "vUnknown_ref")?,
-                slice(v_known_ref, n_known, F, "vKnown_ref")?,
-                slice(dv_known, n_known, F, "dvKnown")?,
-                slice_mut(dv_unknown, n_unknown, F, "dvUnknown")?,
+                slice(v_unknown_ref, n_unknown, func, "vUnknown_ref")?,
+                slice(v_known_ref, n_known, func, "vKnown_ref")?,
+                slice(dv_known, n_known, func, "dvKnown")?,
+                slice_mut(dv_unknown, n_unknown, func, "dvUnknown")?,
             )
         };
         let vars = S::variables();
@@ -289,7 +430,7 @@ pub unsafe fn get_directional_derivative<S: Slave>(
             let r = vr as usize;
             if !v.is_finite() {
                 return Err(Error(format!(
-                    "{F}: dvKnown for value reference {vr} is not finite"
+                    "{func}: dvKnown for value reference {vr} is not finite"
                 )));
             }
             match (
@@ -300,8 +441,8 @@ pub unsafe fn get_directional_derivative<S: Slave>(
                 (None, Some(k)) => du[k] += v,
                 _ => {
                     return Err(Error(format!(
-                        "{F}: value reference {vr} is neither a continuous state nor a Real input"
-                    )))
+                    "{func}: value reference {vr} is neither a continuous state nor a Real input"
+                )))
                 }
             }
         }
@@ -314,14 +455,14 @@ pub unsafe fn get_directional_derivative<S: Slave>(
                     .position(|&i| i == vr as usize)
                     .ok_or_else(|| {
                         Error(format!(
-                            "{F}: value reference {vr} is not a state derivative"
+                            "{func}: value reference {vr} is not a state derivative"
                         ))
                     })
             })
             .collect::<Result<Vec<_>, _>>()?;
         let mut all = vec![0.0; derivatives.len()];
         (me.directional_derivative)(&inst.data.slave, &dx, &du, &mut all)
-            .map_err(|e| format!("{F}: {e}"))?;
+            .map_err(|e| format!("{func}: {e}"))?;
         for (slot, k) in result.iter_mut().zip(picks) {
             *slot = all[k];
         }

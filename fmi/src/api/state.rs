@@ -52,20 +52,38 @@ pub unsafe fn get_fmu_state<S: Slave>(
     c: fmi2Component,
     fmu_state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetFMUstate";
-    on_instance!(c, F, allowed::FMU_STATE, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe { get_fmu_state_as::<S>("fmi2GetFMUstate", c, fmu_state) }
+}
+
+/// [`get_fmu_state`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn get_fmu_state_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    fmu_state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::FMU_STATE, |inst| {
         // SAFETY: `fmu_state` is NULL or valid for reads and writes of one pointer.
-        let slot = unsafe { out(fmu_state, F, "FMUstate") }?;
+        let slot = unsafe { out(fmu_state, func, "FMUstate") }?;
         let data = inst.data.clone();
-        store(inst, slot, data, F)?;
+        store(inst, slot, data, func)?;
         Ok(fmi2OK)
     })
 }
 
 pub unsafe fn set_fmu_state<S: Slave>(c: fmi2Component, fmu_state: fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2SetFMUstate";
-    on_instance!(c, F, allowed::FMU_STATE, |inst| {
-        let data = snapshot(inst, fmu_state, F)?.data.clone();
+    // SAFETY: forwarded contract.
+    unsafe { set_fmu_state_as::<S>("fmi2SetFMUstate", c, fmu_state) }
+}
+
+/// [`set_fmu_state`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn set_fmu_state_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    fmu_state: fmi2FMUstate,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::FMU_STATE, |inst| {
+        let data = snapshot(inst, fmu_state, func)?.data.clone();
         inst.data = data;
         Ok(fmi2OK)
     })
@@ -77,17 +95,26 @@ pub unsafe fn free_fmu_state<S: Slave>(
     c: fmi2Component,
     fmu_state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: &str = "fmi2FreeFMUstate";
-    on_instance!(c, F, allowed::FMU_STATE, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe { free_fmu_state_as::<S>("fmi2FreeFMUstate", c, fmu_state) }
+}
+
+/// [`free_fmu_state`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn free_fmu_state_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    fmu_state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::FMU_STATE, |inst| {
         // SAFETY: `fmu_state` is NULL or valid for reads and writes of one pointer.
-        let slot = unsafe { out(fmu_state, F, "FMUstate") }?;
+        let slot = unsafe { out(fmu_state, func, "FMUstate") }?;
         if slot.is_null() {
             return Ok(fmi2OK);
         }
         let p = slot.cast::<Snapshot<S>>();
         let k = inst.states.iter().position(|&q| q == p).ok_or_else(|| {
             Error(format!(
-                "{F}: FMUstate {p:p} was not made by this instance, or was already freed; nothing freed"
+                "{func}: FMUstate {p:p} was not made by this instance, or was already freed; nothing freed"
             ))
         })?;
         inst.states.swap_remove(k);
@@ -104,11 +131,21 @@ pub unsafe fn serialized_fmu_state_size<S: Slave>(
     fmu_state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
-    on_instance!(c, F, allowed::FMU_STATE, |inst| {
-        let n = state::encode(&snapshot(inst, fmu_state, F)?.data).len();
+    // SAFETY: forwarded contract.
+    unsafe { serialized_fmu_state_size_as::<S>("fmi2SerializedFMUstateSize", c, fmu_state, size) }
+}
+
+/// [`serialized_fmu_state_size`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn serialized_fmu_state_size_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    fmu_state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::FMU_STATE, |inst| {
+        let n = state::encode(&snapshot(inst, fmu_state, func)?.data).len();
         // SAFETY: `size` is NULL or valid for a write of one `size_t`.
-        *unsafe { out(size, F, "size") }? = n;
+        *unsafe { out(size, func, "size") }? = n;
         Ok(fmi2OK)
     })
 }
@@ -121,12 +158,31 @@ pub unsafe fn serialize_fmu_state<S: Slave>(
     serialized_state: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializeFMUstate";
-    on_instance!(c, F, allowed::FMU_STATE, |inst| {
-        let bytes = state::encode(&snapshot(inst, fmu_state, F)?.data);
+    // SAFETY: forwarded contract.
+    unsafe {
+        serialize_fmu_state_as::<S>(
+            "fmi2SerializeFMUstate",
+            c,
+            fmu_state,
+            serialized_state,
+            size,
+        )
+    }
+}
+
+/// [`serialize_fmu_state`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn serialize_fmu_state_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    fmu_state: fmi2FMUstate,
+    serialized_state: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::FMU_STATE, |inst| {
+        let bytes = state::encode(&snapshot(inst, fmu_state, func)?.data);
         if size < bytes.len() {
             return Err(Error(format!(
-                "{F}: size = {size} is less than the {} bytes needed",
+                "{func}: size = {size} is less than the {} bytes needed",
                 bytes.len()
             )));
         }
@@ -135,7 +191,7 @@ pub unsafe fn serialize_fmu_state<S: Slave>(
             slice_mut(
                 serialized_state.cast::<u8>(),
                 bytes.len(),
-                F,
+                func,
                 "serializedState",
             )
         }?;
@@ -153,24 +209,43 @@ pub unsafe fn deserialize_fmu_state<S: Slave>(
     size: usize,
     fmu_state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
-    on_instance!(c, F, allowed::FMU_STATE, |inst| {
+    // SAFETY: forwarded contract.
+    unsafe {
+        deserialize_fmu_state_as::<S>(
+            "fmi2DeSerializeFMUstate",
+            c,
+            serialized_state,
+            size,
+            fmu_state,
+        )
+    }
+}
+
+/// [`deserialize_fmu_state`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn deserialize_fmu_state_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    serialized_state: *const fmi2Byte,
+    size: usize,
+    fmu_state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::FMU_STATE, |inst| {
         // SAFETY: the master passes `size` bytes at `serialized_state`, and `fmu_state` is
         // NULL or valid for reads and writes of one pointer.
         let (bytes, slot) = unsafe {
             (
-                slice(serialized_state.cast::<u8>(), size, F, "serializedState")?,
-                out(fmu_state, F, "FMUstate")?,
+                slice(serialized_state.cast::<u8>(), size, func, "serializedState")?,
+                out(fmu_state, func, "FMUstate")?,
             )
         };
         if !slot.is_null() {
-            snapshot(inst, *slot, F)?;
+            snapshot(inst, *slot, func)?;
         }
-        let data = state::decode::<S>(bytes).map_err(|e| format!("{F}: {e}"))?;
+        let data = state::decode::<S>(bytes).map_err(|e| format!("{func}: {e}"))?;
         let (me, s) = (inst.model_exchange, data.state);
         if (me && s.is_co_simulation()) || (!me && s.is_model_exchange()) {
             return Err(Error(format!(
-                "{F}: the serialized state is in state {}, which a {} instance never reaches",
+                "{func}: the serialized state is in state {}, which a {} instance never reaches",
                 s.name(),
                 if me {
                     "Model Exchange"
@@ -179,7 +254,7 @@ pub unsafe fn deserialize_fmu_state<S: Slave>(
                 }
             )));
         }
-        store(inst, slot, data, F)?;
+        store(inst, slot, data, func)?;
         Ok(fmi2OK)
     })
 }

@@ -1,0 +1,130 @@
+//! Co-Simulation (§4.2): fmi3DoStep, fmi3EnterStepMode, fmi3GetOutputDerivatives.
+
+use fmi2::api::time_tolerance;
+use fmi2::boundary::{out, Error};
+use fmi2::state::{ModelLog, State};
+use fmi2::types::{fmi2Discard, fmi2OK, fmi2Warning};
+use fmi2::variables::{Num, Slave, StepError};
+
+use super::allowed;
+use crate::types::*;
+
+/// `noSetFMUStatePriorToCurrentPoint` is ignored. As in FMI 2.0 (`fmi2::api::do_step`), the
+/// importer's time is the truth: the step ends at exactly `currentCommunicationPoint +
+/// communicationStepSize`, and a communication point farther from the FMU's time than
+/// `fmi2::api::time_tolerance` is refused. The model's discard answers fmi3Discard with
+/// `terminateSimulation` = true and `lastSuccessfulTime` = the step's start, and leaves the
+/// instance where only fmi3Terminate, the getters and the FMU-state functions are allowed.
+/// `eventHandlingNeeded` and `earlyReturn` are always false (no events in Co-Simulation, no
+/// early return).
+pub unsafe fn do_step<S: Slave>(
+    c: fmi3Instance,
+    current_communication_point: fmi3Float64,
+    communication_step_size: fmi3Float64,
+    _no_set_fmu_state_prior_to_current_point: fmi3Boolean,
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+) -> fmi3Status {
+    const F: &str = "fmi3DoStep";
+    on_instance!(c, F, allowed::DO_STEP, |inst| {
+        // SAFETY: each is NULL or valid for a write of one value.
+        let (event, stop, early, last) = unsafe {
+            (
+                out(event_handling_needed, F, "eventHandlingNeeded")?,
+                out(terminate_simulation, F, "terminateSimulation")?,
+                out(early_return, F, "earlyReturn")?,
+                out(last_successful_time, F, "lastSuccessfulTime")?,
+            )
+        };
+        let (t, h) = (current_communication_point, communication_step_size);
+        let now = inst.data.time;
+        (*event, *stop, *early, *last) = (fmi3False, fmi3False, fmi3False, now);
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Error(format!(
+                "{F}: communicationStepSize = {} must be finite and > 0",
+                Num(h)
+            )));
+        }
+        if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
+            return Err(Error(format!(
+                "{F}: currentCommunicationPoint = {} differs from the FMU's time {}",
+                Num(t),
+                Num(now)
+            )));
+        }
+        let end = t + h;
+        if let Some(stop_time) = inst.data.stop_time {
+            if end > stop_time + time_tolerance(stop_time) {
+                return Err(Error(format!(
+                    "{F}: currentCommunicationPoint + communicationStepSize = {} passes the stopTime {} of fmi3EnterInitializationMode",
+                    Num(end),
+                    Num(stop_time)
+                )));
+            }
+        }
+        let mut log = ModelLog {
+            logger: inst.logger,
+            warned: false,
+        };
+        let d = &mut inst.body.data;
+        match d.slave.do_step(t, h, &mut log) {
+            Ok(()) => {
+                d.time = end;
+                d.last_successful_time = end;
+                *last = end;
+                Ok(if log.warned { fmi2Warning } else { fmi2OK })
+            }
+            Err(StepError::Discard(msg)) => {
+                d.state = State::StepFailed;
+                d.terminated = true;
+                d.last_successful_time = now;
+                *stop = fmi3True;
+                inst.logger.log(
+                    fmi2Discard,
+                    &format!("{F}: step from t = {} discarded: {msg}", Num(now)),
+                );
+                Ok(fmi2Discard)
+            }
+            Err(StepError::Error(msg)) => {
+                d.state = State::Error;
+                Err(Error(format!(
+                    "{F}: step from t = {} failed: {msg}",
+                    Num(now)
+                )))
+            }
+        }
+    })
+}
+
+/// Only after Event Mode in Co-Simulation, which an instance of this layer never enters.
+pub unsafe fn enter_step_mode<S: Slave>(c: fmi3Instance) -> fmi3Status {
+    const F: &str = "fmi3EnterStepMode";
+    on_instance!(c, F, allowed::ENTER_STEP_MODE, |inst| {
+        Err(Error(format!(
+            "{F}: not allowed in {} (a Co-Simulation instance of this FMU never uses Event Mode)",
+            if inst.model_exchange {
+                "a Model Exchange instance"
+            } else {
+                "this state"
+            }
+        )))
+    })
+}
+
+pub unsafe fn get_output_derivatives<S: Slave>(
+    c: fmi3Instance,
+    _vr: *const fmi3ValueReference,
+    _nvr: usize,
+    _orders: *const fmi3Int32,
+    _values: *mut fmi3Float64,
+    _n_values: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetOutputDerivatives";
+    on_instance!(c, F, allowed::GET_OUTPUT_DERIVATIVES, |_inst| {
+        Err(Error(format!(
+            "{F}: not supported (maxOutputDerivativeOrder=\"0\")"
+        )))
+    })
+}
