@@ -1,9 +1,12 @@
 //! Packages every FMU of the project and the SSP that wires the plant and the controller:
 //!
 //! `package-fmus --out <dir> --linux64 <dir> [--win64 <dir>] [--update <modelDescription dir>]
-//! [--c-header <file>]`
+//! [--c-header <file>] [--x86_64-linux <dir>] [--x86_64-windows <dir>] [--aarch64-linux <dir>]`
 //!
 //! `--linux64` / `--win64` name the folders holding the built `lib<crate>.so` / `<crate>.dll`.
+//! The FMI 3.0 folders (`--x86_64-linux` …) hold the `*-fmi3` crates' libraries: with any of
+//! them, the same FMUs are also written as FMI 3.0 to `<out>/fmi3/` (and `--update` refreshes
+//! `<modelDescription dir>/fmi3/<id>.xml`).
 //! Every FMU also gets `documentation/licenses/` and the reference results of its
 //! DefaultExperiment (`extra/org.fmi-standard.fmi-ls-ref/`); `--c-header` writes the C harness's
 //! header of StewartPlatform's names, value references and GUID.
@@ -12,6 +15,7 @@ mod extras;
 mod licenses;
 
 use fmi2::package::{write_fmu_with, Platform};
+use fmi3::package::Platform as Platform3;
 use fmi2::Slave;
 use srspm_fmus::documentation::index_html;
 use srspm_fmus::{StewartPlatform, StewartPlatformController, StewartPlatformPlant};
@@ -24,6 +28,8 @@ struct Args {
     out: PathBuf,
     /// `(platform, folder of the built libraries, Rust target triple)`
     binaries: Vec<(Platform, PathBuf, &'static str)>,
+    /// The same for the FMI 3.0 libraries.
+    binaries3: Vec<(Platform3, PathBuf, &'static str)>,
     update: Option<PathBuf>,
     c_header: Option<PathBuf>,
 }
@@ -32,6 +38,7 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
     let mut a = Args {
         out: PathBuf::new(),
         binaries: Vec::new(),
+        binaries3: Vec::new(),
         update: None,
         c_header: None,
     };
@@ -48,6 +55,21 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
             "--win64" => a
                 .binaries
                 .push((Platform::Win64, value, "x86_64-pc-windows-gnu")),
+            "--x86_64-linux" => a.binaries3.push((
+                Platform3::X86_64Linux,
+                value,
+                "x86_64-unknown-linux-gnu",
+            )),
+            "--x86_64-windows" => a.binaries3.push((
+                Platform3::X86_64Windows,
+                value,
+                "x86_64-pc-windows-gnu",
+            )),
+            "--aarch64-linux" => a.binaries3.push((
+                Platform3::Aarch64Linux,
+                value,
+                "aarch64-unknown-linux-gnu",
+            )),
             "--update" => a.update = Some(value),
             "--c-header" => a.c_header = Some(value),
             _ => return Err(format!("unknown argument {flag:?}")),
@@ -59,27 +81,28 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
     Ok(a)
 }
 
-/// Writes `<id>.fmu` from the crate's libraries, and refreshes modelDescription/<id>.xml if asked.
-fn package<S: Slave>(a: &Args, crate_name: &str, intro: &str) -> Result<PathBuf, String> {
+/// The file of crate `stem`'s library in `dir` on a platform with this extension.
+fn library(dir: &Path, stem: &str, extension: &str) -> PathBuf {
+    match extension {
+        "dll" => dir.join(format!("{stem}.dll")),
+        _ => dir.join(format!("lib{stem}.{extension}")),
+    }
+}
+
+/// What every FMU of model `S` holds beside modelDescription.xml and the binaries, for crate
+/// `crate_name` built for `targets`: documentation, licences, the reference results.
+fn extra_files<S: Slave>(
+    crate_name: &str,
+    targets: &[&str],
+    intro: &str,
+) -> Result<Vec<(String, Vec<u8>)>, String> {
     let id = S::MODEL_IDENTIFIER;
-    let stem = crate_name.replace('-', "_");
-    let libs: Vec<(Platform, PathBuf)> = (a.binaries.iter())
-        .map(|(p, dir, _)| {
-            let file = match p {
-                Platform::Win64 => format!("{stem}.dll"),
-                _ => format!("lib{stem}.{}", p.extension()),
-            };
-            (*p, dir.join(file))
-        })
-        .collect();
-    let libs: Vec<(Platform, &Path)> = libs.iter().map(|(p, f)| (*p, f.as_path())).collect();
-    let targets: Vec<&str> = a.binaries.iter().map(|(_, _, t)| *t).collect();
     let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let mut files = vec![(
         "documentation/index.html".to_string(),
         index_html::<S>(intro).into_bytes(),
     )];
-    for (name, text) in licenses::license_files_for(crate_name, &targets, &repo)? {
+    for (name, text) in licenses::license_files_for(crate_name, targets, &repo)? {
         files.push((format!("documentation/licenses/{name}"), text));
     }
     let csv = extras::reference_csv::<S>().map_err(|e| format!("{id}: reference run: {e}"))?;
@@ -91,11 +114,53 @@ fn package<S: Slave>(a: &Args, crate_name: &str, intro: &str) -> Result<PathBuf,
         format!("{LS_REF}/{}", extras::reference_csv_name::<S>()),
         csv.into_bytes(),
     ));
+    Ok(files)
+}
+
+/// Writes `<id>.fmu` from the crate's libraries, and refreshes modelDescription/<id>.xml if
+/// asked; with FMI 3.0 folders, also `fmi3/<id>.fmu` from the `<crate_name>`'s `-fmi3` twin.
+fn package<S: Slave>(a: &Args, crate_name: &str, intro: &str) -> Result<PathBuf, String> {
+    let id = S::MODEL_IDENTIFIER;
+    let stem = crate_name.replace('-', "_");
+    let libs: Vec<(Platform, PathBuf)> = (a.binaries.iter())
+        .map(|(p, dir, _)| (*p, library(dir, &stem, p.extension())))
+        .collect();
+    let libs: Vec<(Platform, &Path)> = libs.iter().map(|(p, f)| (*p, f.as_path())).collect();
+    let targets: Vec<&str> = a.binaries.iter().map(|(_, _, t)| *t).collect();
+    let files = extra_files::<S>(crate_name, &targets, intro)?;
     let path = write_fmu_with::<S>(&libs, &a.out, &files).map_err(|e| format!("{id}: {e}"))?;
     println!("wrote {}", path.display());
     if let Some(dir) = &a.update {
         let xml = dir.join(format!("{id}.xml"));
         std::fs::write(&xml, fmi2::model_description::<S>())
+            .map_err(|e| format!("{}: {e}", xml.display()))?;
+        println!("wrote {}", xml.display());
+    }
+    if !a.binaries3.is_empty() {
+        package3::<S>(a, &crate_name.replace("-fmu", "-fmi3"), intro)?;
+    }
+    Ok(path)
+}
+
+/// The FMI 3.0 `fmi3/<id>.fmu` of crate `crate_name`.
+fn package3<S: Slave>(a: &Args, crate_name: &str, intro: &str) -> Result<PathBuf, String> {
+    let id = S::MODEL_IDENTIFIER;
+    let stem = crate_name.replace('-', "_");
+    let libs: Vec<(Platform3, PathBuf)> = (a.binaries3.iter())
+        .map(|(p, dir, _)| (*p, library(dir, &stem, p.extension())))
+        .collect();
+    let libs: Vec<(Platform3, &Path)> = libs.iter().map(|(p, f)| (*p, f.as_path())).collect();
+    let targets: Vec<&str> = a.binaries3.iter().map(|(_, _, t)| *t).collect();
+    let files = extra_files::<S>(crate_name, &targets, intro)?;
+    let out = a.out.join("fmi3");
+    let path = fmi3::package::write_fmu::<S>(&libs, &out, &files)
+        .map_err(|e| format!("{id} (FMI 3.0): {e}"))?;
+    println!("wrote {}", path.display());
+    if let Some(dir) = &a.update {
+        let dir = dir.join("fmi3");
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let xml = dir.join(format!("{id}.xml"));
+        std::fs::write(&xml, fmi3::model_description::<S>())
             .map_err(|e| format!("{}: {e}", xml.display()))?;
         println!("wrote {}", xml.display());
     }
