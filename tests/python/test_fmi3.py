@@ -1,0 +1,256 @@
+"""The FMI 3.0 FMUs (target/fmu/fmi3/, written by scripts/build-fmu from the same tables and model
+types as the FMI 2.0 ones): fmpy's validator, the name and value-reference mapping against the FMI
+2.0 modelDescription.xml, fmpy's simulate_fmu in Co-Simulation and Model Exchange against the FMI
+2.0 FMUs' results, FMU states through fmpy's FMI 3.0 wrapper, and refusals fmpy can provoke.
+
+The FMI 3.0 FMUs must give the FMI 2.0 FMUs' numbers: both libraries run the same model code, so
+the results agree to 1e-12 relative (in practice bit for bit)."""
+
+import ctypes
+import shutil
+import tempfile
+import zipfile
+
+import numpy as np
+import pytest
+from conftest import ACTUATED_MODE, FORCES, PAPER_END, PAPER_MODE, POSE, STEP, fmu_dir
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi3 import FMU3Slave, fmi3OK
+from fmpy.validation import validate_fmu
+
+NAMES = ["StewartPlatform", "StewartPlatformPlant", "StewartPlatformController"]
+WITH_ME = {"StewartPlatform", "StewartPlatformPlant"}
+ERRORS = ["error.position", "error.orientation"]
+CASES = {"default": {}, "paper": {**PAPER_END, **PAPER_MODE}}
+RELATIVE = 1e-12
+
+
+def fmi2_path(name):
+    return fmu_dir() / f"{name}.fmu"
+
+
+def fmi3_path(name):
+    path = fmu_dir() / "fmi3" / f"{name}.fmu"
+    if not path.is_file():
+        pytest.skip(f"{path} not built (scripts/build-fmu writes it)")
+    return path
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_fmpy_validate_reports_no_problem(name):
+    assert validate_fmu(str(fmi3_path(name))) == []
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_interfaces_identifiers_and_platforms(name):
+    md3 = read_model_description(str(fmi3_path(name)))
+    md2 = read_model_description(str(fmi2_path(name)))
+    assert md3.fmiVersion == "3.0"
+    assert md3.coSimulation.modelIdentifier == md2.coSimulation.modelIdentifier == name
+    assert (md3.modelExchange is not None) == (name in WITH_ME) == (md2.modelExchange is not None)
+    if md3.modelExchange is not None:
+        assert md3.modelExchange.modelIdentifier == name
+    # the instantiation token is the FMI 2.0 GUID without its braces
+    assert md3.instantiationToken == md2.guid.strip("{}")
+    with zipfile.ZipFile(fmi3_path(name)) as z3, zipfile.ZipFile(fmi2_path(name)) as z2:
+        files3, files2 = set(z3.namelist()), set(z2.namelist())
+    assert f"binaries/x86_64-linux/{name}.so" in files3
+    # the FMI 3.0 FMU has a Windows binary whenever the FMI 2.0 one has
+    if f"binaries/win64/{name}.dll" in files2:
+        assert f"binaries/x86_64-windows/{name}.dll" in files3
+        assert f"binaries/aarch64-linux/{name}.so" in files3
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_every_fmi2_variable_keeps_its_name_value_reference_and_attributes(name):
+    md3 = read_model_description(str(fmi3_path(name)))
+    md2 = read_model_description(str(fmi2_path(name)))
+    by_name = {v.name: v for v in md3.modelVariables}
+    types = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
+    for v in md2.modelVariables:
+        w = by_name.pop(v.name)
+        assert (w.valueReference, w.type) == (v.valueReference, types[v.type]), v.name
+        for attribute in ["causality", "variability", "initial", "unit", "min", "max"]:
+            assert getattr(w, attribute) == getattr(v, attribute), (v.name, attribute)
+        assert (w.start is None) == (v.start is None), v.name
+        if v.start is not None:
+            assert float(w.start in ("true", True) if v.type == "Boolean" else w.start) == float(
+                v.start in ("true", True) if v.type == "Boolean" else v.start
+            ), v.name
+    # FMI 3.0 adds the independent variable and, with Model Exchange, the event indicators
+    extra = sorted(by_name)
+    n = len(md2.modelVariables)
+    assert by_name["time"].causality == "independent" and by_name["time"].valueReference == n
+    indicators = [k for k in extra if k.startswith("eventIndicator[")]
+    assert extra == sorted(["time"] + indicators)
+    assert len(indicators) == len(md3.eventIndicators) == (md2.numberOfEventIndicators if md2.modelExchange else 0)
+    assert [u.variable.name for u in md3.outputs] == [u.variable.name for u in md2.outputs]
+    assert [u.variable.name for u in md3.derivatives] == [u.variable.name for u in md2.derivatives]
+
+
+def outputs_to_compare(name):
+    md = read_model_description(str(fmi2_path(name)))
+    return [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+
+
+def worst_relative(r2, r3, names):
+    assert np.array_equal(r2["time"], r3["time"])
+    worst = 0.0
+    for k in names:
+        a, b = r2[k], r3[k]
+        both = np.isfinite(a) & np.isfinite(b)
+        assert np.array_equal(np.isfinite(a), np.isfinite(b)), k
+        d = np.abs(b[both] - a[both])
+        scale = np.abs(a[both])
+        # exact where a is zero; relative elsewhere
+        rel = np.where(scale > 0, d / np.where(scale > 0, scale, 1.0), np.where(d > 0, np.inf, 0.0))
+        worst = max(worst, float(np.max(rel, initial=0.0)))
+    return worst
+
+
+RUNS = [(n, "CoSimulation") for n in NAMES] + [(n, "ModelExchange") for n in sorted(WITH_ME)]
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+@pytest.mark.parametrize("name,fmi_type", RUNS)
+def test_results_equal_the_fmi2_fmus(name, fmi_type, case):
+    """Pose, leg forces and tracking errors (every Real output) of one run in FMI 3.0 and one in
+    FMI 2.0; the controller and the plant have no trajectory parameters, so only the closed loop
+    runs the paper case."""
+    start = CASES[case]
+    if start and name != "StewartPlatform":
+        pytest.skip("the paper case is the closed loop's (trajectory parameters)")
+    names = outputs_to_compare(name)
+    if name == "StewartPlatform":
+        assert set(POSE + FORCES + ERRORS) <= set(names)
+    kwargs = dict(fmi_type=fmi_type, stop_time=1.0, output_interval=STEP, start_values=dict(start), output=names)
+    if fmi_type == "ModelExchange":
+        kwargs.update(solver="CVode", relative_tolerance=1e-8)
+    r2 = simulate_fmu(str(fmi2_path(name)), **kwargs)
+    r3 = simulate_fmu(str(fmi3_path(name)), **kwargs)
+    assert len(r3) > 100
+    assert worst_relative(r2, r3, names) <= RELATIVE
+
+
+@pytest.fixture
+def slave3():
+    """An FMI 3.0 Co-Simulation instance of StewartPlatform through fmpy, its log captured."""
+    path = fmi3_path("StewartPlatform")
+    directory = tempfile.mkdtemp(prefix="srspm-fmi3-")
+    extract(str(path), directory)
+    md = read_model_description(str(path))
+    messages = []
+
+    def log(env, status, category, message):
+        messages.append((status, message.decode(errors="replace")))
+
+    made = []
+
+    def make():
+        s = FMU3Slave(
+            guid=md.guid,
+            unzipDirectory=directory,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName="sp3",
+        )
+        s.instantiate(logMessage=log)
+        made.append(s)
+        return s
+
+    make.md = md
+    make.vr = {v.name: v.valueReference for v in md.modelVariables}
+    make.messages = messages
+    yield make
+    for s in made:
+        s.freeInstance()
+    shutil.rmtree(directory, ignore_errors=True)
+
+
+def raw(s, function, *args):
+    """The status of one call through the bare C function (fmpy's wrappers raise on errors)."""
+    return s._functions[function](s.component, *args)
+
+
+def step_n(s, t, n, h=STEP):
+    for _ in range(n):
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+    return t
+
+
+def test_serialized_state_continues_bit_identically(slave3):
+    s = slave3()
+    out = [slave3.vr[k] for k in POSE + FORCES]
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    t = step_n(s, 0.0, 100)
+    blob = s.serializeFMUState(s.getFMUState())
+    t_end = step_n(s, t, 100)
+    expected = s.getFloat64(out)
+    state = s.deserializeFMUState(blob)
+    s.setFMUState(state)
+    assert s.getFloat64([slave3.vr["time"]]) == [pytest.approx(t, abs=0)]
+    assert step_n(s, t, 100) == t_end
+    assert s.getFloat64(out) == expected
+    s.freeFMUState(state)
+
+
+def test_refusals_name_the_argument(slave3):
+    s = slave3()
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    time_vr = slave3.vr["time"]
+    mass = slave3.vr["platform.mass"]
+    status = raw(s, "fmi3SetFloat64", (ctypes.c_uint32 * 1)(time_vr), 1, (ctypes.c_double * 1)(1.0), 1)
+    assert status != fmi3OK and "independent variable" in slave3.messages[-1][1]
+    value = (ctypes.c_double * 2)()
+    status = raw(s, "fmi3GetFloat64", (ctypes.c_uint32 * 1)(mass), 1, value, 2)
+    assert status != fmi3OK and "nValues = 2" in slave3.messages[-1][1]
+    status = raw(s, "fmi3SetFloat64", (ctypes.c_uint32 * 1)(mass), 1, (ctypes.c_double * 1)(float("nan")), 1)
+    assert status != fmi3OK and "platform.mass" in slave3.messages[-1][1]
+    status = raw(s, "fmi3SetTime", 0.5)
+    assert status != fmi3OK and "fmi3SetTime" in slave3.messages[-1][1]
+    status = raw(s, "fmi3EnterConfigurationMode")
+    assert status != fmi3OK and "structural parameters" in slave3.messages[-1][1]
+    # still usable: a refusal keeps the state
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=STEP)
+
+
+def test_a_wrong_instantiation_token_is_refused():
+    path = fmi3_path("StewartPlatform")
+    directory = tempfile.mkdtemp(prefix="srspm-fmi3-")
+    try:
+        extract(str(path), directory)
+        md = read_model_description(str(path))
+        messages = []
+        s = FMU3Slave(guid="not-the-token", unzipDirectory=directory, modelIdentifier=md.coSimulation.modelIdentifier)
+        with pytest.raises(Exception):
+            s.instantiate(logMessage=lambda env, status, category, message: messages.append(message.decode()))
+        assert any("instantiationToken" in m and md.guid in m for m in messages)
+        s.freeLibrary()
+    finally:
+        shutil.rmtree(directory, ignore_errors=True)
+
+
+def test_the_actuated_paper_case_discards_with_terminate_requested(slave3):
+    """At the singularity on the paper's path the actuated mode cannot go on: fmi3DoStep answers
+    fmi3Discard with terminateSimulation and the step's start as lastSuccessfulTime."""
+    s = slave3()
+    s.setFloat64([slave3.vr[k] for k in PAPER_END], [PAPER_END[k] for k in PAPER_END])
+    s.setInt32([slave3.vr["control.mode"]], [ACTUATED_MODE["control.mode"]])
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    t = 0.0
+    for _ in range(1000):
+        event = ctypes.c_bool()
+        terminate = ctypes.c_bool()
+        early = ctypes.c_bool()
+        last = ctypes.c_double()
+        status = raw(s, "fmi3DoStep", t, STEP, True, ctypes.byref(event), ctypes.byref(terminate), ctypes.byref(early), ctypes.byref(last))
+        if status != fmi3OK:
+            break
+        assert last.value == t + STEP
+        t += STEP
+    assert status == 2 and terminate.value and last.value == t and 0.0 < t < 1.0
+    assert raw(s, "fmi3DoStep", t, STEP, True, ctypes.byref(event), ctypes.byref(terminate), ctypes.byref(early), ctypes.byref(last)) == 3
+    s.terminate()
