@@ -140,9 +140,6 @@ macro_rules! __fmi3_functions {
             use $crate::types::*;
             $($crate::__fmi3_function!($kind $t, $name, $f, ($($a: $at),*) $(-> $r)?);)*
         };
-        /// How many functions [`export_fmu3!`] exported (the tests check all of them).
-        #[doc(hidden)]
-        pub const FMI3_EXPORTED: &[&str] = &[$(stringify!($name)),*];
     };
 }
 

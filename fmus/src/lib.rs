@@ -120,6 +120,33 @@ mod tests {
         }
     }
 
+    /// The same for the FMI 3.0 modelDescription.xml (modelDescription/fmi3/).
+    #[test]
+    fn committed_fmi3_model_descriptions_match_the_tables() {
+        for (file, committed, generated) in [
+            (
+                "StewartPlatform.xml",
+                include_str!("../../modelDescription/fmi3/StewartPlatform.xml"),
+                fmi3::model_description::<StewartPlatform>(),
+            ),
+            (
+                "StewartPlatformPlant.xml",
+                include_str!("../../modelDescription/fmi3/StewartPlatformPlant.xml"),
+                fmi3::model_description::<StewartPlatformPlant>(),
+            ),
+            (
+                "StewartPlatformController.xml",
+                include_str!("../../modelDescription/fmi3/StewartPlatformController.xml"),
+                fmi3::model_description::<StewartPlatformController>(),
+            ),
+        ] {
+            assert!(
+                committed == generated,
+                "modelDescription/fmi3/{file} is stale: run scripts/build-fmu"
+            );
+        }
+    }
+
     #[test]
     fn the_tables_are_valid() {
         fmi2::validate::<StewartPlatform>().unwrap();

@@ -110,7 +110,13 @@ int bring(Inst *in, int state); /* a fresh instance into `state`; 0 = ok */
 int step(Inst *in, double h);   /* one fmi3DoStep from in->t; the status */
 
 extern long g_failures;
-void failf(const char *file, int line, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+#ifdef _WIN32 /* mingw's C99 printf (__USE_MINGW_ANSI_STDIO), which knows %zu */
+#define HARNESS3_PRINTF gnu_printf
+#else
+#define HARNESS3_PRINTF printf
+#endif
+void failf(const char *file, int line, const char *fmt, ...)
+    __attribute__((format(HARNESS3_PRINTF, 3, 4)));
 #define CHECK(cond, ...)                                                                           \
     do {                                                                                           \
         if (!(cond)) failf(__FILE__, __LINE__, __VA_ARGS__);                                       \

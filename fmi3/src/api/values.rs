@@ -155,6 +155,9 @@ fn extra_value<S: Slave>(func: &str, inst: &Ctx<'_, S>, e: Extra) -> Result<f64,
     }
 }
 
+/// The value of one of the layer's own variables behind a value reference, if it is one.
+type ExtrasFn<S, T> = fn(&str, &Ctx<'_, S>, fmi3ValueReference) -> Result<Option<T>, Error>;
+
 /// Shared body of fmi3GetFloat64, fmi3GetInt32 and fmi3GetBoolean.
 unsafe fn get_values<S: Slave, T: CValue>(
     c: fmi3Instance,
@@ -163,7 +166,7 @@ unsafe fn get_values<S: Slave, T: CValue>(
     nvr: usize,
     value: *mut T::C,
     n_values: usize,
-    extras: fn(&str, &Ctx<'_, S>, fmi3ValueReference) -> Result<Option<T>, Error>,
+    extras: ExtrasFn<S, T>,
 ) -> fmi3Status {
     on_instance!(c, func, allowed::GET, |inst| {
         check_counts(func, nvr, n_values)?;
