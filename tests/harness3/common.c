@@ -124,7 +124,7 @@ int load_fmu(const char *dir) {
     RESOLVE(DoStep, "fmi3DoStep");
     RESOLVE(ActivateModelPartition, "fmi3ActivateModelPartition");
     /* the token: the FMI 2.0 GUID without braces */
-    snprintf(TOKEN, sizeof TOKEN, "%s", SP_GUID + 1);
+    snprintf(TOKEN, sizeof TOKEN, "%s", &SP_GUID[1]);
     TOKEN[strlen(TOKEN) - 1] = '\0';
     snprintf(RESOURCES, sizeof RESOURCES, "%s/resources/", dir);
     return 0;

@@ -123,7 +123,11 @@ def test_results_equal_the_fmi2_fmus(name, fmi_type, case):
     names = outputs_to_compare(name)
     if name == "StewartPlatform":
         assert set(POSE + FORCES + ERRORS) <= set(names)
-    kwargs = dict(fmi_type=fmi_type, stop_time=1.0, output_interval=STEP, start_values=dict(start), output=names)
+    # The plant under no forces leaves its workspace (a leg its stroke) at 0.231 s and discards that
+    # step; fmpy's FMI 2.0 loop then stops at lastSuccessfulTime, its FMI 3.0 loop raises on
+    # fmi3Discard (each as its standard allows), so the plant is compared up to 0.2 s.
+    stop = 0.2 if name == "StewartPlatformPlant" else 1.0
+    kwargs = dict(fmi_type=fmi_type, stop_time=stop, output_interval=STEP, start_values=dict(start), output=names)
     if fmi_type == "ModelExchange":
         kwargs.update(solver="CVode", relative_tolerance=1e-8)
     r2 = simulate_fmu(str(fmi2_path(name)), **kwargs)
