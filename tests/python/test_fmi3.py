@@ -7,13 +7,15 @@ The FMI 3.0 FMUs must give the FMI 2.0 FMUs' numbers: both libraries run the sam
 the results agree to 1e-12 relative (in practice bit for bit)."""
 
 import ctypes
+import re
 import shutil
+import subprocess
 import tempfile
 import zipfile
 
 import numpy as np
 import pytest
-from conftest import ACTUATED_MODE, FORCES, PAPER_END, PAPER_MODE, POSE, STEP, fmu_dir
+from conftest import ACTUATED_MODE, FORCES, PAPER_END, PAPER_MODE, POSE, REPO, STEP, fmu_dir
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi3 import FMU3Slave, fmi3OK
 from fmpy.validation import validate_fmu
@@ -258,3 +260,45 @@ def test_the_actuated_paper_case_discards_with_terminate_requested(slave3):
     assert status == 2 and terminate.value and last.value == t and 0.0 < t < 1.0
     assert raw(s, "fmi3DoStep", t, STEP, True, ctypes.byref(event), ctypes.byref(terminate), ctypes.byref(early), ctypes.byref(last)) == 3
     s.terminate()
+
+
+# ---------------------------------------------------------------- the binaries
+
+LINUX_LIBS = {"libc.so.6", "libm.so.6", "libpthread.so.0", "libdl.so.2", "librt.so.1"}
+# Every function of fmi3Functions.h, as the FMI 3 harness resolves them.
+FMI3_FUNCTIONS = set(re.findall(r'"(fmi3\w+)"', (REPO / "tests/harness3/common.c").read_text()))
+
+
+def run_tool(*args):
+    if shutil.which(args[0]) is None:
+        pytest.skip(f"{args[0]} not found: scripts/setup-toolchain installs it")
+    return subprocess.run(args, capture_output=True, text=True, check=True).stdout
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_linux_binaries_need_glibc_2_17_and_only_system_libraries(name, tmp_path):
+    with zipfile.ZipFile(fmi3_path(name)) as z:
+        z.extractall(tmp_path)
+    libs = sorted((tmp_path / "binaries").glob(f"*-linux/{name}.so"))
+    assert libs
+    for so in libs:
+        versions = set(re.findall(r"GLIBC_([0-9.]+)", run_tool("objdump", "-T", str(so))))
+        highest = max(versions, key=lambda v: tuple(int(x) for x in v.split(".")))
+        assert tuple(int(x) for x in highest.split(".")) <= (2, 17), (so, highest)
+        needed = set(re.findall(r"\(NEEDED\).*\[(.+)\]", run_tool("readelf", "-d", str(so))))
+        assert needed <= LINUX_LIBS | {"ld-linux-x86-64.so.2", "ld-linux-aarch64.so.1"}, (so, needed)
+        exported = set(re.findall(r"\.text.*\s(fmi3\w+)$", run_tool("objdump", "-T", str(so)), re.M))
+        assert exported == FMI3_FUNCTIONS and len(exported) == 75, so
+        assert so.stat().st_size <= 1 << 20
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_the_dll_exports_the_75_functions_and_needs_only_system_dlls(name, tmp_path):
+    with zipfile.ZipFile(fmi3_path(name)) as z:
+        if f"binaries/x86_64-windows/{name}.dll" not in z.namelist():
+            pytest.skip("no x86_64-windows binary (scripts/build-fmu --host)")
+        z.extractall(tmp_path)
+    text = run_tool("x86_64-w64-mingw32-objdump", "-p", str(tmp_path / f"binaries/x86_64-windows/{name}.dll"))
+    dlls = {d.lower() for d in re.findall(r"DLL Name: (\S+)", text)}
+    assert dlls <= {"kernel32.dll", "msvcrt.dll", "ntdll.dll", "api-ms-win-core-synch-l1-2-0.dll"}, dlls
+    assert set(re.findall(r"\]\s+(fmi3\w+)$", text, re.M)) == FMI3_FUNCTIONS
