@@ -12,10 +12,7 @@ use super::{allowed, flag};
 use crate::types::*;
 
 pub unsafe fn enter_event_mode<S: Slave>(c: fmi3Instance) -> fmi3Status {
-    fmi2_call!(fmi2::api::enter_event_mode_as::<S>(
-        "fmi3EnterEventMode",
-        c
-    ))
+    fmi2_call!(fmi2::api::enter_event_mode_as::<S>("fmi3EnterEventMode", c))
 }
 
 pub unsafe fn enter_continuous_time_mode<S: Slave>(c: fmi3Instance) -> fmi3Status {
@@ -42,7 +39,10 @@ pub unsafe fn update_discrete_states<S: Slave>(
 ) -> fmi3Status {
     const F: &str = "fmi3UpdateDiscreteStates";
     let missing = first_null(&[
-        (discrete_states_need_update.is_null(), "discreteStatesNeedUpdate"),
+        (
+            discrete_states_need_update.is_null(),
+            "discreteStatesNeedUpdate",
+        ),
         (terminate_simulation.is_null(), "terminateSimulation"),
         (
             nominals_of_continuous_states_changed.is_null(),
@@ -227,7 +227,9 @@ pub unsafe fn get_directional_derivative<S: Slave>(
 ) -> fmi3Status {
     const F: &str = "fmi3GetDirectionalDerivative";
     let bad = if n_seed != n_knowns {
-        Some(format!("{F}: nSeed = {n_seed} differs from nKnowns = {n_knowns}"))
+        Some(format!(
+            "{F}: nSeed = {n_seed} differs from nKnowns = {n_knowns}"
+        ))
     } else if n_sensitivity != n_unknowns {
         Some(format!(
             "{F}: nSensitivity = {n_sensitivity} differs from nUnknowns = {n_unknowns}"

@@ -41,15 +41,15 @@ macro_rules! fmi2_call {
 mod cs;
 mod lifecycle;
 mod me;
-mod unsupported;
 mod state;
+mod unsupported;
 mod values;
 
 pub use cs::*;
 pub use lifecycle::*;
 pub use me::*;
-pub use unsupported::*;
 pub use state::*;
+pub use unsupported::*;
 pub use values::*;
 
 use crate::types::{fmi3Boolean, fmi3False};

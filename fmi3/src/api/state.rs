@@ -33,7 +33,13 @@ pub unsafe fn serialize_fmu_state<S: Slave>(
     size: usize,
 ) -> fmi3Status {
     let f = "fmi3SerializeFMUState";
-    fmi2_call!(fmi2::api::serialize_fmu_state_as::<S>(f, c, s, bytes.cast(), size))
+    fmi2_call!(fmi2::api::serialize_fmu_state_as::<S>(
+        f,
+        c,
+        s,
+        bytes.cast(),
+        size
+    ))
 }
 
 pub unsafe fn deserialize_fmu_state<S: Slave>(
@@ -43,5 +49,11 @@ pub unsafe fn deserialize_fmu_state<S: Slave>(
     s: *mut fmi3FMUState,
 ) -> fmi3Status {
     let f = "fmi3DeserializeFMUState";
-    fmi2_call!(fmi2::api::deserialize_fmu_state_as::<S>(f, c, bytes.cast(), size, s))
+    fmi2_call!(fmi2::api::deserialize_fmu_state_as::<S>(
+        f,
+        c,
+        bytes.cast(),
+        size,
+        s
+    ))
 }

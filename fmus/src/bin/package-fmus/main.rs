@@ -15,8 +15,8 @@ mod extras;
 mod licenses;
 
 use fmi2::package::{write_fmu_with, Platform};
-use fmi3::package::Platform as Platform3;
 use fmi2::Slave;
+use fmi3::package::Platform as Platform3;
 use srspm_fmus::documentation::index_html;
 use srspm_fmus::{StewartPlatform, StewartPlatformController, StewartPlatformPlant};
 use std::path::{Path, PathBuf};
@@ -55,21 +55,18 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
             "--win64" => a
                 .binaries
                 .push((Platform::Win64, value, "x86_64-pc-windows-gnu")),
-            "--x86_64-linux" => a.binaries3.push((
-                Platform3::X86_64Linux,
-                value,
-                "x86_64-unknown-linux-gnu",
-            )),
-            "--x86_64-windows" => a.binaries3.push((
-                Platform3::X86_64Windows,
-                value,
-                "x86_64-pc-windows-gnu",
-            )),
-            "--aarch64-linux" => a.binaries3.push((
-                Platform3::Aarch64Linux,
-                value,
-                "aarch64-unknown-linux-gnu",
-            )),
+            "--x86_64-linux" => {
+                a.binaries3
+                    .push((Platform3::X86_64Linux, value, "x86_64-unknown-linux-gnu"))
+            }
+            "--x86_64-windows" => {
+                a.binaries3
+                    .push((Platform3::X86_64Windows, value, "x86_64-pc-windows-gnu"))
+            }
+            "--aarch64-linux" => {
+                a.binaries3
+                    .push((Platform3::Aarch64Linux, value, "aarch64-unknown-linux-gnu"))
+            }
             "--update" => a.update = Some(value),
             "--c-header" => a.c_header = Some(value),
             _ => return Err(format!("unknown argument {flag:?}")),
