@@ -57,15 +57,15 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
                 .push((Platform::Win64, value, "x86_64-pc-windows-gnu")),
             "--x86_64-linux" => {
                 a.binaries3
-                    .push((Platform3::X86_64Linux, value, "x86_64-unknown-linux-gnu"))
+                    .push((Platform3::X86_64Linux, value, "x86_64-unknown-linux-gnu"));
             }
             "--x86_64-windows" => {
                 a.binaries3
-                    .push((Platform3::X86_64Windows, value, "x86_64-pc-windows-gnu"))
+                    .push((Platform3::X86_64Windows, value, "x86_64-pc-windows-gnu"));
             }
             "--aarch64-linux" => {
                 a.binaries3
-                    .push((Platform3::Aarch64Linux, value, "aarch64-unknown-linux-gnu"))
+                    .push((Platform3::Aarch64Linux, value, "aarch64-unknown-linux-gnu"));
             }
             "--update" => a.update = Some(value),
             "--c-header" => a.c_header = Some(value),
