@@ -41,6 +41,44 @@ pub fn initial(causality: Causality) -> Option<&'static str> {
     }
 }
 
+/// UnitDefinitions, LogCategories and DefaultExperiment of `S`, alike in FMI 2.0 and 3.0 but
+/// for the status names in the categories' descriptions (`version`: "fmi2" or "fmi3").
+pub fn units_categories_experiment<S: Slave>(x: &mut String, version: &str) {
+    if !S::UNITS.is_empty() {
+        x.push_str("  <UnitDefinitions>\n");
+        for u in S::UNITS {
+            let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(u.name));
+            for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
+                if e != 0 {
+                    let _ = write!(x, " {k}=\"{e}\"");
+                }
+            }
+            x.push_str("/>\n    </Unit>\n");
+        }
+        x.push_str("  </UnitDefinitions>\n");
+    }
+    x.push_str("  <LogCategories>\n");
+    for (name, description) in CATEGORIES {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(&description.replace("fmi2", version))
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+    let e = S::DEFAULT_EXPERIMENT;
+    let _ = write!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\"",
+        real(e.start),
+        real(e.stop)
+    );
+    if let Some(t) = e.tolerance {
+        let _ = write!(x, " tolerance=\"{}\"", real(t));
+    }
+    let _ = writeln!(x, " stepSize=\"{}\"/>", real(e.step));
+}
+
 /// The whole modelDescription.xml of `S`.
 ///
 /// # Panics
@@ -86,39 +124,7 @@ pub fn model_description<S: Slave>() -> String {
         x,
         "  <CoSimulation\n    modelIdentifier=\"{id}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>"
     );
-    if !S::UNITS.is_empty() {
-        x.push_str("  <UnitDefinitions>\n");
-        for u in S::UNITS {
-            let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(u.name));
-            for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
-                if e != 0 {
-                    let _ = write!(x, " {k}=\"{e}\"");
-                }
-            }
-            x.push_str("/>\n    </Unit>\n");
-        }
-        x.push_str("  </UnitDefinitions>\n");
-    }
-    x.push_str("  <LogCategories>\n");
-    for (name, description) in CATEGORIES {
-        let _ = writeln!(
-            x,
-            "    <Category name=\"{name}\" description=\"{}\"/>",
-            escape(description)
-        );
-    }
-    x.push_str("  </LogCategories>\n");
-    let e = S::DEFAULT_EXPERIMENT;
-    let _ = write!(
-        x,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\"",
-        real(e.start),
-        real(e.stop)
-    );
-    if let Some(t) = e.tolerance {
-        let _ = write!(x, " tolerance=\"{}\"", real(t));
-    }
-    let _ = writeln!(x, " stepSize=\"{}\"/>", real(e.step));
+    units_categories_experiment::<S>(&mut x, "fmi2");
 
     x.push_str("  <ModelVariables>\n");
     for (vr, v) in vars.iter().enumerate() {

@@ -5,9 +5,8 @@
 
 use std::fmt::Write;
 
-use fmi2::model_description::{escape, initial, real};
+use fmi2::model_description::{escape, initial, real, units_categories_experiment};
 use fmi2::model_exchange::{derivative_rows, state_rows};
-use fmi2::state::CATEGORIES;
 use fmi2::variables::{validate, Access, Causality, Dependencies, Slave};
 
 use crate::api::{indicator_count, time_vr, token};
@@ -40,43 +39,6 @@ fn interfaces<S: Slave>(x: &mut String) {
         x,
         "  <CoSimulation\n    modelIdentifier=\"{id}\"\n    {common}\n    providesDirectionalDerivatives=\"false\"\n    providesAdjointDerivatives=\"false\"\n    providesPerElementDependencies=\"false\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    maxOutputDerivativeOrder=\"0\"\n    providesIntermediateUpdate=\"false\"\n    mightReturnEarlyFromDoStep=\"false\"\n    canReturnEarlyAfterIntermediateUpdate=\"false\"\n    hasEventMode=\"false\"\n    providesEvaluateDiscreteStates=\"false\"/>"
     );
-}
-
-/// UnitDefinitions, LogCategories and DefaultExperiment.
-fn units_categories_experiment<S: Slave>(x: &mut String) {
-    if !S::UNITS.is_empty() {
-        x.push_str("  <UnitDefinitions>\n");
-        for u in S::UNITS {
-            let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(u.name));
-            for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
-                if e != 0 {
-                    let _ = write!(x, " {k}=\"{e}\"");
-                }
-            }
-            x.push_str("/>\n    </Unit>\n");
-        }
-        x.push_str("  </UnitDefinitions>\n");
-    }
-    x.push_str("  <LogCategories>\n");
-    for (name, description) in CATEGORIES {
-        let _ = writeln!(
-            x,
-            "    <Category name=\"{name}\" description=\"{}\"/>",
-            escape(&description.replace("fmi2", "fmi3"))
-        );
-    }
-    x.push_str("  </LogCategories>\n");
-    let e = S::DEFAULT_EXPERIMENT;
-    let _ = write!(
-        x,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\"",
-        real(e.start),
-        real(e.stop)
-    );
-    if let Some(t) = e.tolerance {
-        let _ = write!(x, " tolerance=\"{}\"", real(t));
-    }
-    let _ = writeln!(x, " stepSize=\"{}\"/>", real(e.step));
 }
 
 /// ModelVariables: one element per row, then `time` and the event indicators.
@@ -267,7 +229,7 @@ pub fn model_description<S: Slave>() -> String {
         env!("CARGO_PKG_VERSION")
     );
     interfaces::<S>(&mut x);
-    units_categories_experiment::<S>(&mut x);
+    units_categories_experiment::<S>(&mut x, "fmi3");
     variables::<S>(&mut x);
     structure::<S>(&mut x);
     x.push_str("</fmiModelDescription>\n");

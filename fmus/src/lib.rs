@@ -93,7 +93,8 @@ pub fn get_f64s(bytes: &[u8]) -> Result<Vec<f64>, String> {
 mod tests {
     use super::*;
 
-    /// The committed modelDescription/ is what the code generates (refresh: scripts/build-fmu).
+    /// The committed modelDescription/ (FMI 2.0) and modelDescription/fmi3/ (FMI 3.0) are what
+    /// the code generates (refresh: scripts/build-fmu).
     #[test]
     fn committed_model_descriptions_match_the_tables() {
         for (file, committed, generated) in [
@@ -112,37 +113,25 @@ mod tests {
                 include_str!("../../modelDescription/StewartPlatformController.xml"),
                 fmi2::model_description::<StewartPlatformController>(),
             ),
-        ] {
-            assert!(
-                committed == generated,
-                "modelDescription/{file} is stale: run scripts/build-fmu"
-            );
-        }
-    }
-
-    /// The same for the FMI 3.0 modelDescription.xml (modelDescription/fmi3/).
-    #[test]
-    fn committed_fmi3_model_descriptions_match_the_tables() {
-        for (file, committed, generated) in [
             (
-                "StewartPlatform.xml",
+                "fmi3/StewartPlatform.xml",
                 include_str!("../../modelDescription/fmi3/StewartPlatform.xml"),
                 fmi3::model_description::<StewartPlatform>(),
             ),
             (
-                "StewartPlatformPlant.xml",
+                "fmi3/StewartPlatformPlant.xml",
                 include_str!("../../modelDescription/fmi3/StewartPlatformPlant.xml"),
                 fmi3::model_description::<StewartPlatformPlant>(),
             ),
             (
-                "StewartPlatformController.xml",
+                "fmi3/StewartPlatformController.xml",
                 include_str!("../../modelDescription/fmi3/StewartPlatformController.xml"),
                 fmi3::model_description::<StewartPlatformController>(),
             ),
         ] {
             assert!(
                 committed == generated,
-                "modelDescription/fmi3/{file} is stale: run scripts/build-fmu"
+                "modelDescription/{file} is stale: run scripts/build-fmu"
             );
         }
     }

@@ -114,24 +114,39 @@ fn extra_files<S: Slave>(
     Ok(files)
 }
 
+/// The library of crate `crate_name` in each folder of `binaries`, and the Rust targets.
+fn libraries<P: Copy>(
+    binaries: &[(P, PathBuf, &'static str)],
+    crate_name: &str,
+    extension: fn(P) -> &'static str,
+) -> (Vec<(P, PathBuf)>, Vec<&'static str>) {
+    let stem = crate_name.replace('-', "_");
+    let libs = (binaries.iter())
+        .map(|(p, dir, _)| (*p, library(dir, &stem, extension(*p))))
+        .collect();
+    (libs, binaries.iter().map(|(_, _, t)| *t).collect())
+}
+
+/// Writes `dir/<id>.xml`.
+fn refresh(dir: &Path, id: &str, xml: &str) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let file = dir.join(format!("{id}.xml"));
+    std::fs::write(&file, xml).map_err(|e| format!("{}: {e}", file.display()))?;
+    println!("wrote {}", file.display());
+    Ok(())
+}
+
 /// Writes `<id>.fmu` from the crate's libraries, and refreshes modelDescription/<id>.xml if
 /// asked; with FMI 3.0 folders, also `fmi3/<id>.fmu` from the `<crate_name>`'s `-fmi3` twin.
 fn package<S: Slave>(a: &Args, crate_name: &str, intro: &str) -> Result<PathBuf, String> {
     let id = S::MODEL_IDENTIFIER;
-    let stem = crate_name.replace('-', "_");
-    let libs: Vec<(Platform, PathBuf)> = (a.binaries.iter())
-        .map(|(p, dir, _)| (*p, library(dir, &stem, p.extension())))
-        .collect();
+    let (libs, targets) = libraries(&a.binaries, crate_name, Platform::extension);
     let libs: Vec<(Platform, &Path)> = libs.iter().map(|(p, f)| (*p, f.as_path())).collect();
-    let targets: Vec<&str> = a.binaries.iter().map(|(_, _, t)| *t).collect();
     let files = extra_files::<S>(crate_name, &targets, intro)?;
     let path = write_fmu_with::<S>(&libs, &a.out, &files).map_err(|e| format!("{id}: {e}"))?;
     println!("wrote {}", path.display());
     if let Some(dir) = &a.update {
-        let xml = dir.join(format!("{id}.xml"));
-        std::fs::write(&xml, fmi2::model_description::<S>())
-            .map_err(|e| format!("{}: {e}", xml.display()))?;
-        println!("wrote {}", xml.display());
+        refresh(dir, id, &fmi2::model_description::<S>())?;
     }
     if !a.binaries3.is_empty() {
         package3::<S>(a, &crate_name.replace("-fmu", "-fmi3"), intro)?;
@@ -142,24 +157,14 @@ fn package<S: Slave>(a: &Args, crate_name: &str, intro: &str) -> Result<PathBuf,
 /// The FMI 3.0 `fmi3/<id>.fmu` of crate `crate_name`.
 fn package3<S: Slave>(a: &Args, crate_name: &str, intro: &str) -> Result<PathBuf, String> {
     let id = S::MODEL_IDENTIFIER;
-    let stem = crate_name.replace('-', "_");
-    let libs: Vec<(Platform3, PathBuf)> = (a.binaries3.iter())
-        .map(|(p, dir, _)| (*p, library(dir, &stem, p.extension())))
-        .collect();
+    let (libs, targets) = libraries(&a.binaries3, crate_name, Platform3::extension);
     let libs: Vec<(Platform3, &Path)> = libs.iter().map(|(p, f)| (*p, f.as_path())).collect();
-    let targets: Vec<&str> = a.binaries3.iter().map(|(_, _, t)| *t).collect();
     let files = extra_files::<S>(crate_name, &targets, intro)?;
-    let out = a.out.join("fmi3");
-    let path = fmi3::package::write_fmu::<S>(&libs, &out, &files)
+    let path = fmi3::package::write_fmu::<S>(&libs, &a.out.join("fmi3"), &files)
         .map_err(|e| format!("{id} (FMI 3.0): {e}"))?;
     println!("wrote {}", path.display());
     if let Some(dir) = &a.update {
-        let dir = dir.join("fmi3");
-        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let xml = dir.join(format!("{id}.xml"));
-        std::fs::write(&xml, fmi3::model_description::<S>())
-            .map_err(|e| format!("{}: {e}", xml.display()))?;
-        println!("wrote {}", xml.display());
+        refresh(&dir.join("fmi3"), id, &fmi3::model_description::<S>())?;
     }
     Ok(path)
 }
