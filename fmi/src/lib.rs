@@ -31,6 +31,12 @@
 //!
 //! `examples/oscillator.rs` is a complete model crate and cdylib in one file.
 //!
+//! The FMI 3.0 layer (crate `fmi3`) serves the same [`Slave`] tables through this crate's
+//! instance data, state machine states, boundary, checks, FMU-state format and zip: where a
+//! body is the same in both versions, [`api`] has it as a `*_as` function taking the name
+//! its messages use (`api::set_time_as`, ...), and [`state::Logger`] writes to either version's
+//! callback ([`state::Sink`]).
+//!
 //! Choices where FMI 2.0.5 leaves room (all covered by the tests in `tests/`):
 //! - Only a model's failure (`exit_initialization` or `do_step` returning `Err`) moves the
 //!   instance to state `error`; a refused call (bad state, bad argument) answers fmi2Error

@@ -111,17 +111,17 @@ def worst_relative(r2, r3, names):
 
 
 RUNS = [(n, "CoSimulation") for n in NAMES] + [(n, "ModelExchange") for n in sorted(WITH_ME)]
+# The plant and the controller have no trajectory parameters: only the closed loop runs the paper case.
+RUNS_AND_CASES = [(n, t, "default") for n, t in RUNS] + [
+    ("StewartPlatform", t, "paper") for n, t in RUNS if n == "StewartPlatform"
+]
 
 
-@pytest.mark.parametrize("case", sorted(CASES))
-@pytest.mark.parametrize("name,fmi_type", RUNS)
+@pytest.mark.parametrize("name,fmi_type,case", RUNS_AND_CASES)
 def test_results_equal_the_fmi2_fmus(name, fmi_type, case):
     """Pose, leg forces and tracking errors (every Real output) of one run in FMI 3.0 and one in
-    FMI 2.0; the controller and the plant have no trajectory parameters, so only the closed loop
-    runs the paper case."""
+    FMI 2.0."""
     start = CASES[case]
-    if start and name != "StewartPlatform":
-        pytest.skip("the paper case is the closed loop's (trajectory parameters)")
     names = outputs_to_compare(name)
     if name == "StewartPlatform":
         assert set(POSE + FORCES + ERRORS) <= set(names)
