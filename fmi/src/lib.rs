@@ -71,6 +71,11 @@
 //!   §2.1.3). The call is a refusal like a bad argument: the instance keeps its state, and a
 //!   master that sets other inputs may ask again. A model's fmi2DoStep reports the same cause
 //!   as fmi2Discard (the step cannot be taken with these inputs), as for any failed step.
+//! - fmi2SetRealInputDerivatives / fmi2GetRealOutputDerivatives ([`api`]'s `derivatives`) are
+//!   claimed by [`Slave::MAX_INPUT_DERIVATIVE_ORDER`] and [`Slave::MAX_OUTPUT_DERIVATIVE_ORDER`]
+//!   (0 by default: refused as not supported). An input's derivatives are anchored at the time
+//!   they are set, hold until set again, and are reset by fmi2SetReal of the input (the standard
+//!   says neither; a value set alone is then held, as without interpolation).
 //! - Build the cdylib with `panic = "unwind"` (the default): with `abort` no panic can be
 //!   caught and turned into fmi2Fatal.
 

@@ -84,7 +84,9 @@ pub fn model_description<S: Slave>() -> String {
     }
     let _ = writeln!(
         x,
-        "  <CoSimulation\n    modelIdentifier=\"{id}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>"
+        "  <CoSimulation\n    modelIdentifier=\"{id}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"{}\"\n    maxOutputDerivativeOrder=\"{}\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>",
+        S::MAX_INPUT_DERIVATIVE_ORDER > 0,
+        S::MAX_OUTPUT_DERIVATIVE_ORDER.max(0)
     );
     if !S::UNITS.is_empty() {
         x.push_str("  <UnitDefinitions>\n");

@@ -373,6 +373,30 @@ pub trait Slave: Clone + Send + Sized + 'static {
     fn outputs(&mut self) -> Result<(), String> {
         Ok(())
     }
+
+    /// The highest order of fmi2SetRealInputDerivatives the model honours (0: none, and then
+    /// `canInterpolateInputs="false"`; FMI 2.0 has no attribute for the order itself).
+    const MAX_INPUT_DERIVATIVE_ORDER: i32 = 0;
+    /// `maxOutputDerivativeOrder`: the highest order of fmi2GetRealOutputDerivatives.
+    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 0;
+    /// fmi2SetRealInputDerivatives: over the next steps the continuous Real input `vr` follows
+    /// u + u̇ (t − t_c) + ü (t − t_c)² / 2, its `order`-th coefficient now `value`, with t_c the
+    /// FMU's time at this call ("set with respect to the beginning of a communication step",
+    /// FMI 2.0.5 §4.2.1). The layer has checked that `vr` is a continuous Real input, `order`
+    /// in 1 ..= `MAX_INPUT_DERIVATIVE_ORDER` and `value` finite. The model must reset the
+    /// input's derivatives to 0 when fmi2SetReal sets its value (the standard is silent; a value
+    /// set alone is then held, as without interpolation).
+    fn set_input_derivative(&mut self, _vr: usize, _order: i32, _value: f64) {}
+    /// fmi2GetRealOutputDerivatives: the `order`-th time derivative of the Real output `vr` at
+    /// the FMU's time. Called after [`Slave::outputs`] succeeded; the layer has checked that `vr`
+    /// is an output and `order` in 1 ..= `MAX_OUTPUT_DERIVATIVE_ORDER`. `Err(msg)` (an order
+    /// the model cannot give for this variable, a refusal) answers fmi2Error with `msg`; a
+    /// non-finite answer is refused by the layer.
+    fn output_derivative(&self, vr: usize, order: i32) -> Result<f64, String> {
+        Err(format!(
+            "no derivative of order {order} for value reference {vr}"
+        ))
+    }
 }
 
 /// [`validate`], run once per process and model type: a table that passed is not checked

@@ -1,4 +1,4 @@
-//! Stepping, status, and the capabilities the FMUs do not claim.
+//! Stepping, status, and the asynchronous steps the FMUs do not offer.
 
 use crate::api::time_tolerance;
 use crate::boundary::{out, Error};
@@ -10,36 +10,6 @@ unsafe fn unsupported<S: Slave>(c: fmi2Component, func: &str, mask: u16, why: &s
     on_instance!(c, func, mask, |_inst| {
         Err(Error(format!("{func}: not supported ({why})")))
     })
-}
-
-pub unsafe fn set_real_input_derivatives<S: Slave>(
-    c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
-) -> fmi2Status {
-    let (f, mask) = (
-        "fmi2SetRealInputDerivatives",
-        allowed::SET_REAL_INPUT_DERIVATIVES,
-    );
-    // SAFETY: forwarded contract.
-    unsafe { unsupported::<S>(c, f, mask, "canInterpolateInputs=\"false\"") }
-}
-
-pub unsafe fn get_real_output_derivatives<S: Slave>(
-    c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
-) -> fmi2Status {
-    let (f, mask) = (
-        "fmi2GetRealOutputDerivatives",
-        allowed::GET_REAL_OUTPUT_DERIVATIVES,
-    );
-    // SAFETY: forwarded contract.
-    unsafe { unsupported::<S>(c, f, mask, "maxOutputDerivativeOrder=\"0\"") }
 }
 
 pub unsafe fn cancel_step<S: Slave>(c: fmi2Component) -> fmi2Status {

@@ -31,6 +31,7 @@ macro_rules! on_instance {
 }
 
 mod cs;
+mod derivatives;
 mod lifecycle;
 mod me;
 mod state;
@@ -38,6 +39,7 @@ mod values;
 
 pub use crate::resource::resource_path;
 pub use cs::*;
+pub use derivatives::*;
 pub use lifecycle::*;
 pub use me::*;
 pub use state::*;
