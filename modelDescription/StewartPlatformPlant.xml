@@ -22,8 +22,8 @@
   <CoSimulation
     modelIdentifier="StewartPlatformPlant"
     canHandleVariableCommunicationStepSize="true"
-    canInterpolateInputs="false"
-    maxOutputDerivativeOrder="0"
+    canInterpolateInputs="true"
+    maxOutputDerivativeOrder="2"
     canRunAsynchronuously="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
@@ -460,7 +460,7 @@
     <ScalarVariable
       name="force[1]"
       valueReference="38"
-      description="Actuator force in leg 1, positive extending, held over the step"
+      description="Actuator force in leg 1, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
@@ -469,7 +469,7 @@
     <ScalarVariable
       name="force[2]"
       valueReference="39"
-      description="Actuator force in leg 2, positive extending, held over the step"
+      description="Actuator force in leg 2, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
@@ -478,7 +478,7 @@
     <ScalarVariable
       name="force[3]"
       valueReference="40"
-      description="Actuator force in leg 3, positive extending, held over the step"
+      description="Actuator force in leg 3, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
@@ -487,7 +487,7 @@
     <ScalarVariable
       name="force[4]"
       valueReference="41"
-      description="Actuator force in leg 4, positive extending, held over the step"
+      description="Actuator force in leg 4, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
@@ -496,7 +496,7 @@
     <ScalarVariable
       name="force[5]"
       valueReference="42"
-      description="Actuator force in leg 5, positive extending, held over the step"
+      description="Actuator force in leg 5, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>
@@ -505,7 +505,7 @@
     <ScalarVariable
       name="force[6]"
       valueReference="43"
-      description="Actuator force in leg 6, positive extending, held over the step"
+      description="Actuator force in leg 6, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
       <Real start="0.0" unit="N"/>

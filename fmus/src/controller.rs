@@ -5,16 +5,22 @@
 //! forces are unbounded, an overflow) make fmi2GetReal of an output answer fmi2Error and
 //! fmi2DoStep answer fmi2Discard, each with a message naming every input with its value and the
 //! time; never a stand-in force.
+//!
+//! Its inputs accept derivatives (`crate::interpolation`: over a step they follow their polynomial),
+//! and fmi2GetRealOutputDerivatives gives dF/dt of `force[i]` along them ([`force_rate`]).
 
+use crate::interpolation;
 use crate::names;
 use crate::rows::{self, input, output, HasParams, Saved, M, M_S, N, ONE, PER_S};
 use crate::{has_params, inputs_text, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Num, Slave, StepError, Unit, Variable};
-use nalgebra::Vector6;
+use nalgebra::{SVector, Vector6};
+
+type Vector12 = SVector<f64, 12>;
 use srspm::control::Controller;
 use srspm::kinematics::paper_start;
 use srspm::params::{Param, ParamError};
-use srspm::sim::{Params, PATH_SAMPLES};
+use srspm::sim::{Input, Params, PATH_SAMPLES};
 use srspm::singularity;
 use std::cell::OnceCell;
 
@@ -27,12 +33,11 @@ pub struct ControllerOutputs {
 }
 
 /// Instance data: its own model of the plant (`params.mechanism`), the path and gains, the measured
-/// pose and rate, and its time. The outputs follow the inputs directly (direct feedthrough).
+/// pose and rate (elements 0-5 and 6-11 of one polynomial in the time since the start), and its time. The outputs follow the inputs directly (direct feedthrough).
 #[derive(Clone, Debug)]
 pub struct StewartPlatformController {
     params: Params,
-    pose: Vector6<f64>,
-    pose_rate: Vector6<f64>,
+    measured: Input<12>,
     start_time: f64,
     /// Time since the start (s).
     time: f64,
@@ -48,6 +53,22 @@ type S = StewartPlatformController;
 has_params!(StewartPlatformController);
 
 impl StewartPlatformController {
+    /// The measured pose now.
+    fn pose(&self) -> Vector6<f64> {
+        self.measured.at(self.time).fixed_rows::<6>(0).into()
+    }
+
+    /// The measured pose rate now.
+    fn pose_rate(&self) -> Vector6<f64> {
+        self.measured.at(self.time).fixed_rows::<6>(6).into()
+    }
+
+    /// Coefficient `order` of measured input `k` (pose 0-5, pose rate 6-11) from now on.
+    fn set_measured(&mut self, k: usize, order: usize, v: f64) {
+        interpolation::set(&mut self.measured, self.time, k, order, v);
+        self.out = OnceCell::new();
+    }
+
     /// The controller of the parameters as set, checked; the error names the variable.
     fn controller(&self) -> Result<Controller, String> {
         let p = self.prepared_params();
@@ -67,13 +88,13 @@ impl StewartPlatformController {
             std::borrow::Cow::Borrowed,
         );
         let reference = c.trajectory.at(self.time).x;
+        let pose = self.pose();
         let out = c
-            .forces(self.time, &self.pose, &self.pose_rate)
+            .forces(self.time, &pose, &self.pose_rate())
             .map_err(|e| e.to_string())
             .map(|f| ControllerOutputs {
                 force: Vector6::from(f.fixed_rows::<6>(0)),
-                error_position: (self.pose.fixed_rows::<3>(0) - reference.fixed_rows::<3>(0))
-                    .norm(),
+                error_position: (pose.fixed_rows::<3>(0) - reference.fixed_rows::<3>(0)).norm(),
                 reference,
             })
             .and_then(|o| {
@@ -108,19 +129,47 @@ impl StewartPlatformController {
     }
 }
 
+/// dF/dt of the law's six leg forces along inputs that move with (`d_pose`, `d_pose_rate`) while
+/// the time runs: d/ds F(t + s, pose + s d_pose, pose_rate + s d_pose_rate) at s = 0, i.e.
+/// ∂F/∂pose · d_pose + ∂F/∂pose_rate · d_pose_rate + ∂F/∂t. A stand-in for the exact derivative
+/// (forward-mode dual numbers in the model crate), by forward differences at s = h, h/2, h/4
+/// (h = 1e-4 s) extrapolated twice (Richardson: O(h³), about 1e-10 relative): forward, because the
+/// rate is wanted for the step that starts at t, and the cubic path's acceleration jumps at its ends.
+pub fn force_rate(
+    c: &Controller,
+    t: f64,
+    pose: &Vector6<f64>,
+    pose_rate: &Vector6<f64>,
+    d_pose: &Vector6<f64>,
+    d_pose_rate: &Vector6<f64>,
+) -> Result<Vector6<f64>, String> {
+    const H: f64 = 1e-4;
+    let force = |s: f64| -> Result<Vector6<f64>, String> {
+        let f = c
+            .forces(t + s, &(pose + s * d_pose), &(pose_rate + s * d_pose_rate))
+            .map_err(|e| e.to_string())?;
+        Ok(f.fixed_rows::<6>(0).into())
+    };
+    let f0 = force(0.0)?;
+    let slope = |h: f64| -> Result<Vector6<f64>, String> { Ok((force(h)? - f0) / h) };
+    let (d1, d2, d4) = (slope(H)?, slope(H / 2.0)?, slope(H / 4.0)?);
+    // D(h) = F' + a h + b h² + …: 2 D(h/2) − D(h) removes a, then (4 R(h/2) − R(h)) / 3 removes b.
+    let (r1, r2) = (2.0 * d2 - d1, 2.0 * d4 - d2);
+    Ok((4.0 * r2 - r1) / 3.0)
+}
+
+/// The input now (on its polynomial, if derivatives were set).
 fn pose(s: &S, i: usize) -> f64 {
-    s.pose[i]
+    s.pose()[i]
 }
 fn set_pose(s: &mut S, i: usize, v: f64) {
-    s.pose[i] = v;
-    s.out = OnceCell::new();
+    s.set_measured(i, 0, v);
 }
 fn pose_rate(s: &S, i: usize) -> f64 {
-    s.pose_rate[i]
+    s.pose_rate()[i]
 }
 fn set_pose_rate(s: &mut S, i: usize, v: f64) {
-    s.pose_rate[i] = v;
-    s.out = OnceCell::new();
+    s.set_measured(6 + i, 0, v);
 }
 fn force(s: &S, i: usize) -> f64 {
     s.output(|o| o.force[i])
@@ -138,7 +187,7 @@ fn stroke_margin(s: &S, _: usize) -> f64 {
         .as_ref()
         .map_or_else(|| s.prepared_params().mechanism, |c| c.mechanism.clone());
     let zero = Vector6::zeros();
-    let legs = srspm::kinematics::legs(&m, &s.pose, &zero, &zero);
+    let legs = srspm::kinematics::legs(&m, &s.pose(), &zero, &zero);
     m.stroke.margin(&Vector6::from_fn(|i, _| legs[i].l))
 }
 
@@ -226,15 +275,67 @@ impl Slave for StewartPlatformController {
     const DEFAULT_EXPERIMENT: Experiment = DEFAULT_EXPERIMENT;
     const UNITS: &'static [Unit] = UNITS;
 
+    /// The measured pose and rate follow u + u̇ (t − t_c) + ü (t − t_c)² / 2 over a step.
+    const MAX_INPUT_DERIVATIVE_ORDER: i32 = interpolation::MAX_ORDER;
+    /// dF/dt of `force[i]`.
+    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 1;
+
     fn variables() -> &'static [Variable<Self>] {
         &VARIABLES
+    }
+
+    /// The continuous inputs are pose.* (element `index`) and pose_rate.* (6 + `index`).
+    fn set_input_derivative(&mut self, vr: usize, order: i32, value: f64) {
+        let v = &Self::variables()[vr];
+        let k = v.index
+            + if v.name.starts_with("pose_rate.") {
+                6
+            } else {
+                0
+            };
+        self.set_measured(k, order as usize, value);
+    }
+
+    /// dF/dt of force[i] along the inputs' derivatives as set ([`force_rate`]); the other outputs
+    /// give none.
+    fn output_derivative(&self, vr: usize, _order: i32) -> Result<f64, String> {
+        let v = &Self::variables()[vr];
+        if !v.name.starts_with("force[") {
+            return Err(format!(
+                "{} has no time derivative here: only force[1..6] provide them",
+                v.name
+            ));
+        }
+        let c = self.model.as_ref().ok_or("not initialized")?;
+        let d = interpolation::derivative(&self.measured, self.time, 1);
+        let (d_pose, d_pose_rate) = (d.fixed_rows::<6>(0).into(), d.fixed_rows::<6>(6).into());
+        let rate = force_rate(
+            c,
+            self.time,
+            &self.pose(),
+            &self.pose_rate(),
+            &d_pose,
+            &d_pose_rate,
+        )
+        .map_err(|why| {
+            format!(
+                "no dF/dt at t = {} s: {why}",
+                Num(self.start_time + self.time)
+            )
+        })?;
+        Ok(rate[v.index])
     }
 
     fn new() -> Self {
         Self {
             params: Params::default(),
-            pose: paper_start(),
-            pose_rate: Vector6::zeros(),
+            measured: Input::held(Vector12::from_fn(|k, _| {
+                if k < 6 {
+                    paper_start()[k]
+                } else {
+                    0.0
+                }
+            })),
             start_time: 0.0,
             time: 0.0,
             model: None,
@@ -307,7 +408,7 @@ impl Slave for StewartPlatformController {
 
     fn serialize(&self, out: &mut Vec<u8>) {
         put_f64s(out, rows::save_parameters(Self::variables(), self));
-        put_f64s(out, self.pose.iter().chain(&self.pose_rate).copied());
+        put_f64s(out, interpolation::save(&self.measured));
         put_f64s(
             out,
             [
@@ -320,8 +421,7 @@ impl Slave for StewartPlatformController {
 
     fn deserialize(bytes: &[u8]) -> Result<Self, String> {
         let (mut s, mut saved) = Saved::open::<Self>(bytes)?;
-        s.pose = saved.vector6("the pose")?;
-        s.pose_rate = saved.vector6("the pose rate")?;
+        s.measured = interpolation::load(|what| saved.next(what))?;
         s.start_time = saved.next("the start time")?;
         s.time = saved.next("the time")?;
         if saved.next("the initialization flag")? != 0.0 {

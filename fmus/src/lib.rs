@@ -7,6 +7,7 @@ pub mod controller;
 pub mod coupling;
 pub mod documentation;
 pub mod exchange;
+pub mod interpolation;
 pub mod names;
 pub mod plant;
 pub mod rows;

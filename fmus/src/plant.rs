@@ -1,7 +1,9 @@
-//! StewartPlatformPlant.fmu: the platform alone, moved by six actuator forces held over each step.
+//! StewartPlatformPlant.fmu: the platform alone, moved by six actuator forces held over each step, or
+//! following the polynomial of fmi2SetRealInputDerivatives (`crate::interpolation`).
 
 use crate::coupling;
 use crate::exchange::{self, Derivative};
+use crate::interpolation;
 use crate::names;
 use crate::rows::{
     self, input, output, param, HasParams, Path, Rate, Saved, M, M_S, N, ONE, PER_S,
@@ -12,17 +14,17 @@ use fmi2::{
     Unit, Variable,
 };
 use nalgebra::Vector6;
-use srspm::sim::{OpenLoop, Params, PlantOutputs, PlantParams};
+use srspm::sim::{Input, OpenLoop, Params, PlantOutputs, PlantParams};
 use std::borrow::Cow;
 use std::cell::OnceCell;
 use std::sync::OnceLock;
 
 /// Instance data: parameters (the initial pose lives in `params.trajectory.start`), the forces as
-/// last set, and the plant after initialization.
+/// last set (a polynomial in the plant's time since the start), and the plant after initialization.
 #[derive(Clone, Debug)]
 pub struct StewartPlatformPlant {
     params: Params,
-    forces: Vector6<f64>,
+    forces: Input<6>,
     start_time: f64,
     run: Option<OpenLoop>,
     /// The outputs at the current state, computed when first asked for.
@@ -35,17 +37,13 @@ type S = StewartPlatformPlant;
 
 has_params!(StewartPlatformPlant);
 
+/// The force now (on its polynomial, if derivatives were set).
 fn force(s: &S, i: usize) -> f64 {
-    s.forces[i]
+    s.forces.at(s.now())[i]
 }
 /// The forces reach the running plant at once: in Model Exchange they enter the derivatives.
 fn set_force(s: &mut S, i: usize, v: f64) {
-    s.forces[i] = v;
-    s.changed();
-    if let Some(run) = &mut s.run {
-        // The layer has checked `v` finite, so this cannot fail; a failure keeps the old forces.
-        let _ = run.set_leg_forces(&s.forces);
-    }
+    s.set_forces(i, 0, v);
 }
 /// Before initialization: that of the default parameters, as every output (`default_outputs`).
 fn pose_acc(s: &S, i: usize) -> f64 {
@@ -106,12 +104,12 @@ const INITIAL: [Variable<S>; 12] = [
 
 #[rustfmt::skip]
 const FORCES: [Variable<S>; 6] = [
-    input("force[1]", N, "Actuator force in leg 1, positive extending, held over the step", force, set_force, 0),
-    input("force[2]", N, "Actuator force in leg 2, positive extending, held over the step", force, set_force, 1),
-    input("force[3]", N, "Actuator force in leg 3, positive extending, held over the step", force, set_force, 2),
-    input("force[4]", N, "Actuator force in leg 4, positive extending, held over the step", force, set_force, 3),
-    input("force[5]", N, "Actuator force in leg 5, positive extending, held over the step", force, set_force, 4),
-    input("force[6]", N, "Actuator force in leg 6, positive extending, held over the step", force, set_force, 5),
+    input("force[1]", N, "Actuator force in leg 1, positive extending, held over the step (or on its derivatives)", force, set_force, 0),
+    input("force[2]", N, "Actuator force in leg 2, positive extending, held over the step (or on its derivatives)", force, set_force, 1),
+    input("force[3]", N, "Actuator force in leg 3, positive extending, held over the step (or on its derivatives)", force, set_force, 2),
+    input("force[4]", N, "Actuator force in leg 4, positive extending, held over the step (or on its derivatives)", force, set_force, 3),
+    input("force[5]", N, "Actuator force in leg 5, positive extending, held over the step (or on its derivatives)", force, set_force, 4),
+    input("force[6]", N, "Actuator force in leg 6, positive extending, held over the step (or on its derivatives)", force, set_force, 5),
 ];
 
 // The forces act through the dynamics only: no output but `pose_acc.*` depends directly on them.
@@ -178,6 +176,22 @@ impl StewartPlatformPlant {
         })
     }
 
+    /// The plant's time since the start (0 before initialization).
+    fn now(&self) -> f64 {
+        self.run.as_ref().map_or(0.0, OpenLoop::time)
+    }
+
+    /// Coefficient `order` of force `i` (see `interpolation::set`), at once in the running plant.
+    fn set_forces(&mut self, i: usize, order: usize, v: f64) {
+        let now = self.now();
+        interpolation::set(&mut self.forces, now, i, order, v);
+        self.changed();
+        if let Some(run) = &mut self.run {
+            // The layer has checked `v` finite, so this cannot fail; a failure keeps the old forces.
+            let _ = run.set_input(&self.forces);
+        }
+    }
+
     /// The state or the forces changed: the cached outputs no longer hold.
     fn changed(&mut self) {
         self.out = OnceCell::new();
@@ -220,15 +234,49 @@ impl Slave for StewartPlatformPlant {
     const UNITS: &'static [Unit] = UNITS;
     const MODEL_EXCHANGE: Option<ModelExchangeFns<Self>> = Some(ModelExchangeFns::of());
 
+    /// The forces follow u + u̇ (t − t_c) + ü (t − t_c)² / 2 over a step.
+    const MAX_INPUT_DERIVATIVE_ORDER: i32 = interpolation::MAX_ORDER;
+    /// pose.*: order 1 is pose_rate.*, order 2 pose_acc.*; pose_rate.*: order 1 is pose_acc.*.
+    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 2;
+
     fn variables() -> &'static [Variable<Self>] {
         &VARIABLES
+    }
+
+    /// The only continuous inputs are the forces, element `index` of their row.
+    fn set_input_derivative(&mut self, vr: usize, order: i32, value: f64) {
+        let i = Self::variables()[vr].index;
+        self.set_forces(i, order as usize, value);
+    }
+
+    /// The exact time derivatives of the pose and its rate: the state's own ẋ and the dynamics' ẍ
+    /// (under the forces as they are now). The jerk (order 2 of pose_rate.*) is not provided.
+    fn output_derivative(&self, vr: usize, order: i32) -> Result<f64, String> {
+        let v = &Self::variables()[vr];
+        let i = v.index;
+        let acceleration = || match self.derivative() {
+            Ok(d) => Ok(d[6 + i]),
+            Err(e) => Err(format!("no pose_acc at this state: {e}")),
+        };
+        match (v.name.split('.').next(), order) {
+            (Some("pose"), 1) => Ok(self.out().pose_rate[i]),
+            (Some("pose"), 2) | (Some("pose_rate"), 1) => acceleration(),
+            (Some("pose_rate"), _) => Err(format!(
+                "order {order} of {} (the jerk) is not provided; order 1 is pose_acc",
+                v.name
+            )),
+            _ => Err(format!(
+                "{} has no time derivative here: only pose.* and pose_rate.* provide them",
+                v.name
+            )),
+        }
     }
 
     /// Cheap: no model is built until fmi2ExitInitializationMode.
     fn new() -> Self {
         Self {
             params: Params::default(),
-            forces: Vector6::zeros(),
+            forces: Input::held(Vector6::zeros()),
             start_time: 0.0,
             run: None,
             out: OnceCell::new(),
@@ -247,8 +295,7 @@ impl Slave for StewartPlatformPlant {
         }
         let mut run = OpenLoop::new(self.plant_params())
             .map_err(|e| names::message(Self::variables(), self, Self::plant_params, &e))?;
-        run.set_leg_forces(&self.forces)
-            .map_err(|e| e.to_string())?;
+        run.set_input(&self.forces).map_err(|e| e.to_string())?;
         self.changed();
         self.start_time = start_time;
         self.run = Some(run);
@@ -261,7 +308,7 @@ impl Slave for StewartPlatformPlant {
             .as_mut()
             .ok_or_else(|| StepError::Error("not initialized".into()))?;
         let result = run
-            .set_leg_forces(&self.forces)
+            .set_input(&self.forces)
             .and_then(|()| run.advance(t + h - self.start_time));
         self.changed();
         // The message names what the plant was given: the forces are the likely cause.
@@ -275,7 +322,7 @@ impl Slave for StewartPlatformPlant {
 
     fn serialize(&self, out: &mut Vec<u8>) {
         put_f64s(out, rows::save_parameters(Self::variables(), self));
-        put_f64s(out, self.forces.iter().copied());
+        put_f64s(out, interpolation::save(&self.forces));
         put_f64s(out, [self.params.tolerance, self.start_time]);
         if let Some(run) = &self.run {
             put_f64s(out, run.save());
@@ -284,7 +331,7 @@ impl Slave for StewartPlatformPlant {
 
     fn deserialize(bytes: &[u8]) -> Result<Self, String> {
         let (mut s, mut saved) = Saved::open::<Self>(bytes)?;
-        s.forces = saved.vector6("the forces")?;
+        s.forces = interpolation::load(|what| saved.next(what))?;
         s.params.tolerance = saved.next("the tolerance")?;
         s.start_time = saved.next("the start time")?;
         let rest = saved.rest()?;
