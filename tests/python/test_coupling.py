@@ -14,7 +14,8 @@ What the two FMUs promise together, checked here:
   sag the gains allow;
 * the plant's two formulations give the same trajectory under the controller;
 * both FMUs pass fmpy's validator and fmutool's checker;
-* scripts/couple.py, the README's example, runs and prints the max tracking error.
+* scripts/couple.py, the README's example, runs and prints the max tracking error (its second master,
+  which interpolates, is checked in test_higher_order_coupling.py).
 """
 
 import os
@@ -367,15 +368,15 @@ def test_fmutool_check_passes(name, tmp_path):
 
 def test_the_readme_example_prints_the_max_tracking_error(component, plant_fmu, controller_fmu):
     script = REPO / "scripts" / "couple.py"
-    assert len(script.read_text().splitlines()) <= 40
+    assert len(script.read_text().splitlines()) <= 50  # two masters: the hold, and the interpolating one
     run = subprocess.run(
         [sys.executable, str(script), str(fmu_dir())], capture_output=True, text=True, timeout=60,
         env={**os.environ, "PYTHONPATH": ""},
     )
     assert run.returncode == 0, run.stdout + run.stderr
-    last = run.stdout.strip().splitlines()[-1]
-    assert last.startswith("max tracking error"), run.stdout
-    printed = float(last.split()[-2])  # "max tracking error 3.6062e-07 m"
+    first = run.stdout.strip().splitlines()[0]
+    assert first.startswith("max tracking error") and first.endswith("holding the forces"), run.stdout
+    printed = float(first.split()[3])  # "max tracking error 3.6062e-07 m holding the forces"
     expected = couple(component, plant_fmu, controller_fmu, 1e-3).error_position.max()
     assert printed == pytest.approx(expected, rel=1e-4)
     assert printed == pytest.approx(3.6062e-7, rel=1e-4)  # = StewartPlatform.fmu, control.sample_period 1 ms

@@ -22,11 +22,15 @@ path computed in numpy, falls second order in h, and at 1 ms it is several hundr
 hold's. First derivatives suffice; the FMUs also accept second ones (u'' of the inputs).
 """
 
+import os
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from fmpy.fmi2 import fmi2Error, fmi2OK
 
-from conftest import LEG_FORCES, POSE, POSE_RATE, START_POSE, status_of
+from conftest import LEG_FORCES, POSE, POSE_RATE, REPO, START_POSE, fmu_dir, status_of
 from test_coupling import MEASURED, PATHS, PLANT_OUT, ROOM, Run, couple, position_error
 
 FIRST = [1] * len(MEASURED)  # order 1 of every measured input
@@ -192,3 +196,22 @@ def test_bad_derivative_calls_are_refused_with_a_message(component, plant_fmu, f
     assert message.format(vr=vr) in p.log_text(fmi2Error)
     # Nothing was applied: the plant steps as under the held forces.
     assert p.step(1e-3) == fmi2OK
+
+
+# ---------------------------------------------------------------- 5. the README example
+
+
+def test_scripts_couple_py_prints_the_interpolating_masters_error(component, plant_fmu, controller_fmu):
+    """Its second line is this module's master at 1 ms on the half-way path (the controller's own
+    error.position, |p - p_ref| of the pose it was given, is the error computed here to ~1e-13 m)."""
+    run = subprocess.run(
+        [sys.executable, str(REPO / "scripts" / "couple.py"), str(fmu_dir())], capture_output=True, text=True,
+        timeout=60, env={**os.environ, "PYTHONPATH": ""},
+    )
+    assert run.returncode == 0, run.stdout + run.stderr
+    hold, interpolated = run.stdout.strip().splitlines()
+    assert hold.endswith("holding the forces") and interpolated.endswith("interpolating the forces"), run.stdout
+    printed = float(interpolated.split()[3])  # "max tracking error 6.7146e-10 m interpolating the forces"
+    expected = position_error(interpolating(component, plant_fmu, controller_fmu, 1e-3), PATHS["half-way"][1]).max()
+    assert printed == pytest.approx(expected, rel=1e-3)
+    assert float(hold.split()[3]) / printed >= 30
