@@ -1,6 +1,9 @@
 //! StewartPlatformLoop.ssp (SSP 1.0): the plant and the controller FMUs wired into the closed loop.
 //! Its connectors, connections and experiment come from the two FMUs' tables and
 //! DefaultExperiment. The OSP annotation gives libcosim its base step; other masters ignore it.
+//! SSP 1.0 has no way to say that a connection interpolates or passes time derivatives (nor has the
+//! OSP annotation: libcosim passes none); a master finds `canInterpolateInputs` and
+//! `maxOutputDerivativeOrder` in the modelDescription.xml of each FMU under resources/.
 
 use crate::{StewartPlatformController, StewartPlatformPlant};
 use fmi2::model_description::{escape, real};

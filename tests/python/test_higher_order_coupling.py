@@ -145,7 +145,8 @@ def test_fmi2SetReal_resets_an_inputs_derivatives(component, controller_fmu):
 # Max tracking error over the 1 s path (m), hold / interpolating master, measured:
 #   half-way     h = 4 ms 1.378e-06 / 1.155e-08   2 ms 7.106e-07 / 2.746e-09   1 ms 3.606e-07 / 6.715e-10
 #   translating  h = 4 ms 2.657e-06 / 1.202e-08   2 ms 1.370e-06 / 2.853e-09   1 ms 6.956e-07 / 6.968e-10
-# 537 and 998 times better at 1 ms; the interpolating master's order is 2.07, 2.03 (half-way).
+# 537 and 998 times better at 1 ms; fitted over the three steps, the order is 0.97 (hold) and 2.05
+# (interpolating) on both paths.
 STEPS = (4e-3, 2e-3, 1e-3)
 
 

@@ -2,8 +2,10 @@
 controller into the closed loop. It is schema-valid, its connections match the FMUs' variables, and two
 SSP masters load it: DNV libcosim (CosimExecution.from_ssp_file) and fmpy.ssp.simulate_ssp. libcosim runs it
 exactly as the same pair wired by hand under that master's connection timing, and the loop tracks.
-fmpy.ssp.simulate_ssp starts every connection at zero: the controller refuses that pose, and fmpy raises."""
+fmpy.ssp.simulate_ssp starts every connection at zero: the controller refuses that pose, and fmpy raises.
+SSP 1.0 cannot say that the connections interpolate: that stays in the FMUs' own descriptions."""
 
+import pathlib
 import re
 import subprocess
 import sys
@@ -134,3 +136,26 @@ def test_libcosim_takes_the_step_size_from_the_ssp(ssp_path):
     )
     assert run.returncode == 0, f"exit {run.returncode}: {run.stderr[-2000:]}"
     assert run.stdout.split()[-1] == "10000000"
+
+
+def test_the_ssp_carries_the_interpolation_in_its_fmus_not_in_its_connections(ssp_path, tmp_path):
+    """SSP 1.0 has no way to say that a connection interpolates or passes derivatives: neither the SSD
+    schema (fmpy's copy) nor a Connection knows of them, and libcosim's fixed-step algorithm passes none.
+    What a master needs is in the FMUs the SSP carries: each declares canInterpolateInputs="true" and its
+    maxOutputDerivativeOrder, and a master that reads them can run the interpolating master of
+    test_higher_order_coupling.py on the SSP's components."""
+    import zipfile
+
+    from fmpy import read_model_description
+    from fmpy.ssp import ssd as ssd_module
+
+    schema_dir = pathlib.Path(ssd_module.__file__).parent / "schema"
+    schemas = " ".join(p.read_text().lower() for p in schema_dir.glob("*.xsd"))
+    assert "systemstructuredescription" in schemas
+    for word in ("interpolat", "derivative"):
+        assert word not in schemas, word
+    with zipfile.ZipFile(ssp_path) as z:
+        z.extractall(tmp_path)
+    for name, order in (("StewartPlatformPlant", "2"), ("StewartPlatformController", "1")):
+        cs = read_model_description(str(tmp_path / "resources" / f"{name}.fmu")).coSimulation
+        assert cs.canInterpolateInputs is True and str(cs.maxOutputDerivativeOrder) == order, name
