@@ -257,6 +257,18 @@ static void bad_values(void) {
     int i1 = 1;
     fmi2String s1 = "x";
     BAD(in, fmi2Error, "vr", "NULL", F.SetReal(c, NULL, 1, &x1));
+    /* StewartPlatform.fmu claims no input or output derivatives: bad arguments (NULL arrays,
+     * order 0, an unknown reference, NaN) are refused as unsupported, no pointer read (the
+     * plant and the controller check them: tests/hostile, probe coupling-derivatives). */
+    fmi2Integer order0 = 0;
+    fmi2ValueReference vr_unknown = 999999;
+    double nan1 = NAN;
+    BAD(in, fmi2Error, "fmi2SetRealInputDerivatives", "not supported",
+        F.SetRealInputDerivatives(c, NULL, 1, NULL, NULL));
+    BAD(in, fmi2Error, "fmi2SetRealInputDerivatives", "canInterpolateInputs",
+        F.SetRealInputDerivatives(c, &vr_unknown, 1, &order0, &nan1));
+    BAD(in, fmi2Error, "fmi2GetRealOutputDerivatives", "not allowed in state instantiated",
+        F.GetRealOutputDerivatives(c, NULL, 1, NULL, NULL));
     BAD(in, fmi2Error, "value", "NULL", F.SetReal(c, &vr1, 1, NULL));
     BAD(in, fmi2Error, "vr", "NULL", F.SetInteger(c, NULL, 1, &i1));
     BAD(in, fmi2Error, "value", "NULL", F.SetInteger(c, &vr1, 1, NULL));

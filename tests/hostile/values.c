@@ -306,6 +306,72 @@ static void item8_reentry(const char *dir) {
     printf("  %d nested calls from a re-entering logger, %d not refused\n", g_nested, g_nested_bad);
 }
 
+/* Issue 12, higher-order coupling: fmi2SetRealInputDerivatives and fmi2GetRealOutputDerivatives
+ * on the plant and the controller with bad arguments (NULL arrays with n = 1, an unknown value
+ * reference, the wrong causality, order 0 and 3, NaN and Inf, the plant's jerk): each fmi2Error
+ * with a message naming the argument or variable; then good calls, a step with finite outputs. */
+static void coupling_derivatives(const char *dir) {
+    for (int k = 1; k <= 2; k++) {
+        const Fmu *f = fmu(dir, k);
+        if (!f) return;
+        const char *in = k == 1 ? "force[1]" : "pose.x", *out = k == 1 ? "pose.x" : "force[1]";
+        fmi2Component c = new_instance(f, 1);
+        accepted(f, c, f->f.ExitInitializationMode(c), f->id);
+        fmi2ValueReference vin = vr_of(f, in), vout = vr_of(f, out), vbad = 999999;
+        fmi2ValueReference vjerk = vr_of(f, "pose_rate.x");
+        fmi2Integer one = 1, zero = 0, three = 3, two = 2;
+        double x = 1.0, nan = NAN, inf = -INFINITY, d = 0.0;
+        const struct {
+            const fmi2ValueReference *vr;
+            const fmi2Integer *order;
+            const double *v;
+            const char *name, *value;
+        } set[] = {
+            {NULL, &one, &x, "vr", "NULL"},      {&vin, NULL, &x, "order", "NULL"},
+            {&vin, &one, NULL, "value", "NULL"}, {&vbad, &one, &x, "999999", "unknown"},
+            {&vout, &one, &x, out, "causality"}, {&vin, &zero, &x, in, "order 0"},
+            {&vin, &three, &x, in, "order 3"},   {&vin, &one, &nan, in, "NaN"},
+            {&vin, &one, &inf, in, "-inf"},
+        };
+        for (size_t i = 0; i < sizeof set / sizeof *set; i++) {
+            char what[128];
+            snprintf(what, sizeof what, "%s: fmi2SetRealInputDerivatives %s %s", f->id,
+                     set[i].name, set[i].value);
+            log_clear();
+            refused(f->f.SetRealInputDerivatives(c, set[i].vr, 1, set[i].order, set[i].v), what,
+                    set[i].name, set[i].value);
+        }
+        const struct {
+            const fmi2ValueReference *vr;
+            const fmi2Integer *order;
+            double *v;
+            const char *name, *value;
+        } get[] = {
+            {NULL, &one, &d, "vr", "NULL"},      {&vout, NULL, &d, "order", "NULL"},
+            {&vout, &one, NULL, "value", "NULL"}, {&vbad, &one, &d, "999999", "unknown"},
+            {&vin, &one, &d, in, "causality"},   {&vout, &zero, &d, out, "order 0"},
+            {&vout, &three, &d, out, "order 3"},
+            {k == 1 ? &vjerk : &vout, &two, &d, k == 1 ? "pose_rate.x" : out, k == 1 ? "jerk" : "order 2"},
+        };
+        for (size_t i = 0; i < sizeof get / sizeof *get; i++) {
+            char what[128];
+            snprintf(what, sizeof what, "%s: fmi2GetRealOutputDerivatives %s %s", f->id,
+                     get[i].name, get[i].value);
+            log_clear();
+            refused(f->f.GetRealOutputDerivatives(c, get[i].vr, 1, get[i].order, get[i].v), what,
+                    get[i].name, get[i].value);
+        }
+        if (d != 0.0) fail("%s: a refused fmi2GetRealOutputDerivatives wrote %g", f->id, d);
+        double rate = 10.0;
+        accepted(f, c, f->f.SetRealInputDerivatives(c, &vin, 1, &one, &rate), f->id);
+        accepted(f, c, f->f.DoStep(c, 0.0, 1e-3, fmi2True), f->id);
+        accepted(f, c, f->f.GetRealOutputDerivatives(c, &vout, 1, &one, &d), f->id);
+        if (!isfinite(d)) fail("%s: d/dt %s = %g", f->id, out, d);
+        f->f.FreeInstance(c);
+    }
+    printf("  bad derivative calls refused in the plant and the controller\n");
+}
+
 static const Probe PROBES[] = {
     {"item7-absurd-parameters", item7_parameters, 0},
     {"items1-3-controller-inputs", items123_inputs, 0},
@@ -313,6 +379,7 @@ static const Probe PROBES[] = {
     {"item3-path-singularity", item3_path_singularity, 0},
     {"item4-tiny-first-step", item4_tiny_first_step, 0},
     {"item8-reentry", item8_reentry, 1},
+    {"coupling-derivatives", coupling_derivatives, 0},
 };
 
 void probes_values(const Probe **list, int *n) {
