@@ -430,3 +430,32 @@ impl Slave for StewartPlatformController {
         Ok(s)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `force_rate` against a plain central difference of the law along the same line (step 1e-5:
+    /// O(h²) plus rounding, about 1e-8 relative), at a time inside the path, off the path's pose.
+    #[test]
+    fn force_rate_is_the_derivative_along_the_inputs_and_time() {
+        let p = Params::default();
+        let c = Controller::new(p.mechanism, p.trajectory, p.control).unwrap();
+        let t = 0.3;
+        let pose = paper_start() + Vector6::new(0.002, -0.001, 0.003, 0.01, -0.02, 0.015);
+        let rate = Vector6::new(0.01, 0.02, -0.03, 0.1, 0.05, -0.08);
+        let (d_pose, d_rate) = (rate, Vector6::new(0.3, -0.2, 0.5, 1.0, -0.7, 0.4));
+        let f = |s: f64| -> Vector6<f64> {
+            let f = c.forces(t + s, &(pose + s * d_pose), &(rate + s * d_rate));
+            f.unwrap().fixed_rows::<6>(0).into()
+        };
+        let h = 1e-5;
+        let central = (f(h) - f(-h)) / (2.0 * h);
+        let got = force_rate(&c, t, &pose, &rate, &d_pose, &d_rate).unwrap();
+        assert!(
+            (got - central).norm() <= 1e-7 * central.norm(),
+            "{got} vs {central}"
+        );
+        assert!(central.norm() > 1e3, "the forces do change: {central}");
+    }
+}

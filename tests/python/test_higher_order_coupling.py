@@ -140,6 +140,35 @@ def test_fmi2SetReal_resets_an_inputs_derivatives(component, controller_fmu):
     assert c.get(["pose.x"])[0] == 0.25
 
 
+@pytest.mark.parametrize("fixture, inputs", [("plant_fmu", LEG_FORCES), ("controller_fmu", MEASURED)])
+def test_the_derivatives_are_part_of_the_fmu_state(request, component, fixture, inputs):
+    """fmi2GetFMUstate, and a serialized state restored in a fresh instance, carry the inputs'
+    derivatives: the step after the restore repeats the first bit for bit, and differs from a step
+    without them."""
+    packaged = request.getfixturevalue(fixture)
+    a = component(packaged, ROOM if fixture == "plant_fmu" else None)
+    vr = packaged.vr(inputs)
+    outputs = [v.name for v in packaged.md.modelVariables if v.causality == "output"]
+    a.fmu.setRealInputDerivatives(vr, [1] * len(vr), [50.0 if "force" in n else 0.01 for n in inputs])
+    a.fmu.setRealInputDerivatives(vr, [2] * len(vr), [-20.0 if "force" in n else 0.1 for n in inputs])
+    state = a.fmu.getFMUstate()
+    blob = a.fmu.serializeFMUstate(state)
+    assert a.step(0.01) == fmi2OK
+    first = a.get(outputs)
+    a.fmu.setFMUstate(state)
+    a.time = 0.0
+    assert a.step(0.01) == fmi2OK
+    np.testing.assert_array_equal(a.get(outputs), first)
+    b = component(packaged, ROOM if fixture == "plant_fmu" else None)
+    b.fmu.setFMUstate(b.fmu.deSerializeFMUstate(blob))
+    assert b.step(0.01) == fmi2OK
+    np.testing.assert_array_equal(b.get(outputs), first)
+    held = component(packaged, ROOM if fixture == "plant_fmu" else None)
+    assert held.step(0.01) == fmi2OK
+    assert np.abs(held.get(outputs) - first).max() > 1e-6
+    a.fmu.freeFMUstate(state)
+
+
 # ---------------------------------------------------------------- 3. the coupled pair
 
 # Max tracking error over the 1 s path (m), hold / interpolating master, measured:
