@@ -119,12 +119,17 @@ def couple(
         controller_rows.append(c.fmu.getReal(c_out))
         if k == n:
             break
-        p.time = c.time = k * h  # the exact communication point, no accumulated rounding
-        for s in (p, c):
-            status = s.step(h)
-            assert status == 0, f"{s.md.modelName} doStep at t = {k * h} returned {status}: {s.log_text()}"
+        step_both(p, c, k, h)
         previous = zeros if (zeroed and k == 0) else y
     return Run(times, plant_rows, controller_rows)
+
+
+def step_both(p, c, k, h):
+    """Both slaves from t_k = k h to t_(k+1), each step fmi2OK."""
+    p.time = c.time = k * h  # the exact communication point, no accumulated rounding
+    for s in (p, c):
+        status = s.step(h)
+        assert status == 0, f"{s.md.modelName} doStep at t = {k * h} returned {status}: {s.log_text()}"
 
 
 def position_error(run, end, start=START_POSE):

@@ -31,7 +31,7 @@ import pytest
 from fmpy.fmi2 import fmi2Error, fmi2OK
 
 from conftest import LEG_FORCES, POSE, POSE_RATE, REPO, START_POSE, fmu_dir, status_of
-from test_coupling import MEASURED, PATHS, PLANT_OUT, ROOM, Run, couple, position_error
+from test_coupling import MEASURED, PATHS, PLANT_OUT, ROOM, Run, couple, position_error, step_both
 
 FIRST = [1] * len(MEASURED)  # order 1 of every measured input
 POSE_ACC = [n.replace("pose", "pose_acc") for n in POSE]
@@ -56,10 +56,7 @@ def interpolating(component, plant_fmu, controller_fmu, h, stop_time=1.0, contro
         plant_rows.append(y)
         if k == n:
             break
-        p.time = c.time = k * h  # the exact communication point, no accumulated rounding
-        for s in (p, c):
-            status = s.step(h)
-            assert status == 0, f"{s.md.modelName} doStep at t = {k * h} returned {status}: {s.log_text()}"
+        step_both(p, c, k, h)
     return Run(times, plant_rows, np.zeros((len(times), 13)))
 
 
