@@ -236,3 +236,44 @@ fn the_papers_formulation_is_refused_in_model_exchange() {
         assert_eq!(v.causality, Causality::Output);
     }
 }
+
+/// fmi2SetRealInputDerivatives and fmi2GetRealOutputDerivatives are Co-Simulation functions: an ME
+/// instance of the plant (which claims both in Co-Simulation) refuses them in instantiated, a state
+/// both machines share.
+#[test]
+fn the_derivative_functions_are_refused_in_model_exchange() {
+    let plain: fmi2CallbackLoggerFixed = record;
+    let cb = fmi2CallbackFunctions {
+        logger: unsafe { fixed_logger(plain) },
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    type P = StewartPlatformPlant;
+    let (name, guid) = (CString::new("me").unwrap(), CString::new(P::GUID).unwrap());
+    let c = unsafe {
+        api::instantiate::<P>(
+            name.as_ptr(),
+            fmi2ModelExchange,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    let (force, order, value) = (vr::<P>("force[1]"), 1, 1.0);
+    assert_eq!(
+        unsafe { api::set_real_input_derivatives::<P>(c, &force, 1, &order, &value) },
+        fmi2Error
+    );
+    let says = |f: &str| {
+        LOG.lock().unwrap().iter().any(|m| {
+            m == &format!("{f}: a Co-Simulation function, and this instance is fmi2ModelExchange")
+        })
+    };
+    assert!(says("fmi2SetRealInputDerivatives"));
+    unsafe { api::free_instance::<P>(c) };
+}

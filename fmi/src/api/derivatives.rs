@@ -46,6 +46,18 @@ fn real_row<S: Slave>(
     Ok(v)
 }
 
+/// Both functions belong to Co-Simulation (FMI 2.0.5 §4.2.1): an instance of fmi2ModelExchange,
+/// whose instantiated and initializationMode states the masks share, refuses them.
+fn co_simulation_only(func: &str, model_exchange: bool) -> Result<(), Error> {
+    if model_exchange {
+        Err(Error(format!(
+            "{func}: a Co-Simulation function, and this instance is fmi2ModelExchange"
+        )))
+    } else {
+        Ok(())
+    }
+}
+
 /// `order` within 1 ..= `max`; the message names the variable.
 fn check_order(
     func: &str,
@@ -72,6 +84,7 @@ pub unsafe fn set_real_input_derivatives<S: Slave>(
 ) -> fmi2Status {
     const F: &str = "fmi2SetRealInputDerivatives";
     on_instance!(c, F, allowed::SET_REAL_INPUT_DERIVATIVES, |inst| {
+        co_simulation_only(F, inst.model_exchange)?;
         let max = S::MAX_INPUT_DERIVATIVE_ORDER;
         if max < 1 {
             return Err(Error(format!(
@@ -115,6 +128,7 @@ pub unsafe fn get_real_output_derivatives<S: Slave>(
 ) -> fmi2Status {
     const F: &str = "fmi2GetRealOutputDerivatives";
     on_instance!(c, F, allowed::GET_REAL_OUTPUT_DERIVATIVES, |inst| {
+        co_simulation_only(F, inst.model_exchange)?;
         let max = S::MAX_OUTPUT_DERIVATIVE_ORDER;
         if max < 1 {
             return Err(Error(format!(
