@@ -78,6 +78,10 @@ pub fn load<const D: usize>(
     let value = part("the inputs")?;
     let rate = part("the inputs' first derivatives")?;
     let acceleration = part("the inputs' second derivatives")?;
+    let unused = t_c != 0.0 || rate.iter().chain(&acceleration).any(|x| *x != 0.0);
+    if flag == 0.0 && unused {
+        return Err("the inputs are held (flag 0) but the state gives them derivatives".into());
+    }
     Ok(Input {
         value,
         derivatives: (flag == 1.0).then_some((t_c, rate, acceleration)),
