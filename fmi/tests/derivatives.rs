@@ -8,11 +8,10 @@
 
 mod common;
 
-use std::ffi::CString;
 use std::ptr;
 use std::sync::Mutex;
 
-use common::{callbacks, Journal};
+use common::{instantiate_logged, Journal};
 use fmi2::api;
 use fmi2::types::*;
 use fmi2::{Access, Causality, Experiment, Log, Slave, StepError, Unit, Variability, Variable};
@@ -211,23 +210,7 @@ impl Fmu {
     /// Instantiated; initialized at t = 1 unless `instantiated_only`.
     fn new(instantiated_only: bool) -> Fmu {
         let journal = Box::new(Mutex::new(Vec::new()));
-        let cb = callbacks(&journal);
-        let (name, guid) = (
-            CString::new("r").unwrap(),
-            CString::new(Ramp::GUID).unwrap(),
-        );
-        let c = unsafe {
-            api::instantiate::<Ramp>(
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                ptr::null(),
-                &cb,
-                0,
-                1,
-            )
-        };
-        assert!(!c.is_null());
+        let c = instantiate_logged::<Ramp>(&journal, "r", fmi2CoSimulation);
         let f = Fmu { c, journal };
         if !instantiated_only {
             unsafe {

@@ -13,7 +13,7 @@ use std::ffi::CString;
 use std::ptr;
 use std::sync::Mutex;
 
-use common::{callbacks, Journal, Probe};
+use common::{callbacks, instantiate_logged, Journal, Probe};
 use fmi2::types::*;
 use fmi2::{
     api, Access, Causality, EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave,
@@ -229,15 +229,7 @@ struct Me {
 impl Me {
     fn new(ty: fmi2Type) -> Me {
         let journal = Box::new(Mutex::new(Vec::new()));
-        let cb = callbacks(&journal);
-        let (name, guid) = (
-            CString::new("osc").unwrap(),
-            CString::new(Osc::GUID).unwrap(),
-        );
-        let c = unsafe {
-            api::instantiate::<Osc>(name.as_ptr(), ty, guid.as_ptr(), ptr::null(), &cb, 0, 1)
-        };
-        assert!(!c.is_null());
+        let c = instantiate_logged::<Osc>(&journal, "osc", ty);
         Me { c, journal }
     }
     fn texts(&self) -> Vec<String> {

@@ -30,12 +30,8 @@ fn vr<S: Slave>(name: &str) -> u32 {
     u32::try_from(i.unwrap_or_else(|| panic!("no {name}"))).unwrap()
 }
 
-/// An ME instance of `S` with `reals` set, initialized and in continuous-time mode; `None` (and the
-/// log) if initialization fails.
-fn instance<S: Slave>(
-    reals: &[(&str, f64)],
-    ints: &[(&str, i32)],
-) -> Result<fmi2Component, String> {
+/// A fresh fmi2ModelExchange instance of `S`, logging to `LOG`.
+fn instantiated<S: Slave>() -> fmi2Component {
     let plain: fmi2CallbackLoggerFixed = record;
     let cb = fmi2CallbackFunctions {
         logger: unsafe { fixed_logger(plain) },
@@ -57,6 +53,16 @@ fn instance<S: Slave>(
         )
     };
     assert!(!c.is_null());
+    c
+}
+
+/// An ME instance of `S` with `reals` set, initialized and in continuous-time mode; `None` (and the
+/// log) if initialization fails.
+fn instance<S: Slave>(
+    reals: &[(&str, f64)],
+    ints: &[(&str, i32)],
+) -> Result<fmi2Component, String> {
+    let c = instantiated::<S>();
     unsafe {
         assert_eq!(api::setup_experiment::<S>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         for (n, v) in reals {
@@ -242,28 +248,8 @@ fn the_papers_formulation_is_refused_in_model_exchange() {
 /// both machines share.
 #[test]
 fn the_derivative_functions_are_refused_in_model_exchange() {
-    let plain: fmi2CallbackLoggerFixed = record;
-    let cb = fmi2CallbackFunctions {
-        logger: unsafe { fixed_logger(plain) },
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
     type P = StewartPlatformPlant;
-    let (name, guid) = (CString::new("me").unwrap(), CString::new(P::GUID).unwrap());
-    let c = unsafe {
-        api::instantiate::<P>(
-            name.as_ptr(),
-            fmi2ModelExchange,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        )
-    };
-    assert!(!c.is_null());
+    let c = instantiated::<P>();
     let (force, order, value) = (vr::<P>("force[1]"), 1, 1.0);
     assert_eq!(
         unsafe { api::set_real_input_derivatives::<P>(c, &force, 1, &order, &value) },

@@ -325,6 +325,16 @@ pub fn callbacks(journal: &Journal) -> fmi2CallbackFunctions {
     }
 }
 
+/// A fresh instance of any `S`, of type `ty`, logging (all categories on) to `journal`.
+pub fn instantiate_logged<S: Slave>(journal: &Journal, name: &str, ty: fmi2Type) -> fmi2Component {
+    let cb = callbacks(journal);
+    let (name, guid) = (CString::new(name).unwrap(), CString::new(S::GUID).unwrap());
+    let c =
+        unsafe { api::instantiate::<S>(name.as_ptr(), ty, guid.as_ptr(), ptr::null(), &cb, 0, 1) };
+    assert!(!c.is_null());
+    c
+}
+
 /// One instance of `Probe` and its journal.
 pub struct Fmu {
     pub c: fmi2Component,
