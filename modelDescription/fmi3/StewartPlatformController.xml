@@ -19,7 +19,7 @@
     providesAdjointDerivatives="false"
     providesPerElementDependencies="false"
     canHandleVariableCommunicationStepSize="true"
-    maxOutputDerivativeOrder="0"
+    maxOutputDerivativeOrder="1"
     providesIntermediateUpdate="false"
     mightReturnEarlyFromDoStep="false"
     canReturnEarlyAfterIntermediateUpdate="false"

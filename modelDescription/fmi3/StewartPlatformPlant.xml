@@ -30,7 +30,7 @@
     providesAdjointDerivatives="false"
     providesPerElementDependencies="false"
     canHandleVariableCommunicationStepSize="true"
-    maxOutputDerivativeOrder="0"
+    maxOutputDerivativeOrder="2"
     providesIntermediateUpdate="false"
     mightReturnEarlyFromDoStep="false"
     canReturnEarlyAfterIntermediateUpdate="false"
@@ -425,7 +425,7 @@
     <Float64
       name="force[1]"
       valueReference="38"
-      description="Actuator force in leg 1, positive extending, held over the step"
+      description="Actuator force in leg 1, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous"
       unit="N"
@@ -433,7 +433,7 @@
     <Float64
       name="force[2]"
       valueReference="39"
-      description="Actuator force in leg 2, positive extending, held over the step"
+      description="Actuator force in leg 2, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous"
       unit="N"
@@ -441,7 +441,7 @@
     <Float64
       name="force[3]"
       valueReference="40"
-      description="Actuator force in leg 3, positive extending, held over the step"
+      description="Actuator force in leg 3, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous"
       unit="N"
@@ -449,7 +449,7 @@
     <Float64
       name="force[4]"
       valueReference="41"
-      description="Actuator force in leg 4, positive extending, held over the step"
+      description="Actuator force in leg 4, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous"
       unit="N"
@@ -457,7 +457,7 @@
     <Float64
       name="force[5]"
       valueReference="42"
-      description="Actuator force in leg 5, positive extending, held over the step"
+      description="Actuator force in leg 5, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous"
       unit="N"
@@ -465,7 +465,7 @@
     <Float64
       name="force[6]"
       valueReference="43"
-      description="Actuator force in leg 6, positive extending, held over the step"
+      description="Actuator force in leg 6, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous"
       unit="N"

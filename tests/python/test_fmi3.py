@@ -302,3 +302,62 @@ def test_the_dll_exports_the_75_functions_and_needs_only_system_dlls(name, tmp_p
     dlls = {d.lower() for d in re.findall(r"DLL Name: (\S+)", text)}
     assert dlls <= {"kernel32.dll", "msvcrt.dll", "ntdll.dll", "api-ms-win-core-synch-l1-2-0.dll"}, dlls
     assert set(re.findall(r"\]\s+(fmi3\w+)$", text, re.M)) == FMI3_FUNCTIONS
+
+
+# ---------------------------------------------------------------- output derivatives
+
+
+def open_both(name, directory):
+    """An initialized FMI 2.0 and FMI 3.0 Co-Simulation instance of `name` (fmpy)."""
+    from fmpy.fmi2 import FMU2Slave
+
+    made = []
+    for version, path in [(2, fmi2_path(name)), (3, fmi3_path(name))]:
+        unzipped = directory / f"fmi{version}"
+        extract(str(path), str(unzipped))
+        md = read_model_description(str(path))
+        cls = FMU2Slave if version == 2 else FMU3Slave
+        s = cls(guid=md.guid, unzipDirectory=str(unzipped), modelIdentifier=md.coSimulation.modelIdentifier)
+        s.instantiate()
+        if version == 2:
+            s.setupExperiment(startTime=0.0)
+            s.enterInitializationMode()
+        else:
+            s.enterInitializationMode(startTime=0.0)
+        s.exitInitializationMode()
+        made.append((s, md))
+    return made
+
+
+@pytest.mark.parametrize("name", ["StewartPlatformPlant", "StewartPlatformController"])
+def test_output_derivatives_equal_the_fmi2_fmus(name, tmp_path):
+    """fmi3GetOutputDerivatives answers what fmi2GetRealOutputDerivatives does, to every order the
+    model declares (maxOutputDerivativeOrder, the same in both modelDescriptions)."""
+    (s2, md2), (s3, md3) = open_both(name, tmp_path)
+    try:
+        order = int(md3.coSimulation.maxOutputDerivativeOrder)
+        assert order == int(md2.coSimulation.maxOutputDerivativeOrder) >= 1
+        vrs = [v.valueReference for v in md2.modelVariables if v.causality == "output" and v.type == "Real"]
+        t = 0.0
+        for _ in range(50):
+            s2.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
+            s3.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
+            t += STEP
+        for k in range(1, order + 1):
+            d2, d3 = [], []
+            for vr in vrs:
+                try:
+                    d2.append(s2.getRealOutputDerivatives([vr], [k])[0])
+                except Exception:
+                    d2.append(None)  # no derivative of this order for this output
+                try:
+                    d3.append(s3.getOutputDerivatives([vr], [k])[0])
+                except Exception:
+                    d3.append(None)
+            assert d3 == d2, k
+            assert any(d is not None for d in d3), k
+    finally:
+        s2.terminate()
+        s2.freeInstance()
+        s3.terminate()
+        s3.freeInstance()

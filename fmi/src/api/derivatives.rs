@@ -126,27 +126,48 @@ pub unsafe fn get_real_output_derivatives<S: Slave>(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetRealOutputDerivatives";
-    on_instance!(c, F, allowed::GET_REAL_OUTPUT_DERIVATIVES, |inst| {
-        co_simulation_only(F, inst.model_exchange)?;
+    // SAFETY: forwarded contract.
+    unsafe {
+        get_real_output_derivatives_as::<S>(
+            "fmi2GetRealOutputDerivatives",
+            c,
+            vr,
+            nvr,
+            order,
+            value,
+        )
+    }
+}
+
+/// [`get_real_output_derivatives`] with the function name `func` in its messages (the FMI 3.0 layer's).
+pub unsafe fn get_real_output_derivatives_as<S: Slave>(
+    func: &'static str,
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    on_instance!(c, func, allowed::GET_REAL_OUTPUT_DERIVATIVES, |inst| {
+        co_simulation_only(func, inst.model_exchange)?;
         let max = S::MAX_OUTPUT_DERIVATIVE_ORDER;
         if max < 1 {
             return Err(Error(format!(
-                "{F}: not supported (maxOutputDerivativeOrder=\"0\")"
+                "{func}: not supported (maxOutputDerivativeOrder=\"0\")"
             )));
         }
         // SAFETY: the master passes `nvr` references and orders, and room for `nvr` values.
         let (vrs, orders, values) = unsafe {
             (
-                slice(vr, nvr, F, "vr")?,
-                slice(order, nvr, F, "order")?,
-                slice_mut(value, nvr, F, "value")?,
+                slice(vr, nvr, func, "vr")?,
+                slice(order, nvr, func, "order")?,
+                slice_mut(value, nvr, func, "value")?,
             )
         };
         let mut rows = Vec::with_capacity(nvr);
         for (&r, &k) in vrs.iter().zip(orders) {
-            let v = real_row::<S>(F, r, Causality::Output)?;
-            check_order(F, r, v.name, k, max)?;
+            let v = real_row::<S>(func, r, Causality::Output)?;
+            check_order(func, r, v.name, k, max)?;
             rows.push((r, v, k));
         }
         if rows.is_empty() {
@@ -155,10 +176,10 @@ pub unsafe fn get_real_output_derivatives<S: Slave>(
         let slave = &mut inst.data.slave;
         slave
             .outputs()
-            .map_err(|e| Error(format!("{F}: the outputs are refused: {e}")))?;
+            .map_err(|e| Error(format!("{func}: the outputs are refused: {e}")))?;
         let mut answers = Vec::with_capacity(nvr);
         for (r, v, k) in rows {
-            let who = format!("{F}: variable {:?} (value reference {r})", v.name);
+            let who = format!("{func}: variable {:?} (value reference {r})", v.name);
             let d = slave
                 .output_derivative(r as usize, k)
                 .map_err(|e| Error(format!("{who}, order {k}: {e}")))?;

@@ -7,6 +7,7 @@ use fmi2::types::{fmi2Discard, fmi2OK, fmi2Warning};
 use fmi2::variables::{Num, Slave, StepError};
 
 use super::allowed;
+use super::unsupported::refuse;
 use crate::types::*;
 
 /// `noSetFMUStatePriorToCurrentPoint` is ignored. As in FMI 2.0 (`fmi2::api::do_step`), the
@@ -113,18 +114,25 @@ pub unsafe fn enter_step_mode<S: Slave>(c: fmi3Instance) -> fmi3Status {
     })
 }
 
+/// The model's output derivatives (`Slave::output_derivative`, up to
+/// `Slave::MAX_OUTPUT_DERIVATIVE_ORDER`, which modelDescription.xml declares), with FMI 2.0's
+/// checks; every variable is a scalar, so `nValues` = `nValueReferences`.
 pub unsafe fn get_output_derivatives<S: Slave>(
     c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _orders: *const fmi3Int32,
-    _values: *mut fmi3Float64,
-    _n_values: usize,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    orders: *const fmi3Int32,
+    values: *mut fmi3Float64,
+    n_values: usize,
 ) -> fmi3Status {
     const F: &str = "fmi3GetOutputDerivatives";
-    on_instance!(c, F, allowed::GET_OUTPUT_DERIVATIVES, |_inst| {
-        Err(Error(format!(
-            "{F}: not supported (maxOutputDerivativeOrder=\"0\")"
-        )))
-    })
+    if n_values != nvr {
+        let msg =
+            format!("{F}: nValues = {n_values}, but the {nvr} value references name {nvr} scalars");
+        // SAFETY: forwarded contract.
+        return unsafe { refuse::<S>(c, F, allowed::GET_OUTPUT_DERIVATIVES, msg) };
+    }
+    fmi2_call!(fmi2::api::get_real_output_derivatives_as::<S>(
+        F, c, vr, nvr, orders, values
+    ))
 }
