@@ -15,7 +15,7 @@ import zipfile
 
 import numpy as np
 import pytest
-from conftest import ACTUATED_MODE, FORCES, PAPER_END, PAPER_MODE, POSE, REPO, STEP, fmu_dir
+from conftest import ACTUATED_MODE, FORCES, PAPER_END, PAPER_MODE, POSE, REPO, STEP, Slave, fmu_dir
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi3 import FMU3Slave, fmi3OK
 from fmpy.validation import validate_fmu
@@ -308,23 +308,21 @@ def test_the_dll_exports_the_75_functions_and_needs_only_system_dlls(name, tmp_p
 
 
 def open_both(name, directory):
-    """An initialized FMI 2.0 and FMI 3.0 Co-Simulation instance of `name` (fmpy)."""
-    from fmpy.fmi2 import FMU2Slave
-
+    """An initialized FMI 2.0 instance of `name` (the tests' `Slave`, with a logger of its own:
+    fmpy's default callbacks go through a process-wide logger proxy) and an FMI 3.0 one."""
     made = []
     for version, path in [(2, fmi2_path(name)), (3, fmi3_path(name))]:
         unzipped = directory / f"fmi{version}"
         extract(str(path), str(unzipped))
         md = read_model_description(str(path))
-        cls = FMU2Slave if version == 2 else FMU3Slave
-        s = cls(guid=md.guid, unzipDirectory=str(unzipped), modelIdentifier=md.coSimulation.modelIdentifier)
-        s.instantiate()
         if version == 2:
-            s.setupExperiment(startTime=0.0)
-            s.enterInitializationMode()
+            s = Slave(str(unzipped), md, {v.name: v for v in md.modelVariables}, name="sp2")
+            s.initialize()
         else:
+            s = FMU3Slave(guid=md.guid, unzipDirectory=str(unzipped), modelIdentifier=md.coSimulation.modelIdentifier)
+            s.instantiate(logMessage=lambda env, status, category, message: None)
             s.enterInitializationMode(startTime=0.0)
-        s.exitInitializationMode()
+            s.exitInitializationMode()
         made.append((s, md))
     return made
 
@@ -340,14 +338,14 @@ def test_output_derivatives_equal_the_fmi2_fmus(name, tmp_path):
         vrs = [v.valueReference for v in md2.modelVariables if v.causality == "output" and v.type == "Real"]
         t = 0.0
         for _ in range(50):
-            s2.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
+            s2.step(STEP)
             s3.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
             t += STEP
         for k in range(1, order + 1):
             d2, d3 = [], []
             for vr in vrs:
                 try:
-                    d2.append(s2.getRealOutputDerivatives([vr], [k])[0])
+                    d2.append(s2.fmu.getRealOutputDerivatives([vr], [k])[0])
                 except Exception:
                     d2.append(None)  # no derivative of this order for this output
                 try:
@@ -357,7 +355,6 @@ def test_output_derivatives_equal_the_fmi2_fmus(name, tmp_path):
             assert d3 == d2, k
             assert any(d is not None for d in d3), k
     finally:
-        s2.terminate()
-        s2.freeInstance()
+        s2.close()
         s3.terminate()
         s3.freeInstance()
