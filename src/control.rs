@@ -2,11 +2,12 @@
 //! coordinates of the reduced plant and in the paper's 18 coordinates; and the controller alone, on a
 //! measured pose, with the checks the closed loop makes.
 
-use crate::kinematics::{check_legs, jacobian_of, joint_coordinates, legs, Vector18};
+use crate::kinematics::{check_legs, jacobian_of, joint_coordinates, legs, LegMotion, Vector18};
 use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};
 use crate::paper;
 use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
 use crate::reduced::Dynamics;
+use crate::scalar::{lift, values, Real};
 use crate::sim::SimError;
 use crate::singularity::condition;
 use crate::trajectory::Trajectory;
@@ -94,21 +95,24 @@ impl Control {
     }
 
     /// eq 21: F' = ẍ_d + K_v ė + K_p e, e = x_d − x, in whatever coordinates x lives.
-    pub fn pd<const N: usize>(
+    pub fn pd<T: Real, const N: usize>(
         &self,
-        desired: (&SVector<f64, N>, &SVector<f64, N>, &SVector<f64, N>),
-        x: &SVector<f64, N>,
-        x_dot: &SVector<f64, N>,
-    ) -> SVector<f64, N> {
+        desired: (&SVector<T, N>, &SVector<T, N>, &SVector<T, N>),
+        x: &SVector<T, N>,
+        x_dot: &SVector<T, N>,
+    ) -> SVector<T, N> {
         let (x_d, x_d_dot, x_d_ddot) = desired;
-        x_d_ddot + self.kv * (x_d_dot - x_dot) + self.kp * (x_d - x)
+        x_d_ddot + (x_d_dot - x_dot) * T::from(self.kv) + (x_d - x) * T::from(self.kp)
     }
 
-    /// Clamps the leg forces F[0..6] to ±force_limit, if there is one.
-    pub fn saturate(&self, f: &mut Vector18) {
-        if self.force_limit > 0.0 {
+    /// Clamps the leg forces F[0..6] to ±force_limit, if there is one (a clamped force is constant).
+    pub fn saturate<T: Real>(&self, f: &mut SVector<T, 18>) {
+        let limit = self.force_limit;
+        if limit > 0.0 {
             for v in f.fixed_rows_mut::<6>(0).iter_mut() {
-                *v = v.clamp(-self.force_limit, self.force_limit);
+                if v.value() > limit || v.value() < -limit {
+                    *v = T::from(v.value().clamp(-limit, limit));
+                }
             }
         }
     }
@@ -116,12 +120,12 @@ impl Control {
     /// The generalized forces that give the reduced plant `d` of mechanism `m` the pose acceleration
     /// ẍ_cmd (eqs 18-19 in pose coordinates); `None` if they are not finite (an overflow, or no
     /// solution).
-    pub fn forces(
+    pub fn forces<T: Real>(
         &self,
         m: &Mechanism,
-        d: &Dynamics,
-        x_ddot_cmd: &Vector6<f64>,
-    ) -> Option<Vector18> {
+        d: &Dynamics<T>,
+        x_ddot_cmd: &Vector6<T>,
+    ) -> Option<SVector<T, 18>> {
         let w = d.required_wrench(x_ddot_cmd);
         let mut f = match self.mode {
             Mode::Actuated => {
@@ -131,8 +135,8 @@ impl Control {
                     None if finite(&d.jacobian) && finite(&w) => d
                         .jacobian
                         .transpose()
-                        .try_svd(true, true, SVD_EPS, SVD_ITERATIONS)?
-                        .solve(&w, 1e-12)
+                        .try_svd(true, true, T::from(SVD_EPS), SVD_ITERATIONS)?
+                        .solve(&w, T::from(1e-12))
                         .ok()?,
                     None => return None,
                 };
@@ -146,15 +150,15 @@ impl Control {
     }
 
     /// The reduced plant's law at time t on the path: PD on the pose (eq 21), then `forces`.
-    pub fn pose_law(
+    pub fn pose_law<T: Real>(
         &self,
         m: &Mechanism,
         path: &Trajectory,
-        t: f64,
-        d: &Dynamics,
-        x: &Vector6<f64>,
-        x_dot: &Vector6<f64>,
-    ) -> Option<Vector18> {
+        t: T,
+        d: &Dynamics<T>,
+        x: &Vector6<T>,
+        x_dot: &Vector6<T>,
+    ) -> Option<SVector<T, 18>> {
         let r = path.at(t);
         self.forces(m, d, &self.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot))
     }
@@ -187,10 +191,29 @@ impl Control {
 /// of the paper's model at the joint state of the pose (inverse kinematics, eqs 1-2), and the F closest
 /// to it with Q_tᵀ F = w. The set of F with B F = eq 18's right-hand side is that of Q_tᵀ F = w, and
 /// B^# picks in it the F − C q̇ − G of least norm: F = C q̇ + G + Q_t (Q_tᵀ Q_t)⁻¹ (w − Q_tᵀ (C q̇ + G)).
-fn eq17_forces(m: &Mechanism, d: &Dynamics, w: &Vector6<f64>) -> Vector18 {
-    let (q, q_dot, _) = joint_coordinates(&d.legs);
+///
+/// The paper's model is in `f64` only, so in a dual scalar C q̇ + G enters as a constant. That is
+/// exact for the motion as long as no leg force saturates: Q_tᵀ F = w whatever C q̇ + G is, so it
+/// drops out of the plant's wrench (`eq17_is_exact` says whether it does).
+fn eq17_forces<T: Real>(m: &Mechanism, d: &Dynamics<T>, w: &Vector6<T>) -> SVector<T, 18> {
+    let legs = d.legs.map(|leg| LegMotion {
+        r: values(&leg.r),
+        v: values(&leg.v),
+        acc: values(&leg.acc),
+        l: leg.l.value(),
+        l_dot: leg.l_dot.value(),
+        l_ddot: leg.l_ddot.value(),
+        u: values(&leg.u),
+        u_dot: values(&leg.u_dot),
+        u_ddot: values(&leg.u_ddot),
+        phi_dot: leg.phi_dot.value(),
+        psi_dot: leg.psi_dot.value(),
+        phi_ddot: leg.phi_ddot.value(),
+        psi_ddot: leg.psi_ddot.value(),
+    });
+    let (q, q_dot, _) = joint_coordinates(&legs);
     let t = paper::terms(m, &q, &q_dot);
-    let b = t.coriolis + t.gravity;
+    let b: SVector<T, 18> = lift(&(t.coriolis + t.gravity));
     b + d.min_norm_forces(&(w - d.wrench_of(&b)))
 }
 

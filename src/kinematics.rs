@@ -7,6 +7,7 @@ use crate::linalg::procrustes;
 use crate::numbers::{List, Num};
 use crate::params::{limits, within, Mechanism, Param, ParamError};
 use crate::rotation::{omega_map, omega_map_rate, rodrigues, rotation};
+use crate::scalar::Real;
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
 /// The paper's 18 coordinates (or their rates, or generalized forces on them).
@@ -31,7 +32,7 @@ pub fn leg_direction(phi: f64, psi: f64) -> Vector3<f64> {
 }
 
 /// (φ, ψ) of a unit leg vector with u_z > 0.
-pub fn leg_angles(u: &Vector3<f64>) -> (f64, f64) {
+pub fn leg_angles<T: Real>(u: &Vector3<T>) -> (T, T) {
     (u.x.atan2(u.z), (-u.y).asin())
 }
 
@@ -66,47 +67,47 @@ impl PlatformMotion {
 
 /// Second-order motion of one leg.
 #[derive(Clone, Copy, Debug)]
-pub struct LegMotion {
+pub struct LegMotion<T = f64> {
     /// R a_i: the top joint relative to p, in the base frame.
-    pub r: Vector3<f64>,
+    pub r: Vector3<T>,
     /// Velocity and acceleration of the top joint.
-    pub v: Vector3<f64>,
-    pub acc: Vector3<f64>,
-    pub l: f64,
-    pub l_dot: f64,
-    pub l_ddot: f64,
-    pub u: Vector3<f64>,
-    pub u_dot: Vector3<f64>,
-    pub u_ddot: Vector3<f64>,
-    pub phi_dot: f64,
-    pub psi_dot: f64,
-    pub phi_ddot: f64,
-    pub psi_ddot: f64,
+    pub v: Vector3<T>,
+    pub acc: Vector3<T>,
+    pub l: T,
+    pub l_dot: T,
+    pub l_ddot: T,
+    pub u: Vector3<T>,
+    pub u_dot: Vector3<T>,
+    pub u_ddot: Vector3<T>,
+    pub phi_dot: T,
+    pub psi_dot: T,
+    pub phi_ddot: T,
+    pub psi_ddot: T,
 }
 
-impl LegMotion {
+impl<T: Real> LegMotion<T> {
     /// The leg from b to the top joint p + r moving with velocity v and acceleration acc.
     pub fn new(
-        b: &Vector3<f64>,
-        top: &Vector3<f64>,
-        r: Vector3<f64>,
-        v: Vector3<f64>,
-        acc: Vector3<f64>,
+        b: &Vector3<T>,
+        top: &Vector3<T>,
+        r: Vector3<T>,
+        v: Vector3<T>,
+        acc: Vector3<T>,
     ) -> Self {
         let d = top - b;
         let l = d.norm();
         let u = d / l;
         let l_dot = u.dot(&v);
-        let u_dot = (v - l_dot * u) / l;
+        let u_dot = (v - u * l_dot) / l;
         let l_ddot = u.dot(&acc) + u_dot.dot(&v);
-        let u_ddot = (acc - l_ddot * u - 2.0 * l_dot * u_dot) / l;
+        let u_ddot = (acc - u * l_ddot - u_dot * (l_dot * 2.0)) / l;
         let rho2 = u.x * u.x + u.z * u.z; // cos²ψ
         let (sin_psi, cos_psi) = (-u.y, rho2.sqrt());
         let psi_dot = -u_dot.y / cos_psi;
         let phi_dot = (u.z * u_dot.x - u.x * u_dot.z) / rho2;
         let psi_ddot = (-u_ddot.y + sin_psi * psi_dot * psi_dot) / cos_psi;
         // d/dt(cos²ψ φ̇) = u_z ü_x − u_x ü_z
-        let rho2_dot = -2.0 * cos_psi * sin_psi * psi_dot;
+        let rho2_dot = cos_psi * sin_psi * psi_dot * -2.0;
         let phi_ddot = (u.z * u_ddot.x - u.x * u_ddot.z - rho2_dot * phi_dot) / rho2;
         Self {
             r,
@@ -124,11 +125,9 @@ impl LegMotion {
             psi_ddot,
         }
     }
-}
 
-impl LegMotion {
     /// (φ, ψ).
-    pub fn angles(&self) -> (f64, f64) {
+    pub fn angles(&self) -> (T, T) {
         leg_angles(&self.u)
     }
 }

@@ -14,6 +14,7 @@ pub mod paper;
 pub mod params;
 pub mod reduced;
 pub mod rotation;
+pub mod scalar;
 pub mod sim;
 pub mod singularity;
 pub mod stroke;

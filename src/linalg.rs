@@ -4,6 +4,7 @@
 //! Every routine that iterates (the SVD behind the Procrustes fit) has an iteration limit and refuses
 //! non-finite input, so that no input can make it spin.
 
+use crate::scalar::Real;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 
 /// 18×6: ∂q/∂t of the reduced formulation, and N, the null-space basis of J_η in the paper's.
@@ -16,8 +17,8 @@ pub const SVD_ITERATIONS: usize = 1000;
 pub const SVD_EPS: f64 = 5.0 * f64::EPSILON;
 
 /// True if every entry is finite.
-pub fn finite<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>) -> bool {
-    a.iter().all(|v| v.is_finite())
+pub fn finite<T: Real, const R: usize, const C: usize>(a: &SMatrix<T, R, C>) -> bool {
+    a.iter().all(|v| v.value().is_finite())
 }
 
 /// The proper rotation nearest to H, its polar factor: the orthogonal Procrustes fit R maximising
@@ -36,12 +37,12 @@ pub fn procrustes(h: &Matrix3<f64>) -> Option<Matrix3<f64>> {
 /// `None` if A is not positive definite (or holds a NaN). The loops run over all of 0..N with the
 /// triangle as a condition, so that they unroll completely at N = 6.
 #[allow(clippy::needless_range_loop)]
-pub fn spd_solve<const N: usize, const K: usize>(
-    a: &SMatrix<f64, N, N>,
-    b: &SMatrix<f64, N, K>,
-) -> Option<SMatrix<f64, N, K>> {
-    let mut l = [[0.0; N]; N];
-    let mut inv = [0.0; N];
+pub fn spd_solve<T: Real, const N: usize, const K: usize>(
+    a: &SMatrix<T, N, N>,
+    b: &SMatrix<T, N, K>,
+) -> Option<SMatrix<T, N, K>> {
+    let mut l = [[T::zero(); N]; N];
+    let mut inv = [T::zero(); N];
     for j in 0..N {
         let mut d = a[(j, j)];
         for k in 0..N {
@@ -50,10 +51,10 @@ pub fn spd_solve<const N: usize, const K: usize>(
             }
         }
         // Not positive, or NaN.
-        if d.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+        if d.value().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             return None;
         }
-        let s = 1.0 / d.sqrt();
+        let s = T::one() / d.sqrt();
         inv[j] = s;
         for i in 0..N {
             if i > j {
@@ -94,15 +95,15 @@ pub fn spd_solve<const N: usize, const K: usize>(
 
 /// x with A x = b for a general 6×6 A, by LU with partial pivoting; `None` at an exactly zero pivot.
 #[allow(clippy::needless_range_loop)]
-pub fn solve6(a: &SMatrix<f64, 6, 6>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
-    let mut a: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| a[(r, c)]));
-    let mut x: [f64; 6] = (*b).into();
+pub fn solve6<T: Real>(a: &SMatrix<T, 6, 6>, b: &Vector6<T>) -> Option<Vector6<T>> {
+    let mut a: [[T; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| a[(r, c)]));
+    let mut x: [T; 6] = (*b).into();
     for k in 0..6 {
         let mut p = k;
-        let mut best = a[k][k].abs();
+        let mut best = a[k][k].value().abs();
         for i in k + 1..6 {
-            if a[i][k].abs() > best {
-                best = a[i][k].abs();
+            if a[i][k].value().abs() > best {
+                best = a[i][k].value().abs();
                 p = i;
             }
         }
@@ -113,7 +114,7 @@ pub fn solve6(a: &SMatrix<f64, 6, 6>, b: &Vector6<f64>) -> Option<Vector6<f64>> 
             a.swap(p, k);
             x.swap(p, k);
         }
-        let inv = 1.0 / a[k][k];
+        let inv = T::one() / a[k][k];
         for i in k + 1..6 {
             let f = a[i][k] * inv;
             for j in k + 1..6 {

@@ -576,8 +576,8 @@ pub fn control_actuated(t: &Terms, q_ddot_cmd: &Vector18) -> Vector6<f64> {
 }
 
 /// S τ: the leg forces as a generalized force.
-pub fn leg_forces(tau: &Vector6<f64>) -> Vector18 {
-    let mut f = Vector18::zeros();
+pub fn leg_forces<T: crate::scalar::Real>(tau: &Vector6<T>) -> SVector<T, 18> {
+    let mut f = SVector::zeros();
     for (i, v) in tau.iter().enumerate() {
         f[l_index(i)] = *v;
     }

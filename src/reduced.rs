@@ -7,37 +7,41 @@
 //!
 //! where q̇ = Q_t t. This is the fast path; the paper's 18-coordinate form is `paper`.
 
-use crate::kinematics::{LegMotion, Vector18};
+use crate::kinematics::LegMotion;
 pub use crate::linalg::Matrix18x6;
 use crate::linalg::{solve6, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::rotation;
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use crate::scalar::{lift, Real};
+use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use std::ops::AddAssign;
 
-const E_Z: Vector3<f64> = Vector3::new(0.0, 0.0, 1.0);
-
 /// The row [vᵀ, (r × v)ᵀ] = vᵀ T.
-fn wrench_row(r: &Vector3<f64>, v: &Vector3<f64>) -> Vector6<f64> {
+fn wrench_row<T: Real>(r: &Vector3<T>, v: &Vector3<T>) -> Vector6<T> {
     let w = r.cross(v);
     Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
 }
 
+/// (a, b) as one 6-vector.
+fn stack<T: Real>(a: &Vector3<T>, b: &Vector3<T>) -> Vector6<T> {
+    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
+}
+
 /// A symmetric 6×6 matrix being summed, lower triangle only, row by row.
 #[derive(Clone, Copy)]
-struct Symmetric([[f64; 6]; 6]);
+struct Symmetric<T>([[T; 6]; 6]);
 
-impl Symmetric {
+impl<T: Real> Symmetric<T> {
     /// Σ_n a_n ŵ_n ŵ_nᵀ + b_n v̂_n v̂_nᵀ over the six legs, ŵ_n = `rows_u[n]`, v̂_n = `rows_phi[n]`.
     /// Column by column, each from the even row at or above the diagonal (so in pairs of rows); the
     /// sums stay in locals.
     fn sum_outer(
-        rows_u: &[Vector6<f64>; 6],
-        rows_phi: &[Vector6<f64>; 6],
-        a: &[f64; 6],
-        b: &[f64; 6],
+        rows_u: &[Vector6<T>; 6],
+        rows_phi: &[Vector6<T>; 6],
+        a: &[T; 6],
+        b: &[T; 6],
     ) -> Self {
-        let mut col = [[0.0; 6]; 6];
+        let mut col = [[T::zero(); 6]; 6];
         for n in 0..6 {
             for (w, c) in [(&rows_u[n], a[n]), (&rows_phi[n], b[n])] {
                 for (j, col) in col.iter_mut().enumerate() {
@@ -55,7 +59,7 @@ impl Symmetric {
 
     /// += Σ_i k_i Tᵢᵀ Tᵢ, Tᵢ = [I, S_i], S_i = −[r_i]×, from the sums K = Σ k, KR = Σ k r,
     /// KR2 = Σ k |r|² and KRR = Σ k r rᵀ (lower triangle: xx, yx, yy, zx, zy, zz).
-    fn add_frames(&mut self, k: f64, kr: &Vector3<f64>, kr2: f64, krr: &[f64; 6]) {
+    fn add_frames(&mut self, k: T, kr: &Vector3<T>, kr2: T, krr: &[T; 6]) {
         let a = &mut self.0;
         for i in 0..3 {
             a[i][i] += k;
@@ -77,14 +81,14 @@ impl Symmetric {
         a[5][5] -= krr[5];
     }
 
-    fn matrix(&self) -> Matrix6<f64> {
+    fn matrix(&self) -> Matrix6<T> {
         Matrix6::from_fn(|i, j| if j <= i { self.0[i][j] } else { self.0[j][i] })
     }
 }
 
 /// Σ k r rᵀ, lower triangle, += k r rᵀ.
 #[inline(always)]
-fn add_rr(krr: &mut [f64; 6], k: f64, r: &Vector3<f64>) {
+fn add_rr<T: Real>(krr: &mut [T; 6], k: T, r: &Vector3<T>) {
     let (kx, ky, kz) = (k * r.x, k * r.y, k * r.z);
     krr[0] += kx * r.x;
     krr[1] += ky * r.x;
@@ -94,57 +98,61 @@ fn add_rr(krr: &mut [f64; 6], k: f64, r: &Vector3<f64>) {
     krr[5] += kz * r.z;
 }
 
-/// The reduced equations of motion at one state (x, ẋ).
+/// The reduced equations of motion at one state (x, ẋ), in the scalar `T` (`f64`, or a dual number
+/// for exact derivatives: `crate::scalar`).
 #[derive(Clone, Debug)]
-pub struct Dynamics {
+pub struct Dynamics<T = f64> {
     /// The legs at ṫ = 0: their accelerations are the velocity-dependent parts.
-    pub legs: [LegMotion; 6],
+    pub legs: [LegMotion<T>; 6],
     /// t = (ṗ, ω).
-    pub twist: Vector6<f64>,
+    pub twist: Vector6<T>,
     /// The leg Jacobian, l̇ = J t: row i is [u_iᵀ, (r_i × u_i)ᵀ], leg i's l̇ row of Q_t.
-    pub jacobian: Matrix6<f64>,
+    pub jacobian: Matrix6<T>,
     /// M_t.
-    pub mass: Matrix6<f64>,
+    pub mass: Matrix6<T>,
     /// h_t: velocity-dependent inertial forces plus gravity.
-    pub bias: Vector6<f64>,
+    pub bias: Vector6<T>,
     /// The rows of `jacobian`, leg i's l̇ row of Q_t.
-    u_rows: [Vector6<f64>; 6],
+    u_rows: [Vector6<T>; 6],
     /// Leg i's φ̇ row of Q_t, [g_φᵀ, (r × g_φ)ᵀ]: φ̇ = g_φ · v; g_φ = e_ψ / (l cos ψ), e_ψ = R_y(φ) e_x.
-    phi_rows: [Vector6<f64>; 6],
+    phi_rows: [Vector6<T>; 6],
     /// ψ̇ = g_ψ · v; g_ψ = −R_l e_y / l.
-    g_psi: [Vector3<f64>; 6],
-    c: Vector3<f64>,
+    g_psi: [Vector3<T>; 6],
+    c: Vector3<T>,
     /// Ḣ ċ, so that ω̇ = H c̈ + Ḣ ċ.
-    omega_rate_bias: Vector3<f64>,
+    omega_rate_bias: Vector3<T>,
 }
 
 /// ω = H v = 2 (v + c × v) / (1 + cᵀc).
-fn h_times(c: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
-    (2.0 / (1.0 + c.norm_squared())) * (v + c.cross(v))
+fn h_times<T: Real>(c: &Vector3<T>, v: &Vector3<T>) -> Vector3<T> {
+    (v + c.cross(v)) * (T::from(2.0) / (c.norm_squared() + 1.0))
 }
 
 /// H⁻¹ v = ½ (v − c × v + c (c · v)).
-fn h_inverse_times(c: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
-    0.5 * (v - c.cross(v) + c.dot(v) * c)
+fn h_inverse_times<T: Real>(c: &Vector3<T>, v: &Vector3<T>) -> Vector3<T> {
+    (v - c.cross(v) + c * c.dot(v)) * T::from(0.5)
 }
 
-impl Dynamics {
-    pub fn new(m: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> Self {
-        let p: Vector3<f64> = x.fixed_rows::<3>(0).into();
-        let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
-        let p_dot: Vector3<f64> = x_dot.fixed_rows::<3>(0).into();
-        let c_dot: Vector3<f64> = x_dot.fixed_rows::<3>(3).into();
+impl<T: Real> Dynamics<T> {
+    pub fn new(m: &Mechanism, x: &Vector6<T>, x_dot: &Vector6<T>) -> Self {
+        let p: Vector3<T> = x.fixed_rows::<3>(0).into();
+        let c: Vector3<T> = x.fixed_rows::<3>(3).into();
+        let p_dot: Vector3<T> = x_dot.fixed_rows::<3>(0).into();
+        let c_dot: Vector3<T> = x_dot.fixed_rows::<3>(3).into();
         let rot = rotation(&c);
         let omega = h_times(&c, &c_dot);
         // Ḣ ċ = −4 (c·ċ)/s² (I + [c]×) ċ + (2/s) ċ × ċ = −2 (c·ċ)/s ω, s = 1 + cᵀc.
-        let omega_rate_bias = (-2.0 * c.dot(&c_dot) / (1.0 + c.norm_squared())) * omega;
-        let twist = Vector6::new(p_dot.x, p_dot.y, p_dot.z, omega.x, omega.y, omega.z);
+        let omega_rate_bias = omega * (c.dot(&c_dot) * -2.0 / (c.norm_squared() + 1.0));
+        let twist = stack(&p_dot, &omega);
 
         let md = &m.mass;
         let (lower, upper) = (&md.lower, &md.upper);
-        let gravity = md.gravity * E_Z;
-        let i = lower.body.inertia + upper.body.inertia;
-        let platform_inertia = rot * Matrix3::from_diagonal(&md.platform.inertia) * rot.transpose();
+        let (m_lower, m_upper) = (T::from(lower.body.mass), T::from(upper.body.mass));
+        let (com_lower, com_upper) = (T::from(lower.com), T::from(upper.com));
+        let gravity = Vector3::new(T::zero(), T::zero(), T::from(md.gravity));
+        let i: Vector3<T> = lift(&(lower.body.inertia + upper.body.inertia));
+        let platform_inertia =
+            rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * rot.transpose();
 
         // M_t = platform + Σ Tᵀ A_i T with T = [I, S], S = −[r]×, and the leg's effective mass at its
         // top joint A = m_u uuᵀ + k (I − uuᵀ) + i_yy g_φ g_φᵀ + i_x g_ψ g_ψᵀ (V_lower = s_a P / l,
@@ -152,31 +160,32 @@ impl Dynamics {
         // With u, e_ψ, e_2 orthonormal, g_ψ g_ψᵀ = (I − uuᵀ)/l² − cos²ψ g_φ g_φᵀ, so
         // A = k' I + (m_u − k') uuᵀ + (i_yy − i_x cos²ψ) g_φ g_φᵀ, k' = k + i_x/l², and
         // Tᵀ A T = k' TᵀT + (m_u − k') ŵ_u ŵ_uᵀ + (…) ŵ_φ ŵ_φᵀ with ŵ = Tᵀ g = [g; r × g].
-        let (mut coef_u, mut coef_phi) = ([0.0; 6], [0.0; 6]);
-        let (mut k_sum, mut kr, mut kr2, mut krr) = (0.0, Vector3::zeros(), 0.0, [0.0; 6]);
-        let mut bias_f = md.platform.mass * gravity;
+        let zero = T::zero();
+        let (mut coef_u, mut coef_phi) = ([zero; 6], [zero; 6]);
+        let (mut k_sum, mut kr, mut kr2, mut krr) = (zero, Vector3::zeros(), zero, [zero; 6]);
+        let mut bias_f = gravity * T::from(md.platform.mass);
         let mut bias_m = omega.cross(&(platform_inertia * omega));
         let mut jacobian = Matrix6::zeros();
         let mut u_rows = [Vector6::zeros(); 6];
         let mut phi_rows = [Vector6::zeros(); 6];
         let mut g_psi = [Vector3::zeros(); 6];
         let points = m.points();
-        let legs: [LegMotion; 6] = std::array::from_fn(|n| {
-            let r = rot * points.a[n];
+        let legs: [LegMotion<T>; 6] = std::array::from_fn(|n| {
+            let r = rot * lift::<T, 3, 1>(&points.a[n]);
             let w_r = omega.cross(&r);
             let v = p_dot + w_r;
             let acc = omega.cross(&w_r);
-            let leg = LegMotion::new(&points.b[n], &(p + r), r, v, acc);
+            let leg = LegMotion::new(&lift(&points.b[n]), &(p + r), r, v, acc);
             let (u, l) = (leg.u, leg.l);
-            let inv_l = 1.0 / l;
+            let inv_l = T::one() / l;
             // u = (sin φ cos ψ, −sin ψ, cos φ cos ψ), with cos ψ > 0.
             let cos_psi = (u.x * u.x + u.z * u.z).sqrt();
-            let inv_cos = 1.0 / cos_psi;
+            let inv_cos = T::one() / cos_psi;
             let (sin_phi, cos_phi, sin_psi) = (u.x * inv_cos, u.z * inv_cos, -u.y);
-            let e_psi = Vector3::new(cos_phi, 0.0, -sin_phi);
+            let e_psi = Vector3::new(cos_phi, zero, -sin_phi);
             let e_2 = Vector3::new(sin_phi * sin_psi, cos_psi, cos_phi * sin_psi);
-            let g_phi = (inv_cos * inv_l) * e_psi;
-            g_psi[n] = -inv_l * e_2;
+            let g_phi = e_psi * (inv_cos * inv_l);
+            g_psi[n] = e_2 * -inv_l;
 
             // The leg's inertial and gravity forces reduced to its top joint. Angular velocity and
             // acceleration in the leg frame (e_ψ, e_2, u) (eq 8), ω_l = φ̇ e_y + ψ̇ e_ψ:
@@ -193,13 +202,14 @@ impl Dynamics {
             let h_y = i.y * a_b.y + (i.x - i.z) * w_b.z * w_b.x;
             let h_z = i.z * a_b.z + (i.y - i.x) * w_b.x * w_b.y;
             let h_ey = cos_psi * h_y - sin_psi * h_z;
-            let s_b = l - upper.com;
-            let f_lower = lower.body.mass * (lower.com * leg.u_ddot + gravity);
-            let f_upper = upper.body.mass
-                * (leg.l_ddot * u + 2.0 * leg.l_dot * leg.u_dot + s_b * leg.u_ddot + gravity);
-            let y = lower.com * f_lower + s_b * f_upper;
+            let s_b = l - com_upper;
+            let f_lower = (leg.u_ddot * com_lower + gravity) * m_lower;
+            let f_upper =
+                (u * leg.l_ddot + leg.u_dot * (leg.l_dot * 2.0) + leg.u_ddot * s_b + gravity)
+                    * m_upper;
+            let y = f_lower * com_lower + f_upper * s_b;
             let f =
-                (y - u.dot(&y) * u) * inv_l + u.dot(&f_upper) * u + h_ey * g_phi + h_x * g_psi[n];
+                (y - u * u.dot(&y)) * inv_l + u * u.dot(&f_upper) + g_phi * h_ey + g_psi[n] * h_x;
             bias_f += f;
             bias_m += r.cross(&f);
 
@@ -208,13 +218,12 @@ impl Dynamics {
             jacobian.set_row(n, &row_u.transpose());
             u_rows[n] = row_u;
             phi_rows[n] = row_phi;
-            let k = (lower.body.mass * lower.com * lower.com + upper.body.mass * s_b * s_b + i.x)
-                * (inv_l * inv_l);
+            let k = (m_lower * com_lower * com_lower + m_upper * s_b * s_b + i.x) * (inv_l * inv_l);
             let cos2 = cos_psi * cos_psi;
-            coef_u[n] = upper.body.mass - k;
+            coef_u[n] = m_upper - k;
             coef_phi[n] = (i.y - i.x) * cos2 + i.z * sin_psi * sin_psi;
             k_sum += k;
-            kr += k * r;
+            kr += r * k;
             kr2 += k * r.norm_squared();
             add_rr(&mut krr, k, &r);
             leg
@@ -224,13 +233,12 @@ impl Dynamics {
         let mut mass = mass.matrix();
         mass.fixed_view_mut::<3, 3>(3, 3)
             .add_assign(&platform_inertia);
-        let bias = Vector6::new(bias_f.x, bias_f.y, bias_f.z, bias_m.x, bias_m.y, bias_m.z);
         Self {
             legs,
             twist,
             jacobian,
             mass,
-            bias,
+            bias: stack(&bias_f, &bias_m),
             u_rows,
             phi_rows,
             g_psi,
@@ -240,8 +248,8 @@ impl Dynamics {
     }
 
     /// ṫ = (p̈, ω̇) of ẍ.
-    pub fn twist_rate(&self, x_ddot: &Vector6<f64>) -> Vector6<f64> {
-        let c_ddot: Vector3<f64> = x_ddot.fixed_rows::<3>(3).into();
+    pub fn twist_rate(&self, x_ddot: &Vector6<T>) -> Vector6<T> {
+        let c_ddot: Vector3<T> = x_ddot.fixed_rows::<3>(3).into();
         let omega_dot = h_times(&self.c, &c_ddot) + self.omega_rate_bias;
         let mut t = *x_ddot;
         t.fixed_rows_mut::<3>(3).copy_from(&omega_dot);
@@ -249,8 +257,8 @@ impl Dynamics {
     }
 
     /// ẍ of ṫ.
-    pub fn pose_acceleration(&self, twist_rate: &Vector6<f64>) -> Vector6<f64> {
-        let omega_dot: Vector3<f64> = twist_rate.fixed_rows::<3>(3).into();
+    pub fn pose_acceleration(&self, twist_rate: &Vector6<T>) -> Vector6<T> {
+        let omega_dot: Vector3<T> = twist_rate.fixed_rows::<3>(3).into();
         let c_ddot = h_inverse_times(&self.c, &(omega_dot - self.omega_rate_bias));
         let mut x_ddot = *twist_rate;
         x_ddot.fixed_rows_mut::<3>(3).copy_from(&c_ddot);
@@ -258,16 +266,17 @@ impl Dynamics {
     }
 
     /// Forward dynamics: ẍ under the wrench w (about p, base frame).
-    pub fn acceleration(&self, wrench: &Vector6<f64>) -> Vector6<f64> {
+    pub fn acceleration(&self, wrench: &Vector6<T>) -> Vector6<T> {
         let twist_rate = spd_solve(&self.mass, &(wrench - self.bias))
-            .unwrap_or_else(|| Vector6::repeat(f64::NAN));
+            .unwrap_or_else(|| Vector6::repeat(T::from(f64::NAN)));
         self.pose_acceleration(&twist_rate)
     }
 
     /// ∂ẍ/∂w · δw: forward dynamics is affine in the wrench, and this is its linear part, exactly.
-    pub fn acceleration_change(&self, wrench_change: &Vector6<f64>) -> Vector6<f64> {
-        let dt = spd_solve(&self.mass, wrench_change).unwrap_or_else(|| Vector6::repeat(f64::NAN));
-        let d_omega: Vector3<f64> = dt.fixed_rows::<3>(3).into();
+    pub fn acceleration_change(&self, wrench_change: &Vector6<T>) -> Vector6<T> {
+        let dt = spd_solve(&self.mass, wrench_change)
+            .unwrap_or_else(|| Vector6::repeat(T::from(f64::NAN)));
+        let d_omega: Vector3<T> = dt.fixed_rows::<3>(3).into();
         let mut dx = dt;
         dx.fixed_rows_mut::<3>(3)
             .copy_from(&h_inverse_times(&self.c, &d_omega));
@@ -275,20 +284,84 @@ impl Dynamics {
     }
 
     /// Inverse dynamics: the wrench that gives ẍ.
-    pub fn required_wrench(&self, x_ddot: &Vector6<f64>) -> Vector6<f64> {
+    pub fn required_wrench(&self, x_ddot: &Vector6<T>) -> Vector6<T> {
         self.mass * self.twist_rate(x_ddot) + self.bias
     }
 
     /// Jᵀ f.
-    pub fn wrench_of_leg_forces(&self, f: &Vector6<f64>) -> Vector6<f64> {
+    pub fn wrench_of_leg_forces(&self, f: &Vector6<T>) -> Vector6<T> {
         self.jacobian.tr_mul(f)
     }
 
     /// The leg forces with Jᵀ f = w; `None` at a singular J.
-    pub fn leg_forces(&self, wrench: &Vector6<f64>) -> Option<Vector6<f64>> {
+    pub fn leg_forces(&self, wrench: &Vector6<T>) -> Option<Vector6<T>> {
         solve6(&self.jacobian.transpose(), wrench)
     }
 
+    /// The rows of Q_t for leg i, as 3-vectors acting on its top joint's velocity: l̇, φ̇, ψ̇ = g · v.
+    fn joint_rows(&self, i: usize) -> [Vector3<T>; 3] {
+        [
+            self.legs[i].u,
+            self.phi_rows[i].fixed_rows::<3>(0).into(),
+            self.g_psi[i],
+        ]
+    }
+
+    /// Q_tᵀ F: the wrench of any generalized force on the 18 coordinates, leg by leg.
+    pub fn wrench_of(&self, f: &SVector<T, 18>) -> Vector6<T> {
+        let (mut w_f, mut w_m) = (Vector3::zeros(), Vector3::zeros());
+        for i in 0..6 {
+            let [u, g_phi, g_psi] = self.joint_rows(i);
+            let v = u * f[i] + g_phi * f[6 + i] + g_psi * f[12 + i];
+            w_f += v;
+            w_m += self.legs[i].r.cross(&v);
+        }
+        stack(&w_f, &w_m)
+    }
+
+    /// The minimum-norm 18-vector F with Q_tᵀ F = w: the paper's eq 17 choice, since every F + J_ηᵀ λ
+    /// gives the same motion and null(Q_tᵀ) = range(J_ηᵀ). F = Q_t (Q_tᵀ Q_t)⁻¹ w, with Q_tᵀ Q_t
+    /// assembled leg by leg like M_t: leg i gives Tᵀ (uuᵀ + g_φ g_φᵀ + g_ψ g_ψᵀ) T, and with
+    /// g_ψ g_ψᵀ = (I − uuᵀ)/l² − cos²ψ g_φ g_φᵀ that is
+    /// TᵀT / l² + (1 − 1/l²) ŵ_u ŵ_uᵀ + sin²ψ ŵ_φ ŵ_φᵀ.
+    pub fn min_norm_forces(&self, wrench: &Vector6<T>) -> SVector<T, 18> {
+        let zero = T::zero();
+        let (mut coef_u, mut coef_phi) = ([zero; 6], [zero; 6]);
+        let (mut k_sum, mut kr, mut kr2, mut krr) = (zero, Vector3::zeros(), zero, [zero; 6]);
+        for (i, leg) in self.legs.iter().enumerate() {
+            let inv_l = T::one() / leg.l;
+            let k = inv_l * inv_l;
+            coef_u[i] = T::one() - k;
+            coef_phi[i] = leg.u.y * leg.u.y;
+            let r = &leg.r;
+            k_sum += k;
+            kr += r * k;
+            kr2 += k * r.norm_squared();
+            add_rr(&mut krr, k, r);
+        }
+        let mut gram = Symmetric::sum_outer(&self.u_rows, &self.phi_rows, &coef_u, &coef_phi);
+        gram.add_frames(k_sum, &kr, kr2, &krr);
+        let Some(z) = spd_solve(&gram.matrix(), wrench) else {
+            return SVector::repeat(T::from(f64::NAN));
+        };
+        let (z_p, z_omega): (Vector3<T>, Vector3<T>) =
+            (z.fixed_rows::<3>(0).into(), z.fixed_rows::<3>(3).into());
+        let mut f = SVector::zeros();
+        for i in 0..6 {
+            let v = z_p + z_omega.cross(&self.legs[i].r);
+            let [u, g_phi, g_psi] = self.joint_rows(i);
+            (f[i], f[6 + i], f[12 + i]) = (u.dot(&v), g_phi.dot(&v), g_psi.dot(&v));
+        }
+        f
+    }
+
+    /// l̇.
+    pub fn leg_rates(&self) -> Vector6<T> {
+        Vector6::from_fn(|i, _| self.legs[i].l_dot)
+    }
+}
+
+impl Dynamics {
     /// Q_t = ∂q/∂t, so that q̇ = Q_t t.
     pub fn joint_map(&self) -> Matrix18x6 {
         let mut q = Matrix18x6::zeros();
@@ -299,62 +372,6 @@ impl Dynamics {
             }
         }
         q
-    }
-
-    /// The rows of Q_t for leg i, as 3-vectors acting on its top joint's velocity: l̇, φ̇, ψ̇ = g · v.
-    fn joint_rows(&self, i: usize) -> [Vector3<f64>; 3] {
-        [
-            self.legs[i].u,
-            self.phi_rows[i].fixed_rows::<3>(0).into(),
-            self.g_psi[i],
-        ]
-    }
-
-    /// Q_tᵀ F: the wrench of any generalized force on the 18 coordinates, leg by leg.
-    pub fn wrench_of(&self, f: &Vector18) -> Vector6<f64> {
-        let (mut w_f, mut w_m) = (Vector3::zeros(), Vector3::zeros());
-        for i in 0..6 {
-            let [u, g_phi, g_psi] = self.joint_rows(i);
-            let v = f[i] * u + f[6 + i] * g_phi + f[12 + i] * g_psi;
-            w_f += v;
-            w_m += self.legs[i].r.cross(&v);
-        }
-        Vector6::new(w_f.x, w_f.y, w_f.z, w_m.x, w_m.y, w_m.z)
-    }
-
-    /// The minimum-norm 18-vector F with Q_tᵀ F = w: the paper's eq 17 choice, since every F + J_ηᵀ λ
-    /// gives the same motion and null(Q_tᵀ) = range(J_ηᵀ). F = Q_t (Q_tᵀ Q_t)⁻¹ w, with Q_tᵀ Q_t
-    /// assembled leg by leg like M_t: leg i gives Tᵀ (uuᵀ + g_φ g_φᵀ + g_ψ g_ψᵀ) T, and with
-    /// g_ψ g_ψᵀ = (I − uuᵀ)/l² − cos²ψ g_φ g_φᵀ that is
-    /// TᵀT / l² + (1 − 1/l²) ŵ_u ŵ_uᵀ + sin²ψ ŵ_φ ŵ_φᵀ.
-    pub fn min_norm_forces(&self, wrench: &Vector6<f64>) -> Vector18 {
-        let (mut coef_u, mut coef_phi) = ([0.0; 6], [0.0; 6]);
-        let (mut k_sum, mut kr, mut kr2, mut krr) = (0.0, Vector3::zeros(), 0.0, [0.0; 6]);
-        for (i, leg) in self.legs.iter().enumerate() {
-            let inv_l = 1.0 / leg.l;
-            let k = inv_l * inv_l;
-            coef_u[i] = 1.0 - k;
-            coef_phi[i] = leg.u.y * leg.u.y;
-            let r = &leg.r;
-            k_sum += k;
-            kr += k * r;
-            kr2 += k * r.norm_squared();
-            add_rr(&mut krr, k, r);
-        }
-        let mut gram = Symmetric::sum_outer(&self.u_rows, &self.phi_rows, &coef_u, &coef_phi);
-        gram.add_frames(k_sum, &kr, kr2, &krr);
-        let Some(z) = spd_solve(&gram.matrix(), wrench) else {
-            return Vector18::repeat(f64::NAN);
-        };
-        let (z_p, z_omega): (Vector3<f64>, Vector3<f64>) =
-            (z.fixed_rows::<3>(0).into(), z.fixed_rows::<3>(3).into());
-        let mut f = Vector18::zeros();
-        for i in 0..6 {
-            let v = z_p + z_omega.cross(&self.legs[i].r);
-            let [u, g_phi, g_psi] = self.joint_rows(i);
-            (f[i], f[6 + i], f[12 + i]) = (u.dot(&v), g_phi.dot(&v), g_psi.dot(&v));
-        }
-        f
     }
 
     /// T = ½ tᵀ M_t t.
@@ -376,17 +393,12 @@ impl Dynamics {
             .sum();
         md.gravity * (md.platform.mass * x[2] + legs)
     }
-
-    /// l̇.
-    pub fn leg_rates(&self) -> Vector6<f64> {
-        Vector6::from_fn(|i, _| self.legs[i].l_dot)
-    }
 }
 
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::kinematics::{joint_coordinates, legs, paper_start, PlatformMotion};
+    use crate::kinematics::{joint_coordinates, legs, paper_start, PlatformMotion, Vector18};
     use crate::params::MassData;
     use crate::rotation::{omega_map, omega_map_inverse};
 

@@ -1,16 +1,19 @@
 //! Rodrigues (Gibbs) parameters c = tan(θ/2)·axis, and the maps between ċ and the angular velocity.
 
+use crate::scalar::Real;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 
 /// [v]×, so that skew(v) w = v × w.
-pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+pub fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
+    let z = T::zero();
+    Matrix3::new(z, -v.z, v.y, v.z, z, -v.x, -v.y, v.x, z)
 }
 
 /// R(c) = ((1 − cᵀc) I + 2ccᵀ + 2[c]×) / (1 + cᵀc).
-pub fn rotation(c: &Vector3<f64>) -> Matrix3<f64> {
+pub fn rotation<T: Real>(c: &Vector3<T>) -> Matrix3<T> {
     let cc = c.norm_squared();
-    ((1.0 - cc) * Matrix3::identity() + 2.0 * c * c.transpose() + 2.0 * skew(c)) / (1.0 + cc)
+    let two = T::from(2.0);
+    (Matrix3::identity() * (T::one() - cc) + (c * two) * c.transpose() + skew(c) * two) / (cc + 1.0)
 }
 
 /// c from R; `None` at a half-turn, where the Gibbs vector is infinite.

@@ -2,6 +2,7 @@
 
 use crate::kinematics::check_pose;
 use crate::params::{limits, within, Mechanism, Param, ParamError};
+use crate::scalar::{lift, Real};
 use nalgebra::Vector6;
 
 /// A cubic rest-to-rest path in the six pose coordinates x = (p, c).
@@ -15,10 +16,10 @@ pub struct Trajectory {
 
 /// The path's pose and its first two time derivatives at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Reference {
-    pub x: Vector6<f64>,
-    pub x_dot: Vector6<f64>,
-    pub x_ddot: Vector6<f64>,
+pub struct Reference<T = f64> {
+    pub x: Vector6<T>,
+    pub x_dot: Vector6<T>,
+    pub x_ddot: Vector6<T>,
 }
 
 impl Trajectory {
@@ -35,26 +36,32 @@ impl Trajectory {
         check_pose(m, Param::End(None), &self.end)
     }
 
-    /// s(τ) = 3τ² − 2τ³ on τ = t / t_f ∈ [0, 1], constant outside.
-    pub fn at(&self, t: f64) -> Reference {
+    /// s(τ) = 3τ² − 2τ³ on τ = t / t_f ∈ [0, 1], constant outside; in the scalar of t (a dual t
+    /// gives the path's time derivatives exactly).
+    pub fn at<T: Real>(&self, t: T) -> Reference<T> {
         let tf = self.duration;
-        let tau = (t / tf).clamp(0.0, 1.0);
         // Right-continuous: at t = 0 the path already accelerates, at t_f it already holds.
-        let inside = (0.0..tf).contains(&t);
-        let s = tau * tau * (3.0 - 2.0 * tau);
+        let inside = (0.0..tf).contains(&t.value());
+        let tau = if inside {
+            t / tf
+        } else {
+            T::from((t.value() / tf).clamp(0.0, 1.0))
+        };
+        let s = tau * tau * (T::from(3.0) - tau * 2.0);
         let (s_dot, s_ddot) = if inside {
             (
-                6.0 * tau * (1.0 - tau) / tf,
-                6.0 * (1.0 - 2.0 * tau) / (tf * tf),
+                tau * 6.0 * (T::one() - tau) / tf,
+                (T::one() - tau * 2.0) * 6.0 / (tf * tf),
             )
         } else {
-            (0.0, 0.0)
+            (T::zero(), T::zero())
         };
-        let d = self.end - self.start;
+        let (start, d): (Vector6<T>, Vector6<T>) =
+            (lift(&self.start), lift(&(self.end - self.start)));
         Reference {
-            x: self.start + s * d,
-            x_dot: s_dot * d,
-            x_ddot: s_ddot * d,
+            x: start + d * s,
+            x_dot: d * s_dot,
+            x_ddot: d * s_ddot,
         }
     }
 }
