@@ -12,6 +12,7 @@ pub mod linalg;
 pub mod numbers;
 pub mod paper;
 pub mod params;
+pub mod payload;
 pub mod reduced;
 pub mod rotation;
 pub mod sim;

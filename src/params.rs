@@ -2,8 +2,9 @@
 
 use crate::geometry::Geometry;
 use crate::numbers::Num;
+use crate::payload::{validate_wrench, Payload};
 use crate::stroke::Stroke;
-use nalgebra::Vector3;
+use nalgebra::{Vector3, Vector6};
 use std::borrow::Cow;
 
 /// A rigid body with a diagonal inertia about its centre of mass, in its own frame.
@@ -33,6 +34,8 @@ pub struct MassData {
     pub upper: LegPart,
     /// Gravity (m/s²) along −z of the base frame.
     pub gravity: f64,
+    /// A rigid body fixed to the platform (docs/model.md, "Payload and wrench"); none by default.
+    pub payload: Payload,
 }
 
 impl Default for MassData {
@@ -57,6 +60,7 @@ impl Default for MassData {
                 com: 0.75,
             },
             gravity: 9.81,
+            payload: Payload::default(),
         }
     }
 }
@@ -105,12 +109,18 @@ pub struct Mechanism {
     pub mass: MassData,
     /// The legs' limits (docs/model.md, "Stroke limits").
     pub stroke: Stroke,
+    /// The external wrench on the platform (F at p, M about p, base frame; docs/model.md, "Payload
+    /// and wrench"): an input of the model, held until set again.
+    pub wrench: Vector6<f64>,
     points: Points,
 }
 
 impl PartialEq for Mechanism {
     fn eq(&self, other: &Self) -> bool {
-        self.geometry == other.geometry && self.mass == other.mass && self.stroke == other.stroke
+        self.geometry == other.geometry
+            && self.mass == other.mass
+            && self.stroke == other.stroke
+            && self.wrench == other.wrench
     }
 }
 
@@ -121,6 +131,7 @@ impl Mechanism {
             geometry,
             mass,
             stroke: Stroke::default(),
+            wrench: Vector6::zeros(),
         }
     }
 
@@ -187,6 +198,13 @@ pub enum Param {
     VelocityMax,
     /// The motion reference point (platform frame), x, y, z (0, 1, 2).
     Mrp(usize),
+    PayloadMass,
+    /// The payload's centre of mass, x, y, z (0, 1, 2).
+    PayloadCom(usize),
+    /// Ixx, Iyy, Izz, Ixy, Ixz, Iyz (0..6).
+    PayloadInertia(usize),
+    /// The external wrench: F (0, 1, 2) and M (3, 4, 5).
+    Wrench(usize),
     /// The path's start pose.
     Start(Option<usize>),
     /// The path's end pose.
@@ -245,6 +263,10 @@ impl std::fmt::Display for Param {
             Param::StrokeMax => write!(f, "stroke.max"),
             Param::VelocityMax => write!(f, "stroke.velocity_max"),
             Param::Mrp(i) => write!(f, "mrp[{i}]"),
+            Param::PayloadMass => write!(f, "mass.payload.mass"),
+            Param::PayloadCom(i) => write!(f, "mass.payload.com[{i}]"),
+            Param::PayloadInertia(i) => write!(f, "mass.payload.inertia[{i}]"),
+            Param::Wrench(i) => write!(f, "wrench[{i}]"),
             Param::Start(i) => vector(f, "trajectory.start", i),
             Param::End(i) => vector(f, "trajectory.end", i),
             Param::Duration => write!(f, "trajectory.duration"),
@@ -288,6 +310,10 @@ impl Parameters for Mechanism {
             Param::StrokeMin => self.stroke.min,
             Param::StrokeMax => self.stroke.max,
             Param::VelocityMax => self.stroke.velocity_max,
+            Param::PayloadMass => m.payload.mass,
+            Param::PayloadCom(i) => *m.payload.com.get(i)?,
+            Param::PayloadInertia(i) => *m.payload.inertia.get(i)?,
+            Param::Wrench(i) => *self.wrench.get(i)?,
             _ => return None,
         })
     }
@@ -446,7 +472,9 @@ impl Mechanism {
             -limits::GRAVITY,
             limits::GRAVITY,
             " m/s2",
-        )
+        )?;
+        m.payload.validate()?;
+        validate_wrench(&self.wrench)
     }
 
     /// Each leg part's centre of mass lies on the leg at the pose whose leg lengths are `lengths`:

@@ -224,7 +224,8 @@ impl Dynamics {
         let mut mass = mass.matrix();
         mass.fixed_view_mut::<3, 3>(3, 3)
             .add_assign(&platform_inertia);
-        let bias = Vector6::new(bias_f.x, bias_f.y, bias_f.z, bias_m.x, bias_m.y, bias_m.z);
+        let mut bias = Vector6::new(bias_f.x, bias_f.y, bias_f.z, bias_m.x, bias_m.y, bias_m.z);
+        crate::payload::add_loads(m, &rot, &omega, &mut mass, &mut bias);
         Self {
             legs,
             twist,
@@ -374,7 +375,14 @@ impl Dynamics {
                     + md.upper.body.mass * (b.z + (leg.l - md.upper.com) * leg.u.z)
             })
             .sum();
-        md.gravity * (md.platform.mass * x[2] + legs)
+        let payload = if md.payload.is_some() {
+            let p: Vector3<f64> = x.fixed_rows::<3>(0).into();
+            md.payload
+                .potential(&p, &rotation(&x.fixed_rows::<3>(3).into()), md.gravity)
+        } else {
+            0.0
+        };
+        md.gravity * (md.platform.mass * x[2] + legs) + payload
     }
 
     /// l̇.

@@ -1,0 +1,332 @@
+//! A rigid payload fixed to the platform and an external wrench on it (docs/model.md, "Payload and
+//! wrench"): their mass properties, checks, and the terms they add to either formulation.
+//!
+//! The payload's centre of mass is at r = R c from p; with t = (ṗ, ω) its velocity is ṗ + ω × r, so in
+//! twist coordinates it adds to M_t the spatial inertia about p,
+//!   [m I, −m [r]×; m [r]×, I_c + m (|r|² I − r rᵀ)],   I_c = R I_b Rᵀ,
+//! and to h_t the force m (ω × (ω × r) + g e_z) at r and the gyroscopic moment ω × I_c ω. The wrench
+//! (F at p, M about p, base frame) is a generalized force that the legs need not supply: it is taken
+//! off h_t (reduced) or off G through J_pqᵀ F + J_ωqᵀ M (the paper's 18 coordinates).
+
+use crate::numbers::Num;
+use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
+use crate::rotation::skew;
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+/// A rigid body fixed to the platform. Zero mass is no payload.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Payload {
+    /// kg.
+    pub mass: f64,
+    /// Centre of mass in the platform frame (m), from p.
+    pub com: Vector3<f64>,
+    /// The inertia tensor's elements about the centre of mass in the platform frame (kg·m²):
+    /// Ixx, Iyy, Izz, Ixy, Ixz, Iyz (the off-diagonal elements as they stand in the tensor).
+    pub inertia: [f64; 6],
+}
+
+/// The payload's terms in twist coordinates at one state.
+#[derive(Clone, Copy, Debug)]
+pub struct TwistTerms {
+    /// Added to M_t.
+    pub mass: Matrix6<f64>,
+    /// Added to h_t.
+    pub bias: Vector6<f64>,
+}
+
+impl Payload {
+    /// Whether there is a payload to carry.
+    #[inline]
+    pub fn is_some(&self) -> bool {
+        self.mass != 0.0
+    }
+
+    /// The tensor in the platform frame.
+    pub fn tensor(&self) -> Matrix3<f64> {
+        let [xx, yy, zz, xy, xz, yz] = self.inertia;
+        Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+    }
+
+    /// The centre of mass (base frame, from p) and the tensor (base frame) at orientation `rot`.
+    pub fn at(&self, rot: &Matrix3<f64>) -> (Vector3<f64>, Matrix3<f64>) {
+        (rot * self.com, rot * self.tensor() * rot.transpose())
+    }
+
+    /// The terms M_t and h_t gain at orientation `rot` and angular velocity ω, under gravity `g`.
+    pub fn twist_terms(&self, rot: &Matrix3<f64>, omega: &Vector3<f64>, g: f64) -> TwistTerms {
+        let m = self.mass;
+        let (r, i_c) = self.at(rot);
+        let s = skew(&r);
+        let mut mass = Matrix6::zeros();
+        mass.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(m * Matrix3::identity()));
+        mass.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-m * s));
+        mass.fixed_view_mut::<3, 3>(3, 0).copy_from(&(m * s));
+        let about_p = i_c + m * (r.norm_squared() * Matrix3::identity() - r * r.transpose());
+        mass.fixed_view_mut::<3, 3>(3, 3).copy_from(&about_p);
+        let f = m * (omega.cross(&omega.cross(&r)) + Vector3::new(0.0, 0.0, g));
+        let moment = r.cross(&f) + omega.cross(&(i_c * omega));
+        TwistTerms {
+            mass,
+            bias: Vector6::new(f.x, f.y, f.z, moment.x, moment.y, moment.z),
+        }
+    }
+
+    /// m g z of the centre of mass, at the platform centre p and orientation `rot`.
+    pub fn potential(&self, p: &Vector3<f64>, rot: &Matrix3<f64>, g: f64) -> f64 {
+        self.mass * g * (p + rot * self.com).z
+    }
+
+    /// ½ m |ṗ + ω × r|² + ½ ωᵀ I_c ω.
+    pub fn kinetic(&self, rot: &Matrix3<f64>, p_dot: &Vector3<f64>, omega: &Vector3<f64>) -> f64 {
+        let (r, i_c) = self.at(rot);
+        let v = p_dot + omega.cross(&r);
+        0.5 * self.mass * v.norm_squared() + 0.5 * omega.dot(&(i_c * omega))
+    }
+
+    /// Each value in range; with mass, an inertia that a rigid body can have (positive definite,
+    /// each principal moment at most the sum of the other two); without, no inertia. The error
+    /// names the parameter.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        within(Param::PayloadMass, self.mass, 0.0, limits::MASS, " kg")?;
+        for (k, v) in self.com.iter().enumerate() {
+            within(
+                Param::PayloadCom(k),
+                *v,
+                -limits::LENGTH,
+                limits::LENGTH,
+                " m",
+            )?;
+        }
+        for (k, v) in self.inertia.iter().enumerate() {
+            let lo = if k < 3 { 0.0 } else { -limits::INERTIA };
+            within(Param::PayloadInertia(k), *v, lo, limits::INERTIA, " kg.m2")?;
+        }
+        if self.mass == 0.0 {
+            return match self.inertia.iter().position(|v| *v != 0.0) {
+                Some(k) => Err(ParamError::new(
+                    Param::PayloadInertia(k),
+                    format!(
+                        "must be 0 while payload.mass is 0 (a body without mass has no inertia), got {}",
+                        Num(self.inertia[k])
+                    ),
+                )),
+                None => Ok(()),
+            };
+        }
+        let i = &self.inertia;
+        for k in 0..3 {
+            positive(Param::PayloadInertia(k), i[k], limits::INERTIA, " kg.m2")?;
+        }
+        // The products of inertia: each 2×2 minor, then the determinant (Sylvester's criterion).
+        let off = |a: usize, b: usize| 3 + a + b - 1; // (0,1) → Ixy, (0,2) → Ixz, (1,2) → Iyz
+        for (a, b) in [(0, 1), (0, 2), (1, 2)] {
+            let bound = (i[a] * i[b]).sqrt();
+            if i[off(a, b)].abs() >= bound {
+                return Err(ParamError::new(
+                    Param::PayloadInertia(off(a, b)),
+                    format!(
+                        "leaves the payload's inertia tensor not positive definite: |{}| must be below \
+                         sqrt of the product of the two moments ({}) kg.m2",
+                        Num(i[off(a, b)]),
+                        Num(bound)
+                    ),
+                ));
+            }
+        }
+        let t = self.tensor();
+        // The product of inertia that weighs most against its moments, to name.
+        let worst = (3..6)
+            .max_by(|&a, &b| {
+                let rel = |k: usize| {
+                    let (p, q) = [(0, 1), (0, 2), (1, 2)][k - 3];
+                    i[k].abs() / (i[p] * i[q]).sqrt()
+                };
+                rel(a).total_cmp(&rel(b))
+            })
+            .unwrap_or(3);
+        let det = t.determinant();
+        if !(det > 0.0) {
+            return Err(ParamError::new(
+                Param::PayloadInertia(worst),
+                format!(
+                    "leaves the payload's inertia tensor not positive definite (det = {} kg3.m6), got {}",
+                    Num(det),
+                    Num(i[worst])
+                ),
+            ));
+        }
+        for k in 0..3 {
+            let others = i[(k + 1) % 3] + i[(k + 2) % 3];
+            if i[k] > others * (1.0 + 1e-12) {
+                return Err(ParamError::new(
+                    Param::PayloadInertia(k),
+                    format!(
+                        "must be at most the sum of the other two moments ({}) kg.m2, as for every rigid body, got {}",
+                        Num(others),
+                        Num(i[k])
+                    ),
+                ));
+            }
+        }
+        let mut principal: Vec<f64> = t.symmetric_eigenvalues().iter().copied().collect();
+        principal.sort_by(f64::total_cmp);
+        if principal[2] > (principal[0] + principal[1]) * (1.0 + 1e-12) {
+            return Err(ParamError::new(
+                Param::PayloadInertia(worst),
+                format!(
+                    "gives principal moments {}, {}, {} kg.m2: the largest must be at most the sum of the \
+                     other two, as for every rigid body",
+                    Num(principal[0]),
+                    Num(principal[1]),
+                    Num(principal[2])
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Adds the payload's terms and takes the external wrench off h_t: what `reduced::Dynamics` carries
+/// on top of the platform and the legs. Nothing to do, and nothing done, without either.
+#[inline]
+pub fn add_loads(
+    m: &Mechanism,
+    rot: &Matrix3<f64>,
+    omega: &Vector3<f64>,
+    mass: &mut Matrix6<f64>,
+    bias: &mut Vector6<f64>,
+) {
+    let payload = &m.mass.payload;
+    if payload.is_some() {
+        let t = payload.twist_terms(rot, omega, m.mass.gravity);
+        *mass += t.mass;
+        *bias += t.bias;
+    }
+    if m.wrench != Vector6::zeros() {
+        *bias -= m.wrench;
+    }
+}
+
+/// The external wrench (F at p, M about p, base frame): each component within `limits::FORCE`.
+pub fn validate_wrench(w: &Vector6<f64>) -> Result<(), ParamError> {
+    for (k, v) in w.iter().enumerate() {
+        let unit = if k < 3 { " N" } else { " N.m" };
+        within(Param::Wrench(k), *v, -limits::FORCE, limits::FORCE, unit)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::{joint_coordinates, legs};
+    use crate::paper;
+    use crate::reduced::Dynamics;
+
+    fn body() -> Payload {
+        Payload {
+            mass: 12.0,
+            com: Vector3::new(0.05, -0.02, 0.3),
+            inertia: [0.8, 0.9, 0.5, 0.05, -0.03, 0.02],
+        }
+    }
+
+    #[test]
+    fn a_valid_body_passes_and_each_fault_names_its_parameter() {
+        assert_eq!(body().validate(), Ok(()));
+        assert_eq!(Payload::default().validate(), Ok(()));
+        let fault = |f: &dyn Fn(&mut Payload)| {
+            let mut p = body();
+            f(&mut p);
+            p.validate().unwrap_err().param
+        };
+        assert_eq!(fault(&|p| p.mass = -1.0), Param::PayloadMass);
+        assert_eq!(fault(&|p| p.mass = f64::NAN), Param::PayloadMass);
+        assert_eq!(fault(&|p| p.com.y = f64::INFINITY), Param::PayloadCom(1));
+        assert_eq!(fault(&|p| p.inertia[2] = 0.0), Param::PayloadInertia(2));
+        assert_eq!(fault(&|p| p.inertia[0] = 2.0), Param::PayloadInertia(0));
+        assert_eq!(fault(&|p| p.inertia[4] = 0.7), Param::PayloadInertia(4));
+        assert_eq!(
+            fault(&|p| {
+                p.mass = 0.0;
+                p.inertia[5] = 0.0;
+            }),
+            Param::PayloadInertia(0)
+        );
+        // Each minor positive but the determinant not.
+        assert_eq!(
+            fault(&|p| p.inertia = [1.0, 1.0, 1.0, 0.75, 0.7, -0.7]),
+            Param::PayloadInertia(3)
+        );
+    }
+
+    fn loaded() -> Mechanism {
+        let mut m = Mechanism::default();
+        m.mass.payload = body();
+        m.wrench = Vector6::new(40.0, -25.0, 60.0, 8.0, -5.0, 3.0);
+        m
+    }
+
+    /// A payload centred on p with a diagonal tensor is the same as a heavier platform.
+    #[test]
+    fn a_centred_payload_is_a_heavier_platform() {
+        let x = crate::kinematics::paper_start();
+        let x_dot = Vector6::new(0.1, -0.2, 0.15, 0.3, -0.1, 0.2);
+        let mut m = Mechanism::default();
+        m.mass.payload = Payload {
+            mass: 7.0,
+            com: Vector3::zeros(),
+            inertia: [0.4, 0.5, 0.6, 0.0, 0.0, 0.0],
+        };
+        let mut heavier = Mechanism::default();
+        heavier.mass.platform.mass += 7.0;
+        heavier.mass.platform.inertia += Vector3::new(0.4, 0.5, 0.6);
+        let a = Dynamics::new(&m, &x, &x_dot);
+        let b = Dynamics::new(&heavier, &x, &x_dot);
+        assert!((a.mass - b.mass).amax() < 1e-12 * b.mass.amax());
+        assert!((a.bias - b.bias).amax() < 1e-12 * b.bias.amax());
+    }
+
+    /// The reduced formulation and the paper's 18 coordinates give the same motion under the same
+    /// leg forces with a payload and a wrench (two derivations of the same terms).
+    #[test]
+    fn both_formulations_carry_the_payload_and_the_wrench() {
+        let m = loaded();
+        let x =
+            crate::kinematics::paper_start() + Vector6::new(0.02, -0.01, 0.03, 0.05, -0.04, 0.02);
+        let x_dot = Vector6::new(0.1, -0.2, 0.15, 0.3, -0.1, 0.2);
+        let f = Vector6::new(300.0, 250.0, 320.0, 280.0, 310.0, 260.0);
+        let d = Dynamics::new(&m, &x, &x_dot);
+        let x_ddot = d.acceleration(&d.wrench_of_leg_forces(&f));
+        let (q, q_dot, q_ddot) = joint_coordinates(&legs(&m, &x, &x_dot, &x_ddot));
+        let t = paper::terms(&m, &q, &q_dot);
+        let q_ddot_paper = paper::forward_dynamics(&t, &paper::leg_forces(&f));
+        assert!(
+            (q_ddot_paper - q_ddot).amax() < 1e-9 * q_ddot.amax(),
+            "{}",
+            (q_ddot_paper - q_ddot).amax()
+        );
+        // And the loads matter: without them the motion differs.
+        let bare = Dynamics::new(&Mechanism::default(), &x, &x_dot);
+        let x_ddot_bare = bare.acceleration(&bare.wrench_of_leg_forces(&f));
+        assert!((x_ddot_bare - x_ddot).amax() > 0.1);
+        // Energies: the payload's share is in T and V of both.
+        let (t_paper, v_paper) = paper::energy(&m, &q, &q_dot);
+        assert!((d.kinetic_energy() - t_paper).abs() < 1e-12 * t_paper);
+        assert!((d.potential_energy(&m, &x) - v_paper).abs() < 1e-12 * v_paper);
+    }
+
+    /// The spatial inertia gives the body's kinetic energy, summed from its own velocity.
+    #[test]
+    fn twist_mass_gives_the_kinetic_energy() {
+        let p = body();
+        let rot = crate::rotation::rotation(&Vector3::new(0.1, -0.2, 0.3));
+        let (p_dot, omega) = (Vector3::new(0.3, -0.1, 0.2), Vector3::new(-0.4, 0.5, 0.9));
+        let t = Vector6::new(p_dot.x, p_dot.y, p_dot.z, omega.x, omega.y, omega.z);
+        let terms = p.twist_terms(&rot, &omega, 9.81);
+        let e = 0.5 * t.dot(&(terms.mass * t));
+        let direct = p.kinetic(&rot, &p_dot, &omega);
+        assert!((e - direct).abs() < 1e-14 * direct, "{e} {direct}");
+    }
+}
