@@ -233,12 +233,14 @@ impl<T: Real> Dynamics<T> {
         let mut mass = mass.matrix();
         mass.fixed_view_mut::<3, 3>(3, 3)
             .add_assign(&platform_inertia);
+        let mut bias = stack(&bias_f, &bias_m);
+        crate::payload::add_loads(m, &rot, &omega, &mut mass, &mut bias);
         Self {
             legs,
             twist,
             jacobian,
             mass,
-            bias: stack(&bias_f, &bias_m),
+            bias,
             u_rows,
             phi_rows,
             g_psi,
@@ -391,7 +393,14 @@ impl Dynamics {
                     + md.upper.body.mass * (b.z + (leg.l - md.upper.com) * leg.u.z)
             })
             .sum();
-        md.gravity * (md.platform.mass * x[2] + legs)
+        let payload = if md.payload.is_some() {
+            let p: Vector3<f64> = x.fixed_rows::<3>(0).into();
+            md.payload
+                .potential(&p, &rotation(&x.fixed_rows::<3>(3).into()), md.gravity)
+        } else {
+            0.0
+        };
+        md.gravity * (md.platform.mass * x[2] + legs) + payload
     }
 }
 
