@@ -346,17 +346,10 @@ impl ClosedLoop {
             .derivative(&self.params.mechanism, &self.drive())
     }
 
-    /// (∂ẏ/∂y) d, see `exchange::state_directional` (the held sample stays held).
+    /// (∂ẏ/∂y) d, exactly (see `exchange::directional`; the held sample stays held).
     pub fn state_directional(&self, d: &[f64]) -> Result<Vec<f64>, SimError> {
         let m = &self.params.mechanism;
-        let drive = self.drive();
-        let time = self.time();
-        super::exchange::state_directional(
-            &self.motion,
-            d,
-            |motion| motion.derivative(m, &drive),
-            |motion, y| motion.set_state(m, time, y),
-        )
+        super::exchange::directional(m, &self.motion, &self.drive(), d, &Vector6::zeros())
     }
 
     /// The event indicators, see `Motion::indicators`.

@@ -1,13 +1,105 @@
 //! What a model-exchange importer needs of a motion, beyond what the internal integrator uses: the
-//! state set from outside, ẏ at it, and derivatives of ẏ along a change of the state, by a
-//! Richardson-extrapolated central difference (not exact: O(h⁶) plus rounding, about 1e-10
-//! relative), and along a change of the leg forces, exactly (ẍ is affine in them).
+//! state set from outside, ẏ at it, and the directional derivatives of ẏ along a change of the state
+//! and of the leg forces. Those are exact in the reduced formulation: one pass of the same right-hand
+//! side in dual numbers (`crate::scalar`). A Richardson-extrapolated central difference (O(h⁶) plus
+//! rounding, about 1e-10 relative) is kept for the two cases without duals: the paper's formulation,
+//! and eq 17 with a saturated leg force (see `control::eq17_forces`).
 
-use super::motion::Motion;
+use super::motion::{drive_forces, Drive, Motion};
+use super::plant::{halves, reduced_derivative};
 use super::SimError;
+use crate::control::Mode;
+use crate::linalg::finite;
 use crate::params::Mechanism;
 use crate::reduced::Dynamics;
-use nalgebra::Vector6;
+use crate::scalar::{derivatives, duals, Dual64, Real};
+use nalgebra::{SVector, Vector6};
+
+/// (∂ẏ/∂y) dy + (∂ẏ/∂f) df of the reduced formulation at (t, y) under `drive`, exactly: one pass of
+/// the right-hand side in dual numbers seeded with (dy, df). `df` changes the six leg forces of a
+/// `Drive::Forces`; a held sample or the continuous law ignore it. `None` if the derivative is not
+/// exact there: the law of eq 17 with a leg force at its limit.
+pub fn reduced_directional(
+    m: &Mechanism,
+    drive: &Drive,
+    t: f64,
+    y: &SVector<f64, 12>,
+    dy: &SVector<f64, 12>,
+    df: &Vector6<f64>,
+) -> Result<Option<SVector<f64, 12>>, SimError> {
+    let yd = duals(y, dy);
+    let (x, x_dot) = halves(&yd);
+    let d = Dynamics::new(m, &x, &x_dot);
+    let (mut f, legs_only) = drive_forces(drive, t, y.as_slice(), |path, control| {
+        control.pose_law(m, path, Dual64::from(t), &d, &x, &x_dot)
+    })?;
+    match drive {
+        Drive::Forces { .. } => {
+            for (v, dv) in f.iter_mut().zip(df.iter()) {
+                v.eps += dv;
+            }
+        }
+        Drive::Law { control, .. } => {
+            let limit = control.force_limit;
+            if control.mode == Mode::Eq17
+                && limit > 0.0
+                && f.fixed_rows::<6>(0)
+                    .iter()
+                    .any(|v| v.value().abs() >= limit)
+            {
+                return Ok(None);
+            }
+        }
+    }
+    let out = derivatives(&reduced_derivative(&yd, &d, &f, legs_only));
+    if !finite(&out) {
+        return Err(SimError::NotFinite {
+            time: t,
+            what: "directional derivative",
+            values: y.iter().chain(dy.iter()).copied().collect(),
+        });
+    }
+    Ok(Some(out))
+}
+
+/// (∂ẏ/∂y) d + (∂ẏ/∂f) df of `motion` under `drive`: exact in the reduced formulation, else (see
+/// the module's text) by `state_directional`, with no force part.
+pub fn directional(
+    m: &Mechanism,
+    motion: &Motion,
+    drive: &Drive,
+    d: &[f64],
+    df: &Vector6<f64>,
+) -> Result<Vec<f64>, SimError> {
+    if let Some(y) = motion.reduced_state() {
+        if d.len() != 12 {
+            return Err(SimError::NotFinite {
+                time: motion.time(),
+                what: "state direction (of the right length)",
+                values: d.to_vec(),
+            });
+        }
+        let dy = SVector::<f64, 12>::from_column_slice(d);
+        if let Some(out) = reduced_directional(m, drive, motion.time(), y, &dy, df)? {
+            return Ok(out.as_slice().to_vec());
+        }
+    }
+    let time = motion.time();
+    if df.iter().any(|v| *v != 0.0) {
+        return Err(SimError::NotFinite {
+            time,
+            what:
+                "leg force direction (only the reduced formulation, model.formulation = 1, has one)",
+            values: df.as_slice().to_vec(),
+        });
+    }
+    state_directional(
+        motion,
+        d,
+        |motion| motion.derivative(m, drive),
+        |motion, y| motion.set_state(m, time, y),
+    )
+}
 
 /// (∂f/∂y) d at y, for f = ẏ of `motion` under what `derivative` applies: central differences at
 /// steps h, h/2, h/4 extrapolated twice (Richardson), h = 1e-3 / |d|∞.
@@ -47,14 +139,4 @@ pub fn state_directional(
             (16.0 * r2 - r1) / 15.0
         })
         .collect())
-}
-
-/// ∂ẏ/∂f · δf of the reduced formulation under leg forces: (0, ∂ẍ/∂w Jᵀ δf), exact.
-pub fn leg_force_directional(m: &Mechanism, motion: &Motion, df: &Vector6<f64>) -> Vec<f64> {
-    let (x, x_dot) = motion.pose(m);
-    let d = Dynamics::new(m, &x, &x_dot);
-    let dx_ddot = d.acceleration_change(&d.wrench_of_leg_forces(df));
-    let mut out = vec![0.0; motion.state().len()];
-    out[6..12].copy_from_slice(dx_ddot.as_slice());
-    out
 }

@@ -9,6 +9,7 @@ use crate::kinematics::{check_legs, jacobian_of, legs, Unreachable, Vector18};
 use crate::linalg::finite;
 use crate::numbers::Num;
 use crate::params::Mechanism;
+use crate::scalar::{lift, Real};
 use crate::singularity::condition;
 use crate::stroke::Limit;
 use crate::trajectory::Trajectory;
@@ -115,18 +116,32 @@ fn rhs<P: Plant<N>, const N: usize>(
     y: &SVector<f64, N>,
 ) -> Result<SVector<f64, N>, SimError> {
     let e = P::equations(m, y);
-    let (f, legs_only) = match drive {
-        Drive::Forces { input, legs_only } => (input.at(t), *legs_only),
+    let (f, legs_only) = drive_forces(drive, t, y.as_slice(), |path, control| {
+        P::control(m, path, control, t, y, &e)
+    })?;
+    Ok(P::derivative(y, &e, &f, legs_only))
+}
+
+/// The generalized forces of `drive` at t (`law` evaluates the control law), in the scalar of
+/// `law`, and whether they act on the legs only; an error naming the state `y` if the law's are
+/// not finite.
+pub(crate) fn drive_forces<T: Real>(
+    drive: &Drive,
+    t: f64,
+    y: &[f64],
+    law: impl FnOnce(&Trajectory, &Control) -> Option<SVector<T, 18>>,
+) -> Result<(SVector<T, 18>, bool), SimError> {
+    Ok(match drive {
+        Drive::Forces { input, legs_only } => (lift(&input.at(t)), *legs_only),
         Drive::Law { path, control } => {
-            let f = P::control(m, path, control, t, y, &e).ok_or_else(|| SimError::NotFinite {
+            let f = law(path, control).ok_or_else(|| SimError::NotFinite {
                 time: t,
                 what: "control law's forces",
-                values: y.as_slice().to_vec(),
+                values: y.to_vec(),
             })?;
             (f, control.mode == crate::control::Mode::Actuated)
         }
-    };
-    Ok(P::derivative(y, &e, &f, legs_only))
+    })
 }
 
 /// The platform's state, time, integrator and cached derivative.
@@ -203,6 +218,14 @@ impl Motion {
     /// The inputs changed: the cached derivative no longer holds.
     pub fn inputs_changed(&mut self) {
         self.fsal = None;
+    }
+
+    /// y of the reduced formulation; `None` in the paper's.
+    pub fn reduced_state(&self) -> Option<&SVector<f64, 12>> {
+        match &self.state {
+            State::Reduced(y) => Some(y),
+            State::Paper(_) => None,
+        }
     }
 
     /// ẏ = f(t, y, inputs) at the current state.

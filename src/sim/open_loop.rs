@@ -181,23 +181,10 @@ impl OpenLoop {
             .derivative(&self.params.mechanism, &self.drive())
     }
 
-    /// (∂ẏ/∂y) d + (∂ẏ/∂f) df: the state part by `exchange::state_directional`, the force part
-    /// exactly (reduced formulation).
+    /// (∂ẏ/∂y) d + (∂ẏ/∂f) df, exactly (see `exchange::directional`).
     pub fn directional(&self, d: &[f64], df: &Vector6<f64>) -> Result<Vec<f64>, SimError> {
         let m = &self.params.mechanism;
-        let drive = self.drive();
-        let time = self.time();
-        let mut out = super::exchange::state_directional(
-            &self.motion,
-            d,
-            |motion| motion.derivative(m, &drive),
-            |motion, y| motion.set_state(m, time, y),
-        )?;
-        let by_force = super::exchange::leg_force_directional(m, &self.motion, df);
-        for (o, f) in out.iter_mut().zip(by_force) {
-            *o += f;
-        }
-        Ok(out)
+        super::exchange::directional(m, &self.motion, &self.drive(), d, df)
     }
 
     /// The event indicators, see `Motion::indicators`.

@@ -7,6 +7,7 @@ use crate::paper;
 use crate::params::Mechanism;
 use crate::reduced::Dynamics;
 use crate::rotation::omega_map_inverse;
+use crate::scalar::Real;
 use crate::trajectory::Trajectory;
 use nalgebra::{SVector, Vector3, Vector6};
 
@@ -46,20 +47,37 @@ pub trait Plant<const N: usize> {
     fn residual(m: &Mechanism, y: &SVector<f64, N>) -> f64;
 }
 
-pub(crate) fn halves<const H: usize, const N: usize>(
-    y: &SVector<f64, N>,
-) -> (SVector<f64, H>, SVector<f64, H>) {
+pub(crate) fn halves<T: Real, const H: usize, const N: usize>(
+    y: &SVector<T, N>,
+) -> (SVector<T, H>, SVector<T, H>) {
     (y.fixed_rows::<H>(0).into(), y.fixed_rows::<H>(H).into())
 }
 
-fn join<const H: usize, const N: usize>(
-    a: &SVector<f64, H>,
-    b: &SVector<f64, H>,
-) -> SVector<f64, N> {
-    let mut y = SVector::<f64, N>::zeros();
+fn join<T: Real, const H: usize, const N: usize>(
+    a: &SVector<T, H>,
+    b: &SVector<T, H>,
+) -> SVector<T, N> {
+    let mut y = SVector::<T, N>::zeros();
     y.fixed_rows_mut::<H>(0).copy_from(a);
     y.fixed_rows_mut::<H>(H).copy_from(b);
     y
+}
+
+/// ẏ = (ẋ, ẍ) of the reduced formulation under the generalized forces F, in any scalar (one copy
+/// for the integrator and for exact derivatives).
+pub(crate) fn reduced_derivative<T: Real>(
+    y: &SVector<T, 12>,
+    d: &Dynamics<T>,
+    f: &SVector<T, 18>,
+    legs_only: bool,
+) -> SVector<T, 12> {
+    // The plant moves under the forces the controller computed, not under the wrench it wanted.
+    let wrench = if legs_only {
+        d.wrench_of_leg_forces(&f.fixed_rows::<6>(0).into())
+    } else {
+        d.wrench_of(f)
+    };
+    join(&y.fixed_rows::<6>(6).into(), &d.acceleration(&wrench))
 }
 
 /// y = (x, ẋ), the six pose coordinates: `reduced`.
@@ -95,13 +113,7 @@ impl Plant<12> for ReducedPlant {
         f: &Vector18,
         legs_only: bool,
     ) -> SVector<f64, 12> {
-        // The plant moves under the forces the controller computed, not under the wrench it wanted.
-        let wrench = if legs_only {
-            d.wrench_of_leg_forces(&f.fixed_rows::<6>(0).into())
-        } else {
-            d.wrench_of(f)
-        };
-        join(&y.fixed_rows::<6>(6).into(), &d.acceleration(&wrench))
+        reduced_derivative(y, d, f, legs_only)
     }
 
     fn position(_: &Mechanism, y: &SVector<f64, 12>) -> Option<Vector6<f64>> {
@@ -179,7 +191,7 @@ impl Plant<36> for PaperPlant {
     }
 
     fn pose(m: &Mechanism, y: &SVector<f64, 36>) -> Option<(Vector6<f64>, Vector6<f64>)> {
-        let (q, q_dot) = halves::<18, 36>(y);
+        let (q, q_dot) = halves::<f64, 18, 36>(y);
         let x = forward(m, &q)?;
         let j = paper::jacobians(m, &q, &q_dot);
         let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
