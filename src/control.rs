@@ -7,7 +7,7 @@ use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};
 use crate::paper;
 use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
 use crate::reduced::Dynamics;
-use crate::scalar::{lift, values, Real};
+use crate::scalar::{derivatives, duals, lift, values, Dual64, Real};
 use crate::sim::SimError;
 use crate::singularity::condition;
 use crate::trajectory::Trajectory;
@@ -274,6 +274,30 @@ impl Controller {
         x: &Vector6<f64>,
         x_dot: &Vector6<f64>,
     ) -> Result<Vector18, SimError> {
+        self.check(t, x, x_dot)?;
+        self.law(t, x, x_dot)
+    }
+
+    /// The leg forces F (the first six generalized forces) at (t, x, ẋ) and their exact time
+    /// derivative dF/dt along a measured motion with ẋ = `d_x`, ẍ = `d_x_dot` (which need not be
+    /// the `x_dot` given): one pass of the law in dual numbers seeded with (d_x, d_x_dot, ∂t = 1).
+    /// A saturated force has dF/dt = 0.
+    pub fn forces_rate(
+        &self,
+        t: f64,
+        x: &Vector6<f64>,
+        x_dot: &Vector6<f64>,
+        d_x: &Vector6<f64>,
+        d_x_dot: &Vector6<f64>,
+    ) -> Result<(Vector6<f64>, Vector6<f64>), SimError> {
+        self.check(t, x, x_dot)?;
+        let f = self.law(Dual64::new(t, 1.0), &duals(x, d_x), &duals(x_dot, d_x_dot))?;
+        let legs = f.fixed_rows::<6>(0);
+        Ok((values(&legs.into()), derivatives(&legs.into())))
+    }
+
+    /// The closed loop's checks on a measured state (see the struct's text).
+    fn check(&self, t: f64, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> Result<(), SimError> {
         for (what, v) in [("measured pose", x), ("measured pose rate", x_dot)] {
             if !finite(v) {
                 return Err(SimError::NotFinite {
@@ -297,13 +321,24 @@ impl Controller {
                 });
             }
         }
+        Ok(())
+    }
+
+    /// The law at a checked state, in any scalar.
+    fn law<T: Real>(
+        &self,
+        t: T,
+        x: &Vector6<T>,
+        x_dot: &Vector6<T>,
+    ) -> Result<SVector<T, 18>, SimError> {
+        let m = &self.mechanism;
         let d = Dynamics::new(m, x, x_dot);
         self.control
             .pose_law(m, &self.trajectory, t, &d, x, x_dot)
             .ok_or_else(|| SimError::NotFinite {
-                time: t,
+                time: t.value(),
                 what: "control law's forces",
-                values: x.iter().chain(x_dot.iter()).copied().collect(),
+                values: values(x).iter().chain(values(x_dot).iter()).copied().collect(),
             })
     }
 }
