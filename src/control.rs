@@ -45,6 +45,10 @@ pub struct Control {
     pub force_limit: f64,
     /// Zero-order hold period (s); 0 = continuous, evaluated inside the integrator.
     pub sample_period: f64,
+    /// The controller's model includes the payload (docs/model.md, "Payload and wrench").
+    pub payload_known: bool,
+    /// The controller feeds the external wrench forward.
+    pub wrench_feedforward: bool,
 }
 
 impl Default for Control {
@@ -61,7 +65,27 @@ impl Control {
             mode: Mode::Actuated,
             force_limit: 0.0,
             sample_period: 0.0,
+            payload_known: true,
+            wrench_feedforward: true,
         }
+    }
+
+    /// The controller's model of the plant `m`: `m` itself, or `m` without the payload or the
+    /// wrench that the controller does not know of.
+    pub fn model<'a>(&self, m: &'a Mechanism) -> std::borrow::Cow<'a, Mechanism> {
+        let drop_payload = !self.payload_known && m.mass.payload.is_some();
+        let drop_wrench = !self.wrench_feedforward && m.wrench != Vector6::zeros();
+        if !(drop_payload || drop_wrench) {
+            return std::borrow::Cow::Borrowed(m);
+        }
+        let mut model = m.clone();
+        if drop_payload {
+            model.mass.payload = Default::default();
+        }
+        if drop_wrench {
+            model.wrench = Vector6::zeros();
+        }
+        std::borrow::Cow::Owned(model)
     }
 
     /// Gains and limits in their ranges; a sample period is 0 (continuous) or at least

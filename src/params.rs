@@ -205,6 +205,10 @@ pub enum Param {
     PayloadInertia(usize),
     /// The external wrench: F (0, 1, 2) and M (3, 4, 5).
     Wrench(usize),
+    /// The external target's pose, rate and acceleration (inputs).
+    Target(Option<usize>),
+    TargetRate(usize),
+    TargetAcc(usize),
     /// The path's start pose.
     Start(Option<usize>),
     /// The path's end pose.
@@ -232,6 +236,7 @@ impl Param {
             Param::InitialOffset(_) => Param::InitialOffset(Some(i)),
             Param::InitialPose(_) => Param::InitialPose(Some(i)),
             Param::InitialRate(_) => Param::InitialRate(Some(i)),
+            Param::Target(_) => Param::Target(Some(i)),
             _ => return None,
         })
     }
@@ -267,6 +272,9 @@ impl std::fmt::Display for Param {
             Param::PayloadCom(i) => write!(f, "mass.payload.com[{i}]"),
             Param::PayloadInertia(i) => write!(f, "mass.payload.inertia[{i}]"),
             Param::Wrench(i) => write!(f, "wrench[{i}]"),
+            Param::Target(i) => vector(f, "target", i),
+            Param::TargetRate(i) => write!(f, "target_rate[{i}]"),
+            Param::TargetAcc(i) => write!(f, "target_acc[{i}]"),
             Param::Start(i) => vector(f, "trajectory.start", i),
             Param::End(i) => vector(f, "trajectory.end", i),
             Param::Duration => write!(f, "trajectory.duration"),
@@ -359,8 +367,10 @@ pub mod limits {
     pub const GAIN: f64 = 1e9;
     /// The force limit (N).
     pub const FORCE: f64 = 1e9;
-    /// An initial rate (m/s or 1/s).
+    /// An initial rate, or a target's rate (m/s or 1/s).
     pub const RATE: f64 = 1e3;
+    /// A target's acceleration (m/s² or 1/s²).
+    pub const TARGET_ACC: f64 = 1e6;
     /// The shortest duration and sample period (s): below it the path's acceleration overflows
     /// and the sample loop would take too many samples.
     pub const MIN_TIME: f64 = 1e-6;

@@ -150,6 +150,7 @@ mod tests {
             start: paper_start(),
             end,
             duration,
+            target: None,
         }
     }
 

@@ -249,6 +249,7 @@ mod tests {
             start: paper_start(),
             end,
             duration: 1.0,
+            target: None,
         }
     }
 

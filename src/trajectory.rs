@@ -2,15 +2,19 @@
 
 use crate::kinematics::check_pose;
 use crate::params::{limits, within, Mechanism, Param, ParamError};
+use crate::sim::Input;
 use nalgebra::Vector6;
 
-/// A cubic rest-to-rest path in the six pose coordinates x = (p, c).
+/// A cubic rest-to-rest path in the six pose coordinates x = (p, c), or a target set from outside.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Trajectory {
     pub start: Vector6<f64>,
     pub end: Vector6<f64>,
     /// t_f (s).
     pub duration: f64,
+    /// The external target in place of the cubic (docs/model.md, "External target"): over a step
+    /// it follows its Taylor polynomial x + ẋ (t − t_c) + ẍ (t − t_c)² / 2.
+    pub target: Option<Input<6>>,
 }
 
 /// The path's pose and its first two time derivatives at one instant.
@@ -32,11 +36,70 @@ impl Trajectory {
             " s",
         )?;
         check_pose(m, Param::Start(None), &self.start)?;
-        check_pose(m, Param::End(None), &self.end)
+        check_pose(m, Param::End(None), &self.end)?;
+        match &self.target {
+            Some(u) => check_target(m, u),
+            None => Ok(()),
+        }
+    }
+}
+
+/// The target's pose reachable, its rate and acceleration within `limits::RATE` and
+/// `limits::TARGET_ACC`; the error names the target's element.
+pub fn check_target(m: &Mechanism, u: &Input<6>) -> Result<(), ParamError> {
+    check_pose(m, Param::Target(None), &u.value)?;
+    let (_, rate, acc) = u.derivatives.unwrap_or_default();
+    for i in 0..6 {
+        let (r, a) = (Param::TargetRate(i), Param::TargetAcc(i));
+        within(r, rate[i], -limits::RATE, limits::RATE, " (m/s or 1/s)")?;
+        within(
+            a,
+            acc[i],
+            -limits::TARGET_ACC,
+            limits::TARGET_ACC,
+            " (m/s2 or 1/s2)",
+        )?;
+    }
+    Ok(())
+}
+
+impl Trajectory {
+    /// The target at time t, checked as `check_target` (nothing to check without a target).
+    pub fn check_target_at(&self, m: &Mechanism, t: f64) -> Result<(), ParamError> {
+        let Some(u) = &self.target else {
+            return Ok(());
+        };
+        let (x, x_dot, x_ddot) = u.taylor(t);
+        check_target(
+            m,
+            &Input {
+                value: x,
+                derivatives: Some((t, x_dot, x_ddot)),
+            },
+        )
     }
 
-    /// s(τ) = 3τ² − 2τ³ on τ = t / t_f ∈ [0, 1], constant outside.
+    /// The cubic from `start` to `end` in `duration`.
+    pub fn cubic(start: Vector6<f64>, end: Vector6<f64>, duration: f64) -> Self {
+        Self {
+            start,
+            end,
+            duration,
+            target: None,
+        }
+    }
+
+    /// The pose the path starts from: the target's, or the cubic's start.
+    pub fn initial(&self) -> Vector6<f64> {
+        self.target.map_or(self.start, |u| u.value)
+    }
+
+    /// s(τ) = 3τ² − 2τ³ on τ = t / t_f ∈ [0, 1], constant outside; or the target's polynomial.
     pub fn at(&self, t: f64) -> Reference {
+        if let Some(u) = &self.target {
+            let (x, x_dot, x_ddot) = u.taylor(t);
+            return Reference { x, x_dot, x_ddot };
+        }
         let tf = self.duration;
         let tau = (t / tf).clamp(0.0, 1.0);
         // Right-continuous: at t = 0 the path already accelerates, at t_f it already holds.
@@ -65,11 +128,7 @@ mod tests {
     use crate::kinematics::{halfway_end, paper_start};
 
     fn path() -> Trajectory {
-        Trajectory {
-            start: paper_start(),
-            end: halfway_end(),
-            duration: 1.3,
-        }
+        Trajectory::cubic(paper_start(), halfway_end(), 1.3)
     }
 
     #[test]

@@ -26,6 +26,7 @@ fn translating() -> Trajectory {
         start: paper_start(),
         end: paper_start() + Vector6::new(0.12, -0.08, 0.1, 0.05, -0.04, 0.06),
         duration: 0.8,
+        target: None,
     }
 }
 
@@ -180,6 +181,7 @@ fn papers_path(duration: f64) -> Trajectory {
         start: paper_start(),
         end: paper_end(),
         duration,
+        target: None,
     }
 }
 

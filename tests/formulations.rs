@@ -111,6 +111,7 @@ fn papers_fast_path() -> Trajectory {
         start: paper_start(),
         end: paper_end(),
         duration: 1.0,
+        target: None,
     }
 }
 
@@ -152,6 +153,7 @@ fn closed_loops_of_both_formulations_agree() {
         let mut params = Params {
             trajectory: Trajectory {
                 end: paper_start() + Vector6::new(0.1, -0.05, 0.08, 0.05, 0.1, 0.1),
+                target: None,
                 ..Params::default().trajectory
             },
             formulation,

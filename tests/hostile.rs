@@ -189,6 +189,7 @@ fn the_controller_refuses_what_the_closed_loop_refuses() {
         start: paper_start(),
         end: paper_end(),
         duration: 1.0,
+        target: None,
     }
     .at(0.9)
     .x;

@@ -170,6 +170,7 @@ fn mode_2_under_another_extension_of_the_pose() {
         start: paper_start(),
         end: paper_end(),
         duration: 1.0,
+        target: None,
     };
     let all: &[usize] = &[0, 1, 2, 3, 4, 5];
     let (s123, s135): (&[usize], &[usize]) = (&[0, 1, 2], &[0, 2, 4]);
@@ -222,6 +223,7 @@ fn modes_2_and_3_along_the_fast_path() {
         start: paper_start(),
         end: paper_end(),
         duration: 1.0,
+        target: None,
     };
     let mut lower = [(f64::INFINITY, f64::NEG_INFINITY); 6];
     let (mut passive2, mut passive3) = (0.0f64, 0.0f64);

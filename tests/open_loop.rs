@@ -11,6 +11,7 @@ fn translating() -> Params {
     let mut p = Params {
         trajectory: Trajectory {
             end: paper_start() + Vector6::new(0.1, -0.05, 0.08, 0.05, 0.1, 0.1),
+            target: None,
             ..Params::default().trajectory
         },
         initial_offset: Vector6::new(0.003, 0.0, -0.002, 0.0, 0.01, 0.0),

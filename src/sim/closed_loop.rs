@@ -2,7 +2,7 @@
 //! along the planned path.
 
 use super::motion::{Drive, Input, Motion};
-use super::{count, Outputs, Params, SimError, PATH_SAMPLES};
+use super::{count, set_wrench, Outputs, Params, SimError, PATH_SAMPLES};
 use crate::control::passive_effort;
 use crate::integrate::Stats;
 use crate::kinematics::{leg_jacobian, legs, Vector18};
@@ -11,6 +11,7 @@ use crate::params::{Param, ParamError};
 use crate::rotation::rotation;
 use crate::singularity::{self, condition, Report};
 use crate::stroke::Crossing;
+use crate::trajectory::check_target;
 use nalgebra::{Vector3, Vector6};
 
 /// Samples one `advance` call may take: a communication step should need far fewer.
@@ -64,7 +65,7 @@ impl ClosedLoop {
         params.mechanism.refresh();
         params.validate()?;
         let m = &params.mechanism;
-        let x0 = params.trajectory.start + params.initial_offset;
+        let x0 = params.trajectory.initial() + params.initial_offset;
         let motion = Motion::new(
             m,
             params.formulation,
@@ -185,9 +186,47 @@ impl ClosedLoop {
         Ok(())
     }
 
+    /// The external target from now on (docs/model.md, "External target"): x_d, ẋ_d and ẍ_d now,
+    /// followed over a step as x_d + ẋ_d (t − t_c) + ẍ_d (t − t_c)² / 2. Refused unless finite,
+    /// reachable and within range; ignored unless the loop follows a target.
+    pub fn set_target(
+        &mut self,
+        x: &Vector6<f64>,
+        x_dot: &Vector6<f64>,
+        x_ddot: &Vector6<f64>,
+    ) -> Result<(), SimError> {
+        if self.params.trajectory.target.is_none() {
+            return Ok(());
+        }
+        let time = self.time();
+        let target = Input {
+            value: *x,
+            derivatives: Some((time, *x_dot, *x_ddot)),
+        };
+        check_target(&self.params.mechanism, &target)
+            .map_err(|why| SimError::Target { time, why })?;
+        if self.params.trajectory.target != Some(target) {
+            self.params.trajectory.target = Some(target);
+            self.motion.inputs_changed();
+        }
+        Ok(())
+    }
+
+    /// The external wrench on the platform from now on (F at p, M about p, base frame; docs/model.md,
+    /// "Payload and wrench"); refused unless within `limits::FORCE`.
+    pub fn set_wrench(&mut self, w: &Vector6<f64>) -> Result<(), SimError> {
+        let time = self.time();
+        set_wrench(&mut self.params.mechanism, &mut self.motion, w, time)
+    }
+
     /// Advances to `t_end`, sampling the controller at its instants. On failure the loop keeps the
     /// last good state and its time.
     pub fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
+        // A target the platform cannot reach at the step's end is refused before the step.
+        self.params
+            .trajectory
+            .check_target_at(&self.params.mechanism, t_end)
+            .map_err(|why| SimError::Target { time: t_end, why })?;
         let mut samples = 0u64;
         while self.time() < t_end {
             let time = self.time();
@@ -337,7 +376,18 @@ impl ClosedLoop {
 impl ClosedLoop {
     /// Sets the time and the continuous state (checked, see `Motion::set_state`).
     pub fn set_state(&mut self, time: f64, y: &[f64]) -> Result<(), SimError> {
-        self.motion.set_state(&self.params.mechanism, time, y)
+        self.motion.set_state(&self.params.mechanism, time, y)?;
+        // An importer's inputs hold at the time it sets: the target's polynomial starts there.
+        if let Some((t_c, ..)) = self
+            .params
+            .trajectory
+            .target
+            .as_mut()
+            .and_then(|u| u.derivatives.as_mut())
+        {
+            *t_c = time;
+        }
+        Ok(())
     }
 
     /// ẏ at the current time and state, under the held sample or the continuous law.

@@ -63,6 +63,7 @@ impl Default for Params {
                 start: paper_start(),
                 end: halfway_end(),
                 duration: 1.0,
+                target: None,
             },
             initial_offset: Vector6::zeros(),
             initial_rate: Vector6::zeros(),
@@ -132,7 +133,7 @@ impl Params {
             within(p, *v, -limits::RODRIGUES, limits::RODRIGUES, "")?;
         }
         check_mrp(&self.mrp)?;
-        let x0 = self.trajectory.start + self.initial_offset;
+        let x0 = self.trajectory.initial() + self.initial_offset;
         check_start(
             m,
             Param::InitialOffset(None),
@@ -159,6 +160,9 @@ impl Parameters for Params {
             Param::Tolerance => Some(self.tolerance),
             Param::InitialPose(_) => None,
             Param::Mrp(i) => self.mrp.get(i).copied(),
+            Param::Target(i) => vector_value(&self.trajectory.target?.value, i),
+            Param::TargetRate(i) => self.trajectory.target?.derivatives?.1.get(i).copied(),
+            Param::TargetAcc(i) => self.trajectory.target?.derivatives?.2.get(i).copied(),
             _ => self.mechanism.value(p),
         }
     }
@@ -231,6 +235,10 @@ pub enum SimError {
     StepSize { time: f64, h: f64 },
     /// One call asked for far more integrator steps, or samples, than a communication step should need.
     TooLong { time: f64, steps: u64 },
+    /// The external target cannot be followed at `time`: `why` names its element.
+    Target { time: f64, why: ParamError },
+    /// An input is out of its range at `time`: `why` names it.
+    Input { time: f64, why: ParamError },
     /// A value that must be finite is not: an input, or the control law's forces (an overflow).
     NotFinite {
         time: f64,
@@ -267,6 +275,12 @@ impl std::fmt::Display for SimError {
                 "at t = {} s the step had taken {steps} integrator steps or samples: use a shorter communication step",
                 Fixed(*time, 6)
             ),
+            Self::Target { time, why } => write!(
+                f,
+                "at t = {} s the external target cannot be followed: {why}",
+                Fixed(*time, 6)
+            ),
+            Self::Input { time, why } => write!(f, "at t = {} s an input is refused: {why}", Fixed(*time, 6)),
             Self::NotFinite { time, what, values } => write!(
                 f,
                 "at t = {} s the {what} is not finite (from {}): the values overflow the model",
@@ -320,6 +334,22 @@ pub fn angle_between(c_ref: &Vector3<f64>, c: &Vector3<f64>) -> f64 {
     let q = |c: &Vector3<f64>| UnitQuaternion::from_quaternion(Quaternion::new(1.0, c.x, c.y, c.z));
     let rel = q(c_ref).inverse() * q(c);
     2.0 * rel.imag().norm().atan2(rel.w.abs())
+}
+
+/// Sets the plant's external wrench, refused unless within range; the motion's cached derivative is
+/// dropped if it changed.
+fn set_wrench(
+    m: &mut Mechanism,
+    motion: &mut Motion,
+    w: &Vector6<f64>,
+    time: f64,
+) -> Result<(), SimError> {
+    crate::payload::validate_wrench(w).map_err(|why| SimError::Input { time, why })?;
+    if m.wrench != *w {
+        m.wrench = *w;
+        motion.inputs_changed();
+    }
+    Ok(())
 }
 
 /// A saved number that must be a count: a non-negative integer below 2⁵³.

@@ -13,10 +13,11 @@ use crate::singularity::condition;
 use crate::stroke::Limit;
 use crate::trajectory::Trajectory;
 use nalgebra::{SVector, Vector6};
+use std::borrow::Cow;
 
 /// An input over a step: u(t) = u + u̇ (t − t_c) + ü (t − t_c)² / 2. A zero-order hold is the case
 /// with no derivatives, and then u(t) = u exactly.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Input<const D: usize> {
     pub value: SVector<f64, D>,
     /// (t_c, u̇, ü), if the input varies over the step.
@@ -38,6 +39,17 @@ impl<const D: usize> Input<D> {
             Some((t_c, rate, acceleration)) => {
                 let dt = t - t_c;
                 self.value + dt * rate + (0.5 * dt * dt) * acceleration
+            }
+        }
+    }
+
+    /// (u, u̇, ü) at t: the polynomial and its first two derivatives.
+    pub fn taylor(&self, t: f64) -> (SVector<f64, D>, SVector<f64, D>, SVector<f64, D>) {
+        match &self.derivatives {
+            None => (self.value, SVector::zeros(), SVector::zeros()),
+            Some((_, rate, acceleration)) => {
+                let dt = t - self.derivatives.map_or(t, |d| d.0);
+                (self.at(t), rate + dt * acceleration, *acceleration)
             }
         }
     }
@@ -118,7 +130,7 @@ fn rhs<P: Plant<N>, const N: usize>(
     let (f, legs_only) = match drive {
         Drive::Forces { input, legs_only } => (input.at(t), *legs_only),
         Drive::Law { path, control } => {
-            let f = P::control(m, path, control, t, y, &e).ok_or_else(|| SimError::NotFinite {
+            let f = law::<P, N>(m, path, control, t, y, &e).ok_or_else(|| SimError::NotFinite {
                 time: t,
                 what: "control law's forces",
                 values: y.as_slice().to_vec(),
@@ -127,6 +139,22 @@ fn rhs<P: Plant<N>, const N: usize>(
         }
     };
     Ok(P::derivative(y, &e, &f, legs_only))
+}
+
+/// The control law's forces at (t, y), from the controller's model of the plant `m`
+/// (`Control::model`): the plant's equations `e` when it is the same.
+fn law<P: Plant<N>, const N: usize>(
+    m: &Mechanism,
+    path: &Trajectory,
+    control: &Control,
+    t: f64,
+    y: &SVector<f64, N>,
+    e: &P::Equations,
+) -> Option<Vector18> {
+    match control.model(m) {
+        Cow::Borrowed(_) => P::control(m, path, control, t, y, e),
+        Cow::Owned(model) => P::control(&model, path, control, t, y, &P::equations(&model, y)),
+    }
 }
 
 /// The platform's state, time, integrator and cached derivative.
@@ -215,7 +243,7 @@ impl Motion {
     pub fn control(&self, m: &Mechanism, path: &Trajectory, control: &Control) -> Option<Vector18> {
         with_plant!(&self.state, |y, P| {
             let e = P::equations(m, y);
-            P::control(m, path, control, self.time, y, &e)
+            law::<P, _>(m, path, control, self.time, y, &e)
         })
     }
 

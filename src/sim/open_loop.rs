@@ -68,6 +68,13 @@ impl OpenLoop {
         Ok(())
     }
 
+    /// The external wrench on the platform from now on (F at p, M about p, base frame; docs/model.md,
+    /// "Payload and wrench"); refused unless within `limits::FORCE`.
+    pub fn set_wrench(&mut self, w: &Vector6<f64>) -> Result<(), SimError> {
+        let time = self.time();
+        super::set_wrench(&mut self.params.mechanism, &mut self.motion, w, time)
+    }
+
     /// The leg forces now.
     pub fn leg_forces(&self) -> Vector6<f64> {
         self.held.at(self.time()).fixed_rows::<6>(0).into()
