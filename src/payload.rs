@@ -115,8 +115,8 @@ impl Payload {
             };
         }
         let i = &self.inertia;
-        for k in 0..3 {
-            positive(Param::PayloadInertia(k), i[k], limits::INERTIA, " kg.m2")?;
+        for (k, v) in i.iter().take(3).enumerate() {
+            positive(Param::PayloadInertia(k), *v, limits::INERTIA, " kg.m2")?;
         }
         // The products of inertia: each 2×2 minor, then the determinant (Sylvester's criterion).
         let off = |a: usize, b: usize| 3 + a + b - 1; // (0,1) → Ixy, (0,2) → Ixz, (1,2) → Iyz
@@ -146,7 +146,7 @@ impl Payload {
             })
             .unwrap_or(3);
         let det = t.determinant();
-        if !(det > 0.0) {
+        if det.is_nan() || det <= 0.0 {
             return Err(ParamError::new(
                 Param::PayloadInertia(worst),
                 format!(
