@@ -203,14 +203,19 @@ fn forces_rate_is_the_time_derivative_of_the_forces() {
                 Ok(f.fixed_rows::<6>(0).into())
             };
             let f0 = at(0.0).unwrap();
-            assert!((f - f0).amax() <= 1e-12 * f0.amax(), "{mode:?}: F {f} vs {f0}");
+            assert!(
+                (f - f0).amax() <= 1e-12 * f0.amax(),
+                "{mode:?}: F {f} vs {f0}"
+            );
             let h = 1e-4;
             let fd = (-at(2.0 * h).unwrap() + 8.0 * at(h).unwrap() - 8.0 * at(-h).unwrap()
                 + at(-2.0 * h).unwrap())
                 / (12.0 * h);
             let scale = fd.amax();
             let w = (rate - fd).amax() / scale;
-            println!("forces_rate, mode {mode:?}, limit {limit} N: {w:.1e} of scale {scale:.3e} N/s");
+            println!(
+                "forces_rate, mode {mode:?}, limit {limit} N: {w:.1e} of scale {scale:.3e} N/s"
+            );
             assert!(w < 1e-7, "{mode:?}, limit {limit}: dF/dt {rate} vs {fd}");
             if limit > 0.0 {
                 let saturated: Vec<usize> = (0..6).filter(|&i| f[i].abs() == limit).collect();

@@ -14,6 +14,7 @@ use crate::params::Mechanism;
 use crate::reduced::Dynamics;
 use crate::scalar::{derivatives, duals, Dual64, Real};
 use nalgebra::{SVector, Vector6};
+use std::borrow::Cow;
 
 /// (∂ẏ/∂y) dy + (∂ẏ/∂f) df of the reduced formulation at (t, y) under `drive`, exactly: one pass of
 /// the right-hand side in dual numbers seeded with (dy, df). `df` changes the six leg forces of a
@@ -31,7 +32,15 @@ pub fn reduced_directional(
     let (x, x_dot) = halves(&yd);
     let d = Dynamics::new(m, &x, &x_dot);
     let (mut f, legs_only) = drive_forces(drive, t, y.as_slice(), |path, control| {
-        control.pose_law(m, path, Dual64::from(t), &d, &x, &x_dot)
+        // The law on the controller's model of the plant, as `motion::law`.
+        let t = Dual64::from(t);
+        match control.model(m) {
+            Cow::Borrowed(_) => control.pose_law(m, path, t, &d, &x, &x_dot),
+            Cow::Owned(model) => {
+                let dm = Dynamics::new(&model, &x, &x_dot);
+                control.pose_law(&model, path, t, &dm, &x, &x_dot)
+            }
+        }
     })?;
     match drive {
         Drive::Forces { .. } => {

@@ -14,10 +14,11 @@ use crate::singularity::condition;
 use crate::stroke::Limit;
 use crate::trajectory::Trajectory;
 use nalgebra::{SVector, Vector6};
+use std::borrow::Cow;
 
 /// An input over a step: u(t) = u + u̇ (t − t_c) + ü (t − t_c)² / 2. A zero-order hold is the case
 /// with no derivatives, and then u(t) = u exactly.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Input<const D: usize> {
     pub value: SVector<f64, D>,
     /// (t_c, u̇, ü), if the input varies over the step.
@@ -39,6 +40,23 @@ impl<const D: usize> Input<D> {
             Some((t_c, rate, acceleration)) => {
                 let dt = t - t_c;
                 self.value + dt * rate + (0.5 * dt * dt) * acceleration
+            }
+        }
+    }
+
+    /// (u, u̇, ü) at t: the polynomial and its first two derivatives, in the scalar of t.
+    pub fn taylor<T: Real>(&self, t: T) -> (SVector<T, D>, SVector<T, D>, SVector<T, D>) {
+        let value = lift(&self.value);
+        match &self.derivatives {
+            None => (value, SVector::zeros(), SVector::zeros()),
+            Some((t_c, rate, acceleration)) => {
+                let dt = t - *t_c;
+                let (rate, acceleration) = (lift(rate), lift(acceleration));
+                (
+                    value + rate * dt + acceleration * (dt * dt * 0.5),
+                    rate + acceleration * dt,
+                    acceleration,
+                )
             }
         }
     }
@@ -117,7 +135,7 @@ fn rhs<P: Plant<N>, const N: usize>(
 ) -> Result<SVector<f64, N>, SimError> {
     let e = P::equations(m, y);
     let (f, legs_only) = drive_forces(drive, t, y.as_slice(), |path, control| {
-        P::control(m, path, control, t, y, &e)
+        law::<P, N>(m, path, control, t, y, &e)
     })?;
     Ok(P::derivative(y, &e, &f, legs_only))
 }
@@ -142,6 +160,22 @@ pub(crate) fn drive_forces<T: Real>(
             (f, control.mode == crate::control::Mode::Actuated)
         }
     })
+}
+
+/// The control law's forces at (t, y), from the controller's model of the plant `m`
+/// (`Control::model`): the plant's equations `e` when it is the same.
+fn law<P: Plant<N>, const N: usize>(
+    m: &Mechanism,
+    path: &Trajectory,
+    control: &Control,
+    t: f64,
+    y: &SVector<f64, N>,
+    e: &P::Equations,
+) -> Option<Vector18> {
+    match control.model(m) {
+        Cow::Borrowed(_) => P::control(m, path, control, t, y, e),
+        Cow::Owned(model) => P::control(&model, path, control, t, y, &P::equations(&model, y)),
+    }
 }
 
 /// The platform's state, time, integrator and cached derivative.
@@ -238,7 +272,7 @@ impl Motion {
     pub fn control(&self, m: &Mechanism, path: &Trajectory, control: &Control) -> Option<Vector18> {
         with_plant!(&self.state, |y, P| {
             let e = P::equations(m, y);
-            P::control(m, path, control, self.time, y, &e)
+            law::<P, _>(m, path, control, self.time, y, &e)
         })
     }
 
