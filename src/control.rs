@@ -2,12 +2,13 @@
 //! coordinates of the reduced plant and in the paper's 18 coordinates; and the controller alone, on a
 //! measured pose, with the checks the closed loop makes.
 
-use crate::kinematics::{check_legs, jacobian_of, joint_coordinates, legs, LegMotion, Vector18};
+use crate::kinematics::{check_legs, jacobian_of, joint_coordinates, legs, Vector18};
 use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};
 use crate::paper;
 use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
 use crate::reduced::Dynamics;
-use crate::scalar::{derivatives, duals, lift, values, Dual64, Real};
+use crate::rotation::rotation;
+use crate::scalar::{derivatives, duals, values, Dual64, Real};
 use crate::sim::SimError;
 use crate::singularity::condition;
 use crate::trajectory::Trajectory;
@@ -215,29 +216,10 @@ impl Control {
 /// of the paper's model at the joint state of the pose (inverse kinematics, eqs 1-2), and the F closest
 /// to it with Q_tᵀ F = w. The set of F with B F = eq 18's right-hand side is that of Q_tᵀ F = w, and
 /// B^# picks in it the F − C q̇ − G of least norm: F = C q̇ + G + Q_t (Q_tᵀ Q_t)⁻¹ (w − Q_tᵀ (C q̇ + G)).
-///
-/// The paper's model is in `f64` only, so in a dual scalar C q̇ + G enters as a constant. That is
-/// exact for the motion as long as no leg force saturates: Q_tᵀ F = w whatever C q̇ + G is, so it
-/// drops out of the plant's wrench (`eq17_is_exact` says whether it does).
+/// The joint state is on the constraint manifold, where the paper's R(q) is the pose's R(c).
 fn eq17_forces<T: Real>(m: &Mechanism, d: &Dynamics<T>, w: &Vector6<T>) -> SVector<T, 18> {
-    let legs = d.legs.map(|leg| LegMotion {
-        r: values(&leg.r),
-        v: values(&leg.v),
-        acc: values(&leg.acc),
-        l: leg.l.value(),
-        l_dot: leg.l_dot.value(),
-        l_ddot: leg.l_ddot.value(),
-        u: values(&leg.u),
-        u_dot: values(&leg.u_dot),
-        u_ddot: values(&leg.u_ddot),
-        phi_dot: leg.phi_dot.value(),
-        psi_dot: leg.psi_dot.value(),
-        phi_ddot: leg.phi_ddot.value(),
-        psi_ddot: leg.psi_ddot.value(),
-    });
-    let (q, q_dot, _) = joint_coordinates(&legs);
-    let t = paper::terms(m, &q, &q_dot);
-    let b: SVector<T, 18> = lift(&(t.coriolis + t.gravity));
+    let (q, q_dot, _) = joint_coordinates(&d.legs);
+    let b = paper::bias(m, &q, &q_dot, rotation(&d.rodrigues()));
     b + d.min_norm_forces(&(w - d.wrench_of(&b)))
 }
 

@@ -150,10 +150,13 @@ pub fn legs(
 }
 
 /// (q, q̇, q̈) from the six legs.
-pub fn joint_coordinates(legs: &[LegMotion; 6]) -> (Vector18, Vector18, Vector18) {
-    let mut q = Vector18::zeros();
-    let mut q_dot = Vector18::zeros();
-    let mut q_ddot = Vector18::zeros();
+#[allow(clippy::type_complexity)]
+pub fn joint_coordinates<T: Real>(
+    legs: &[LegMotion<T>; 6],
+) -> (SVector<T, 18>, SVector<T, 18>, SVector<T, 18>) {
+    let mut q = SVector::zeros();
+    let mut q_dot = SVector::zeros();
+    let mut q_ddot = SVector::zeros();
     for (i, leg) in legs.iter().enumerate() {
         for (k, (v, d, dd)) in [
             (leg.l, leg.l_dot, leg.l_ddot),

@@ -21,6 +21,7 @@ pub use crate::linalg::Matrix18x6;
 use crate::linalg::{least_squares, min_norm_solve, procrustes, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::skew;
+use crate::scalar::{lift, Real};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 
 pub type Matrix18 = SMatrix<f64, 18, 18>;
@@ -34,38 +35,39 @@ const fn cols(i: usize) -> [usize; 3] {
 }
 
 /// One leg at (q, q̇): u and its partials, the top joint p_i (eq 2) and its 3×3 Jacobian block.
-struct Leg {
-    l: f64,
-    c_psi: f64,
-    s_psi: f64,
+struct Leg<T = f64> {
+    l: T,
+    c_psi: T,
+    s_psi: T,
     /// (l̇, φ̇, ψ̇).
-    qd: Vector3<f64>,
-    u: Vector3<f64>,
-    u_phi: Vector3<f64>,
-    u_psi: Vector3<f64>,
-    u_dot: Vector3<f64>,
-    u_phi_dot: Vector3<f64>,
-    u_psi_dot: Vector3<f64>,
-    top: Vector3<f64>,
+    qd: Vector3<T>,
+    u: Vector3<T>,
+    u_phi: Vector3<T>,
+    u_psi: Vector3<T>,
+    u_dot: Vector3<T>,
+    u_phi_dot: Vector3<T>,
+    u_psi_dot: Vector3<T>,
+    top: Vector3<T>,
     /// ṗ_i.
-    v: Vector3<f64>,
+    v: Vector3<T>,
     /// ∂p_i/∂(l_i, φ_i, ψ_i) = [u, l u_φ, l u_ψ] and its time derivative.
-    jt: Matrix3<f64>,
-    jt_dot: Matrix3<f64>,
+    jt: Matrix3<T>,
+    jt_dot: Matrix3<T>,
 }
 
-impl Leg {
-    fn new(b: &Vector3<f64>, q: &Vector18, q_dot: &Vector18, i: usize) -> Self {
+impl<T: Real> Leg<T> {
+    fn new(b: &Vector3<f64>, q: &SVector<T, 18>, q_dot: &SVector<T, 18>, i: usize) -> Self {
         let [il, ip, is] = cols(i);
         let l = q[il];
         let qd = Vector3::new(q_dot[il], q_dot[ip], q_dot[is]);
         let (sf, cf) = q[ip].sin_cos();
         let (ss, cs) = q[is].sin_cos();
+        let z = T::zero();
         let u = Vector3::new(sf * cs, -ss, cf * cs);
-        let u_phi = Vector3::new(cf * cs, 0.0, -sf * cs);
+        let u_phi = Vector3::new(cf * cs, z, -sf * cs);
         let u_psi = Vector3::new(-sf * ss, -cs, -cf * ss);
-        let u_pp = Vector3::new(-sf * cs, 0.0, -cf * cs);
-        let u_ps = Vector3::new(-cf * ss, 0.0, sf * ss);
+        let u_pp = Vector3::new(-sf * cs, z, -cf * cs);
+        let u_ps = Vector3::new(-cf * ss, z, sf * ss);
         let (ld, fd, sd) = (qd.x, qd.y, qd.z);
         let u_dot = u_phi * fd + u_psi * sd;
         let u_phi_dot = u_pp * fd + u_ps * sd;
@@ -81,57 +83,57 @@ impl Leg {
             u_dot,
             u_phi_dot,
             u_psi_dot,
-            top: b + l * u,
-            v: ld * u + l * u_dot,
-            jt: Matrix3::from_columns(&[u, l * u_phi, l * u_psi]),
+            top: lift::<T, 3, 1>(b) + u * l,
+            v: u * ld + u_dot * l,
+            jt: Matrix3::from_columns(&[u, u_phi * l, u_psi * l]),
             jt_dot: Matrix3::from_columns(&[
                 u_dot,
-                ld * u_phi + l * u_phi_dot,
-                ld * u_psi + l * u_psi_dot,
+                u_phi * ld + u_phi_dot * l,
+                u_psi * ld + u_psi_dot * l,
             ]),
         }
     }
 
     /// J̇ q̇ of the top joint.
-    fn acc(&self) -> Vector3<f64> {
+    fn acc(&self) -> Vector3<T> {
         self.jt_dot * self.qd
     }
 
     /// Lower part's centre of mass at `d` from b_i (eq 5): Jacobian block and its derivative.
-    fn lower(&self, d: f64) -> (Matrix3<f64>, Matrix3<f64>) {
-        let z = Vector3::zeros();
+    fn lower(&self, d: f64) -> (Matrix3<T>, Matrix3<T>) {
+        let (z, d) = (Vector3::zeros(), T::from(d));
         (
-            Matrix3::from_columns(&[z, d * self.u_phi, d * self.u_psi]),
-            Matrix3::from_columns(&[z, d * self.u_phi_dot, d * self.u_psi_dot]),
+            Matrix3::from_columns(&[z, self.u_phi * d, self.u_psi * d]),
+            Matrix3::from_columns(&[z, self.u_phi_dot * d, self.u_psi_dot * d]),
         )
     }
 
     /// Upper part's centre of mass at l − `d` from b_i (eq 6).
-    fn upper(&self, d: f64) -> (Matrix3<f64>, Matrix3<f64>) {
+    fn upper(&self, d: f64) -> (Matrix3<T>, Matrix3<T>) {
         let e = self.l - d;
         let ld = self.qd.x;
         (
-            Matrix3::from_columns(&[self.u, e * self.u_phi, e * self.u_psi]),
+            Matrix3::from_columns(&[self.u, self.u_phi * e, self.u_psi * e]),
             Matrix3::from_columns(&[
                 self.u_dot,
-                ld * self.u_phi + e * self.u_phi_dot,
-                ld * self.u_psi + e * self.u_psi_dot,
+                self.u_phi * ld + self.u_phi_dot * e,
+                self.u_psi * ld + self.u_psi_dot * e,
             ]),
         )
     }
 
     /// Body-fixed ω_li of R_y(φ)R_x(ψ) (eqs 8-9): (ψ̇, cos ψ φ̇, −sin ψ φ̇).
-    fn omega(&self) -> (Matrix3<f64>, Matrix3<f64>) {
+    fn omega(&self) -> (Matrix3<T>, Matrix3<T>) {
         let (c, s, sd) = (self.c_psi, self.s_psi, self.qd.z);
-        let z = Vector3::zeros();
+        let (z, o) = (Vector3::zeros(), T::zero());
         (
-            Matrix3::from_columns(&[z, Vector3::new(0.0, c, -s), Vector3::x()]),
-            Matrix3::from_columns(&[z, Vector3::new(0.0, -s * sd, -c * sd), z]),
+            Matrix3::from_columns(&[z, Vector3::new(o, c, -s), Vector3::x()]),
+            Matrix3::from_columns(&[z, Vector3::new(o, -s * sd, -c * sd), z]),
         )
     }
 
     /// J_top⁻¹ w; the columns of J_top are orthogonal with norms 1, l cos ψ, l.
-    fn jt_inv(&self, w: &Vector3<f64>) -> Vector3<f64> {
+    fn jt_inv(&self, w: &Vector3<T>) -> Vector3<T> {
         Vector3::new(
             self.u.dot(w),
             self.u_phi.dot(w) / (self.l * self.c_psi * self.c_psi),
@@ -140,58 +142,68 @@ impl Leg {
     }
 }
 
-fn legs_of(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> [Leg; 6] {
+fn legs_of<T: Real>(m: &Mechanism, q: &SVector<T, 18>, q_dot: &SVector<T, 18>) -> [Leg<T>; 6] {
     let points = m.points();
     std::array::from_fn(|i| Leg::new(&points.b[i], q, q_dot, i))
 }
 
 /// The platform at (q, q̇): eq 3 and the Procrustes orientation, with the leg blocks of J_pq, J_ωq (eqs 4, 10).
-struct Platform {
-    p: Vector3<f64>,
-    rot: Matrix3<f64>,
-    p_dot: Vector3<f64>,
-    omega: Vector3<f64>,
+struct Platform<T = f64> {
+    p: Vector3<T>,
+    rot: Matrix3<T>,
+    p_dot: Vector3<T>,
+    omega: Vector3<T>,
     /// J_ωq block of leg i, and its time derivative (J_pq's is J_top/6).
-    jw: [Matrix3<f64>; 6],
-    jw_dot: [Matrix3<f64>; 6],
+    jw: [Matrix3<T>; 6],
+    jw_dot: [Matrix3<T>; 6],
 }
 
 impl Platform {
     fn new(m: &Mechanism, legs: &[Leg; 6]) -> Self {
         let p = legs.iter().map(|l| l.top).sum::<Vector3<f64>>() / 6.0;
-        let p_dot = legs.iter().map(|l| l.v).sum::<Vector3<f64>>() / 6.0;
-        let a = m.a();
         let mut h = Matrix3::zeros();
-        for (leg, a) in legs.iter().zip(&a) {
+        for (leg, a) in legs.iter().zip(&m.a()) {
             h += (leg.top - p) * a.transpose();
         }
         let rot = procrustes(&h).unwrap_or_else(|| Matrix3::from_element(f64::NAN));
-        let rho: [Vector3<f64>; 6] = std::array::from_fn(|i| rot * a[i]);
-        let rho_bar = rho.iter().sum::<Vector3<f64>>() / 6.0;
+        Self::with_rotation(m, legs, rot)
+    }
+}
+
+impl<T: Real> Platform<T> {
+    /// The platform of orientation `rot`: R(q), or on the manifold R(c) of the pose.
+    fn with_rotation(m: &Mechanism, legs: &[Leg<T>; 6], rot: Matrix3<T>) -> Self {
+        let six = T::from(6.0);
+        let p = legs.iter().map(|l| l.top).sum::<Vector3<T>>() / six;
+        let p_dot = legs.iter().map(|l| l.v).sum::<Vector3<T>>() / six;
+        let a = m.a();
+        let rho: [Vector3<T>; 6] = std::array::from_fn(|i| rot * lift::<T, 3, 1>(&a[i]));
+        let rho_bar = rho.iter().sum::<Vector3<T>>() / six;
         // R(q) maximises Σ r_iᵀ R a_i, so S = Σ r_i (R a_i)ᵀ is symmetric; differentiating that condition,
         // (tr S I − S) ω = Σ (R a_i − R ā) × ṗ_i.
         let mut s = Matrix3::zeros();
         for (leg, r) in legs.iter().zip(&rho) {
             s += (leg.top - p) * r.transpose();
         }
-        let s = 0.5 * (s + s.transpose());
-        let a_mat = s.trace() * Matrix3::identity() - s;
+        let half = T::from(0.5);
+        let s = (s + s.transpose()) * half;
+        let a_mat = Matrix3::identity() * s.trace() - s;
         let a_inv = a_mat
             .try_inverse()
-            .unwrap_or_else(|| Matrix3::from_element(f64::NAN));
-        let sigma: [Vector3<f64>; 6] = std::array::from_fn(|i| rho[i] - rho_bar);
-        let jw: [Matrix3<f64>; 6] = std::array::from_fn(|i| a_inv * skew(&sigma[i]) * legs[i].jt);
+            .unwrap_or_else(|| Matrix3::from_element(T::from(f64::NAN)));
+        let sigma: [Vector3<T>; 6] = std::array::from_fn(|i| rho[i] - rho_bar);
+        let jw: [Matrix3<T>; 6] = std::array::from_fn(|i| a_inv * skew(&sigma[i]) * legs[i].jt);
         let omega = jw
             .iter()
             .zip(legs)
             .map(|(j, leg)| j * leg.qd)
-            .sum::<Vector3<f64>>();
+            .sum::<Vector3<T>>();
         let mut s_dot = Matrix3::zeros();
         for (leg, r) in legs.iter().zip(&rho) {
             s_dot += (leg.v - p_dot) * r.transpose() + (leg.top - p) * omega.cross(r).transpose();
         }
-        let s_dot = 0.5 * (s_dot + s_dot.transpose());
-        let a_dot = s_dot.trace() * Matrix3::identity() - s_dot;
+        let s_dot = (s_dot + s_dot.transpose()) * half;
+        let a_dot = Matrix3::identity() * s_dot.trace() - s_dot;
         let jw_dot = std::array::from_fn(|i| {
             let leg = &legs[i];
             a_inv
@@ -386,7 +398,7 @@ pub struct Terms {
     pub null: Matrix18x6,
 }
 
-fn add_block(mass: &mut Matrix18, i: usize, block: &Matrix3<f64>) {
+fn add_block<T: Real>(mass: &mut SMatrix<T, 18, 18>, i: usize, block: &Matrix3<T>) {
     for (r, ri) in cols(i).into_iter().enumerate() {
         for (c, ci) in cols(i).into_iter().enumerate() {
             mass[(ri, ci)] += block[(r, c)];
@@ -394,7 +406,7 @@ fn add_block(mass: &mut Matrix18, i: usize, block: &Matrix3<f64>) {
     }
 }
 
-fn add_vec(v: &mut Vector18, i: usize, block: &Vector3<f64>) {
+fn add_vec<T: Real>(v: &mut SVector<T, 18>, i: usize, block: &Vector3<T>) {
     for (r, ri) in cols(i).into_iter().enumerate() {
         v[ri] += block[r];
     }
@@ -403,58 +415,7 @@ fn add_vec(v: &mut Vector18, i: usize, block: &Vector3<f64>) {
 pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
     let legs = legs_of(m, q, q_dot);
     let pl = Platform::new(m, &legs);
-    let md = &m.mass;
-    let g = md.gravity;
-    let (ma, mb) = (md.lower.body.mass, md.upper.body.mass);
-    let i_leg = Matrix3::from_diagonal(&(md.lower.body.inertia + md.upper.body.inertia));
-    let mut mass = Matrix18::zeros();
-    let mut coriolis = Vector18::zeros();
-    let mut gravity = Vector18::zeros();
-    // C q̇ in Newton-Euler form, Σ J_vᵀ m J̇_v q̇ + J_ωᵀ (I J̇_ω q̇ + ω × I ω): the same as Ṁ q̇ − ½ ∂(q̇ᵀMq̇)/∂q,
-    // since every J_ω is the exact angular-velocity Jacobian of its body's rotation.
-    for (i, leg) in legs.iter().enumerate() {
-        let (ja, ja_d) = leg.lower(md.lower.com);
-        let (jb, jb_d) = leg.upper(md.upper.com);
-        let (jw, jw_d) = leg.omega();
-        let w = jw * leg.qd;
-        let iw = i_leg * w;
-        let block =
-            ma * ja.transpose() * ja + mb * jb.transpose() * jb + jw.transpose() * i_leg * jw; // eq 12
-        add_block(&mut mass, i, &block);
-        let c = ma * ja.transpose() * (ja_d * leg.qd)
-            + mb * jb.transpose() * (jb_d * leg.qd)
-            + jw.transpose() * (i_leg * (jw_d * leg.qd) + w.cross(&iw));
-        add_vec(&mut coriolis, i, &c);
-        let gz = g * (ma * ja.row(2) + mb * jb.row(2)).transpose();
-        add_vec(&mut gravity, i, &gz);
-    }
-    let mut jp = Matrix3x18::zeros();
-    let mut jw = Matrix3x18::zeros();
-    let mut acc_p = Vector3::zeros();
-    let mut acc_w = Vector3::zeros();
-    for (i, leg) in legs.iter().enumerate() {
-        for (k, c) in cols(i).into_iter().enumerate() {
-            jp.set_column(c, &(leg.jt.column(k) / 6.0));
-            jw.set_column(c, &pl.jw[i].column(k));
-        }
-        acc_p += leg.acc() / 6.0;
-        acc_w += pl.jw_dot[i] * leg.qd;
-    }
-    let mp = md.platform.mass;
-    let i_p = pl.rot * Matrix3::from_diagonal(&md.platform.inertia) * pl.rot.transpose();
-    mass += mp * jp.transpose() * jp + jw.transpose() * i_p * jw; // eq 11
-    let iw = i_p * pl.omega;
-    coriolis += mp * jp.transpose() * acc_p + jw.transpose() * (i_p * acc_w + pl.omega.cross(&iw));
-    gravity += g * mp * jp.row(2).transpose();
-    add_loads(
-        m,
-        &pl,
-        (&jp, &jw),
-        (&acc_p, &acc_w),
-        &mut mass,
-        &mut coriolis,
-        &mut gravity,
-    );
+    let (mass, coriolis, gravity) = inertial(m, &legs, &pl);
     let (_, j_eta, j_eta_dot_q_dot) = closure(m, &legs);
     Terms {
         mass,
@@ -466,34 +427,110 @@ pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
     }
 }
 
+/// C q̇ + G on the constraint manifold, where R(q) is the pose's R(c) = `rot`: what eq 17 adds to the
+/// reduced plant's forces, in any scalar (so with exact derivatives in a dual one).
+pub fn bias<T: Real>(
+    m: &Mechanism,
+    q: &SVector<T, 18>,
+    q_dot: &SVector<T, 18>,
+    rot: Matrix3<T>,
+) -> SVector<T, 18> {
+    let legs = legs_of(m, q, q_dot);
+    let (_, coriolis, gravity) = inertial(m, &legs, &Platform::with_rotation(m, &legs, rot));
+    coriolis + gravity
+}
+
+/// M, C q̇ and G (eqs 11-13) of the legs and the platform, and the payload's and the wrench's.
+#[allow(clippy::type_complexity)]
+fn inertial<T: Real>(
+    m: &Mechanism,
+    legs: &[Leg<T>; 6],
+    pl: &Platform<T>,
+) -> (SMatrix<T, 18, 18>, SVector<T, 18>, SVector<T, 18>) {
+    let md = &m.mass;
+    let g = T::from(md.gravity);
+    let (ma, mb) = (T::from(md.lower.body.mass), T::from(md.upper.body.mass));
+    let i_leg = Matrix3::from_diagonal(&lift(&(md.lower.body.inertia + md.upper.body.inertia)));
+    let mut mass = SMatrix::<T, 18, 18>::zeros();
+    let mut coriolis = SVector::<T, 18>::zeros();
+    let mut gravity = SVector::<T, 18>::zeros();
+    // C q̇ in Newton-Euler form, Σ J_vᵀ m J̇_v q̇ + J_ωᵀ (I J̇_ω q̇ + ω × I ω): the same as Ṁ q̇ − ½ ∂(q̇ᵀMq̇)/∂q,
+    // since every J_ω is the exact angular-velocity Jacobian of its body's rotation.
+    for (i, leg) in legs.iter().enumerate() {
+        let (ja, ja_d) = leg.lower(md.lower.com);
+        let (jb, jb_d) = leg.upper(md.upper.com);
+        let (jw, jw_d) = leg.omega();
+        let w = jw * leg.qd;
+        let iw = i_leg * w;
+        let block =
+            ja.transpose() * ja * ma + jb.transpose() * jb * mb + jw.transpose() * i_leg * jw; // eq 12
+        add_block(&mut mass, i, &block);
+        let c = ja.transpose() * (ja_d * leg.qd) * ma
+            + jb.transpose() * (jb_d * leg.qd) * mb
+            + jw.transpose() * (i_leg * (jw_d * leg.qd) + w.cross(&iw));
+        add_vec(&mut coriolis, i, &c);
+        let gz = (ja.row(2) * ma + jb.row(2) * mb).transpose() * g;
+        add_vec(&mut gravity, i, &gz);
+    }
+    let mut jp = SMatrix::<T, 3, 18>::zeros();
+    let mut jw = SMatrix::<T, 3, 18>::zeros();
+    let mut acc_p = Vector3::zeros();
+    let mut acc_w = Vector3::zeros();
+    let six = T::from(6.0);
+    for (i, leg) in legs.iter().enumerate() {
+        for (k, c) in cols(i).into_iter().enumerate() {
+            jp.set_column(c, &(leg.jt.column(k) / six));
+            jw.set_column(c, &pl.jw[i].column(k));
+        }
+        acc_p += leg.acc() / six;
+        acc_w += pl.jw_dot[i] * leg.qd;
+    }
+    let mp = T::from(md.platform.mass);
+    let i_p = pl.rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * pl.rot.transpose();
+    mass += jp.transpose() * jp * mp + jw.transpose() * i_p * jw; // eq 11
+    let iw = i_p * pl.omega;
+    coriolis += jp.transpose() * acc_p * mp + jw.transpose() * (i_p * acc_w + pl.omega.cross(&iw));
+    gravity += jp.row(2).transpose() * (g * mp);
+    add_loads(
+        m,
+        pl,
+        (&jp, &jw),
+        (&acc_p, &acc_w),
+        &mut mass,
+        &mut coriolis,
+        &mut gravity,
+    );
+    (mass, coriolis, gravity)
+}
+
 /// The payload and the external wrench (docs/model.md, "Payload and wrench"): the payload as one more
 /// body on the platform, its centre of mass at r = R c with J_c = J_pq − [r]× J_ωq; the wrench as
 /// the generalized force J_pqᵀ F + J_ωqᵀ M, taken off G (the legs need not supply it).
-fn add_loads(
+fn add_loads<T: Real>(
     m: &Mechanism,
-    pl: &Platform,
-    (jp, jw): (&Matrix3x18, &Matrix3x18),
-    (acc_p, acc_w): (&Vector3<f64>, &Vector3<f64>),
-    mass: &mut Matrix18,
-    coriolis: &mut Vector18,
-    gravity: &mut Vector18,
+    pl: &Platform<T>,
+    (jp, jw): (&SMatrix<T, 3, 18>, &SMatrix<T, 3, 18>),
+    (acc_p, acc_w): (&Vector3<T>, &Vector3<T>),
+    mass: &mut SMatrix<T, 18, 18>,
+    coriolis: &mut SVector<T, 18>,
+    gravity: &mut SVector<T, 18>,
 ) {
     let payload = &m.mass.payload;
     if payload.is_some() {
-        let mc = payload.mass;
+        let mc = T::from(payload.mass);
         let (r, i_c) = payload.at(&pl.rot);
         let jc = jp - skew(&r) * jw;
         let w = pl.omega;
         // J̇_c q̇ = J̇_p q̇ − r × J̇_ω q̇ + ω × (ω × r).
         let acc_c = acc_p - r.cross(acc_w) + w.cross(&w.cross(&r));
-        *mass += mc * jc.transpose() * jc + jw.transpose() * i_c * jw;
+        *mass += jc.transpose() * jc * mc + jw.transpose() * i_c * jw;
         *coriolis +=
-            mc * jc.transpose() * acc_c + jw.transpose() * (i_c * acc_w + w.cross(&(i_c * w)));
-        *gravity += m.mass.gravity * mc * jc.row(2).transpose();
+            jc.transpose() * acc_c * mc + jw.transpose() * (i_c * acc_w + w.cross(&(i_c * w)));
+        *gravity += jc.row(2).transpose() * (mc * m.mass.gravity);
     }
     if m.wrench != Vector6::zeros() {
-        let f: Vector3<f64> = m.wrench.fixed_rows::<3>(0).into();
-        let moment: Vector3<f64> = m.wrench.fixed_rows::<3>(3).into();
+        let f: Vector3<T> = lift(&m.wrench.fixed_rows::<3>(0).into());
+        let moment: Vector3<T> = lift(&m.wrench.fixed_rows::<3>(3).into());
         *gravity -= jp.transpose() * f + jw.transpose() * moment;
     }
 }

@@ -357,6 +357,11 @@ impl<T: Real> Dynamics<T> {
         f
     }
 
+    /// c, the pose's Rodrigues parameters.
+    pub fn rodrigues(&self) -> Vector3<T> {
+        self.c
+    }
+
     /// l̇.
     pub fn leg_rates(&self) -> Vector6<T> {
         Vector6::from_fn(|i, _| self.legs[i].l_dot)

@@ -1,25 +1,24 @@
 //! What a model-exchange importer needs of a motion, beyond what the internal integrator uses: the
 //! state set from outside, ẏ at it, and the directional derivatives of ẏ along a change of the state
 //! and of the leg forces. Those are exact in the reduced formulation: one pass of the same right-hand
-//! side in dual numbers (`crate::scalar`). A Richardson-extrapolated central difference (O(h⁶) plus
-//! rounding, about 1e-10 relative) is kept for the two cases without duals: the paper's formulation,
-//! and eq 17 with a saturated leg force (see `control::eq17_forces`).
+//! side in dual numbers (`crate::scalar`). The paper's formulation, which Model Exchange refuses, has
+//! no dual form: there a Richardson-extrapolated central difference (O(h⁶) plus rounding, about 1e-10
+//! relative) gives the state part.
 
 use super::motion::{drive_forces, Drive, Motion};
 use super::plant::{halves, reduced_derivative};
 use super::SimError;
-use crate::control::Mode;
 use crate::linalg::finite;
 use crate::params::Mechanism;
 use crate::reduced::Dynamics;
-use crate::scalar::{derivatives, duals, Dual64, Real};
+use crate::scalar::{derivatives, duals, Dual64};
 use nalgebra::{SVector, Vector6};
 use std::borrow::Cow;
 
 /// (∂ẏ/∂y) dy + (∂ẏ/∂f) df of the reduced formulation at (t, y) under `drive`, exactly: one pass of
 /// the right-hand side in dual numbers seeded with (dy, df). `df` changes the six leg forces of a
-/// `Drive::Forces`; a held sample or the continuous law ignore it. `None` if the derivative is not
-/// exact there: the law of eq 17 with a leg force at its limit.
+/// `Drive::Forces`; a held sample or the continuous law ignore it. A saturated leg force of the law
+/// is constant.
 pub fn reduced_directional(
     m: &Mechanism,
     drive: &Drive,
@@ -27,7 +26,7 @@ pub fn reduced_directional(
     y: &SVector<f64, 12>,
     dy: &SVector<f64, 12>,
     df: &Vector6<f64>,
-) -> Result<Option<SVector<f64, 12>>, SimError> {
+) -> Result<SVector<f64, 12>, SimError> {
     let yd = duals(y, dy);
     let (x, x_dot) = halves(&yd);
     let d = Dynamics::new(m, &x, &x_dot);
@@ -42,22 +41,9 @@ pub fn reduced_directional(
             }
         }
     })?;
-    match drive {
-        Drive::Forces { .. } => {
-            for (v, dv) in f.iter_mut().zip(df.iter()) {
-                v.eps += dv;
-            }
-        }
-        Drive::Law { control, .. } => {
-            let limit = control.force_limit;
-            if control.mode == Mode::Eq17
-                && limit > 0.0
-                && f.fixed_rows::<6>(0)
-                    .iter()
-                    .any(|v| v.value().abs() >= limit)
-            {
-                return Ok(None);
-            }
+    if let Drive::Forces { .. } = drive {
+        for (v, dv) in f.iter_mut().zip(df.iter()) {
+            v.eps += dv;
         }
     }
     let out = derivatives(&reduced_derivative(&yd, &d, &f, legs_only));
@@ -68,11 +54,11 @@ pub fn reduced_directional(
             values: y.iter().chain(dy.iter()).copied().collect(),
         });
     }
-    Ok(Some(out))
+    Ok(out)
 }
 
-/// (∂ẏ/∂y) d + (∂ẏ/∂f) df of `motion` under `drive`: exact in the reduced formulation, else (see
-/// the module's text) by `state_directional`, with no force part.
+/// (∂ẏ/∂y) d + (∂ẏ/∂f) df of `motion` under `drive`: exact in the reduced formulation; in the
+/// paper's (see the module's text) by `state_directional`, with no force part.
 pub fn directional(
     m: &Mechanism,
     motion: &Motion,
@@ -89,9 +75,8 @@ pub fn directional(
             });
         }
         let dy = SVector::<f64, 12>::from_column_slice(d);
-        if let Some(out) = reduced_directional(m, drive, motion.time(), y, &dy, df)? {
-            return Ok(out.as_slice().to_vec());
-        }
+        let out = reduced_directional(m, drive, motion.time(), y, &dy, df)?;
+        return Ok(out.as_slice().to_vec());
     }
     let time = motion.time();
     if df.iter().any(|v| *v != 0.0) {
