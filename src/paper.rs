@@ -16,12 +16,15 @@
 //! M may be singular (massless legs), so eqs 15-17 are evaluated through N, a basis of null(J_η) (the twists
 //! of the top joints): with M_N = Nᵀ M N, B = M N M_N⁻¹ Nᵀ, which is eq 17's B whenever M is invertible.
 
+mod bodies;
+
 use crate::kinematics::{self, l_index, phi_index, psi_index, Vector18};
 pub use crate::linalg::Matrix18x6;
-use crate::linalg::{least_squares, min_norm_solve, procrustes, spd_solve};
+use crate::linalg::{least_squares, min_norm_solve, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::skew;
 use crate::scalar::{lift, Real};
+use bodies::{legs_of, Leg, Platform};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 
 pub type Matrix18 = SMatrix<f64, 18, 18>;
@@ -32,193 +35,6 @@ pub type Matrix3x18 = SMatrix<f64, 3, 18>;
 /// Columns (l_i, φ_i, ψ_i) of leg i in q.
 const fn cols(i: usize) -> [usize; 3] {
     [l_index(i), phi_index(i), psi_index(i)]
-}
-
-/// One leg at (q, q̇): u and its partials, the top joint p_i (eq 2) and its 3×3 Jacobian block.
-struct Leg<T = f64> {
-    l: T,
-    c_psi: T,
-    s_psi: T,
-    /// (l̇, φ̇, ψ̇).
-    qd: Vector3<T>,
-    u: Vector3<T>,
-    u_phi: Vector3<T>,
-    u_psi: Vector3<T>,
-    u_dot: Vector3<T>,
-    u_phi_dot: Vector3<T>,
-    u_psi_dot: Vector3<T>,
-    top: Vector3<T>,
-    /// ṗ_i.
-    v: Vector3<T>,
-    /// ∂p_i/∂(l_i, φ_i, ψ_i) = [u, l u_φ, l u_ψ] and its time derivative.
-    jt: Matrix3<T>,
-    jt_dot: Matrix3<T>,
-}
-
-impl<T: Real> Leg<T> {
-    fn new(b: &Vector3<f64>, q: &SVector<T, 18>, q_dot: &SVector<T, 18>, i: usize) -> Self {
-        let [il, ip, is] = cols(i);
-        let l = q[il];
-        let qd = Vector3::new(q_dot[il], q_dot[ip], q_dot[is]);
-        let (sf, cf) = q[ip].sin_cos();
-        let (ss, cs) = q[is].sin_cos();
-        let z = T::zero();
-        let u = Vector3::new(sf * cs, -ss, cf * cs);
-        let u_phi = Vector3::new(cf * cs, z, -sf * cs);
-        let u_psi = Vector3::new(-sf * ss, -cs, -cf * ss);
-        let u_pp = Vector3::new(-sf * cs, z, -cf * cs);
-        let u_ps = Vector3::new(-cf * ss, z, sf * ss);
-        let (ld, fd, sd) = (qd.x, qd.y, qd.z);
-        let u_dot = u_phi * fd + u_psi * sd;
-        let u_phi_dot = u_pp * fd + u_ps * sd;
-        let u_psi_dot = u_ps * fd - u * sd;
-        Self {
-            l,
-            c_psi: cs,
-            s_psi: ss,
-            qd,
-            u,
-            u_phi,
-            u_psi,
-            u_dot,
-            u_phi_dot,
-            u_psi_dot,
-            top: lift::<T, 3, 1>(b) + u * l,
-            v: u * ld + u_dot * l,
-            jt: Matrix3::from_columns(&[u, u_phi * l, u_psi * l]),
-            jt_dot: Matrix3::from_columns(&[
-                u_dot,
-                u_phi * ld + u_phi_dot * l,
-                u_psi * ld + u_psi_dot * l,
-            ]),
-        }
-    }
-
-    /// J̇ q̇ of the top joint.
-    fn acc(&self) -> Vector3<T> {
-        self.jt_dot * self.qd
-    }
-
-    /// Lower part's centre of mass at `d` from b_i (eq 5): Jacobian block and its derivative.
-    fn lower(&self, d: f64) -> (Matrix3<T>, Matrix3<T>) {
-        let (z, d) = (Vector3::zeros(), T::from(d));
-        (
-            Matrix3::from_columns(&[z, self.u_phi * d, self.u_psi * d]),
-            Matrix3::from_columns(&[z, self.u_phi_dot * d, self.u_psi_dot * d]),
-        )
-    }
-
-    /// Upper part's centre of mass at l − `d` from b_i (eq 6).
-    fn upper(&self, d: f64) -> (Matrix3<T>, Matrix3<T>) {
-        let e = self.l - d;
-        let ld = self.qd.x;
-        (
-            Matrix3::from_columns(&[self.u, self.u_phi * e, self.u_psi * e]),
-            Matrix3::from_columns(&[
-                self.u_dot,
-                self.u_phi * ld + self.u_phi_dot * e,
-                self.u_psi * ld + self.u_psi_dot * e,
-            ]),
-        )
-    }
-
-    /// Body-fixed ω_li of R_y(φ)R_x(ψ) (eqs 8-9): (ψ̇, cos ψ φ̇, −sin ψ φ̇).
-    fn omega(&self) -> (Matrix3<T>, Matrix3<T>) {
-        let (c, s, sd) = (self.c_psi, self.s_psi, self.qd.z);
-        let (z, o) = (Vector3::zeros(), T::zero());
-        (
-            Matrix3::from_columns(&[z, Vector3::new(o, c, -s), Vector3::x()]),
-            Matrix3::from_columns(&[z, Vector3::new(o, -s * sd, -c * sd), z]),
-        )
-    }
-
-    /// J_top⁻¹ w; the columns of J_top are orthogonal with norms 1, l cos ψ, l.
-    fn jt_inv(&self, w: &Vector3<T>) -> Vector3<T> {
-        Vector3::new(
-            self.u.dot(w),
-            self.u_phi.dot(w) / (self.l * self.c_psi * self.c_psi),
-            self.u_psi.dot(w) / self.l,
-        )
-    }
-}
-
-fn legs_of<T: Real>(m: &Mechanism, q: &SVector<T, 18>, q_dot: &SVector<T, 18>) -> [Leg<T>; 6] {
-    let points = m.points();
-    std::array::from_fn(|i| Leg::new(&points.b[i], q, q_dot, i))
-}
-
-/// The platform at (q, q̇): eq 3 and the Procrustes orientation, with the leg blocks of J_pq, J_ωq (eqs 4, 10).
-struct Platform<T = f64> {
-    p: Vector3<T>,
-    rot: Matrix3<T>,
-    p_dot: Vector3<T>,
-    omega: Vector3<T>,
-    /// J_ωq block of leg i, and its time derivative (J_pq's is J_top/6).
-    jw: [Matrix3<T>; 6],
-    jw_dot: [Matrix3<T>; 6],
-}
-
-impl Platform {
-    fn new(m: &Mechanism, legs: &[Leg; 6]) -> Self {
-        let p = legs.iter().map(|l| l.top).sum::<Vector3<f64>>() / 6.0;
-        let mut h = Matrix3::zeros();
-        for (leg, a) in legs.iter().zip(&m.a()) {
-            h += (leg.top - p) * a.transpose();
-        }
-        let rot = procrustes(&h).unwrap_or_else(|| Matrix3::from_element(f64::NAN));
-        Self::with_rotation(m, legs, rot)
-    }
-}
-
-impl<T: Real> Platform<T> {
-    /// The platform of orientation `rot`: R(q), or on the manifold R(c) of the pose.
-    fn with_rotation(m: &Mechanism, legs: &[Leg<T>; 6], rot: Matrix3<T>) -> Self {
-        let six = T::from(6.0);
-        let p = legs.iter().map(|l| l.top).sum::<Vector3<T>>() / six;
-        let p_dot = legs.iter().map(|l| l.v).sum::<Vector3<T>>() / six;
-        let a = m.a();
-        let rho: [Vector3<T>; 6] = std::array::from_fn(|i| rot * lift::<T, 3, 1>(&a[i]));
-        let rho_bar = rho.iter().sum::<Vector3<T>>() / six;
-        // R(q) maximises Σ r_iᵀ R a_i, so S = Σ r_i (R a_i)ᵀ is symmetric; differentiating that condition,
-        // (tr S I − S) ω = Σ (R a_i − R ā) × ṗ_i.
-        let mut s = Matrix3::zeros();
-        for (leg, r) in legs.iter().zip(&rho) {
-            s += (leg.top - p) * r.transpose();
-        }
-        let half = T::from(0.5);
-        let s = (s + s.transpose()) * half;
-        let a_mat = Matrix3::identity() * s.trace() - s;
-        let a_inv = a_mat
-            .try_inverse()
-            .unwrap_or_else(|| Matrix3::from_element(T::from(f64::NAN)));
-        let sigma: [Vector3<T>; 6] = std::array::from_fn(|i| rho[i] - rho_bar);
-        let jw: [Matrix3<T>; 6] = std::array::from_fn(|i| a_inv * skew(&sigma[i]) * legs[i].jt);
-        let omega = jw
-            .iter()
-            .zip(legs)
-            .map(|(j, leg)| j * leg.qd)
-            .sum::<Vector3<T>>();
-        let mut s_dot = Matrix3::zeros();
-        for (leg, r) in legs.iter().zip(&rho) {
-            s_dot += (leg.v - p_dot) * r.transpose() + (leg.top - p) * omega.cross(r).transpose();
-        }
-        let s_dot = (s_dot + s_dot.transpose()) * half;
-        let a_dot = Matrix3::identity() * s_dot.trace() - s_dot;
-        let jw_dot = std::array::from_fn(|i| {
-            let leg = &legs[i];
-            a_inv
-                * (skew(&omega.cross(&sigma[i])) * leg.jt + skew(&sigma[i]) * leg.jt_dot
-                    - a_dot * jw[i])
-        });
-        Self {
-            p,
-            rot,
-            p_dot,
-            omega,
-            jw,
-            jw_dot,
-        }
-    }
 }
 
 /// The platform orientation R(q) (Procrustes fit; exact on the constraint manifold).
