@@ -319,7 +319,7 @@ impl ModelExchange for StewartPlatformPlant {
         Ok(exchange::stop_if(error, run.time() + start, log))
     }
 
-    /// The state part by Richardson-extrapolated central differences, the force part exactly.
+    /// The state and the force parts, exactly (one pass in dual numbers).
     fn directional_derivative(
         &self,
         dx: &[f64],

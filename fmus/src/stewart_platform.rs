@@ -336,7 +336,7 @@ impl ModelExchange for StewartPlatform {
         Ok(exchange::stop_if(error, run.time() + start, log))
     }
 
-    /// The state part by Richardson-extrapolated central differences (no inputs).
+    /// The state part, exactly (dual numbers through the closed loop's right-hand side; no inputs).
     fn directional_derivative(
         &self,
         dx: &[f64],

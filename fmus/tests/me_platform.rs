@@ -1,4 +1,4 @@
-//! Model Exchange of StewartPlatform and StewartPlatformPlant through the C API: the directional
+//! Model Exchange of StewartPlatform and StewartPlatformPlant through the C API: the exact directional
 //! derivatives against central differences of fmi2GetDerivatives, the continuous states against the
 //! table's `pose.*`/`pose_rate.*`, and the paper's formulation refused with its reason.
 // The unsafe blocks are calls of the FMI functions with the arguments the test means to pass.
@@ -91,10 +91,18 @@ fn names(prefix: &str) -> Vec<String> {
         .collect()
 }
 
-/// Column j of ∂ẏ/∂(known) by fmi2GetDirectionalDerivative against central differences with the
-/// step `h` (fourth-order: (−f(2h) + 8 f(h) − 8 f(−h) + f(−2h)) / 12h), to 1e-6 of the column's
-/// largest entry. `perturb(h)` applies the known at +h and returns ẏ there.
-fn check_column<S: Slave>(c: fmi2Component, known: u32, h: f64, perturb: &dyn Fn(f64) -> Vec<f64>) {
+/// Column j of ∂ẏ/∂(known) by fmi2GetDirectionalDerivative (exact: dual numbers) against central
+/// differences of fmi2GetDerivatives with the step `h`: the fourth-order one,
+/// (−f(2h) + 8 f(h) − 8 f(−h) + f(−2h)) / 12h, to 1e-6 of the column's largest entry (the issue's
+/// figure); and a Richardson extrapolation of the second-order one at 10h, 5h, 2.5h (error O(h⁶),
+/// the larger steps for less rounding), whose distance from the exact column, relative to its scale,
+/// is returned.
+fn check_column<S: Slave>(
+    c: fmi2Component,
+    known: u32,
+    h: f64,
+    perturb: &dyn Fn(f64) -> Vec<f64>,
+) -> f64 {
     let unknowns: Vec<u32> = names("pose_rate")
         .iter()
         .chain(&names("pose_acc"))
@@ -114,13 +122,25 @@ fn check_column<S: Slave>(c: fmi2Component, known: u32, h: f64, perturb: &dyn Fn
     };
     assert_eq!(st, fmi2OK, "{:?}", LOG.lock().unwrap());
     let (p2, p1, m1, m2) = (perturb(2.0 * h), perturb(h), perturb(-h), perturb(-2.0 * h));
+    let central = |h: f64| -> Vec<f64> {
+        let (p, m) = (perturb(h), perturb(-h));
+        (0..12).map(|i| (p[i] - m[i]) / (2.0 * h)).collect()
+    };
+    let (d1, d2, d4) = (central(10.0 * h), central(5.0 * h), central(2.5 * h));
     perturb(0.0);
     let fd: Vec<f64> = (0..12)
         .map(|i| (-p2[i] + 8.0 * p1[i] - 8.0 * m1[i] + m2[i]) / (12.0 * h))
         .collect();
+    let high: Vec<f64> = (0..12)
+        .map(|i| {
+            let (r1, r2) = ((4.0 * d2[i] - d1[i]) / 3.0, (4.0 * d4[i] - d2[i]) / 3.0);
+            (16.0 * r2 - r1) / 15.0
+        })
+        .collect();
     let scale = fd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     let name = &S::variables()[known as usize].name;
     assert!(scale > 0.0, "{name}: a zero column tests nothing");
+    let mut closeness = 0.0f64;
     for i in 0..12 {
         assert!(
             (exact[i] - fd[i]).abs() <= 1e-6 * scale,
@@ -128,10 +148,14 @@ fn check_column<S: Slave>(c: fmi2Component, known: u32, h: f64, perturb: &dyn Fn
             exact[i],
             fd[i]
         );
+        closeness = closeness.max((exact[i] - high[i]).abs() / scale);
     }
+    closeness
 }
 
-/// Every state column at a state off the path and moving, and (the plant) every force column.
+/// Every state column at a state off the path and moving, and (the plant) every force column; the
+/// largest distance of an exact column from the high-order difference (relative to its scale), which
+/// must be below 1e-9 (the difference's own error; about 1e-11 is measured) and is printed.
 fn check_jacobian<S: Slave>(c: fmi2Component, forces: &[(&str, f64)]) {
     let mut x = vec![0.0; 12];
     unsafe { api::get_continuous_states::<S>(c, x.as_mut_ptr(), 12) };
@@ -144,19 +168,28 @@ fn check_jacobian<S: Slave>(c: fmi2Component, forces: &[(&str, f64)]) {
         .into_iter()
         .chain(names("pose_rate"))
         .collect();
+    let mut closeness = 0.0f64;
     for (j, name) in states.iter().enumerate() {
-        check_column::<S>(c, vr::<S>(name), 1e-4, &|h| {
+        let d = check_column::<S>(c, vr::<S>(name), 1e-4, &|h| {
             let mut z = y.clone();
             z[j] += h;
             derivatives::<S>(c, &z)
         });
+        closeness = closeness.max(d);
     }
     for &(name, f) in forces {
-        check_column::<S>(c, vr::<S>(name), 1.0, &|h| {
+        let d = check_column::<S>(c, vr::<S>(name), 10.0, &|h| {
             unsafe { api::set_real::<S>(c, &vr::<S>(name), 1, &(f + h)) };
             derivatives::<S>(c, &y)
         });
+        closeness = closeness.max(d);
     }
+    println!(
+        "{}: exact directional derivatives within {closeness:.1e} of a Richardson-extrapolated \
+         difference (relative to each column's scale)",
+        S::MODEL_IDENTIFIER
+    );
+    assert!(closeness < 1e-9, "{closeness:e}");
 }
 
 #[test]
