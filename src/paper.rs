@@ -279,10 +279,10 @@ fn inertial<T: Real>(
         let w = jw * leg.qd;
         let iw = i_leg * w;
         let block =
-            ja.transpose() * ja * ma + jb.transpose() * jb * mb + jw.transpose() * i_leg * jw; // eq 12
+            ja.transpose() * ma * ja + jb.transpose() * mb * jb + jw.transpose() * i_leg * jw; // eq 12
         add_block(&mut mass, i, &block);
-        let c = ja.transpose() * (ja_d * leg.qd) * ma
-            + jb.transpose() * (jb_d * leg.qd) * mb
+        let c = ja.transpose() * ma * (ja_d * leg.qd)
+            + jb.transpose() * mb * (jb_d * leg.qd)
             + jw.transpose() * (i_leg * (jw_d * leg.qd) + w.cross(&iw));
         add_vec(&mut coriolis, i, &c);
         let gz = (ja.row(2) * ma + jb.row(2) * mb).transpose() * g;
@@ -303,9 +303,9 @@ fn inertial<T: Real>(
     }
     let mp = T::from(md.platform.mass);
     let i_p = pl.rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * pl.rot.transpose();
-    mass += jp.transpose() * jp * mp + jw.transpose() * i_p * jw; // eq 11
+    mass += jp.transpose() * mp * jp + jw.transpose() * i_p * jw; // eq 11
     let iw = i_p * pl.omega;
-    coriolis += jp.transpose() * acc_p * mp + jw.transpose() * (i_p * acc_w + pl.omega.cross(&iw));
+    coriolis += jp.transpose() * mp * acc_p + jw.transpose() * (i_p * acc_w + pl.omega.cross(&iw));
     gravity += jp.row(2).transpose() * (g * mp);
     add_loads(
         m,
@@ -339,9 +339,9 @@ fn add_loads<T: Real>(
         let w = pl.omega;
         // J̇_c q̇ = J̇_p q̇ − r × J̇_ω q̇ + ω × (ω × r).
         let acc_c = acc_p - r.cross(acc_w) + w.cross(&w.cross(&r));
-        *mass += jc.transpose() * jc * mc + jw.transpose() * i_c * jw;
+        *mass += jc.transpose() * mc * jc + jw.transpose() * i_c * jw;
         *coriolis +=
-            jc.transpose() * acc_c * mc + jw.transpose() * (i_c * acc_w + w.cross(&(i_c * w)));
+            jc.transpose() * mc * acc_c + jw.transpose() * (i_c * acc_w + w.cross(&(i_c * w)));
         *gravity += jc.row(2).transpose() * (mc * m.mass.gravity);
     }
     if m.wrench != Vector6::zeros() {
