@@ -1,7 +1,11 @@
 """StewartPlatform.fmu and StewartPlatformPlant.fmu as FMI 2.0 Model Exchange, driven by fmpy's own
 integrators and checked against the Co-Simulation runs of the same binary (its Dormand–Prince at
 tolerance 1e-10), against Euler's first order, against the singularity the numpy model finds on the
-paper's path, and against the controller's static forces."""
+paper's path, and against the controller's static forces; and their exact directional derivatives
+against central differences of fmi2GetDerivatives."""
+
+import ctypes
+import shutil
 
 import numpy as np
 import pytest
@@ -17,7 +21,8 @@ from conftest import (
     det_sign_change,
     existing,
 )
-from fmpy import read_model_description, simulate_fmu
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi2 import FMU2Model
 
 PLATFORM = "StewartPlatform.fmu"
 PLANT = "StewartPlatformPlant.fmu"
@@ -150,3 +155,75 @@ def test_the_states_and_derivatives_are_declared(name):
     assert [d.name for d in derivatives] == POSE_RATE + [n.replace("pose_rate", "pose_acc") for n in POSE_RATE]
     assert [d.derivative.name for d in derivatives] == POSE + POSE_RATE
     assert all(v.variability == "continuous" and v.type == "Real" for v in by_index if v.derivative)
+
+
+PLANT_FORCES = [900.0, 40.0, 170.0, -140.0, 800.0, -970.0]
+
+
+def richardson(f, h):
+    """f'(0) by central differences at h, h/2, h/4 extrapolated twice (error O(h^6))."""
+    d1, d2, d4 = ((f(s) - f(-s)) / (2 * s) for s in (h, h / 2, h / 4))
+    r1, r2 = (4 * d2 - d1) / 3, (4 * d4 - d2) / 3
+    return (16 * r2 - r1) / 15
+
+
+@pytest.mark.parametrize("name", [PLATFORM, PLANT])
+def test_directional_derivatives_are_exact(name):
+    """fmi2GetDirectionalDerivative of every derivative along every state (and the plant's leg
+    forces) at a state off the path and moving: within 1e-6 of a fourth-order central difference
+    (relative to the column's largest entry), and within 1e-9 of a Richardson-extrapolated one
+    (the difference's own error: about 1e-11 is measured, and printed)."""
+    path = str(existing(name))
+    md = read_model_description(path)
+    unzipdir = extract(path)
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=unzipdir,
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="directional")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    forces = dict(zip(LEG_FORCES, PLANT_FORCES)) if name == PLANT else {}
+    try:
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        for k, v in forces.items():
+            fmu.setReal([vr[k]], [v])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        fmu.enterContinuousTimeMode()
+        pointer = ctypes.POINTER(ctypes.c_double)
+        x = np.zeros(12)
+        fmu.getContinuousStates(x.ctypes.data_as(pointer), 12)
+        offset = np.array([0.004, -0.003, 0.005, 0.01, -0.02, 0.015, 0.05, -0.04, 0.03, 0.2, -0.1, 0.15])
+        y = x + offset
+
+        def derivatives(z):
+            dx = np.zeros(12)
+            fmu.setContinuousStates(np.ascontiguousarray(z).ctypes.data_as(pointer), 12)
+            fmu.getDerivatives(dx.ctypes.data_as(pointer), 12)
+            return dx
+
+        unknowns = [d.variable.valueReference for d in md.derivatives]
+        states = [d.variable.derivative.name for d in md.derivatives]
+        columns = [(k, 1e-4, lambda s, j=j: derivatives(y + s * np.eye(12)[j])) for j, k in enumerate(states)]
+
+        def pushed(k, s):
+            fmu.setReal([vr[k]], [forces[k] + s])
+            return derivatives(y)
+
+        columns += [(k, 10.0, lambda s, k=k: pushed(k, s)) for k in forces]
+        closeness = 0.0
+        for known, h, f in columns:
+            derivatives(y)
+            exact = np.array(fmu.getDirectionalDerivative(unknowns, [vr[known]], [1.0]))
+            fourth = (-f(2 * h) + 8 * f(h) - 8 * f(-h) + f(-2 * h)) / (12 * h)
+            high = richardson(f, 10 * h)
+            f(0.0)
+            scale = np.max(np.abs(fourth))
+            assert scale > 0, known
+            assert np.max(np.abs(exact - fourth)) <= 1e-6 * scale, (known, exact, fourth)
+            closeness = max(closeness, np.max(np.abs(exact - high)) / scale)
+        print(f"{name}: exact directional derivatives within {closeness:.1e} of a Richardson-extrapolated "
+              "difference (relative to each column's scale)")
+        assert closeness < 1e-9
+        fmu.terminate()
+    finally:
+        fmu.freeInstance()
+        shutil.rmtree(unzipdir, ignore_errors=True)
