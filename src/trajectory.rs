@@ -1,6 +1,7 @@
 //! The planned path (Section 5): each pose coordinate follows a cubic with zero end velocities, then holds.
 
-use crate::kinematics::check_pose;
+use crate::kinematics::{check_pose, legs};
+use crate::numbers::{List, Num};
 use crate::params::{limits, within, Mechanism, Param, ParamError};
 use crate::sim::Input;
 use nalgebra::Vector6;
@@ -48,6 +49,20 @@ impl Trajectory {
 /// `limits::TARGET_ACC`; the error names the target's element.
 pub fn check_target(m: &Mechanism, u: &Input<6>) -> Result<(), ParamError> {
     check_pose(m, Param::Target(None), &u.value)?;
+    let zero = Vector6::zeros();
+    let lengths = Vector6::from(legs(m, &u.value, &zero, &zero).map(|l| l.l));
+    if m.stroke.margin(&lengths) < 0.0 {
+        return Err(ParamError::new(
+            Param::Target(None),
+            format!(
+                "the pose {} puts a leg outside its stroke [{}, {}] m: leg lengths {}",
+                List(u.value.as_slice()),
+                Num(m.stroke.min),
+                Num(m.stroke.max),
+                List(lengths.as_slice())
+            ),
+        ));
+    }
     let (_, rate, acc) = u.derivatives.unwrap_or_default();
     for i in 0..6 {
         let (r, a) = (Param::TargetRate(i), Param::TargetAcc(i));
