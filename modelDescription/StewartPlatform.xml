@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatform"
-  guid="{578e4299-3ec3-8d13-9b74-8d8090955bfb}"
+  guid="{b4b54af6-3a2b-841b-b3f3-cc8a4208a497}"
   description="Semi-regular Stewart platform under computed-torque trajectory tracking (Anwar &amp; Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics"
   author="SRSPM contributors"
   version="0.1.0"
@@ -54,6 +54,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -1096,6 +1099,352 @@
       initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable
+      name="payload.mass"
+      valueReference="102"
+      description="Mass of a rigid payload fixed to the platform; 0 = none"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable
+      name="payload.com.x"
+      valueReference="103"
+      description="Payload centre of mass in the platform frame, from the platform centre: x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable
+      name="payload.com.y"
+      valueReference="104"
+      description="Payload centre of mass in the platform frame, from the platform centre: y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable
+      name="payload.com.z"
+      valueReference="105"
+      description="Payload centre of mass in the platform frame, from the platform centre: z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable
+      name="payload.Ixx"
+      valueReference="106"
+      description="Payload inertia tensor about its centre of mass, platform frame: xx"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable
+      name="payload.Iyy"
+      valueReference="107"
+      description="Payload inertia tensor about its centre of mass, platform frame: yy"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable
+      name="payload.Izz"
+      valueReference="108"
+      description="Payload inertia tensor about its centre of mass, platform frame: zz"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable
+      name="payload.Ixy"
+      valueReference="109"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xy (= yx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable
+      name="payload.Ixz"
+      valueReference="110"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xz (= zx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable
+      name="payload.Iyz"
+      valueReference="111"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element yz (= zy)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable
+      name="trajectory.source"
+      valueReference="112"
+      description="1 = the built-in cubic path, 2 = the target inputs (target.*, target_rate.*, target_acc.*)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable
+      name="control.payload_known"
+      valueReference="113"
+      description="The controller&apos;s model includes the payload (false: the PD alone holds it)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable
+      name="control.wrench_feedforward"
+      valueReference="114"
+      description="The controller feeds the external wrench forward (false: the PD alone holds it)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable
+      name="target.x"
+      valueReference="115"
+      description="External target (trajectory.source = 2): platform centre x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.352" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable
+      name="target.y"
+      valueReference="116"
+      description="External target (trajectory.source = 2): platform centre y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.704" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable
+      name="target.z"
+      valueReference="117"
+      description="External target (trajectory.source = 2): platform centre z"
+      causality="input"
+      variability="continuous">
+      <Real start="1.704" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable
+      name="target.c1"
+      valueReference="118"
+      description="External target (trajectory.source = 2): Rodrigues parameter c1"
+      causality="input"
+      variability="continuous">
+      <Real start="0.2056" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable
+      name="target.c2"
+      valueReference="119"
+      description="External target (trajectory.source = 2): Rodrigues parameter c2"
+      causality="input"
+      variability="continuous">
+      <Real start="0.3408" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable
+      name="target.c3"
+      valueReference="120"
+      description="External target (trajectory.source = 2): Rodrigues parameter c3"
+      causality="input"
+      variability="continuous">
+      <Real start="0.576" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable
+      name="target_rate.x"
+      valueReference="121"
+      description="Time derivative of the target: platform centre x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable
+      name="target_rate.y"
+      valueReference="122"
+      description="Time derivative of the target: platform centre y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable
+      name="target_rate.z"
+      valueReference="123"
+      description="Time derivative of the target: platform centre z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable
+      name="target_rate.c1"
+      valueReference="124"
+      description="Time derivative of the target: Rodrigues parameter c1"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable
+      name="target_rate.c2"
+      valueReference="125"
+      description="Time derivative of the target: Rodrigues parameter c2"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable
+      name="target_rate.c3"
+      valueReference="126"
+      description="Time derivative of the target: Rodrigues parameter c3"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable
+      name="target_acc.x"
+      valueReference="127"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable
+      name="target_acc.y"
+      valueReference="128"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable
+      name="target_acc.z"
+      valueReference="129"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable
+      name="target_acc.c1"
+      valueReference="130"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c1"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable
+      name="target_acc.c2"
+      valueReference="131"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c2"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable
+      name="target_acc.c3"
+      valueReference="132"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c3"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable
+      name="payload.force.x"
+      valueReference="133"
+      description="External force on the platform at its centre, base frame: x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable
+      name="payload.force.y"
+      valueReference="134"
+      description="External force on the platform at its centre, base frame: y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable
+      name="payload.force.z"
+      valueReference="135"
+      description="External force on the platform at its centre, base frame: z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable
+      name="payload.moment.x"
+      valueReference="136"
+      description="External moment on the platform about its centre, base frame: x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N.m" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable
+      name="payload.moment.y"
+      valueReference="137"
+      description="External moment on the platform about its centre, base frame: y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N.m" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable
+      name="payload.moment.z"
+      valueReference="138"
+      description="External moment on the platform about its centre, base frame: z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N.m" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1105,28 +1454,28 @@
       <Unknown index="54" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="55" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="56" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="51 52 53 54 55 56 81 82 83 84 85 86 116 117 118 119 120 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="51 52 53 54 55 56 81 82 83 84 85 86 116 117 118 119 120 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="51 52 53 54 55 56 81 82 83 84 85 86 116 117 118 119 120 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="51 52 53 54 55 56 81 82 83 84 85 86 116 117 118 119 120 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="51 52 53 54 55 56 81 82 83 84 85 86 116 117 118 119 120 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="51 52 53 54 55 56 81 82 83 84 85 86 116 117 118 119 120 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="63" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="64" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="65" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="66" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="67" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="68" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="77" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
       <Unknown index="79" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="80" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="81" dependencies="51 52 53 54 55 56 81 82 83 84 85 86" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformController"
-  guid="{9ce2082a-c0e6-8459-89e9-b7a68ab34edd}"
+  guid="{73b8ce69-c4bb-8e1b-87aa-47ca904e4e67}"
   description="Computed-torque trajectory-tracking controller for the semi-regular Stewart platform (Anwar &amp; Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces"
   author="SRSPM contributors"
   version="0.1.0"
@@ -45,6 +45,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -695,22 +698,348 @@
       initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable
+      name="payload.mass"
+      valueReference="64"
+      description="Mass of a rigid payload fixed to the platform; 0 = none"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable
+      name="payload.com.x"
+      valueReference="65"
+      description="Payload centre of mass in the platform frame, from the platform centre: x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable
+      name="payload.com.y"
+      valueReference="66"
+      description="Payload centre of mass in the platform frame, from the platform centre: y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable
+      name="payload.com.z"
+      valueReference="67"
+      description="Payload centre of mass in the platform frame, from the platform centre: z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable
+      name="payload.Ixx"
+      valueReference="68"
+      description="Payload inertia tensor about its centre of mass, platform frame: xx"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable
+      name="payload.Iyy"
+      valueReference="69"
+      description="Payload inertia tensor about its centre of mass, platform frame: yy"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable
+      name="payload.Izz"
+      valueReference="70"
+      description="Payload inertia tensor about its centre of mass, platform frame: zz"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable
+      name="payload.Ixy"
+      valueReference="71"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xy (= yx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable
+      name="payload.Ixz"
+      valueReference="72"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xz (= zx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable
+      name="payload.Iyz"
+      valueReference="73"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element yz (= zy)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable
+      name="trajectory.source"
+      valueReference="74"
+      description="1 = the built-in cubic path, 2 = the target inputs (target.*, target_rate.*, target_acc.*)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable
+      name="target.x"
+      valueReference="75"
+      description="External target (trajectory.source = 2): platform centre x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.352" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable
+      name="target.y"
+      valueReference="76"
+      description="External target (trajectory.source = 2): platform centre y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.704" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable
+      name="target.z"
+      valueReference="77"
+      description="External target (trajectory.source = 2): platform centre z"
+      causality="input"
+      variability="continuous">
+      <Real start="1.704" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable
+      name="target.c1"
+      valueReference="78"
+      description="External target (trajectory.source = 2): Rodrigues parameter c1"
+      causality="input"
+      variability="continuous">
+      <Real start="0.2056" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable
+      name="target.c2"
+      valueReference="79"
+      description="External target (trajectory.source = 2): Rodrigues parameter c2"
+      causality="input"
+      variability="continuous">
+      <Real start="0.3408" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable
+      name="target.c3"
+      valueReference="80"
+      description="External target (trajectory.source = 2): Rodrigues parameter c3"
+      causality="input"
+      variability="continuous">
+      <Real start="0.576" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable
+      name="target_rate.x"
+      valueReference="81"
+      description="Time derivative of the target: platform centre x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable
+      name="target_rate.y"
+      valueReference="82"
+      description="Time derivative of the target: platform centre y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable
+      name="target_rate.z"
+      valueReference="83"
+      description="Time derivative of the target: platform centre z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable
+      name="target_rate.c1"
+      valueReference="84"
+      description="Time derivative of the target: Rodrigues parameter c1"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable
+      name="target_rate.c2"
+      valueReference="85"
+      description="Time derivative of the target: Rodrigues parameter c2"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable
+      name="target_rate.c3"
+      valueReference="86"
+      description="Time derivative of the target: Rodrigues parameter c3"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable
+      name="target_acc.x"
+      valueReference="87"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable
+      name="target_acc.y"
+      valueReference="88"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable
+      name="target_acc.z"
+      valueReference="89"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="m/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable
+      name="target_acc.c1"
+      valueReference="90"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c1"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable
+      name="target_acc.c2"
+      valueReference="91"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c2"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable
+      name="target_acc.c3"
+      valueReference="92"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c3"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="1/s2" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable
+      name="payload.force.x"
+      valueReference="93"
+      description="Measured external force on the platform at its centre, base frame (fed forward): x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable
+      name="payload.force.y"
+      valueReference="94"
+      description="Measured external force on the platform at its centre, base frame (fed forward): y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable
+      name="payload.force.z"
+      valueReference="95"
+      description="Measured external force on the platform at its centre, base frame (fed forward): z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable
+      name="payload.moment.x"
+      valueReference="96"
+      description="Measured external moment on the platform about its centre, base frame (fed forward): x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N.m" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable
+      name="payload.moment.y"
+      valueReference="97"
+      description="Measured external moment on the platform about its centre, base frame (fed forward): y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N.m" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable
+      name="payload.moment.z"
+      valueReference="98"
+      description="Measured external moment on the platform about its centre, base frame (fed forward): z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N.m" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="51" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="39 40 41 42 43 44 45 46 47 48 49 50" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies="39 40 41" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="51" dependencies="39 40 41 42 43 44 45 46 47 48 49 50 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="39 40 41 42 43 44 45 46 47 48 49 50 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="39 40 41 42 43 44 45 46 47 48 49 50 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="39 40 41 42 43 44 45 46 47 48 49 50 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="39 40 41 42 43 44 45 46 47 48 49 50 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="39 40 41 42 43 44 45 46 47 48 49 50 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="39 40 41 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="64" dependencies="39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformPlant"
-  guid="{2e73e4ff-9a31-8d83-aa9e-f2a081a212dd}"
+  guid="{4128d55d-bd6d-809a-8bf2-03825d9783dc}"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
   version="0.1.0"
@@ -54,6 +54,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -929,6 +932,160 @@
       variability="continuous"
       initial="calculated">
       <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable
+      name="payload.mass"
+      valueReference="86"
+      description="Mass of a rigid payload fixed to the platform; 0 = none"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable
+      name="payload.com.x"
+      valueReference="87"
+      description="Payload centre of mass in the platform frame, from the platform centre: x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable
+      name="payload.com.y"
+      valueReference="88"
+      description="Payload centre of mass in the platform frame, from the platform centre: y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable
+      name="payload.com.z"
+      valueReference="89"
+      description="Payload centre of mass in the platform frame, from the platform centre: z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable
+      name="payload.Ixx"
+      valueReference="90"
+      description="Payload inertia tensor about its centre of mass, platform frame: xx"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable
+      name="payload.Iyy"
+      valueReference="91"
+      description="Payload inertia tensor about its centre of mass, platform frame: yy"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable
+      name="payload.Izz"
+      valueReference="92"
+      description="Payload inertia tensor about its centre of mass, platform frame: zz"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable
+      name="payload.Ixy"
+      valueReference="93"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xy (= yx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable
+      name="payload.Ixz"
+      valueReference="94"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xz (= zx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable
+      name="payload.Iyz"
+      valueReference="95"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element yz (= zy)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real start="0.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable
+      name="payload.force.x"
+      valueReference="96"
+      description="External force on the platform at its centre, base frame: x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable
+      name="payload.force.y"
+      valueReference="97"
+      description="External force on the platform at its centre, base frame: y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable
+      name="payload.force.z"
+      valueReference="98"
+      description="External force on the platform at its centre, base frame: z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable
+      name="payload.moment.x"
+      valueReference="99"
+      description="External moment on the platform about its centre, base frame: x"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N.m" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable
+      name="payload.moment.y"
+      valueReference="100"
+      description="External moment on the platform about its centre, base frame: y"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N.m" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable
+      name="payload.moment.z"
+      valueReference="101"
+      description="External moment on the platform about its centre, base frame: z"
+      causality="input"
+      variability="continuous">
+      <Real start="0.0" unit="N.m" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

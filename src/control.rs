@@ -285,6 +285,9 @@ impl Controller {
             }
         }
         let m = &self.mechanism;
+        self.trajectory
+            .check_target_at(m, t)
+            .map_err(|why| SimError::Target { time: t, why })?;
         let zero = Vector6::zeros();
         let legs = legs(m, x, &zero, &zero);
         check_legs(&legs).map_err(|why| SimError::Unreachable { time: t, why })?;

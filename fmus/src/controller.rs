@@ -6,8 +6,9 @@
 //! fmi2DoStep answer fmi2Discard, each with a message naming every input with its value and the
 //! time; never a stand-in force.
 
+use crate::loads::{self, HasLoads, HasWrench, Target};
 use crate::names;
-use crate::rows::{self, input, output, HasParams, Saved, M, M_S, N, ONE, PER_S};
+use crate::rows::{self, input, output, Saved, M, M_S, N, ONE, PER_S};
 use crate::{has_params, inputs_text, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{Dependencies, Experiment, Log, Num, Slave, StepError, Unit, Variable};
 use nalgebra::Vector6;
@@ -41,18 +42,41 @@ pub struct StewartPlatformController {
     /// The outputs for the inputs and the time as they are, or why there are none; computed when
     /// first asked for ([`Slave::outputs`]), forgotten when an input or the time changes.
     out: OnceCell<Result<ControllerOutputs, String>>,
+    /// The target inputs (docs/model.md, "External target").
+    target: Target,
 }
 
 type S = StewartPlatformController;
 
 has_params!(StewartPlatformController);
 
+impl HasWrench for StewartPlatformController {
+    /// The model follows the target from the controller's time on, and feeds the wrench forward.
+    fn loads_changed(&mut self) {
+        self.out = OnceCell::new();
+        let (wrench, target) = (self.params.mechanism.wrench, self.target.input(self.time));
+        if let Some(c) = &mut self.model {
+            c.mechanism.wrench = wrench;
+            c.trajectory.target = target;
+        }
+    }
+}
+
+impl HasLoads for StewartPlatformController {
+    fn target(&self) -> &Target {
+        &self.target
+    }
+    fn target_mut(&mut self) -> &mut Target {
+        &mut self.target
+    }
+}
+
 impl StewartPlatformController {
     /// The controller of the parameters as set, checked; the error names the variable.
     fn controller(&self) -> Result<Controller, String> {
-        let p = self.prepared_params();
+        let p = self.model_params();
         Controller::new(p.mechanism, p.trajectory, p.control)
-            .map_err(|e| names::message(Self::variables(), self, Self::prepared_params, &e))
+            .map_err(|e| names::message(Self::variables(), self, Self::model_params, &e))
     }
 
     /// The control law at the current time and inputs (eqs 18-21; saturated at
@@ -60,8 +84,10 @@ impl StewartPlatformController {
     /// every leg reachable, no det J sign change while the forces are unbounded, finite forces).
     /// The error names every input with its value, and the time.
     pub fn law(&self) -> Result<ControllerOutputs, String> {
-        let p = &self.params;
-        let before = || Controller::unchecked(p.mechanism.clone(), p.trajectory, p.control);
+        let before = || {
+            let p = self.model_params();
+            Controller::unchecked(p.mechanism, p.trajectory, p.control)
+        };
         let c = self.model.as_ref().map_or_else(
             || std::borrow::Cow::Owned(before()),
             std::borrow::Cow::Borrowed,
@@ -136,7 +162,7 @@ fn stroke_margin(s: &S, _: usize) -> f64 {
     let m = s
         .model
         .as_ref()
-        .map_or_else(|| s.prepared_params().mechanism, |c| c.mechanism.clone());
+        .map_or_else(|| s.model_params().mechanism, |c| c.mechanism.clone());
     let zero = Vector6::zeros();
     let legs = srspm::kinematics::legs(&m, &s.pose, &zero, &zero);
     m.stroke.margin(&Vector6::from_fn(|i, _| legs[i].l))
@@ -158,7 +184,7 @@ const INPUTS: [Variable<S>; 12] = [
     input("pose_rate.c3", PER_S, "Measured time derivative of the pose: Rodrigues parameter c3", pose_rate, set_pose_rate, 5),
 ];
 
-/// The forces follow every measured value directly.
+/// The forces follow every measured value, the target and the wrench directly.
 const ALL_INPUTS: Dependencies = Dependencies::On(&[
     "pose.x",
     "pose.y",
@@ -172,6 +198,30 @@ const ALL_INPUTS: Dependencies = Dependencies::On(&[
     "pose_rate.c1",
     "pose_rate.c2",
     "pose_rate.c3",
+    "target.x",
+    "target.y",
+    "target.z",
+    "target.c1",
+    "target.c2",
+    "target.c3",
+    "target_rate.x",
+    "target_rate.y",
+    "target_rate.z",
+    "target_rate.c1",
+    "target_rate.c2",
+    "target_rate.c3",
+    "target_acc.x",
+    "target_acc.y",
+    "target_acc.z",
+    "target_acc.c1",
+    "target_acc.c2",
+    "target_acc.c3",
+    "payload.force.x",
+    "payload.force.y",
+    "payload.force.z",
+    "payload.moment.x",
+    "payload.moment.y",
+    "payload.moment.z",
 ]);
 
 #[rustfmt::skip]
@@ -192,7 +242,9 @@ const ERROR: Variable<S> = output(
     error_position,
     0,
 )
-.depends_on(Dependencies::On(&["pose.x", "pose.y", "pose.z"]));
+.depends_on(Dependencies::On(&[
+    "pose.x", "pose.y", "pose.z", "target.x", "target.y", "target.z",
+]));
 
 const PARTS: &[&[Variable<S>]] = &[
     &rows::mechanism::<S>(),
@@ -202,7 +254,7 @@ const PARTS: &[&[Variable<S>]] = &[
     &[rows::force_limit::<S>()],
     &INPUTS,
     &FORCES,
-    &rows::reference::<S>(reference),
+    &loads::depending(rows::reference::<S>(reference), loads::TARGET_POSE),
     &[ERROR],
     &[crate::coupling::stroke_margin::<S>(
         stroke_margin,
@@ -210,6 +262,10 @@ const PARTS: &[&[Variable<S>]] = &[
             "pose.x", "pose.y", "pose.z", "pose.c1", "pose.c2", "pose.c3",
         ]),
     )],
+    &loads::payload::<S>(),
+    &[loads::source::<S>()],
+    &loads::target::<S>(),
+    &loads::wrench::<S>(&loads::MEASURED),
 ];
 
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
@@ -239,6 +295,7 @@ impl Slave for StewartPlatformController {
             time: 0.0,
             model: None,
             out: OnceCell::new(),
+            target: Target::default(),
         }
     }
 
@@ -251,20 +308,24 @@ impl Slave for StewartPlatformController {
         // The controller's own model and path must be valid, and the path is checked for
         // singularities as in the closed loop; the measured pose is checked when used.
         let model = self.controller()?;
-        let report = singularity::check(&model.mechanism, &model.trajectory, PATH_SAMPLES)
-            .map_err(|(t, e)| {
-                let why = format!("the path leaves the workspace at t = {} s: {e}", Num(t));
-                let e = ParamError::new(Param::End(None), why);
-                names::message(Self::variables(), self, Self::prepared_params, &e)
-            })?;
-        if report.is_clean() {
-            log.info(&format!("planned path verified: {report}"));
+        if self.target.follow {
+            log.info("trajectory.source = 2: the target inputs are checked as they are used");
         } else {
-            log.warning(&format!("planned path: {report}"));
-        }
-        let m = &model.mechanism;
-        if let Some(c) = m.stroke.check_path(m, &model.trajectory, PATH_SAMPLES) {
-            log.warning(&format!("planned path: {c}"));
+            let report = singularity::check(&model.mechanism, &model.trajectory, PATH_SAMPLES)
+                .map_err(|(t, e)| {
+                    let why = format!("the path leaves the workspace at t = {} s: {e}", Num(t));
+                    let e = ParamError::new(Param::End(None), why);
+                    names::message(Self::variables(), self, Self::model_params, &e)
+                })?;
+            if report.is_clean() {
+                log.info(&format!("planned path verified: {report}"));
+            } else {
+                log.warning(&format!("planned path: {report}"));
+            }
+            let m = &model.mechanism;
+            if let Some(c) = m.stroke.check_path(m, &model.trajectory, PATH_SAMPLES) {
+                log.warning(&format!("planned path: {c}"));
+            }
         }
         self.model = Some(model);
         self.start_time = start_time;
@@ -308,6 +369,14 @@ impl Slave for StewartPlatformController {
     fn serialize(&self, out: &mut Vec<u8>) {
         put_f64s(out, rows::save_parameters(Self::variables(), self));
         put_f64s(out, self.pose.iter().chain(&self.pose_rate).copied());
+        put_f64s(out, self.target.value.iter().flatten().copied());
+        put_f64s(out, self.params.mechanism.wrench.iter().copied());
+        // Where the model's target polynomial starts.
+        let anchor = self
+            .model
+            .as_ref()
+            .and_then(|c| c.trajectory.target?.derivatives);
+        put_f64s(out, [anchor.map_or(0.0, |d| d.0)]);
         put_f64s(
             out,
             [
@@ -322,10 +391,17 @@ impl Slave for StewartPlatformController {
         let (mut s, mut saved) = Saved::open::<Self>(bytes)?;
         s.pose = saved.vector6("the pose")?;
         s.pose_rate = saved.vector6("the pose rate")?;
+        for v in &mut s.target.value {
+            *v = saved.vector6("the target")?;
+        }
+        s.params.mechanism.wrench = saved.vector6("the wrench")?;
+        let anchor = saved.next("the target's time")?;
         s.start_time = saved.next("the start time")?;
         s.time = saved.next("the time")?;
         if saved.next("the initialization flag")? != 0.0 {
-            s.model = Some(s.controller()?);
+            let mut model = s.controller()?;
+            model.trajectory.target = s.target.input(anchor);
+            s.model = Some(model);
         }
         Ok(s)
     }

@@ -7,6 +7,7 @@ pub mod controller;
 pub mod coupling;
 pub mod documentation;
 pub mod exchange;
+pub mod loads;
 pub mod names;
 pub mod plant;
 pub mod rows;
@@ -42,6 +43,7 @@ pub const UNITS: &[Unit] = &[
     unit("m/s", 0, 1, -1, 0),
     unit("m/s2", 0, 1, -2, 0),
     unit("N", 1, 1, -2, 0),
+    unit("N.m", 1, 2, -2, 0),
     unit("1/s", 0, 0, -1, 0),
     unit("1/s2", 0, 0, -2, 0),
     unit("rad/s", 0, 0, -1, 1),

@@ -1,7 +1,7 @@
 //! The model's parameters under the binding's names: the one place where a `srspm::params::Param`
 //! becomes a variable name, found through the variable table itself (no second list).
 //!
-//! For a parameter p, the name is that of the Real parameter row whose setter moves p in the model
+//! For a parameter p, the name is that of the Real parameter (or input) row whose setter moves p in the model
 //! parameters the binding hands on (`model`): each row's setter is tried with two probe values on a
 //! copy of the instance. A whole pose (`Param::Start(None)`) is named by the common prefix of its
 //! six rows ("trajectory.start"). A parameter no row sets (the tolerance, set by
@@ -20,7 +20,7 @@ fn row_of<S: Clone, P: Parameters>(
     p: Param,
 ) -> Option<&'static str> {
     table.iter().find_map(|v| match (&v.causality, &v.access) {
-        (Causality::Parameter, Access::Real { set: Some(set), .. }) => {
+        (Causality::Parameter | Causality::Input, Access::Real { set: Some(set), .. }) => {
             let moves = PROBES.iter().all(|&probe| {
                 let mut t = s.clone();
                 set(&mut t, v.index, probe);

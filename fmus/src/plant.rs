@@ -2,6 +2,7 @@
 
 use crate::coupling;
 use crate::exchange::{self, Derivative};
+use crate::loads::{self, HasWrench};
 use crate::names;
 use crate::rows::{
     self, input, output, param, HasParams, Path, Rate, Saved, M, M_S, N, ONE, PER_S,
@@ -34,6 +35,18 @@ pub struct StewartPlatformPlant {
 type S = StewartPlatformPlant;
 
 has_params!(StewartPlatformPlant);
+
+impl HasWrench for StewartPlatformPlant {
+    /// The wrench reaches the running plant at once, as the forces do.
+    fn loads_changed(&mut self) {
+        self.changed();
+        let w = self.params.mechanism.wrench;
+        if let Some(run) = &mut self.run {
+            // The layer has checked `w` against the rows' range, which is the model's.
+            let _ = run.set_wrench(&w);
+        }
+    }
+}
 
 fn force(s: &S, i: usize) -> f64 {
     s.forces[i]
@@ -143,6 +156,8 @@ const PARTS: &[&[Variable<S>]] = &[
         Dependencies::None,
     )],
     &coupling::cues::<S>(cue),
+    &loads::payload::<S>(),
+    &loads::wrench::<S>(&loads::ACTING),
 ];
 
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
@@ -248,6 +263,7 @@ impl Slave for StewartPlatformPlant {
         let mut run = OpenLoop::new(self.plant_params())
             .map_err(|e| names::message(Self::variables(), self, Self::plant_params, &e))?;
         run.set_leg_forces(&self.forces)
+            .and_then(|()| run.set_wrench(&self.params.mechanism.wrench))
             .map_err(|e| e.to_string())?;
         self.changed();
         self.start_time = start_time;
@@ -277,6 +293,7 @@ impl Slave for StewartPlatformPlant {
         put_f64s(out, rows::save_parameters(Self::variables(), self));
         put_f64s(out, self.forces.iter().copied());
         put_f64s(out, [self.params.tolerance, self.start_time]);
+        put_f64s(out, self.params.mechanism.wrench.iter().copied());
         if let Some(run) = &self.run {
             put_f64s(out, run.save());
         }
@@ -287,6 +304,7 @@ impl Slave for StewartPlatformPlant {
         s.forces = saved.vector6("the forces")?;
         s.params.tolerance = saved.next("the tolerance")?;
         s.start_time = saved.next("the start time")?;
+        s.params.mechanism.wrench = saved.vector6("the wrench")?;
         let rest = saved.rest()?;
         if !rest.is_empty() {
             let mut run = OpenLoop::new(s.plant_params())
@@ -319,7 +337,8 @@ impl ModelExchange for StewartPlatformPlant {
         Ok(exchange::stop_if(error, run.time() + start, log))
     }
 
-    /// The state part by Richardson-extrapolated central differences, the force part exactly.
+    /// The state part by Richardson-extrapolated central differences, the force and wrench parts
+    /// exactly.
     fn directional_derivative(
         &self,
         dx: &[f64],
@@ -327,8 +346,15 @@ impl ModelExchange for StewartPlatformPlant {
         out: &mut [f64],
     ) -> Result<(), String> {
         let run = self.run.as_ref().ok_or("not initialized")?;
-        let df = Vector6::from_column_slice(du);
-        let d = run.directional(dx, &df).map_err(|e| e.to_string())?;
+        if du.len() != 12 {
+            return Err(format!("12 input changes expected, {} given", du.len()));
+        }
+        let df = Vector6::from_column_slice(&du[..6]);
+        let mut d = run.directional(dx, &df).map_err(|e| e.to_string())?;
+        let by_wrench = run.wrench_directional(&Vector6::from_column_slice(&du[6..]));
+        for (o, w) in d.iter_mut().zip(by_wrench) {
+            *o += w;
+        }
         exchange::copy(out, &d)
     }
 }

@@ -103,7 +103,8 @@ impl Block for Mass {
         &mut p.mechanism.mass
     }
     fn field(m: &mut MassData, i: usize) -> Option<&mut f64> {
-        // Platform mass, Ixx, Iyy, Izz; lower mass, com, Ixx, Iyy, Izz; upper the same; g.
+        // Platform mass, Ixx, Iyy, Izz; lower mass, com, Ixx, Iyy, Izz; upper the same; g; the
+        // payload's mass, com x, y, z, Ixx, Iyy, Izz, Ixy, Ixz, Iyz.
         let (p, lo, up) = (&mut m.platform, &mut m.lower, &mut m.upper);
         once(&mut p.mass)
             .chain(p.inertia.iter_mut())
@@ -112,6 +113,9 @@ impl Block for Mass {
             .chain([&mut up.body.mass, &mut up.com])
             .chain(up.body.inertia.iter_mut())
             .chain(once(&mut m.gravity))
+            .chain(once(&mut m.payload.mass))
+            .chain(m.payload.com.iter_mut())
+            .chain(m.payload.inertia.iter_mut())
             .nth(i)
     }
 }
@@ -499,7 +503,15 @@ pub fn load_parameters<T>(
             Access::Integer { set: Some(set), .. } if x.fract() == 0.0 => {
                 set(s, v.index, x as i32);
             }
-            _ => return Err(refuse(format!("{} is not an integer", fmi2::Num(x)))),
+            Access::Boolean { set: Some(set), .. } if x == 0.0 || x == 1.0 => {
+                set(s, v.index, x == 1.0);
+            }
+            _ => {
+                return Err(refuse(format!(
+                    "{} is not an integer or a Boolean",
+                    fmi2::Num(x)
+                )))
+            }
         }
     }
     Ok(())

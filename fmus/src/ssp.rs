@@ -127,8 +127,9 @@ pub fn write_ssp(plant_fmu: &Path, controller_fmu: &Path, out_dir: &Path) -> io:
 mod tests {
     use super::*;
 
-    /// Every input of both FMUs is fed by an output of the other of the same name, and every
-    /// connection joins a declared output to a declared input.
+    /// Every input of both FMUs but the external target and wrench (left at their defaults: a
+    /// model of the user's own feeds them) is fed by an output of the other of the same name, and
+    /// every connection joins a declared output to a declared input.
     #[test]
     fn every_input_is_wired_from_the_other_fmus_table() {
         let ssd = system_structure();
@@ -156,6 +157,7 @@ mod tests {
             .iter()
             .filter(|v| v.causality == Causality::Input)
             .map(|v| v.name)
+            .filter(|n| !n.starts_with("target") && !n.starts_with("payload."))
             .collect()
     }
 }

@@ -2,8 +2,9 @@
 
 use crate::coupling;
 use crate::exchange::{self, Derivative};
+use crate::loads::{self, HasLoads, HasWrench, Target};
 use crate::names;
-use crate::rows::{self, output, param, HasParams, Offset, Saved, M, N, ONE, RAD};
+use crate::rows::{self, output, param, Offset, Saved, M, N, ONE, RAD};
 use crate::{has_params, put_f64s, DEFAULT_EXPERIMENT, UNITS};
 use fmi2::{
     Dependencies, EventUpdate, Experiment, Log, ModelExchange, ModelExchangeFns, Slave, StepError,
@@ -27,11 +28,31 @@ pub struct StewartPlatform {
     derivative: Derivative,
     /// The saturation warning has been logged.
     saturation_logged: bool,
+    /// The target inputs (docs/model.md, "External target").
+    target: Target,
+    /// Why the running loop refused the inputs as last set (Model Exchange), naming them.
+    input_error: Option<String>,
 }
 
 type S = StewartPlatform;
 
 has_params!(StewartPlatform);
+
+impl HasWrench for StewartPlatform {
+    fn loads_changed(&mut self) {
+        self.changed();
+        self.input_error = self.hand_on().err();
+    }
+}
+
+impl HasLoads for StewartPlatform {
+    fn target(&self) -> &Target {
+        &self.target
+    }
+    fn target_mut(&mut self) -> &mut Target {
+        &mut self.target
+    }
+}
 
 fn pose(s: &S, i: usize) -> f64 {
     s.out().pose[i]
@@ -136,10 +157,10 @@ const PARTS: &[&[Variable<S>]] = &[
     &rows::gains::<S>(),
     &CONTROL,
     &rows::pose::<S>(pose),
-    &rows::reference::<S>(reference),
+    &loads::depending(rows::reference::<S>(reference), loads::TARGET_POSE),
     &rows::leg_length::<S>(leg_length),
-    &FORCES,
-    &ERRORS,
+    &loads::depending(FORCES, Dependencies::All),
+    &loads::depending(ERRORS, Dependencies::All),
     &rows::condition_and_residual::<S>(condition, residual),
     &rows::pose_rate::<S>(pose_rate),
     &rows::pose_acc::<S>(pose_acc),
@@ -148,6 +169,11 @@ const PARTS: &[&[Variable<S>]] = &[
         Dependencies::None,
     )],
     &coupling::cues::<S>(cue),
+    &loads::payload::<S>(),
+    &[loads::source::<S>()],
+    &loads::control_model::<S>(),
+    &loads::target::<S>(),
+    &loads::wrench::<S>(&loads::ACTING),
 ];
 
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
@@ -173,9 +199,25 @@ impl StewartPlatform {
     }
 
     fn derivative(&self) -> &Result<[f64; 12], String> {
+        if let Some(e) = &self.input_error {
+            return self.derivative.get_or_init(|| Err(e.clone()));
+        }
         exchange::derivative(&self.derivative, || {
             self.run.as_ref().map(ClosedLoop::derivative)
         })
+    }
+
+    /// Hands the target and the wrench as set on to the running loop (the target from the loop's
+    /// time on); the error names the inputs and the time.
+    fn hand_on(&mut self) -> Result<(), String> {
+        let Some(run) = self.run.as_mut() else {
+            return Ok(());
+        };
+        let [x, x_dot, x_ddot] = self.target.value;
+        let result = run
+            .set_wrench(&self.params.mechanism.wrench)
+            .and_then(|()| run.set_target(&x, &x_dot, &x_ddot));
+        result.map_err(|e| loads::target_message(Self::variables(), self, &e))
     }
 
     /// The state changed: the cached outputs no longer hold.
@@ -188,7 +230,7 @@ impl StewartPlatform {
     fn running(&self) -> Result<Cow<'_, ClosedLoop>, String> {
         match &self.run {
             Some(run) => Ok(Cow::Borrowed(run)),
-            None => ClosedLoop::new(self.prepared_params())
+            None => ClosedLoop::new(self.model_params())
                 .map(Cow::Owned)
                 .map_err(|e| e.to_string()),
         }
@@ -230,6 +272,8 @@ impl Slave for StewartPlatform {
             out: OnceCell::new(),
             derivative: OnceCell::new(),
             saturation_logged: false,
+            target: Target::default(),
+            input_error: None,
         }
     }
 
@@ -242,31 +286,46 @@ impl Slave for StewartPlatform {
         if let Some(tol) = tolerance {
             self.params.tolerance = tol;
         }
-        let model = |s: &Self| s.prepared_params();
+        let model = |s: &Self| s.model_params();
         let named = |e| names::message(Self::variables(), self, model, &e);
-        let run = ClosedLoop::new(self.prepared_params()).map_err(named)?;
-        let report = run.check_path().map_err(named)?;
-        if report.is_clean() {
-            log.info(&format!("planned path verified: {report}"));
+        let run = ClosedLoop::new(self.model_params()).map_err(named)?;
+        if self.target.follow {
+            log.info("trajectory.source = 2: the target inputs are checked as they are set");
         } else {
-            log.warning(&format!("planned path: {report}"));
-        }
-        if let Some(c) = run.check_stroke() {
-            log.warning(&format!("planned path: {c}; the run will stop there"));
+            let report = run.check_path().map_err(named)?;
+            if report.is_clean() {
+                log.info(&format!("planned path verified: {report}"));
+            } else {
+                log.warning(&format!("planned path: {report}"));
+            }
+            if let Some(c) = run.check_stroke() {
+                log.warning(&format!("planned path: {c}; the run will stop there"));
+            }
         }
         self.changed();
         self.start_time = start_time;
         self.run = Some(run);
         self.saturation_logged = false;
-        Ok(())
+        self.hand_on()
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), StepError> {
+        if self.run.is_none() {
+            return Err(StepError::Error("not initialized".into()));
+        }
+        // The inputs as set now hold from the step's start (the target as its polynomial).
+        self.hand_on().map_err(StepError::Discard)?;
+        let start = self.start_time;
         let run = self
             .run
             .as_mut()
-            .ok_or_else(|| StepError::Error("not initialized".into()))?;
-        let result = run.advance(t + h - self.start_time);
+            .ok_or(StepError::Error("not initialized".into()))?;
+        let result = run.advance(t + h - start).map_err(|e| match e {
+            e @ srspm::sim::SimError::Target { .. } => {
+                loads::target_message(Self::variables(), self, &e)
+            }
+            e => e.to_string(),
+        });
         self.changed();
         let limit = self.params.control.force_limit;
         if limit > 0.0 && !self.saturation_logged && self.out().leg_force.amax() >= limit {
@@ -278,7 +337,7 @@ impl Slave for StewartPlatform {
                 self.out().error_orientation
             ));
         }
-        result.map_err(|e| StepError::Discard(e.to_string()))
+        result.map_err(StepError::Discard)
     }
 
     /// Every parameter through the table, then the loop's dynamic state.
@@ -292,6 +351,11 @@ impl Slave for StewartPlatform {
                 f64::from(u8::from(self.saturation_logged)),
             ],
         );
+        put_f64s(out, self.target.value.iter().flatten().copied());
+        put_f64s(out, self.params.mechanism.wrench.iter().copied());
+        // Where the loop's target polynomial starts.
+        let anchor = self.run.as_ref().and_then(|r| r.target()?.derivatives);
+        put_f64s(out, [anchor.map_or(0.0, |d| d.0)]);
         if let Some(run) = &self.run {
             put_f64s(out, run.save());
         }
@@ -302,11 +366,21 @@ impl Slave for StewartPlatform {
         s.params.tolerance = saved.next("the tolerance")?;
         s.start_time = saved.next("the start time")?;
         s.saturation_logged = saved.next("the saturation flag")? != 0.0;
+        for v in &mut s.target.value {
+            *v = saved.vector6("the target")?;
+        }
+        s.params.mechanism.wrench = saved.vector6("the wrench")?;
+        let anchor = saved.next("the target's time")?;
         let rest = saved.rest()?;
         if !rest.is_empty() {
-            let mut run = ClosedLoop::new(s.prepared_params())
-                .map_err(|e| names::message(Self::variables(), &s, Self::prepared_params, &e))?;
+            let mut run = ClosedLoop::new(s.model_params())
+                .map_err(|e| names::message(Self::variables(), &s, Self::model_params, &e))?;
             run.load(&rest)?;
+            if let Some(target) = s.target.input(anchor) {
+                run.set_target_input(target).map_err(|e| e.to_string())?;
+            }
+            run.set_wrench(&s.params.mechanism.wrench)
+                .map_err(|e| e.to_string())?;
             s.changed();
             s.run = Some(run);
         }
@@ -336,15 +410,44 @@ impl ModelExchange for StewartPlatform {
         Ok(exchange::stop_if(error, run.time() + start, log))
     }
 
-    /// The state part by Richardson-extrapolated central differences (no inputs).
+    /// The state part by Richardson-extrapolated central differences; the input part (the target,
+    /// the wrench) by one central difference, exact but for rounding since ẏ is affine in them
+    /// (unless `control.force_limit` saturates the forces).
     fn directional_derivative(
         &self,
         dx: &[f64],
-        _du: &[f64],
+        du: &[f64],
         out: &mut [f64],
     ) -> Result<(), String> {
         let run = self.run.as_ref().ok_or("not initialized")?;
-        let d = run.state_directional(dx).map_err(|e| e.to_string())?;
+        let mut d = run.state_directional(dx).map_err(|e| e.to_string())?;
+        let scale = du.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        if scale > 0.0 {
+            if du.len() != 24 {
+                return Err(format!("24 input changes expected, {} given", du.len()));
+            }
+            let h = 1e-3 / scale;
+            let at = |sign: f64| -> Result<Vec<f64>, String> {
+                let mut run = run.clone();
+                let (mut t, mut w) = (self.target.value, self.params.mechanism.wrench);
+                for (k, v) in du.iter().enumerate() {
+                    let x = if k < 18 {
+                        &mut t[k / 6][k % 6]
+                    } else {
+                        &mut w[k - 18]
+                    };
+                    *x += sign * h * v;
+                }
+                run.set_wrench(&w)
+                    .and_then(|()| run.set_target(&t[0], &t[1], &t[2]))
+                    .and_then(|()| run.derivative())
+                    .map_err(|e| e.to_string())
+            };
+            let (plus, minus) = (at(1.0)?, at(-1.0)?);
+            for (o, (p, m)) in d.iter_mut().zip(plus.iter().zip(&minus)) {
+                *o += (p - m) / (2.0 * h);
+            }
+        }
         exchange::copy(out, &d)
     }
 }

@@ -195,14 +195,20 @@ impl ClosedLoop {
         x_dot: &Vector6<f64>,
         x_ddot: &Vector6<f64>,
     ) -> Result<(), SimError> {
+        let target = Input {
+            value: *x,
+            derivatives: Some((self.time(), *x_dot, *x_ddot)),
+        };
+        self.set_target_input(target)
+    }
+
+    /// The external target as its polynomial from its own t_c (`set_target` takes the loop's time):
+    /// to continue a stored run exactly.
+    pub fn set_target_input(&mut self, target: Input<6>) -> Result<(), SimError> {
         if self.params.trajectory.target.is_none() {
             return Ok(());
         }
         let time = self.time();
-        let target = Input {
-            value: *x,
-            derivatives: Some((time, *x_dot, *x_ddot)),
-        };
         check_target(&self.params.mechanism, &target)
             .map_err(|why| SimError::Target { time, why })?;
         if self.params.trajectory.target != Some(target) {
@@ -210,6 +216,11 @@ impl ClosedLoop {
             self.motion.inputs_changed();
         }
         Ok(())
+    }
+
+    /// The target followed now, if the loop follows one.
+    pub fn target(&self) -> Option<Input<6>> {
+        self.params.trajectory.target
     }
 
     /// The external wrench on the platform from now on (F at p, M about p, base frame; docs/model.md,

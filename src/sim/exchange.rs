@@ -51,9 +51,23 @@ pub fn state_directional(
 
 /// ∂ẏ/∂f · δf of the reduced formulation under leg forces: (0, ∂ẍ/∂w Jᵀ δf), exact.
 pub fn leg_force_directional(m: &Mechanism, motion: &Motion, df: &Vector6<f64>) -> Vec<f64> {
+    wrench_change(m, motion, |d| d.wrench_of_leg_forces(df))
+}
+
+/// ∂ẏ/∂w · δw of the reduced formulation under a change of the external wrench, exact.
+pub fn wrench_directional(m: &Mechanism, motion: &Motion, dw: &Vector6<f64>) -> Vec<f64> {
+    wrench_change(m, motion, |_| *dw)
+}
+
+/// (0, ∂ẍ/∂w δw) for the wrench change δw `of` the equations at the motion's state.
+fn wrench_change(
+    m: &Mechanism,
+    motion: &Motion,
+    of: impl Fn(&Dynamics) -> Vector6<f64>,
+) -> Vec<f64> {
     let (x, x_dot) = motion.pose(m);
     let d = Dynamics::new(m, &x, &x_dot);
-    let dx_ddot = d.acceleration_change(&d.wrench_of_leg_forces(df));
+    let dx_ddot = d.acceleration_change(&of(&d));
     let mut out = vec![0.0; motion.state().len()];
     out[6..12].copy_from_slice(dx_ddot.as_slice());
     out

@@ -207,6 +207,11 @@ impl OpenLoop {
         Ok(out)
     }
 
+    /// ∂ẏ/∂w · δw for a change of the external wrench (reduced formulation), exact: (0, ∂ẍ/∂w δw).
+    pub fn wrench_directional(&self, dw: &Vector6<f64>) -> Vec<f64> {
+        super::exchange::wrench_directional(&self.params.mechanism, &self.motion, dw)
+    }
+
     /// The event indicators, see `Motion::indicators`.
     pub fn indicators(&self) -> [f64; 3] {
         self.motion.indicators(&self.params.mechanism)

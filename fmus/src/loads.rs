@@ -1,0 +1,289 @@
+//! The rows of the external target and of the payload and external wrench (docs/model.md, "External
+//! target" and "Payload and wrench"), with what they read and write.
+
+use crate::rows::{input, param, HasParams, Mass, KG, KG_M2, M, M_S, M_S2, N, ONE, PER_S, PER_S2};
+use fmi2::{Access, Causality, Dependencies, Variability, Variable};
+use nalgebra::Vector6;
+use srspm::kinematics::paper_start;
+use srspm::params::limits;
+use srspm::sim::{Input, Params, SimError};
+
+/// The external target as the inputs set it, and whether the loop follows it
+/// (`trajectory.source` = 2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Target {
+    pub follow: bool,
+    /// x_d, ẋ_d, ẍ_d.
+    pub value: [Vector6<f64>; 3],
+}
+
+impl Default for Target {
+    /// The paper's start pose at rest, not followed.
+    fn default() -> Self {
+        Self {
+            follow: false,
+            value: [paper_start(), Vector6::zeros(), Vector6::zeros()],
+        }
+    }
+}
+
+impl Target {
+    /// The target as the model follows it from time `t_c`, if it does.
+    pub fn input(&self, t_c: f64) -> Option<Input<6>> {
+        let [x, x_dot, x_ddot] = self.value;
+        self.follow.then_some(Input {
+            value: x,
+            derivatives: Some((t_c, x_dot, x_ddot)),
+        })
+    }
+}
+
+/// An FMU with the wrench inputs (its value lives in `params.mechanism.wrench`).
+pub trait HasWrench: HasParams {
+    /// A target or wrench input changed: the FMU hands it on (in Model Exchange it enters the
+    /// derivatives at once).
+    fn loads_changed(&mut self);
+}
+
+/// An FMU with the target inputs too.
+pub trait HasLoads: HasWrench {
+    fn target(&self) -> &Target;
+    fn target_mut(&mut self) -> &mut Target;
+
+    /// The model's parameters: the prepared ones with the target as set at t = 0.
+    fn model_params(&self) -> Params {
+        let mut p = self.prepared_params();
+        p.trajectory.target = self.target().input(0.0);
+        p
+    }
+}
+
+fn get_source<T: HasLoads>(s: &T, _: usize) -> i32 {
+    if s.target().follow {
+        2
+    } else {
+        1
+    }
+}
+
+fn set_source<T: HasLoads>(s: &mut T, _: usize, v: i32) {
+    s.target_mut().follow = v == 2;
+}
+
+/// `trajectory.source`: 1 the built-in cubic, 2 the target inputs.
+pub const fn source<T: HasLoads>() -> Variable<T> {
+    Variable::new(
+        "trajectory.source",
+        "1 = the built-in cubic path, 2 = the target inputs (target.*, target_rate.*, target_acc.*)",
+        Causality::Parameter,
+        Variability::Fixed,
+        Access::Integer {
+            get: get_source::<T>,
+            set: Some(set_source::<T>),
+        },
+    )
+    .min(1.0)
+    .max(2.0)
+}
+
+fn get_target<T: HasLoads>(s: &T, i: usize) -> f64 {
+    s.target().value[i / 6][i % 6]
+}
+
+fn set_target<T: HasLoads>(s: &mut T, i: usize, v: f64) {
+    s.target_mut().value[i / 6][i % 6] = v;
+    s.loads_changed();
+}
+
+/// A target input: element `i % 6` of x_d, ẋ_d or ẍ_d (`i / 6`), within the model's ranges.
+const fn target_row<T: HasLoads>(
+    name: &'static str,
+    unit: Option<&'static str>,
+    description: &'static str,
+    i: usize,
+) -> Variable<T> {
+    let limit = match (i / 6, i % 6) {
+        (0, 0..3) => limits::LENGTH,
+        (0, _) => limits::RODRIGUES,
+        (1, _) => limits::RATE,
+        _ => limits::TARGET_ACC,
+    };
+    input(name, unit, description, get_target::<T>, set_target::<T>, i)
+        .min(-limit)
+        .max(limit)
+}
+
+/// `target.*`, `target_rate.*`, `target_acc.*`.
+#[rustfmt::skip]
+pub const fn target<T: HasLoads>() -> [Variable<T>; 18] {
+    [
+        target_row::<T>("target.x", M, "External target (trajectory.source = 2): platform centre x", 0),
+        target_row::<T>("target.y", M, "External target (trajectory.source = 2): platform centre y", 1),
+        target_row::<T>("target.z", M, "External target (trajectory.source = 2): platform centre z", 2),
+        target_row::<T>("target.c1", ONE, "External target (trajectory.source = 2): Rodrigues parameter c1", 3),
+        target_row::<T>("target.c2", ONE, "External target (trajectory.source = 2): Rodrigues parameter c2", 4),
+        target_row::<T>("target.c3", ONE, "External target (trajectory.source = 2): Rodrigues parameter c3", 5),
+        target_row::<T>("target_rate.x", M_S, "Time derivative of the target: platform centre x", 6),
+        target_row::<T>("target_rate.y", M_S, "Time derivative of the target: platform centre y", 7),
+        target_row::<T>("target_rate.z", M_S, "Time derivative of the target: platform centre z", 8),
+        target_row::<T>("target_rate.c1", PER_S, "Time derivative of the target: Rodrigues parameter c1", 9),
+        target_row::<T>("target_rate.c2", PER_S, "Time derivative of the target: Rodrigues parameter c2", 10),
+        target_row::<T>("target_rate.c3", PER_S, "Time derivative of the target: Rodrigues parameter c3", 11),
+        target_row::<T>("target_acc.x", M_S2, "Second time derivative of the target (the law's feed-forward): platform centre x", 12),
+        target_row::<T>("target_acc.y", M_S2, "Second time derivative of the target (the law's feed-forward): platform centre y", 13),
+        target_row::<T>("target_acc.z", M_S2, "Second time derivative of the target (the law's feed-forward): platform centre z", 14),
+        target_row::<T>("target_acc.c1", PER_S2, "Second time derivative of the target (the law's feed-forward): Rodrigues parameter c1", 15),
+        target_row::<T>("target_acc.c2", PER_S2, "Second time derivative of the target (the law's feed-forward): Rodrigues parameter c2", 16),
+        target_row::<T>("target_acc.c3", PER_S2, "Second time derivative of the target (the law's feed-forward): Rodrigues parameter c3", 17),
+    ]
+}
+
+/// The payload's parameters: fields 15..25 of the [`Mass`] block.
+#[rustfmt::skip]
+pub const fn payload<T: HasParams>() -> [Variable<T>; 10] {
+    [
+        param::<T, Mass>("payload.mass", KG, "Mass of a rigid payload fixed to the platform; 0 = none", 15).min(0.0),
+        param::<T, Mass>("payload.com.x", M, "Payload centre of mass in the platform frame, from the platform centre: x", 16),
+        param::<T, Mass>("payload.com.y", M, "Payload centre of mass in the platform frame, from the platform centre: y", 17),
+        param::<T, Mass>("payload.com.z", M, "Payload centre of mass in the platform frame, from the platform centre: z", 18),
+        param::<T, Mass>("payload.Ixx", KG_M2, "Payload inertia tensor about its centre of mass, platform frame: xx", 19),
+        param::<T, Mass>("payload.Iyy", KG_M2, "Payload inertia tensor about its centre of mass, platform frame: yy", 20),
+        param::<T, Mass>("payload.Izz", KG_M2, "Payload inertia tensor about its centre of mass, platform frame: zz", 21),
+        param::<T, Mass>("payload.Ixy", KG_M2, "Payload inertia tensor about its centre of mass, platform frame: the element xy (= yx)", 22),
+        param::<T, Mass>("payload.Ixz", KG_M2, "Payload inertia tensor about its centre of mass, platform frame: the element xz (= zx)", 23),
+        param::<T, Mass>("payload.Iyz", KG_M2, "Payload inertia tensor about its centre of mass, platform frame: the element yz (= zy)", 24),
+    ]
+}
+
+fn get_wrench<T: HasWrench>(s: &T, i: usize) -> f64 {
+    s.params().mechanism.wrench[i]
+}
+
+fn set_wrench<T: HasWrench>(s: &mut T, i: usize, v: f64) {
+    s.params_mut().mechanism.wrench[i] = v;
+    s.loads_changed();
+}
+
+const N_M: Option<&str> = Some("N.m");
+
+const fn wrench_row<T: HasWrench>(
+    name: &'static str,
+    unit: Option<&'static str>,
+    description: &'static str,
+    i: usize,
+) -> Variable<T> {
+    input(name, unit, description, get_wrench::<T>, set_wrench::<T>, i)
+        .min(-limits::FORCE)
+        .max(limits::FORCE)
+}
+
+/// `payload.force.*` and `payload.moment.*`: the external wrench, base frame.
+#[rustfmt::skip]
+pub const fn wrench<T: HasWrench>(what: &'static [&'static str; 6]) -> [Variable<T>; 6] {
+    [
+        wrench_row::<T>("payload.force.x", N, what[0], 0),
+        wrench_row::<T>("payload.force.y", N, what[1], 1),
+        wrench_row::<T>("payload.force.z", N, what[2], 2),
+        wrench_row::<T>("payload.moment.x", N_M, what[3], 3),
+        wrench_row::<T>("payload.moment.y", N_M, what[4], 4),
+        wrench_row::<T>("payload.moment.z", N_M, what[5], 5),
+    ]
+}
+
+/// The plant's wrench: it acts on the platform.
+pub const ACTING: [&str; 6] = [
+    "External force on the platform at its centre, base frame: x",
+    "External force on the platform at its centre, base frame: y",
+    "External force on the platform at its centre, base frame: z",
+    "External moment on the platform about its centre, base frame: x",
+    "External moment on the platform about its centre, base frame: y",
+    "External moment on the platform about its centre, base frame: z",
+];
+
+/// The controller's wrench: measured, fed forward.
+pub const MEASURED: [&str; 6] = [
+    "Measured external force on the platform at its centre, base frame (fed forward): x",
+    "Measured external force on the platform at its centre, base frame (fed forward): y",
+    "Measured external force on the platform at its centre, base frame (fed forward): z",
+    "Measured external moment on the platform about its centre, base frame (fed forward): x",
+    "Measured external moment on the platform about its centre, base frame (fed forward): y",
+    "Measured external moment on the platform about its centre, base frame (fed forward): z",
+];
+
+fn get_flag<T: HasParams>(s: &T, i: usize) -> bool {
+    let c = &s.params().control;
+    [c.payload_known, c.wrench_feedforward][i]
+}
+
+fn set_flag<T: HasParams>(s: &mut T, i: usize, v: bool) {
+    let c = &mut s.params_mut().control;
+    *[&mut c.payload_known, &mut c.wrench_feedforward][i] = v;
+}
+
+const fn flag<T: HasParams>(
+    name: &'static str,
+    description: &'static str,
+    i: usize,
+) -> Variable<T> {
+    Variable::new(
+        name,
+        description,
+        Causality::Parameter,
+        Variability::Fixed,
+        Access::Boolean {
+            get: get_flag::<T>,
+            set: Some(set_flag::<T>),
+        },
+    )
+    .at(i)
+}
+
+/// `control.payload_known` and `control.wrench_feedforward` (the closed loop).
+pub const fn control_model<T: HasParams>() -> [Variable<T>; 2] {
+    [
+        flag::<T>(
+            "control.payload_known",
+            "The controller's model includes the payload (false: the PD alone holds it)",
+            0,
+        ),
+        flag::<T>(
+            "control.wrench_feedforward",
+            "The controller feeds the external wrench forward (false: the PD alone holds it)",
+            1,
+        ),
+    ]
+}
+
+/// The message of a step or a law refused for the target: the target's inputs with their values,
+/// the time, and why.
+pub fn target_message<T: HasLoads>(table: &[Variable<T>], s: &T, e: &SimError) -> String {
+    let inputs: Vec<String> = table
+        .iter()
+        .filter(|v| v.causality == Causality::Input && v.name.starts_with("target"))
+        .map(|v| format!("{} = {}", v.name, fmi2::Num(v.value(s))))
+        .collect();
+    format!("{e} (inputs {})", inputs.join(", "))
+}
+
+/// The same rows with `depends` as their dependencies.
+pub const fn depending<T, const K: usize>(
+    mut rows: [Variable<T>; K],
+    depends: Dependencies,
+) -> [Variable<T>; K] {
+    let mut i = 0;
+    while i < K {
+        rows[i] = rows[i].depends_on(depends);
+        i += 1;
+    }
+    rows
+}
+
+/// The inputs of the target's pose, on which the reference depends.
+pub const TARGET_POSE: Dependencies = Dependencies::On(&[
+    "target.x",
+    "target.y",
+    "target.z",
+    "target.c1",
+    "target.c2",
+    "target.c3",
+]);
