@@ -11,7 +11,7 @@ use crate::rotation::rotation;
 use crate::scalar::{derivatives, duals, values, Dual64, Real};
 use crate::sim::SimError;
 use crate::singularity::condition;
-use crate::trajectory::Trajectory;
+use crate::trajectory::{Reference, Trajectory};
 use nalgebra::{SVector, Vector6};
 
 /// Which generalized forces the controller may use.
@@ -184,7 +184,18 @@ impl Control {
         x: &Vector6<T>,
         x_dot: &Vector6<T>,
     ) -> Option<SVector<T, 18>> {
-        let r = path.at(t);
+        self.law_on(m, &path.at(t), d, x, x_dot)
+    }
+
+    /// The same law on the reference r (the path's pose and its derivatives now).
+    pub fn law_on<T: Real>(
+        &self,
+        m: &Mechanism,
+        r: &Reference<T>,
+        d: &Dynamics<T>,
+        x: &Vector6<T>,
+        x_dot: &Vector6<T>,
+    ) -> Option<SVector<T, 18>> {
         self.forces(m, d, &self.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot))
     }
 
@@ -314,6 +325,9 @@ impl Controller {
             }
         }
         let m = &self.mechanism;
+        self.trajectory
+            .check_target_at(m, t)
+            .map_err(|why| SimError::Target { time: t, why })?;
         let zero = Vector6::zeros();
         let legs = legs(m, x, &zero, &zero);
         check_legs(&legs).map_err(|why| SimError::Unreachable { time: t, why })?;

@@ -6,7 +6,7 @@
 use nalgebra::Vector6;
 use srspm::control::{Control, Controller, Mode};
 use srspm::payload::Payload;
-use srspm::sim::{ClosedLoop, OpenLoop, Params, PlantParams, SimError};
+use srspm::sim::{ClosedLoop, Input, InputChange, OpenLoop, Params, PlantParams, SimError};
 
 /// D(0) of s ↦ f(s) by central differences at h, h/2, h/4, extrapolated twice (error O(h⁶)).
 fn richardson(f: &dyn Fn(f64) -> Vec<f64>, h: f64) -> Vec<f64> {
@@ -37,19 +37,23 @@ fn state(params: &Params) -> Vec<f64> {
         .collect()
 }
 
-/// The largest |exact − difference| over every column, relative to the column's largest entry.
+/// The largest |exact − difference| over every column, relative to the column's largest entry, or to
+/// 1e-6 of the whole matrix's for a column that is zero but for rounding.
 fn worst(
     exact: &dyn Fn(usize) -> Vec<f64>,
     at: &dyn Fn(usize, f64) -> Vec<f64>,
     columns: usize,
 ) -> f64 {
+    let amax = |v: &[f64]| v.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let pairs: Vec<(Vec<f64>, Vec<f64>)> = (0..columns)
+        .map(|j| (exact(j), richardson(&|s| at(j, s), 1e-3)))
+        .collect();
+    let whole = pairs.iter().fold(0.0f64, |a, (e, _)| a.max(amax(e)));
+    assert!(whole > 0.0, "a zero matrix tests nothing");
     let mut worst = 0.0f64;
-    for j in 0..columns {
-        let e = exact(j);
-        let fd = richardson(&|s| at(j, s), 1e-3);
-        let scale = e.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        assert!(scale > 0.0, "column {j} is zero");
-        for (a, b) in e.iter().zip(&fd) {
+    for (e, fd) in &pairs {
+        let scale = amax(e).max(1e-6 * whole);
+        for (a, b) in e.iter().zip(fd) {
             worst = worst.max((a - b).abs() / scale);
         }
     }
@@ -61,7 +65,7 @@ fn closed_loop_agreement(params: Params) -> f64 {
     let mut lp = ClosedLoop::new(params).unwrap();
     lp.set_state(0.4, &y).unwrap();
     let base = lp.clone();
-    let exact = |j: usize| base.state_directional(&unit(j)).unwrap();
+    let exact = |j: usize| base.directional(&unit(j), &InputChange::default()).unwrap();
     let at = |j: usize, s: f64| {
         let mut l = base.clone();
         let mut z = y.clone();
@@ -146,14 +150,23 @@ fn plant_derivatives_are_exact_in_states_and_forces() {
         plant.set_state(0.4, &y).unwrap();
         plant.set_leg_forces(&f).unwrap();
         let base = plant;
-        // Columns 0..12: the states; 12..18: the six leg forces.
+        // Columns 0..12: the states; 12..18: the six leg forces; 18..24: the wrench.
         let exact = |j: usize| {
             if j < 12 {
-                base.directional(&unit(j), &Vector6::zeros()).unwrap()
+                base.directional(&unit(j), &InputChange::default())
+            } else if j < 18 {
+                base.directional(&[0.0; 12], &InputChange::forces(&Vector6::ith(j - 12, 1.0)))
             } else {
-                base.directional(&[0.0; 12], &Vector6::ith(j - 12, 1.0))
-                    .unwrap()
+                let wrench = Vector6::ith(j - 18, 1.0);
+                base.directional(
+                    &[0.0; 12],
+                    &InputChange {
+                        wrench,
+                        ..Default::default()
+                    },
+                )
             }
+            .unwrap()
         };
         let at = |j: usize, s: f64| {
             let mut p = base.clone();
@@ -161,16 +174,86 @@ fn plant_derivatives_are_exact_in_states_and_forces() {
                 let mut z = y.clone();
                 z[j] += s;
                 p.set_state(0.4, &z).unwrap();
-            } else {
-                p.set_leg_forces(&(f + Vector6::ith(j - 12, 1e3 * s)))
-                    .unwrap();
-                return p.derivative().unwrap().iter().map(|v| v / 1e3).collect();
+                return p.derivative().unwrap();
             }
-            p.derivative().unwrap()
+            // 1e3 N per unit of s: ẏ is affine in the forces and the wrench.
+            if j < 18 {
+                p.set_leg_forces(&(f + Vector6::ith(j - 12, 1e3 * s)))
+            } else {
+                let w = p.params().mechanism.wrench + Vector6::ith(j - 18, 1e3 * s);
+                p.set_wrench(&w)
+            }
+            .unwrap();
+            p.derivative().unwrap().iter().map(|v| v / 1e3).collect()
         };
-        let w = worst(&exact, &at, 18);
+        let w = worst(&exact, &at, 24);
         println!("plant (payload: {loaded}): exact vs difference {w:.1e} of scale");
         assert!(w < AGREEMENT, "plant, payload {loaded}: {w:e}");
+    }
+}
+
+/// The loop following an external target, under a wrench it feeds forward or not: every state column,
+/// and the 18 target and 6 wrench columns, against the difference of ẏ under changed inputs.
+#[test]
+fn target_and_wrench_columns_are_exact() {
+    for feedforward in [true, false] {
+        let mut params = with(carrying);
+        params.control.wrench_feedforward = feedforward;
+        let r0 = params.trajectory.at(0.4);
+        params.trajectory.target = Some(Input::held(params.trajectory.start));
+        let y = state(&params);
+        let mut lp = ClosedLoop::new(params).unwrap();
+        lp.set_state(0.4, &y).unwrap();
+        let target = [r0.x, r0.x_dot * 1.1, r0.x_ddot * 0.9];
+        lp.set_target(&target[0], &target[1], &target[2]).unwrap();
+        let base = lp;
+        let change = |j: usize| {
+            let mut c = InputChange::default();
+            match j {
+                12..30 => c.target[(j - 12) / 6][(j - 12) % 6] = 1.0,
+                _ => c.wrench[j - 30] = 1.0,
+            }
+            c
+        };
+        let exact = |j: usize| {
+            if j < 12 {
+                base.directional(&unit(j), &InputChange::default())
+            } else {
+                base.directional(&[0.0; 12], &change(j))
+            }
+            .unwrap()
+        };
+        let at = |j: usize, s: f64| {
+            let mut l = base.clone();
+            if j < 12 {
+                let mut z = y.clone();
+                z[j] += s;
+                l.set_state(0.4, &z).unwrap();
+                return l.derivative().unwrap();
+            }
+            // Steps of 1 (m, rad, m/s, …) and 1e3 N per unit of s.
+            let c = change(j);
+            let k = if j < 30 { 1.0 } else { 1e3 };
+            let t: Vec<Vector6<f64>> = (0..3).map(|i| target[i] + c.target[i] * (k * s)).collect();
+            let w = l.params().mechanism.wrench + c.wrench * (k * s);
+            l.set_wrench(&w).unwrap();
+            l.set_target(&t[0], &t[1], &t[2]).unwrap();
+            l.derivative().unwrap().iter().map(|v| v / k).collect()
+        };
+        let w = worst(&exact, &at, 36);
+        println!(
+            "target and wrench (feedforward: {feedforward}): exact vs difference {w:.1e} of scale"
+        );
+        assert!(w < AGREEMENT, "feedforward {feedforward}: {w:e}");
+        // Fed forward, the computed torque cancels the wrench: ẍ does not depend on it.
+        let amax = |j: usize| exact(j).iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let by_wrench = (30..36).map(amax).fold(0.0, f64::max);
+        let by_target = (12..30).map(amax).fold(0.0, f64::max);
+        assert_eq!(
+            by_wrench < 1e-12 * by_target,
+            feedforward,
+            "{by_wrench:e} vs {by_target:e}"
+        );
     }
 }
 

@@ -1,6 +1,7 @@
 //! The closed loop: one `Motion` driven by the controller, continuous or sampled (zero-order hold),
 //! along the planned path.
 
+use super::exchange::InputChange;
 use super::motion::{Drive, Input, Motion};
 use super::{count, set_wrench, Outputs, Params, SimError, PATH_SAMPLES};
 use crate::control::passive_effort;
@@ -195,14 +196,20 @@ impl ClosedLoop {
         x_dot: &Vector6<f64>,
         x_ddot: &Vector6<f64>,
     ) -> Result<(), SimError> {
+        let target = Input {
+            value: *x,
+            derivatives: Some((self.time(), *x_dot, *x_ddot)),
+        };
+        self.set_target_input(target)
+    }
+
+    /// The external target as its polynomial from its own t_c (`set_target` takes the loop's time):
+    /// to continue a stored run exactly.
+    pub fn set_target_input(&mut self, target: Input<6>) -> Result<(), SimError> {
         if self.params.trajectory.target.is_none() {
             return Ok(());
         }
         let time = self.time();
-        let target = Input {
-            value: *x,
-            derivatives: Some((time, *x_dot, *x_ddot)),
-        };
         check_target(&self.params.mechanism, &target)
             .map_err(|why| SimError::Target { time, why })?;
         if self.params.trajectory.target != Some(target) {
@@ -210,6 +217,11 @@ impl ClosedLoop {
             self.motion.inputs_changed();
         }
         Ok(())
+    }
+
+    /// The target followed now, if the loop follows one.
+    pub fn target(&self) -> Option<Input<6>> {
+        self.params.trajectory.target
     }
 
     /// The external wrench on the platform from now on (F at p, M about p, base frame; docs/model.md,
@@ -396,10 +408,11 @@ impl ClosedLoop {
             .derivative(&self.params.mechanism, &self.drive())
     }
 
-    /// (∂ẏ/∂y) d, exactly (see `exchange::directional`; the held sample stays held).
-    pub fn state_directional(&self, d: &[f64]) -> Result<Vec<f64>, SimError> {
+    /// (∂ẏ/∂y) d + (∂ẏ/∂u) du (the target and the wrench), exactly (see `exchange::directional`;
+    /// the held sample stays held).
+    pub fn directional(&self, d: &[f64], du: &InputChange) -> Result<Vec<f64>, SimError> {
         let m = &self.params.mechanism;
-        super::exchange::directional(m, &self.motion, &self.drive(), d, &Vector6::zeros())
+        super::exchange::directional(m, &self.motion, &self.drive(), d, du)
     }
 
     /// The event indicators, see `Motion::indicators`.

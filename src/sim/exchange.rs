@@ -5,7 +5,7 @@
 //! no dual form: there a Richardson-extrapolated central difference (O(h⁶) plus rounding, about 1e-10
 //! relative) gives the state part.
 
-use super::motion::{drive_forces, Drive, Motion};
+use super::motion::{drive_forces, Drive, Input, Motion};
 use super::plant::{halves, reduced_derivative};
 use super::SimError;
 use crate::linalg::finite;
@@ -15,34 +15,85 @@ use crate::scalar::{derivatives, duals, Dual64};
 use nalgebra::{SVector, Vector6};
 use std::borrow::Cow;
 
-/// (∂ẏ/∂y) dy + (∂ẏ/∂f) df of the reduced formulation at (t, y) under `drive`, exactly: one pass of
-/// the right-hand side in dual numbers seeded with (dy, df). `df` changes the six leg forces of a
-/// `Drive::Forces`; a held sample or the continuous law ignore it. A saturated leg force of the law
-/// is constant.
+/// A change of the inputs a model-exchange importer sets: the direction of a directional derivative.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct InputChange {
+    /// The six leg forces of a `Drive::Forces` (the plant's `force[i]`).
+    pub forces: Vector6<f64>,
+    /// The external wrench (F at p, M about p, base frame).
+    pub wrench: Vector6<f64>,
+    /// The external target's pose, rate and acceleration at its t_c (if the law follows one).
+    pub target: [Vector6<f64>; 3],
+}
+
+impl InputChange {
+    /// A change of the leg forces alone.
+    pub fn forces(df: &Vector6<f64>) -> Self {
+        Self {
+            forces: *df,
+            ..Self::default()
+        }
+    }
+
+    fn is_zero(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
+/// (∂ẏ/∂y) dy + (∂ẏ/∂u) du of the reduced formulation at (t, y) under `drive`, exactly: one pass of
+/// the right-hand side in dual numbers seeded with (dy, du). The leg forces change only a
+/// `Drive::Forces`; the target only a law that follows one; the wrench acts on the plant, and on the
+/// law's model if it feeds the wrench forward. A saturated leg force of the law is constant.
 pub fn reduced_directional(
     m: &Mechanism,
     drive: &Drive,
     t: f64,
     y: &SVector<f64, 12>,
     dy: &SVector<f64, 12>,
-    df: &Vector6<f64>,
+    du: &InputChange,
 ) -> Result<SVector<f64, 12>, SimError> {
     let yd = duals(y, dy);
     let (x, x_dot) = halves(&yd);
-    let d = Dynamics::new(m, &x, &x_dot);
+    // The wrench enters h_t as −w (`payload::add_loads`).
+    let seed_wrench = |d: &mut Dynamics<Dual64>| {
+        for (b, dw) in d.bias.iter_mut().zip(du.wrench.iter()) {
+            b.eps -= dw;
+        }
+    };
+    let mut d = Dynamics::new(m, &x, &x_dot);
+    seed_wrench(&mut d);
     let (mut f, legs_only) = drive_forces(drive, t, y.as_slice(), |path, control| {
+        let mut r = path.at(Dual64::from(t));
+        if let Some(u) = &path.target {
+            // The polynomial is linear in its coefficients: their change is its own polynomial.
+            let [dv, dr, da] = du.target;
+            let t_c = u.derivatives.map_or(t, |c| c.0);
+            let change = Input {
+                value: dv,
+                derivatives: Some((t_c, dr, da)),
+            };
+            let (sx, sv, sa) = change.taylor(t);
+            for (r, s) in [(&mut r.x, sx), (&mut r.x_dot, sv), (&mut r.x_ddot, sa)] {
+                for (v, e) in r.iter_mut().zip(s.iter()) {
+                    v.eps += e;
+                }
+            }
+        }
         // The law on the controller's model of the plant, as `motion::law`.
-        let t = Dual64::from(t);
+        let sees_wrench = control.wrench_feedforward || du.wrench == Vector6::zeros();
         match control.model(m) {
-            Cow::Borrowed(_) => control.pose_law(m, path, t, &d, &x, &x_dot),
-            Cow::Owned(model) => {
-                let dm = Dynamics::new(&model, &x, &x_dot);
-                control.pose_law(&model, path, t, &dm, &x, &x_dot)
+            Cow::Borrowed(_) if sees_wrench => control.law_on(m, &r, &d, &x, &x_dot),
+            model => {
+                let mut dm = Dynamics::new(&model, &x, &x_dot);
+                if control.wrench_feedforward {
+                    seed_wrench(&mut dm);
+                }
+                control.law_on(&model, &r, &dm, &x, &x_dot)
             }
         }
     })?;
     if let Drive::Forces { .. } = drive {
-        for (v, dv) in f.iter_mut().zip(df.iter()) {
+        for (v, dv) in f.iter_mut().zip(du.forces.iter()) {
             v.eps += dv;
         }
     }
@@ -57,34 +108,33 @@ pub fn reduced_directional(
     Ok(out)
 }
 
-/// (∂ẏ/∂y) d + (∂ẏ/∂f) df of `motion` under `drive`: exact in the reduced formulation; in the
-/// paper's (see the module's text) by `state_directional`, with no force part.
+/// (∂ẏ/∂y) d + (∂ẏ/∂u) du of `motion` under `drive`: exact in the reduced formulation; in the
+/// paper's (see the module's text) by `state_directional`, with no input part.
 pub fn directional(
     m: &Mechanism,
     motion: &Motion,
     drive: &Drive,
     d: &[f64],
-    df: &Vector6<f64>,
+    du: &InputChange,
 ) -> Result<Vec<f64>, SimError> {
+    let time = motion.time();
     if let Some(y) = motion.reduced_state() {
         if d.len() != 12 {
             return Err(SimError::NotFinite {
-                time: motion.time(),
+                time,
                 what: "state direction (of the right length)",
                 values: d.to_vec(),
             });
         }
         let dy = SVector::<f64, 12>::from_column_slice(d);
-        let out = reduced_directional(m, drive, motion.time(), y, &dy, df)?;
+        let out = reduced_directional(m, drive, time, y, &dy, du)?;
         return Ok(out.as_slice().to_vec());
     }
-    let time = motion.time();
-    if df.iter().any(|v| *v != 0.0) {
+    if !du.is_zero() {
         return Err(SimError::NotFinite {
             time,
-            what:
-                "leg force direction (only the reduced formulation, model.formulation = 1, has one)",
-            values: df.as_slice().to_vec(),
+            what: "input direction (only the reduced formulation, model.formulation = 1, has one)",
+            values: [du.forces, du.wrench].iter().flatten().copied().collect(),
         });
     }
     state_directional(

@@ -1,5 +1,6 @@
 //! The platform alone: one `Motion` under leg forces set from outside and held until set again.
 
+use super::exchange::InputChange;
 use super::motion::{Drive, Input, Motion};
 use super::{PlantOutputs, PlantParams, SimError};
 use crate::integrate::Stats;
@@ -188,10 +189,10 @@ impl OpenLoop {
             .derivative(&self.params.mechanism, &self.drive())
     }
 
-    /// (∂ẏ/∂y) d + (∂ẏ/∂f) df, exactly (see `exchange::directional`).
-    pub fn directional(&self, d: &[f64], df: &Vector6<f64>) -> Result<Vec<f64>, SimError> {
+    /// (∂ẏ/∂y) d + (∂ẏ/∂u) du (the leg forces and the wrench), exactly (see `exchange::directional`).
+    pub fn directional(&self, d: &[f64], du: &InputChange) -> Result<Vec<f64>, SimError> {
         let m = &self.params.mechanism;
-        super::exchange::directional(m, &self.motion, &self.drive(), d, df)
+        super::exchange::directional(m, &self.motion, &self.drive(), d, du)
     }
 
     /// The event indicators, see `Motion::indicators`.
