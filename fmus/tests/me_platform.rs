@@ -30,7 +30,7 @@ fn vr<S: Slave>(name: &str) -> u32 {
     u32::try_from(i.unwrap_or_else(|| panic!("no {name}"))).unwrap()
 }
 
-/// An ME instance of `S` with `reals` set, initialized and in continuous-time mode; `None` (and the
+/// An ME instance of `S` with `reals` and `ints` (Integer or Boolean) set, initialized and in continuous-time mode; `None` (and the
 /// log) if initialization fails.
 fn instance<S: Slave>(
     reals: &[(&str, f64)],
@@ -63,7 +63,12 @@ fn instance<S: Slave>(
             assert_eq!(api::set_real::<S>(c, &vr::<S>(n), 1, v), fmi2OK, "{n}");
         }
         for (n, v) in ints {
-            assert_eq!(api::set_integer::<S>(c, &vr::<S>(n), 1, v), fmi2OK, "{n}");
+            let r = vr::<S>(n);
+            let status = match S::variables()[r as usize].access {
+                fmi2::Access::Boolean { .. } => api::set_boolean::<S>(c, &r, 1, v),
+                _ => api::set_integer::<S>(c, &r, 1, v),
+            };
+            assert_eq!(status, fmi2OK, "{n}");
         }
         assert_eq!(api::enter_initialization_mode::<S>(c), fmi2OK);
         if api::exit_initialization_mode::<S>(c) > fmi2Warning {
@@ -153,10 +158,11 @@ fn check_column<S: Slave>(
     closeness
 }
 
-/// Every state column at a state off the path and moving, and (the plant) every force column; the
+/// Every state column at a state off the path and moving, and the column of each input (name, value,
+/// step) given; the
 /// largest distance of an exact column from the high-order difference (relative to its scale), which
 /// must be below 1e-9 (the difference's own error; about 1e-11 is measured) and is printed.
-fn check_jacobian<S: Slave>(c: fmi2Component, forces: &[(&str, f64)]) {
+fn check_jacobian<S: Slave>(c: fmi2Component, inputs: &[(&str, f64, f64)]) {
     let mut x = vec![0.0; 12];
     unsafe { api::get_continuous_states::<S>(c, x.as_mut_ptr(), 12) };
     let offset = [
@@ -177,8 +183,8 @@ fn check_jacobian<S: Slave>(c: fmi2Component, forces: &[(&str, f64)]) {
         });
         closeness = closeness.max(d);
     }
-    for &(name, f) in forces {
-        let d = check_column::<S>(c, vr::<S>(name), 10.0, &|h| {
+    for &(name, f, step) in inputs {
+        let d = check_column::<S>(c, vr::<S>(name), step, &|h| {
             unsafe { api::set_real::<S>(c, &vr::<S>(name), 1, &(f + h)) };
             derivatives::<S>(c, &y)
         });
@@ -199,18 +205,48 @@ fn platform_directional_derivatives_match_central_differences() {
     unsafe { api::free_instance::<StewartPlatform>(c) };
 }
 
+/// Following the target inputs under a wrench it does not feed forward: the target's and the
+/// wrench's columns too (a wrench fed forward cancels: its columns are zero).
+#[test]
+fn platform_input_columns_match_central_differences() {
+    let inputs = [
+        ("target.x", 0.36, 1e-4),
+        ("target.c2", 0.35, 1e-4),
+        ("target_rate.z", 0.02, 1e-4),
+        ("target_rate.c1", -0.05, 1e-4),
+        ("target_acc.y", 0.3, 1e-3),
+        ("target_acc.c3", -0.4, 1e-3),
+        ("payload.force.x", 30.0, 10.0),
+        ("payload.moment.z", -6.0, 10.0),
+    ];
+    let start = [0.3520, 0.7040, 1.7040, 0.2056, 0.3408, 0.5760];
+    let mut reals: Vec<(String, f64)> = names("target").into_iter().zip(start).collect();
+    reals.extend(inputs.iter().map(|&(n, v, _)| (n.to_string(), v)));
+    let reals: Vec<(&str, f64)> = reals.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let c = instance::<StewartPlatform>(
+        &reals,
+        &[("trajectory.source", 2), ("control.wrench_feedforward", 0)],
+    )
+    .unwrap();
+    check_jacobian::<StewartPlatform>(c, &inputs);
+    unsafe { api::free_instance::<StewartPlatform>(c) };
+}
+
 #[test]
 fn plant_directional_derivatives_match_central_differences() {
-    let forces = [
-        ("force[1]", 900.0),
-        ("force[2]", 40.0),
-        ("force[3]", 170.0),
-        ("force[4]", -140.0),
-        ("force[5]", 800.0),
-        ("force[6]", -970.0),
+    let inputs = [
+        ("force[1]", 900.0, 10.0),
+        ("force[2]", 40.0, 10.0),
+        ("force[3]", 170.0, 10.0),
+        ("force[4]", -140.0, 10.0),
+        ("force[5]", 800.0, 10.0),
+        ("force[6]", -970.0, 10.0),
+        ("payload.force.y", -20.0, 10.0),
+        ("payload.moment.x", 4.0, 10.0),
     ];
-    let c = instance::<StewartPlatformPlant>(&forces, &[]).unwrap();
-    check_jacobian::<StewartPlatformPlant>(c, &forces);
+    let reals: Vec<(&str, f64)> = inputs.iter().map(|&(n, v, _)| (n, v)).collect();
+    let c = instance::<StewartPlatformPlant>(&reals, &[]).unwrap();
+    check_jacobian::<StewartPlatformPlant>(c, &inputs);
     unsafe { api::free_instance::<StewartPlatformPlant>(c) };
 }
 
