@@ -1,7 +1,7 @@
 //! What a model-exchange importer needs of a motion, beyond what the internal integrator uses: the
 //! state set from outside, ẏ at it, and the directional derivatives of ẏ along a change of the state
-//! and of the leg forces. Those are exact in the reduced formulation: one pass of the same right-hand
-//! side in dual numbers (`crate::scalar`). The paper's formulation, which Model Exchange refuses, has
+//! and of the inputs (leg forces, wrench, target). Those are exact in the reduced formulation: one
+//! pass of the same right-hand side in dual numbers (`crate::scalar`). The paper's formulation, which Model Exchange refuses, has
 //! no dual form: there a Richardson-extrapolated central difference (O(h⁶) plus rounding, about 1e-10
 //! relative) gives the state part.
 
