@@ -245,6 +245,99 @@ def mass_data():
     return out
 
 
+# ----------------------------------------------------------------------------- Newton–Euler
+# docs/model.md, "Payload and wrench": the leg forces from a sum over the bodies, d'Alembert's
+# principle body by body, with every body's motion found from the inverse kinematics alone (finite
+# differences along the pose's Taylor polynomial), none of the model's equations of motion.
+LEG_PARTS = ("leg.lower", "leg.upper")
+
+
+def _vee(m):
+    """The axial vector of the skew part of m."""
+    return 0.5 * np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]])
+
+
+def _pose_moved(pose, twist):
+    """The pose moved by the small rigid motion twist = (δp, δθ) (δθ in the base frame)."""
+    pose = np.asarray(pose, dtype=float)
+    return np.concatenate([pose[:3] + twist[:3], rodrigues(turn(twist[3:]) @ rotation(pose[3:]))])
+
+
+def bodies(geometry, params, pose):
+    """Every moving body at the pose: [(mass, centre of mass, rotation, principal inertias)], the
+    platform, the payload (its tensor turned to principal axes) and the 12 leg parts. Each leg
+    frame is R_y(φ) R_x(ψ), its z axis the leg; the lower part's centre is `com` from b_i, the upper
+    part's `com` below the top joint."""
+    pose = np.asarray(pose, dtype=float)
+    R = rotation(pose[3:])
+    p = pose[:3]
+    out = [(params["platform.mass"], p, R, np.array([params[f"platform.I{a}"] for a in ("xx", "yy", "zz")]))]
+    m = params.get("payload.mass", 0.0)
+    if m:
+        t = np.array(
+            [[params["payload.Ixx"], params["payload.Ixy"], params["payload.Ixz"]],
+             [params["payload.Ixy"], params["payload.Iyy"], params["payload.Iyz"]],
+             [params["payload.Ixz"], params["payload.Iyz"], params["payload.Izz"]]]
+        )
+        principal, axes = np.linalg.eigh(t)
+        com = np.array([params["payload.com.x"], params["payload.com.y"], params["payload.com.z"]])
+        out.append((m, p + R @ com, R @ axes, principal))
+    legs = geometry.legs(pose)
+    for b, leg in zip(geometry.b, legs):
+        length = np.linalg.norm(leg)
+        u = leg / length
+        phi, psi = math.atan2(u[0], u[2]), math.asin(-u[1])
+        ry = np.array([[math.cos(phi), 0, math.sin(phi)], [0, 1, 0], [-math.sin(phi), 0, math.cos(phi)]])
+        rx = np.array([[1, 0, 0], [0, math.cos(psi), -math.sin(psi)], [0, math.sin(psi), math.cos(psi)]])
+        frame = ry @ rx
+        for part, along in zip(LEG_PARTS, (params["leg.lower.com"], length - params["leg.upper.com"])):
+            inertia = np.array([params[f"{part}.I{a}"] for a in ("xx", "yy", "zz")])
+            out.append((params[f"{part}.mass"], b + along * u, frame, inertia))
+    return out
+
+
+def newton_euler_leg_forces(geometry, params, x, x_dot, x_ddot, wrench=(0.0,) * 6, h=1e-3, eps=1e-6):
+    """The six leg forces that give the pose x the rate ẋ and the acceleration ẍ (Rodrigues
+    coordinates) under gravity and the external wrench (F at p, M about p, base frame).
+
+    Body by body: the velocity, acceleration, angular velocity and acceleration by 5-point central
+    differences of its position and rotation along x(s) = x + ẋ s + ẍ s²/2; the inertial force
+    m (a + g e_z) and moment I α + ω × I ω. Six virtual rigid motions δt_k of the platform move each
+    body by δr and turn it by δθ (central differences of the inverse kinematics) and the legs by
+    δl; virtual work, Σ_bodies (m (a + g e_z)·δr + (I α + ω × I ω)·δθ) = Σ_i f_i δl_i + w·δt_k,
+    is six equations for the six f_i."""
+    x, x_dot, x_ddot = (np.asarray(v, dtype=float) for v in (x, x_dot, x_ddot))
+    g = np.array([0.0, 0.0, params["gravity"]])
+    path = [bodies(geometry, params, x + x_dot * s + 0.5 * x_ddot * s * s) for s in (-2 * h, -h, 0.0, h, 2 * h)]
+    first = lambda f: (f[0] - 8 * f[1] + 8 * f[3] - f[4]) / (12 * h)  # noqa: E731
+    second = lambda f: (-f[0] + 16 * f[1] - 30 * f[2] + 16 * f[3] - f[4]) / (12 * h * h)  # noqa: E731
+    now = path[2]
+    loads = []
+    for k, (mass, _, frame, principal) in enumerate(now):
+        r = [bs[k][1] for bs in path]
+        rot = [bs[k][2] for bs in path]
+        a = second(r)
+        omega = _vee(first(rot) @ frame.T)  # Ṙ = [ω]× R
+        w = np.array([[0, -omega[2], omega[1]], [omega[2], 0, -omega[0]], [-omega[1], omega[0], 0]])
+        alpha = _vee((second(rot) - w @ w @ frame) @ frame.T)  # R̈ = ([α]× + [ω]×²) R
+        inertia = frame @ np.diag(principal) @ frame.T
+        loads.append((mass * (a + g), inertia @ alpha + np.cross(omega, inertia @ omega)))
+    wrench = np.asarray(wrench, dtype=float)
+    rows, rhs = [], []
+    for k in range(6):
+        d = np.zeros(6)
+        d[k] = eps
+        plus, minus = _pose_moved(x, d), _pose_moved(x, -d)
+        work = 0.0
+        for (force, moment), bp, bm, b0 in zip(loads, bodies(geometry, params, plus), bodies(geometry, params, minus), now):
+            dr = (bp[1] - bm[1]) / (2 * eps)
+            dtheta = _vee((bp[2] - bm[2]) @ b0[2].T) / (2 * eps)
+            work += force @ dr + moment @ dtheta
+        rows.append((geometry.lengths(plus) - geometry.lengths(minus)) / (2 * eps))
+        rhs.append(work - wrench[k])
+    return np.linalg.solve(np.array(rows), np.array(rhs))
+
+
 # ----------------------------------------------------------------------------- the FMU wrapper
 
 
