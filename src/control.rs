@@ -72,7 +72,11 @@ impl Control {
 
     /// The controller's model of the plant `m`: `m` itself, or `m` without the payload or the
     /// wrench that the controller does not know of.
+    #[inline]
     pub fn model<'a>(&self, m: &'a Mechanism) -> std::borrow::Cow<'a, Mechanism> {
+        if self.payload_known && self.wrench_feedforward {
+            return std::borrow::Cow::Borrowed(m);
+        }
         let drop_payload = !self.payload_known && m.mass.payload.is_some();
         let drop_wrench = !self.wrench_feedforward && m.wrench != Vector6::zeros();
         if !(drop_payload || drop_wrench) {

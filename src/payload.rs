@@ -10,8 +10,8 @@
 
 use crate::numbers::Num;
 use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
-use crate::rotation::skew;
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use crate::rotation::rotation;
+use nalgebra::{Matrix3, Vector3, Vector6};
 
 /// A rigid body fixed to the platform. Zero mass is no payload.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -23,15 +23,6 @@ pub struct Payload {
     /// The inertia tensor's elements about the centre of mass in the platform frame (kg·m²):
     /// Ixx, Iyy, Izz, Ixy, Ixz, Iyz (the off-diagonal elements as they stand in the tensor).
     pub inertia: [f64; 6],
-}
-
-/// The payload's terms in twist coordinates at one state.
-#[derive(Clone, Copy, Debug)]
-pub struct TwistTerms {
-    /// Added to M_t.
-    pub mass: Matrix6<f64>,
-    /// Added to h_t.
-    pub bias: Vector6<f64>,
 }
 
 impl Payload {
@@ -50,26 +41,6 @@ impl Payload {
     /// The centre of mass (base frame, from p) and the tensor (base frame) at orientation `rot`.
     pub fn at(&self, rot: &Matrix3<f64>) -> (Vector3<f64>, Matrix3<f64>) {
         (rot * self.com, rot * self.tensor() * rot.transpose())
-    }
-
-    /// The terms M_t and h_t gain at orientation `rot` and angular velocity ω, under gravity `g`.
-    pub fn twist_terms(&self, rot: &Matrix3<f64>, omega: &Vector3<f64>, g: f64) -> TwistTerms {
-        let m = self.mass;
-        let (r, i_c) = self.at(rot);
-        let s = skew(&r);
-        let mut mass = Matrix6::zeros();
-        mass.fixed_view_mut::<3, 3>(0, 0)
-            .copy_from(&(m * Matrix3::identity()));
-        mass.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-m * s));
-        mass.fixed_view_mut::<3, 3>(3, 0).copy_from(&(m * s));
-        let about_p = i_c + m * (r.norm_squared() * Matrix3::identity() - r * r.transpose());
-        mass.fixed_view_mut::<3, 3>(3, 3).copy_from(&about_p);
-        let f = m * (omega.cross(&omega.cross(&r)) + Vector3::new(0.0, 0.0, g));
-        let moment = r.cross(&f) + omega.cross(&(i_c * omega));
-        TwistTerms {
-            mass,
-            bias: Vector6::new(f.x, f.y, f.z, moment.x, moment.y, moment.z),
-        }
     }
 
     /// m g z of the centre of mass, at the platform centre p and orientation `rot`.
@@ -187,24 +158,46 @@ impl Payload {
     }
 }
 
-/// Adds the payload's terms and takes the external wrench off h_t: what `reduced::Dynamics` carries
-/// on top of the platform and the legs. Nothing to do, and nothing done, without either.
-#[inline]
-pub fn add_loads(
-    m: &Mechanism,
-    rot: &Matrix3<f64>,
-    omega: &Vector3<f64>,
-    mass: &mut Matrix6<f64>,
-    bias: &mut Vector6<f64>,
-) {
+/// Whether `m` carries a payload or an external wrench.
+#[inline(always)]
+pub fn loaded(m: &Mechanism) -> bool {
+    m.mass.payload.is_some() || m.wrench.iter().any(|w| *w != 0.0)
+}
+
+/// What the payload and the wrench add to the reduced equations at one state: a point mass at r
+/// (base frame, from p) with the tensor I_c about it, and the forces at r and moments about p
+/// they add to h_t beside I_c's gyroscopic ω × I_c ω.
+#[derive(Clone, Copy, Debug)]
+pub struct Folded {
+    pub mass: f64,
+    pub r: Vector3<f64>,
+    pub inertia: Matrix3<f64>,
+    /// m (ω × (ω × r) + g e_z) − F.
+    pub force: Vector3<f64>,
+    /// r × m (ω × (ω × r) + g e_z) − M.
+    pub moment: Vector3<f64>,
+}
+
+/// The payload and the wrench of `m` at the pose x moving with ẋ, to fold into the
+/// platform's sums; out of line, as most runs carry neither.
+#[cold]
+#[inline(never)]
+pub fn fold(m: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> Folded {
+    let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
+    let c_dot: Vector3<f64> = x_dot.fixed_rows::<3>(3).into();
+    // ω = 2 (ċ + c × ċ) / (1 + cᵀc) (docs/model.md, "Rotation").
+    let omega = &((2.0 / (1.0 + c.norm_squared())) * (c_dot + c.cross(&c_dot)));
     let payload = &m.mass.payload;
-    if payload.is_some() {
-        let t = payload.twist_terms(rot, omega, m.mass.gravity);
-        *mass += t.mass;
-        *bias += t.bias;
-    }
-    if m.wrench != Vector6::zeros() {
-        *bias -= m.wrench;
+    let (r, inertia) = payload.at(&rotation(&c));
+    let f = payload.mass * (omega.cross(&omega.cross(&r)) + Vector3::new(0.0, 0.0, m.mass.gravity));
+    let force: Vector3<f64> = m.wrench.fixed_rows::<3>(0).into();
+    let moment: Vector3<f64> = m.wrench.fixed_rows::<3>(3).into();
+    Folded {
+        mass: payload.mass,
+        r,
+        inertia,
+        force: f - force,
+        moment: r.cross(&f) - moment,
     }
 }
 
@@ -317,16 +310,20 @@ mod tests {
         assert!((d.potential_energy(&m, &x) - v_paper).abs() < 1e-12 * v_paper);
     }
 
-    /// The spatial inertia gives the body's kinetic energy, summed from its own velocity.
+    /// The payload's share of T = ½ tᵀ M_t t is its own ½ m |ṗ + ω × r|² + ½ ωᵀ I_c ω.
     #[test]
-    fn twist_mass_gives_the_kinetic_energy() {
-        let p = body();
-        let rot = crate::rotation::rotation(&Vector3::new(0.1, -0.2, 0.3));
-        let (p_dot, omega) = (Vector3::new(0.3, -0.1, 0.2), Vector3::new(-0.4, 0.5, 0.9));
-        let t = Vector6::new(p_dot.x, p_dot.y, p_dot.z, omega.x, omega.y, omega.z);
-        let terms = p.twist_terms(&rot, &omega, 9.81);
-        let e = 0.5 * t.dot(&(terms.mass * t));
-        let direct = p.kinetic(&rot, &p_dot, &omega);
-        assert!((e - direct).abs() < 1e-14 * direct, "{e} {direct}");
+    fn the_payloads_kinetic_energy_is_its_own() {
+        let x = crate::kinematics::paper_start() + Vector6::new(0.01, 0.02, -0.01, 0.1, -0.2, 0.3);
+        let x_dot = Vector6::new(0.3, -0.1, 0.2, -0.4, 0.5, 0.9);
+        let mut m = Mechanism::default();
+        let bare = Dynamics::new(&m, &x, &x_dot).kinetic_energy();
+        m.mass.payload = body();
+        let loaded = Dynamics::new(&m, &x, &x_dot);
+        let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
+        let p_dot: Vector3<f64> = x_dot.fixed_rows::<3>(0).into();
+        let omega = loaded.twist.fixed_rows::<3>(3).into();
+        let own = body().kinetic(&crate::rotation::rotation(&c), &p_dot, &omega);
+        let share = loaded.kinetic_energy() - bare;
+        assert!((share - own).abs() < 1e-12 * own, "{share} {own}");
     }
 }

@@ -130,6 +130,7 @@ fn h_inverse_times(c: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
 
 impl Dynamics {
     pub fn new(m: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> Self {
+        let loads = crate::payload::loaded(m).then(|| crate::payload::fold(m, x, x_dot));
         let p: Vector3<f64> = x.fixed_rows::<3>(0).into();
         let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
         let p_dot: Vector3<f64> = x_dot.fixed_rows::<3>(0).into();
@@ -144,7 +145,8 @@ impl Dynamics {
         let (lower, upper) = (&md.lower, &md.upper);
         let gravity = md.gravity * E_Z;
         let i = lower.body.inertia + upper.body.inertia;
-        let platform_inertia = rot * Matrix3::from_diagonal(&md.platform.inertia) * rot.transpose();
+        let mut platform_inertia =
+            rot * Matrix3::from_diagonal(&md.platform.inertia) * rot.transpose();
 
         // M_t = platform + Σ Tᵀ A_i T with T = [I, S], S = −[r]×, and the leg's effective mass at its
         // top joint A = m_u uuᵀ + k (I − uuᵀ) + i_yy g_φ g_φᵀ + i_x g_ψ g_ψᵀ (V_lower = s_a P / l,
@@ -155,7 +157,19 @@ impl Dynamics {
         let (mut coef_u, mut coef_phi) = ([0.0; 6], [0.0; 6]);
         let (mut k_sum, mut kr, mut kr2, mut krr) = (0.0, Vector3::zeros(), 0.0, [0.0; 6]);
         let mut bias_f = md.platform.mass * gravity;
-        let mut bias_m = omega.cross(&(platform_inertia * omega));
+        let mut bias_m = Vector3::zeros();
+        // A payload is a point mass at r in the frame sums and I_c in the platform's inertia;
+        // the wrench is taken off the bias (docs/model.md, "Payload and wrench").
+        if let Some(l) = &loads {
+            platform_inertia += l.inertia;
+            k_sum += l.mass;
+            kr += l.mass * l.r;
+            kr2 += l.mass * l.r.norm_squared();
+            add_rr(&mut krr, l.mass, &l.r);
+            bias_f += l.force;
+            bias_m += l.moment;
+        }
+        bias_m += omega.cross(&(platform_inertia * omega));
         let mut jacobian = Matrix6::zeros();
         let mut u_rows = [Vector6::zeros(); 6];
         let mut phi_rows = [Vector6::zeros(); 6];
@@ -224,8 +238,7 @@ impl Dynamics {
         let mut mass = mass.matrix();
         mass.fixed_view_mut::<3, 3>(3, 3)
             .add_assign(&platform_inertia);
-        let mut bias = Vector6::new(bias_f.x, bias_f.y, bias_f.z, bias_m.x, bias_m.y, bias_m.z);
-        crate::payload::add_loads(m, &rot, &omega, &mut mass, &mut bias);
+        let bias = Vector6::new(bias_f.x, bias_f.y, bias_f.z, bias_m.x, bias_m.y, bias_m.z);
         Self {
             legs,
             twist,

@@ -45,6 +45,13 @@ impl Trajectory {
     }
 }
 
+/// The target's polynomial at t; out of line, to keep the cubic's `at` small.
+#[inline(never)]
+fn target_at(u: &Input<6>, t: f64) -> Reference {
+    let (x, x_dot, x_ddot) = u.taylor(t);
+    Reference { x, x_dot, x_ddot }
+}
+
 /// The target's pose reachable, its rate and acceleration within `limits::RATE` and
 /// `limits::TARGET_ACC`; the error names the target's element.
 pub fn check_target(m: &Mechanism, u: &Input<6>) -> Result<(), ParamError> {
@@ -112,8 +119,7 @@ impl Trajectory {
     /// s(τ) = 3τ² − 2τ³ on τ = t / t_f ∈ [0, 1], constant outside; or the target's polynomial.
     pub fn at(&self, t: f64) -> Reference {
         if let Some(u) = &self.target {
-            let (x, x_dot, x_ddot) = u.taylor(t);
-            return Reference { x, x_dot, x_ddot };
+            return target_at(u, t);
         }
         let tf = self.duration;
         let tau = (t / tf).clamp(0.0, 1.0);

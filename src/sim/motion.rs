@@ -143,6 +143,7 @@ fn rhs<P: Plant<N>, const N: usize>(
 
 /// The control law's forces at (t, y), from the controller's model of the plant `m`
 /// (`Control::model`): the plant's equations `e` when it is the same.
+#[inline(always)]
 fn law<P: Plant<N>, const N: usize>(
     m: &Mechanism,
     path: &Trajectory,
@@ -151,6 +152,9 @@ fn law<P: Plant<N>, const N: usize>(
     y: &SVector<f64, N>,
     e: &P::Equations,
 ) -> Option<Vector18> {
+    if control.payload_known && control.wrench_feedforward {
+        return P::control(m, path, control, t, y, e);
+    }
     match control.model(m) {
         Cow::Borrowed(_) => P::control(m, path, control, t, y, e),
         Cow::Owned(model) => P::control(&model, path, control, t, y, &P::equations(&model, y)),
