@@ -317,6 +317,11 @@ def test_model_exchange_takes_the_target_into_the_derivatives_directly():
         fmu.setReal([vr["target.z"]], [x_d[2] + 1e-3])
         fmu.getDerivatives(dx, 12)
         assert abs(dx[8] - (expected[2] + KP * 1e-3)) < 1e-9 * abs(expected[2] + KP * 1e-3)
+        # The directional derivatives by the inputs: kp, kv and 1 along target, target_rate, target_acc.
+        der = vr["pose_acc.z"]
+        for name, gain in (("target.z", KP), ("target_rate.z", KV), ("target_acc.z", 1.0), ("target.x", 0.0)):
+            (d,) = fmu.getDirectionalDerivative([der], [vr[name]], [1.0])
+            assert abs(d - gain) <= 1e-6 * max(gain, 1.0), (name, d, gain)
     finally:
         fmu.terminate()
         fmu.freeInstance()
