@@ -135,6 +135,7 @@ fn h_inverse_times<T: Real>(c: &Vector3<T>, v: &Vector3<T>) -> Vector3<T> {
 
 impl<T: Real> Dynamics<T> {
     pub fn new(m: &Mechanism, x: &Vector6<T>, x_dot: &Vector6<T>) -> Self {
+        let loads = crate::payload::loaded(m).then(|| crate::payload::fold(m, x, x_dot));
         let p: Vector3<T> = x.fixed_rows::<3>(0).into();
         let c: Vector3<T> = x.fixed_rows::<3>(3).into();
         let p_dot: Vector3<T> = x_dot.fixed_rows::<3>(0).into();
@@ -151,7 +152,7 @@ impl<T: Real> Dynamics<T> {
         let (com_lower, com_upper) = (T::from(lower.com), T::from(upper.com));
         let gravity = Vector3::new(T::zero(), T::zero(), T::from(md.gravity));
         let i: Vector3<T> = lift(&(lower.body.inertia + upper.body.inertia));
-        let platform_inertia =
+        let mut platform_inertia =
             rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * rot.transpose();
 
         // M_t = platform + Σ Tᵀ A_i T with T = [I, S], S = −[r]×, and the leg's effective mass at its
@@ -164,7 +165,19 @@ impl<T: Real> Dynamics<T> {
         let (mut coef_u, mut coef_phi) = ([zero; 6], [zero; 6]);
         let (mut k_sum, mut kr, mut kr2, mut krr) = (zero, Vector3::zeros(), zero, [zero; 6]);
         let mut bias_f = gravity * T::from(md.platform.mass);
-        let mut bias_m = omega.cross(&(platform_inertia * omega));
+        let mut bias_m = Vector3::zeros();
+        // A payload is a point mass at r in the frame sums and I_c in the platform's inertia;
+        // the wrench is taken off the bias (docs/model.md, "Payload and wrench").
+        if let Some(l) = &loads {
+            platform_inertia += l.inertia;
+            k_sum += l.mass;
+            kr += l.r * l.mass;
+            kr2 += l.mass * l.r.norm_squared();
+            add_rr(&mut krr, l.mass, &l.r);
+            bias_f += l.force;
+            bias_m += l.moment;
+        }
+        bias_m += omega.cross(&(platform_inertia * omega));
         let mut jacobian = Matrix6::zeros();
         let mut u_rows = [Vector6::zeros(); 6];
         let mut phi_rows = [Vector6::zeros(); 6];
@@ -233,8 +246,7 @@ impl<T: Real> Dynamics<T> {
         let mut mass = mass.matrix();
         mass.fixed_view_mut::<3, 3>(3, 3)
             .add_assign(&platform_inertia);
-        let mut bias = stack(&bias_f, &bias_m);
-        crate::payload::add_loads(m, &rot, &omega, &mut mass, &mut bias);
+        let bias = stack(&bias_f, &bias_m);
         Self {
             legs,
             twist,

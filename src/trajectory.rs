@@ -46,6 +46,13 @@ impl Trajectory {
     }
 }
 
+/// The target's polynomial at t; out of line, to keep the cubic's `at` small.
+#[inline(never)]
+fn target_at<T: Real>(u: &Input<6>, t: T) -> Reference<T> {
+    let (x, x_dot, x_ddot) = u.taylor(t);
+    Reference { x, x_dot, x_ddot }
+}
+
 /// The target's pose reachable, its rate and acceleration within `limits::RATE` and
 /// `limits::TARGET_ACC`; the error names the target's element.
 pub fn check_target(m: &Mechanism, u: &Input<6>) -> Result<(), ParamError> {
@@ -114,8 +121,7 @@ impl Trajectory {
     /// the scalar of t (a dual t gives the path's time derivatives exactly).
     pub fn at<T: Real>(&self, t: T) -> Reference<T> {
         if let Some(u) = &self.target {
-            let (x, x_dot, x_ddot) = u.taylor(t);
-            return Reference { x, x_dot, x_ddot };
+            return target_at(u, t);
         }
         let tf = self.duration;
         // Right-continuous: at t = 0 the path already accelerates, at t_f it already holds.

@@ -54,7 +54,7 @@ pub fn reduced_directional(
 ) -> Result<SVector<f64, 12>, SimError> {
     let yd = duals(y, dy);
     let (x, x_dot) = halves(&yd);
-    // The wrench enters h_t as −w (`payload::add_loads`).
+    // The wrench enters h_t as −w (`payload::fold`).
     let seed_wrench = |d: &mut Dynamics<Dual64>| {
         for (b, dw) in d.bias.iter_mut().zip(du.wrench.iter()) {
             b.eps -= dw;
