@@ -75,6 +75,7 @@ pub fn message<S: Clone, P: Parameters>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::loads::HasLoads;
     use crate::rows::HasParams;
     use crate::{StewartPlatform, StewartPlatformPlant};
     use fmi2::Slave;
@@ -95,6 +96,16 @@ mod tests {
         assert_eq!(closed_loop(Param::InitialOffset(None)), "initial.offset");
         assert_eq!(closed_loop(Param::SamplePeriod), "control.sample_period");
         assert_eq!(closed_loop(Param::Tolerance), "tolerance");
+        assert_eq!(closed_loop(Param::PayloadMass), "payload.mass");
+        assert_eq!(closed_loop(Param::PayloadCom(2)), "payload.com.z");
+        assert_eq!(closed_loop(Param::PayloadInertia(3)), "payload.Ixy");
+        // The inputs too: the target's, when the loop follows it.
+        let mut s = StewartPlatform::new();
+        s.target_mut().follow = true;
+        let target = |p| name(StewartPlatform::variables(), &s, |s| s.model_params(), p);
+        assert_eq!(target(Param::Target(Some(3))), "target.c1");
+        assert_eq!(target(Param::Target(None)), "target");
+        assert_eq!(target(Param::TargetAcc(2)), "target_acc.z");
         let s = StewartPlatformPlant::new();
         let plant = |p| {
             name(
