@@ -30,12 +30,8 @@ fn vr<S: Slave>(name: &str) -> u32 {
     u32::try_from(i.unwrap_or_else(|| panic!("no {name}"))).unwrap()
 }
 
-/// An ME instance of `S` with `reals` and `ints` (Integer or Boolean) set, initialized and in continuous-time mode; `None` (and the
-/// log) if initialization fails.
-fn instance<S: Slave>(
-    reals: &[(&str, f64)],
-    ints: &[(&str, i32)],
-) -> Result<fmi2Component, String> {
+/// A fresh fmi2ModelExchange instance of `S`, logging to `LOG`.
+fn instantiated<S: Slave>() -> fmi2Component {
     let plain: fmi2CallbackLoggerFixed = record;
     let cb = fmi2CallbackFunctions {
         logger: unsafe { fixed_logger(plain) },
@@ -57,6 +53,16 @@ fn instance<S: Slave>(
         )
     };
     assert!(!c.is_null());
+    c
+}
+
+/// An ME instance of `S` with `reals` and `ints` (Integer or Boolean) set, initialized and in
+/// continuous-time mode; `None` (and the log) if initialization fails.
+fn instance<S: Slave>(
+    reals: &[(&str, f64)],
+    ints: &[(&str, i32)],
+) -> Result<fmi2Component, String> {
+    let c = instantiated::<S>();
     unsafe {
         assert_eq!(api::setup_experiment::<S>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         for (n, v) in reals {
@@ -304,4 +310,25 @@ fn the_papers_formulation_is_refused_in_model_exchange() {
     {
         assert_eq!(v.causality, Causality::Output);
     }
+}
+
+/// fmi2SetRealInputDerivatives and fmi2GetRealOutputDerivatives are Co-Simulation functions: an ME
+/// instance of the plant (which claims both in Co-Simulation) refuses them in instantiated, a state
+/// both machines share.
+#[test]
+fn the_derivative_functions_are_refused_in_model_exchange() {
+    type P = StewartPlatformPlant;
+    let c = instantiated::<P>();
+    let (force, order, value) = (vr::<P>("force[1]"), 1, 1.0);
+    assert_eq!(
+        unsafe { api::set_real_input_derivatives::<P>(c, &force, 1, &order, &value) },
+        fmi2Error
+    );
+    let says = |f: &str| {
+        LOG.lock().unwrap().iter().any(|m| {
+            m == &format!("{f}: a Co-Simulation function, and this instance is fmi2ModelExchange")
+        })
+    };
+    assert!(says("fmi2SetRealInputDerivatives"));
+    unsafe { api::free_instance::<P>(c) };
 }
