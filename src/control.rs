@@ -8,7 +8,7 @@ use crate::paper;
 use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
 use crate::reduced::Dynamics;
 use crate::rotation::rotation;
-use crate::scalar::{derivatives, duals, values, Dual64, Real};
+use crate::scalar::{derivatives, duals, lift, values, Dual64, Real};
 use crate::sim::SimError;
 use crate::singularity::condition;
 use crate::trajectory::{Reference, Trajectory};
@@ -160,13 +160,16 @@ impl Control {
             Mode::Actuated => {
                 let legs = match d.leg_forces(&w) {
                     Some(legs) => legs,
-                    // Exactly singular J: the least-squares forces, bounded by the saturation below.
-                    None if finite(&d.jacobian) && finite(&w) => d
-                        .jacobian
-                        .transpose()
-                        .try_svd(true, true, T::from(SVD_EPS), SVD_ITERATIONS)?
-                        .solve(&w, T::from(1e-12))
-                        .ok()?,
+                    // Exactly singular J: the least-squares forces, bounded by the saturation below;
+                    // in the values only (no derivative exists there, and an SVD of duals would
+                    // double the library's code).
+                    None if finite(&d.jacobian) && finite(&w) => lift(
+                        &values(&d.jacobian)
+                            .transpose()
+                            .try_svd(true, true, SVD_EPS, SVD_ITERATIONS)?
+                            .solve(&values(&w), 1e-12)
+                            .ok()?,
+                    ),
                     None => return None,
                 };
                 paper::leg_forces(&legs)

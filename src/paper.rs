@@ -231,7 +231,7 @@ fn add_vec<T: Real>(v: &mut SVector<T, 18>, i: usize, block: &Vector3<T>) {
 pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
     let legs = legs_of(m, q, q_dot);
     let pl = Platform::new(m, &legs);
-    let (mass, coriolis, gravity) = inertial(m, &legs, &pl);
+    let (mass, coriolis, gravity) = inertial::<f64, true>(m, &legs, &pl);
     let (_, j_eta, j_eta_dot_q_dot) = closure(m, &legs);
     Terms {
         mass,
@@ -252,13 +252,15 @@ pub fn bias<T: Real>(
     rot: Matrix3<T>,
 ) -> SVector<T, 18> {
     let legs = legs_of(m, q, q_dot);
-    let (_, coriolis, gravity) = inertial(m, &legs, &Platform::with_rotation(m, &legs, rot));
+    let pl = Platform::with_rotation(m, &legs, rot);
+    let (_, coriolis, gravity) = inertial::<T, false>(m, &legs, &pl);
     coriolis + gravity
 }
 
-/// M, C q̇ and G (eqs 11-13) of the legs and the platform, and the payload's and the wrench's.
+/// M (if `MASS`; else zero), C q̇ and G (eqs 11-13) of the legs and the platform, and the payload's
+/// and the wrench's.
 #[allow(clippy::type_complexity)]
-fn inertial<T: Real>(
+fn inertial<T: Real, const MASS: bool>(
     m: &Mechanism,
     legs: &[Leg<T>; 6],
     pl: &Platform<T>,
@@ -278,9 +280,11 @@ fn inertial<T: Real>(
         let (jw, jw_d) = leg.omega();
         let w = jw * leg.qd;
         let iw = i_leg * w;
-        let block =
-            ja.transpose() * ma * ja + jb.transpose() * mb * jb + jw.transpose() * i_leg * jw; // eq 12
-        add_block(&mut mass, i, &block);
+        if MASS {
+            let block =
+                ja.transpose() * ma * ja + jb.transpose() * mb * jb + jw.transpose() * i_leg * jw; // eq 12
+            add_block(&mut mass, i, &block);
+        }
         let c = ja.transpose() * ma * (ja_d * leg.qd)
             + jb.transpose() * mb * (jb_d * leg.qd)
             + jw.transpose() * (i_leg * (jw_d * leg.qd) + w.cross(&iw));
@@ -303,11 +307,13 @@ fn inertial<T: Real>(
     }
     let mp = T::from(md.platform.mass);
     let i_p = pl.rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * pl.rot.transpose();
-    mass += jp.transpose() * mp * jp + jw.transpose() * i_p * jw; // eq 11
+    if MASS {
+        mass += jp.transpose() * mp * jp + jw.transpose() * i_p * jw; // eq 11
+    }
     let iw = i_p * pl.omega;
     coriolis += jp.transpose() * mp * acc_p + jw.transpose() * (i_p * acc_w + pl.omega.cross(&iw));
     gravity += jp.row(2).transpose() * (g * mp);
-    add_loads(
+    add_loads::<T, MASS>(
         m,
         pl,
         (&jp, &jw),
@@ -322,7 +328,7 @@ fn inertial<T: Real>(
 /// The payload and the external wrench (docs/model.md, "Payload and wrench"): the payload as one more
 /// body on the platform, its centre of mass at r = R c with J_c = J_pq − [r]× J_ωq; the wrench as
 /// the generalized force J_pqᵀ F + J_ωqᵀ M, taken off G (the legs need not supply it).
-fn add_loads<T: Real>(
+fn add_loads<T: Real, const MASS: bool>(
     m: &Mechanism,
     pl: &Platform<T>,
     (jp, jw): (&SMatrix<T, 3, 18>, &SMatrix<T, 3, 18>),
@@ -339,7 +345,9 @@ fn add_loads<T: Real>(
         let w = pl.omega;
         // J̇_c q̇ = J̇_p q̇ − r × J̇_ω q̇ + ω × (ω × r).
         let acc_c = acc_p - r.cross(acc_w) + w.cross(&w.cross(&r));
-        *mass += jc.transpose() * mc * jc + jw.transpose() * i_c * jw;
+        if MASS {
+            *mass += jc.transpose() * mc * jc + jw.transpose() * i_c * jw;
+        }
         *coriolis +=
             jc.transpose() * mc * acc_c + jw.transpose() * (i_c * acc_w + w.cross(&(i_c * w)));
         *gravity += jc.row(2).transpose() * (mc * m.mass.gravity);
