@@ -257,6 +257,11 @@ static int one_call(Slot *s, Rng *r, int forced) {
     case 12:
     case 13:
         vr = (fmi2ValueReference)rng_below(r, N_VARS);
+#ifdef SP_VR_control_payload_known
+        /* The Boolean parameters answer a Boolean: the bad call reads a Real instead. */
+        if (f == 12 && (vr == SP_VR_control_payload_known || vr == SP_VR_control_wrench_feedforward))
+            vr = VR_MASS;
+#endif
         if (f == 12) got = F.GetBoolean(c, &vr, bad ? 1 : 0, &ix);
         else got = F.GetString(c, &vr, bad ? 1 : 0, &sv);
         if (bad) want = WANT_ERROR;
@@ -304,6 +309,11 @@ static int one_call(Slot *s, Rng *r, int forced) {
     case 16:
     case 17:
         vr = (fmi2ValueReference)rng_below(r, N_VARS);
+#ifdef SP_VR_control_payload_known
+        /* The Boolean parameters take a Boolean: the bad call sets a Real instead. */
+        if (f == 16 && (vr == SP_VR_control_payload_known || vr == SP_VR_control_wrench_feedforward))
+            vr = VR_MASS;
+#endif
         sv = "s";
         ix = 1;
         if (f == 16) got = F.SetBoolean(c, &vr, bad ? 1 : 0, &ix);
