@@ -7,9 +7,11 @@ use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};
 use crate::paper;
 use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
 use crate::reduced::Dynamics;
+use crate::rotation::rotation;
+use crate::scalar::{derivatives, duals, lift, values, Dual64, Real};
 use crate::sim::SimError;
 use crate::singularity::condition;
-use crate::trajectory::Trajectory;
+use crate::trajectory::{Reference, Trajectory};
 use nalgebra::{SVector, Vector6};
 
 /// Which generalized forces the controller may use.
@@ -45,6 +47,10 @@ pub struct Control {
     pub force_limit: f64,
     /// Zero-order hold period (s); 0 = continuous, evaluated inside the integrator.
     pub sample_period: f64,
+    /// The controller's model includes the payload (docs/model.md, "Payload and wrench").
+    pub payload_known: bool,
+    /// The controller feeds the external wrench forward.
+    pub wrench_feedforward: bool,
 }
 
 impl Default for Control {
@@ -61,7 +67,31 @@ impl Control {
             mode: Mode::Actuated,
             force_limit: 0.0,
             sample_period: 0.0,
+            payload_known: true,
+            wrench_feedforward: true,
         }
+    }
+
+    /// The controller's model of the plant `m`: `m` itself, or `m` without the payload or the
+    /// wrench that the controller does not know of.
+    #[inline]
+    pub fn model<'a>(&self, m: &'a Mechanism) -> std::borrow::Cow<'a, Mechanism> {
+        if self.payload_known && self.wrench_feedforward {
+            return std::borrow::Cow::Borrowed(m);
+        }
+        let drop_payload = !self.payload_known && m.mass.payload.is_some();
+        let drop_wrench = !self.wrench_feedforward && m.wrench != Vector6::zeros();
+        if !(drop_payload || drop_wrench) {
+            return std::borrow::Cow::Borrowed(m);
+        }
+        let mut model = m.clone();
+        if drop_payload {
+            model.mass.payload = Default::default();
+        }
+        if drop_wrench {
+            model.wrench = Vector6::zeros();
+        }
+        std::borrow::Cow::Owned(model)
     }
 
     /// Gains and limits in their ranges; a sample period is 0 (continuous) or at least
@@ -94,21 +124,24 @@ impl Control {
     }
 
     /// eq 21: F' = ẍ_d + K_v ė + K_p e, e = x_d − x, in whatever coordinates x lives.
-    pub fn pd<const N: usize>(
+    pub fn pd<T: Real, const N: usize>(
         &self,
-        desired: (&SVector<f64, N>, &SVector<f64, N>, &SVector<f64, N>),
-        x: &SVector<f64, N>,
-        x_dot: &SVector<f64, N>,
-    ) -> SVector<f64, N> {
+        desired: (&SVector<T, N>, &SVector<T, N>, &SVector<T, N>),
+        x: &SVector<T, N>,
+        x_dot: &SVector<T, N>,
+    ) -> SVector<T, N> {
         let (x_d, x_d_dot, x_d_ddot) = desired;
-        x_d_ddot + self.kv * (x_d_dot - x_dot) + self.kp * (x_d - x)
+        x_d_ddot + (x_d_dot - x_dot) * T::from(self.kv) + (x_d - x) * T::from(self.kp)
     }
 
-    /// Clamps the leg forces F[0..6] to ±force_limit, if there is one.
-    pub fn saturate(&self, f: &mut Vector18) {
-        if self.force_limit > 0.0 {
+    /// Clamps the leg forces F[0..6] to ±force_limit, if there is one (a clamped force is constant).
+    pub fn saturate<T: Real>(&self, f: &mut SVector<T, 18>) {
+        let limit = self.force_limit;
+        if limit > 0.0 {
             for v in f.fixed_rows_mut::<6>(0).iter_mut() {
-                *v = v.clamp(-self.force_limit, self.force_limit);
+                if v.value() > limit || v.value() < -limit {
+                    *v = T::from(v.value().clamp(-limit, limit));
+                }
             }
         }
     }
@@ -116,24 +149,27 @@ impl Control {
     /// The generalized forces that give the reduced plant `d` of mechanism `m` the pose acceleration
     /// ẍ_cmd (eqs 18-19 in pose coordinates); `None` if they are not finite (an overflow, or no
     /// solution).
-    pub fn forces(
+    pub fn forces<T: Real>(
         &self,
         m: &Mechanism,
-        d: &Dynamics,
-        x_ddot_cmd: &Vector6<f64>,
-    ) -> Option<Vector18> {
+        d: &Dynamics<T>,
+        x_ddot_cmd: &Vector6<T>,
+    ) -> Option<SVector<T, 18>> {
         let w = d.required_wrench(x_ddot_cmd);
         let mut f = match self.mode {
             Mode::Actuated => {
                 let legs = match d.leg_forces(&w) {
                     Some(legs) => legs,
-                    // Exactly singular J: the least-squares forces, bounded by the saturation below.
-                    None if finite(&d.jacobian) && finite(&w) => d
-                        .jacobian
-                        .transpose()
-                        .try_svd(true, true, SVD_EPS, SVD_ITERATIONS)?
-                        .solve(&w, 1e-12)
-                        .ok()?,
+                    // Exactly singular J: the least-squares forces, bounded by the saturation below;
+                    // in the values only (no derivative exists there, and an SVD of duals would
+                    // double the library's code).
+                    None if finite(&d.jacobian) && finite(&w) => lift(
+                        &values(&d.jacobian)
+                            .transpose()
+                            .try_svd(true, true, SVD_EPS, SVD_ITERATIONS)?
+                            .solve(&values(&w), 1e-12)
+                            .ok()?,
+                    ),
                     None => return None,
                 };
                 paper::leg_forces(&legs)
@@ -146,16 +182,27 @@ impl Control {
     }
 
     /// The reduced plant's law at time t on the path: PD on the pose (eq 21), then `forces`.
-    pub fn pose_law(
+    pub fn pose_law<T: Real>(
         &self,
         m: &Mechanism,
         path: &Trajectory,
-        t: f64,
-        d: &Dynamics,
-        x: &Vector6<f64>,
-        x_dot: &Vector6<f64>,
-    ) -> Option<Vector18> {
-        let r = path.at(t);
+        t: T,
+        d: &Dynamics<T>,
+        x: &Vector6<T>,
+        x_dot: &Vector6<T>,
+    ) -> Option<SVector<T, 18>> {
+        self.law_on(m, &path.at(t), d, x, x_dot)
+    }
+
+    /// The same law on the reference r (the path's pose and its derivatives now).
+    pub fn law_on<T: Real>(
+        &self,
+        m: &Mechanism,
+        r: &Reference<T>,
+        d: &Dynamics<T>,
+        x: &Vector6<T>,
+        x_dot: &Vector6<T>,
+    ) -> Option<SVector<T, 18>> {
         self.forces(m, d, &self.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot))
     }
 
@@ -187,10 +234,10 @@ impl Control {
 /// of the paper's model at the joint state of the pose (inverse kinematics, eqs 1-2), and the F closest
 /// to it with Q_tᵀ F = w. The set of F with B F = eq 18's right-hand side is that of Q_tᵀ F = w, and
 /// B^# picks in it the F − C q̇ − G of least norm: F = C q̇ + G + Q_t (Q_tᵀ Q_t)⁻¹ (w − Q_tᵀ (C q̇ + G)).
-fn eq17_forces(m: &Mechanism, d: &Dynamics, w: &Vector6<f64>) -> Vector18 {
+/// The joint state is on the constraint manifold, where the paper's R(q) is the pose's R(c).
+fn eq17_forces<T: Real>(m: &Mechanism, d: &Dynamics<T>, w: &Vector6<T>) -> SVector<T, 18> {
     let (q, q_dot, _) = joint_coordinates(&d.legs);
-    let t = paper::terms(m, &q, &q_dot);
-    let b = t.coriolis + t.gravity;
+    let b = paper::bias(m, &q, &q_dot, rotation(&d.rodrigues()));
     b + d.min_norm_forces(&(w - d.wrench_of(&b)))
 }
 
@@ -251,6 +298,30 @@ impl Controller {
         x: &Vector6<f64>,
         x_dot: &Vector6<f64>,
     ) -> Result<Vector18, SimError> {
+        self.check(t, x, x_dot)?;
+        self.law(t, x, x_dot)
+    }
+
+    /// The leg forces F (the first six generalized forces) at (t, x, ẋ) and their exact time
+    /// derivative dF/dt along a measured motion with ẋ = `d_x`, ẍ = `d_x_dot` (which need not be
+    /// the `x_dot` given): one pass of the law in dual numbers seeded with (d_x, d_x_dot, ∂t = 1).
+    /// A saturated force has dF/dt = 0.
+    pub fn forces_rate(
+        &self,
+        t: f64,
+        x: &Vector6<f64>,
+        x_dot: &Vector6<f64>,
+        d_x: &Vector6<f64>,
+        d_x_dot: &Vector6<f64>,
+    ) -> Result<(Vector6<f64>, Vector6<f64>), SimError> {
+        self.check(t, x, x_dot)?;
+        let f = self.law(Dual64::new(t, 1.0), &duals(x, d_x), &duals(x_dot, d_x_dot))?;
+        let legs = f.fixed_rows::<6>(0);
+        Ok((values(&legs.into()), derivatives(&legs.into())))
+    }
+
+    /// The closed loop's checks on a measured state (see the struct's text).
+    fn check(&self, t: f64, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> Result<(), SimError> {
         for (what, v) in [("measured pose", x), ("measured pose rate", x_dot)] {
             if !finite(v) {
                 return Err(SimError::NotFinite {
@@ -261,6 +332,9 @@ impl Controller {
             }
         }
         let m = &self.mechanism;
+        self.trajectory
+            .check_target_at(m, t)
+            .map_err(|why| SimError::Target { time: t, why })?;
         let zero = Vector6::zeros();
         let legs = legs(m, x, &zero, &zero);
         check_legs(&legs).map_err(|why| SimError::Unreachable { time: t, why })?;
@@ -274,13 +348,28 @@ impl Controller {
                 });
             }
         }
+        Ok(())
+    }
+
+    /// The law at a checked state, in any scalar.
+    fn law<T: Real>(
+        &self,
+        t: T,
+        x: &Vector6<T>,
+        x_dot: &Vector6<T>,
+    ) -> Result<SVector<T, 18>, SimError> {
+        let m = &self.mechanism;
         let d = Dynamics::new(m, x, x_dot);
         self.control
             .pose_law(m, &self.trajectory, t, &d, x, x_dot)
             .ok_or_else(|| SimError::NotFinite {
-                time: t,
+                time: t.value(),
                 what: "control law's forces",
-                values: x.iter().chain(x_dot.iter()).copied().collect(),
+                values: values(x)
+                    .iter()
+                    .chain(values(x_dot).iter())
+                    .copied()
+                    .collect(),
             })
     }
 }

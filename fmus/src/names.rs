@@ -1,7 +1,7 @@
 //! The model's parameters under the binding's names: the one place where a `srspm::params::Param`
 //! becomes a variable name, found through the variable table itself (no second list).
 //!
-//! For a parameter p, the name is that of the Real parameter row whose setter moves p in the model
+//! For a parameter p, the name is that of the Real parameter (or input) row whose setter moves p in the model
 //! parameters the binding hands on (`model`): each row's setter is tried with two probe values on a
 //! copy of the instance. A whole pose (`Param::Start(None)`) is named by the common prefix of its
 //! six rows ("trajectory.start"). A parameter no row sets (the tolerance, set by
@@ -20,7 +20,7 @@ fn row_of<S: Clone, P: Parameters>(
     p: Param,
 ) -> Option<&'static str> {
     table.iter().find_map(|v| match (&v.causality, &v.access) {
-        (Causality::Parameter, Access::Real { set: Some(set), .. }) => {
+        (Causality::Parameter | Causality::Input, Access::Real { set: Some(set), .. }) => {
             let moves = PROBES.iter().all(|&probe| {
                 let mut t = s.clone();
                 set(&mut t, v.index, probe);
@@ -75,6 +75,7 @@ pub fn message<S: Clone, P: Parameters>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::loads::HasLoads;
     use crate::rows::HasParams;
     use crate::{StewartPlatform, StewartPlatformPlant};
     use fmi2::Slave;
@@ -95,6 +96,23 @@ mod tests {
         assert_eq!(closed_loop(Param::InitialOffset(None)), "initial.offset");
         assert_eq!(closed_loop(Param::SamplePeriod), "control.sample_period");
         assert_eq!(closed_loop(Param::Tolerance), "tolerance");
+        assert_eq!(closed_loop(Param::PayloadMass), "payload.mass");
+        assert_eq!(closed_loop(Param::PayloadCom(2)), "payload.com.z");
+        assert_eq!(closed_loop(Param::PayloadInertia(3)), "payload.Ixy");
+        // The inputs too: the target's, when the loop follows it.
+        let mut s = StewartPlatform::new();
+        s.target_mut().follow = true;
+        let target = |p| {
+            name(
+                StewartPlatform::variables(),
+                &s,
+                crate::loads::HasLoads::model_params,
+                p,
+            )
+        };
+        assert_eq!(target(Param::Target(Some(3))), "target.c1");
+        assert_eq!(target(Param::Target(None)), "target");
+        assert_eq!(target(Param::TargetAcc(2)), "target_acc.z");
         let s = StewartPlatformPlant::new();
         let plant = |p| {
             name(

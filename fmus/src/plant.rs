@@ -4,6 +4,7 @@
 use crate::coupling;
 use crate::exchange::{self, Derivative};
 use crate::interpolation;
+use crate::loads::{self, HasWrench};
 use crate::names;
 use crate::rows::{
     self, input, output, param, HasParams, Path, Rate, Saved, M, M_S, N, ONE, PER_S,
@@ -14,7 +15,7 @@ use fmi2::{
     Unit, Variable,
 };
 use nalgebra::Vector6;
-use srspm::sim::{Input, OpenLoop, Params, PlantOutputs, PlantParams};
+use srspm::sim::{Input, InputChange, OpenLoop, Params, PlantOutputs, PlantParams};
 use std::borrow::Cow;
 use std::cell::OnceCell;
 use std::sync::OnceLock;
@@ -36,6 +37,18 @@ pub struct StewartPlatformPlant {
 type S = StewartPlatformPlant;
 
 has_params!(StewartPlatformPlant);
+
+impl HasWrench for StewartPlatformPlant {
+    /// The wrench reaches the running plant at once, as the forces do.
+    fn loads_changed(&mut self) {
+        self.changed();
+        let w = self.params.mechanism.wrench;
+        if let Some(run) = &mut self.run {
+            // The layer has checked `w` against the rows' range, which is the model's.
+            let _ = run.set_wrench(&w);
+        }
+    }
+}
 
 /// The force now (on its polynomial, if derivatives were set).
 fn force(s: &S, i: usize) -> f64 {
@@ -141,6 +154,8 @@ const PARTS: &[&[Variable<S>]] = &[
         Dependencies::None,
     )],
     &coupling::cues::<S>(cue),
+    &loads::payload::<S>(),
+    &loads::wrench::<S>(&loads::ACTING),
 ];
 
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
@@ -243,10 +258,13 @@ impl Slave for StewartPlatformPlant {
         &VARIABLES
     }
 
-    /// The only continuous inputs are the forces, element `index` of their row.
+    /// The forces, element `index` of their row, follow their polynomials; the external wrench is
+    /// held over a step (docs/model.md, "Payload and wrench").
     fn set_input_derivative(&mut self, vr: usize, order: i32, value: f64) {
-        let i = Self::variables()[vr].index;
-        self.set_forces(i, order as usize, value);
+        let v = &Self::variables()[vr];
+        if v.name.starts_with("force[") {
+            self.set_forces(v.index, order as usize, value);
+        }
     }
 
     /// The exact time derivatives of the pose and its rate: the state's own ẋ and the dynamics' ẍ
@@ -295,7 +313,9 @@ impl Slave for StewartPlatformPlant {
         }
         let mut run = OpenLoop::new(self.plant_params())
             .map_err(|e| names::message(Self::variables(), self, Self::plant_params, &e))?;
-        run.set_input(&self.forces).map_err(|e| e.to_string())?;
+        run.set_input(&self.forces)
+            .and_then(|()| run.set_wrench(&self.params.mechanism.wrench))
+            .map_err(|e| e.to_string())?;
         self.changed();
         self.start_time = start_time;
         self.run = Some(run);
@@ -324,6 +344,7 @@ impl Slave for StewartPlatformPlant {
         put_f64s(out, rows::save_parameters(Self::variables(), self));
         put_f64s(out, interpolation::save(&self.forces));
         put_f64s(out, [self.params.tolerance, self.start_time]);
+        put_f64s(out, self.params.mechanism.wrench.iter().copied());
         if let Some(run) = &self.run {
             put_f64s(out, run.save());
         }
@@ -334,6 +355,7 @@ impl Slave for StewartPlatformPlant {
         s.forces = interpolation::load(|what| saved.next(what))?;
         s.params.tolerance = saved.next("the tolerance")?;
         s.start_time = saved.next("the start time")?;
+        s.params.mechanism.wrench = saved.vector6("the wrench")?;
         let rest = saved.rest()?;
         if !rest.is_empty() {
             let mut run = OpenLoop::new(s.plant_params())
@@ -366,7 +388,8 @@ impl ModelExchange for StewartPlatformPlant {
         Ok(exchange::stop_if(error, run.time() + start, log))
     }
 
-    /// The state part by Richardson-extrapolated central differences, the force part exactly.
+    /// The state and the input parts (the leg forces, the wrench), exactly: one pass in dual
+    /// numbers.
     fn directional_derivative(
         &self,
         dx: &[f64],
@@ -374,8 +397,15 @@ impl ModelExchange for StewartPlatformPlant {
         out: &mut [f64],
     ) -> Result<(), String> {
         let run = self.run.as_ref().ok_or("not initialized")?;
-        let df = Vector6::from_column_slice(du);
-        let d = run.directional(dx, &df).map_err(|e| e.to_string())?;
+        if du.len() != 12 {
+            return Err(format!("12 input changes expected, {} given", du.len()));
+        }
+        let change = InputChange {
+            forces: Vector6::from_column_slice(&du[..6]),
+            wrench: Vector6::from_column_slice(&du[6..]),
+            ..InputChange::default()
+        };
+        let d = run.directional(dx, &change).map_err(|e| e.to_string())?;
         exchange::copy(out, &d)
     }
 }

@@ -1,4 +1,4 @@
-//! Model Exchange of StewartPlatform and StewartPlatformPlant through the C API: the directional
+//! Model Exchange of StewartPlatform and StewartPlatformPlant through the C API: the exact directional
 //! derivatives against central differences of fmi2GetDerivatives, the continuous states against the
 //! table's `pose.*`/`pose_rate.*`, and the paper's formulation refused with its reason.
 // The unsafe blocks are calls of the FMI functions with the arguments the test means to pass.
@@ -56,8 +56,8 @@ fn instantiated<S: Slave>() -> fmi2Component {
     c
 }
 
-/// An ME instance of `S` with `reals` set, initialized and in continuous-time mode; `None` (and the
-/// log) if initialization fails.
+/// An ME instance of `S` with `reals` and `ints` (Integer or Boolean) set, initialized and in
+/// continuous-time mode; `None` (and the log) if initialization fails.
 fn instance<S: Slave>(
     reals: &[(&str, f64)],
     ints: &[(&str, i32)],
@@ -69,7 +69,12 @@ fn instance<S: Slave>(
             assert_eq!(api::set_real::<S>(c, &vr::<S>(n), 1, v), fmi2OK, "{n}");
         }
         for (n, v) in ints {
-            assert_eq!(api::set_integer::<S>(c, &vr::<S>(n), 1, v), fmi2OK, "{n}");
+            let r = vr::<S>(n);
+            let status = match S::variables()[r as usize].access {
+                fmi2::Access::Boolean { .. } => api::set_boolean::<S>(c, &r, 1, v),
+                _ => api::set_integer::<S>(c, &r, 1, v),
+            };
+            assert_eq!(status, fmi2OK, "{n}");
         }
         assert_eq!(api::enter_initialization_mode::<S>(c), fmi2OK);
         if api::exit_initialization_mode::<S>(c) > fmi2Warning {
@@ -97,10 +102,18 @@ fn names(prefix: &str) -> Vec<String> {
         .collect()
 }
 
-/// Column j of ∂ẏ/∂(known) by fmi2GetDirectionalDerivative against central differences with the
-/// step `h` (fourth-order: (−f(2h) + 8 f(h) − 8 f(−h) + f(−2h)) / 12h), to 1e-6 of the column's
-/// largest entry. `perturb(h)` applies the known at +h and returns ẏ there.
-fn check_column<S: Slave>(c: fmi2Component, known: u32, h: f64, perturb: &dyn Fn(f64) -> Vec<f64>) {
+/// Column j of ∂ẏ/∂(known) by fmi2GetDirectionalDerivative (exact: dual numbers) against central
+/// differences of fmi2GetDerivatives with the step `h`: the fourth-order one,
+/// (−f(2h) + 8 f(h) − 8 f(−h) + f(−2h)) / 12h, to 1e-6 of the column's largest entry (the issue's
+/// figure); and a Richardson extrapolation of the second-order one at 10h, 5h, 2.5h (error O(h⁶),
+/// the larger steps for less rounding), whose distance from the exact column, relative to its scale,
+/// is returned.
+fn check_column<S: Slave>(
+    c: fmi2Component,
+    known: u32,
+    h: f64,
+    perturb: &dyn Fn(f64) -> Vec<f64>,
+) -> f64 {
     let unknowns: Vec<u32> = names("pose_rate")
         .iter()
         .chain(&names("pose_acc"))
@@ -120,13 +133,25 @@ fn check_column<S: Slave>(c: fmi2Component, known: u32, h: f64, perturb: &dyn Fn
     };
     assert_eq!(st, fmi2OK, "{:?}", LOG.lock().unwrap());
     let (p2, p1, m1, m2) = (perturb(2.0 * h), perturb(h), perturb(-h), perturb(-2.0 * h));
+    let central = |h: f64| -> Vec<f64> {
+        let (p, m) = (perturb(h), perturb(-h));
+        (0..12).map(|i| (p[i] - m[i]) / (2.0 * h)).collect()
+    };
+    let (d1, d2, d4) = (central(10.0 * h), central(5.0 * h), central(2.5 * h));
     perturb(0.0);
     let fd: Vec<f64> = (0..12)
         .map(|i| (-p2[i] + 8.0 * p1[i] - 8.0 * m1[i] + m2[i]) / (12.0 * h))
         .collect();
+    let high: Vec<f64> = (0..12)
+        .map(|i| {
+            let (r1, r2) = ((4.0 * d2[i] - d1[i]) / 3.0, (4.0 * d4[i] - d2[i]) / 3.0);
+            (16.0 * r2 - r1) / 15.0
+        })
+        .collect();
     let scale = fd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     let name = &S::variables()[known as usize].name;
     assert!(scale > 0.0, "{name}: a zero column tests nothing");
+    let mut closeness = 0.0f64;
     for i in 0..12 {
         assert!(
             (exact[i] - fd[i]).abs() <= 1e-6 * scale,
@@ -134,11 +159,16 @@ fn check_column<S: Slave>(c: fmi2Component, known: u32, h: f64, perturb: &dyn Fn
             exact[i],
             fd[i]
         );
+        closeness = closeness.max((exact[i] - high[i]).abs() / scale);
     }
+    closeness
 }
 
-/// Every state column at a state off the path and moving, and (the plant) every force column.
-fn check_jacobian<S: Slave>(c: fmi2Component, forces: &[(&str, f64)]) {
+/// Every state column at a state off the path and moving, and the column of each input (name, value,
+/// step) given; the
+/// largest distance of an exact column from the high-order difference (relative to its scale), which
+/// must be below 1e-9 (the difference's own error; about 1e-11 is measured) and is printed.
+fn check_jacobian<S: Slave>(c: fmi2Component, inputs: &[(&str, f64, f64)]) {
     let mut x = vec![0.0; 12];
     unsafe { api::get_continuous_states::<S>(c, x.as_mut_ptr(), 12) };
     let offset = [
@@ -150,19 +180,28 @@ fn check_jacobian<S: Slave>(c: fmi2Component, forces: &[(&str, f64)]) {
         .into_iter()
         .chain(names("pose_rate"))
         .collect();
+    let mut closeness = 0.0f64;
     for (j, name) in states.iter().enumerate() {
-        check_column::<S>(c, vr::<S>(name), 1e-4, &|h| {
+        let d = check_column::<S>(c, vr::<S>(name), 1e-4, &|h| {
             let mut z = y.clone();
             z[j] += h;
             derivatives::<S>(c, &z)
         });
+        closeness = closeness.max(d);
     }
-    for &(name, f) in forces {
-        check_column::<S>(c, vr::<S>(name), 1.0, &|h| {
+    for &(name, f, step) in inputs {
+        let d = check_column::<S>(c, vr::<S>(name), step, &|h| {
             unsafe { api::set_real::<S>(c, &vr::<S>(name), 1, &(f + h)) };
             derivatives::<S>(c, &y)
         });
+        closeness = closeness.max(d);
     }
+    println!(
+        "{}: exact directional derivatives within {closeness:.1e} of a Richardson-extrapolated \
+         difference (relative to each column's scale)",
+        S::MODEL_IDENTIFIER
+    );
+    assert!(closeness < 1e-9, "{closeness:e}");
 }
 
 #[test]
@@ -172,18 +211,48 @@ fn platform_directional_derivatives_match_central_differences() {
     unsafe { api::free_instance::<StewartPlatform>(c) };
 }
 
+/// Following the target inputs under a wrench it does not feed forward: the target's and the
+/// wrench's columns too (a wrench fed forward cancels: its columns are zero).
+#[test]
+fn platform_input_columns_match_central_differences() {
+    let inputs = [
+        ("target.x", 0.36, 1e-4),
+        ("target.c2", 0.35, 1e-4),
+        ("target_rate.z", 0.02, 1e-4),
+        ("target_rate.c1", -0.05, 1e-4),
+        ("target_acc.y", 0.3, 1e-3),
+        ("target_acc.c3", -0.4, 1e-3),
+        ("payload.force.x", 30.0, 10.0),
+        ("payload.moment.z", -6.0, 10.0),
+    ];
+    let start = [0.3520, 0.7040, 1.7040, 0.2056, 0.3408, 0.5760];
+    let mut reals: Vec<(String, f64)> = names("target").into_iter().zip(start).collect();
+    reals.extend(inputs.iter().map(|&(n, v, _)| (n.to_string(), v)));
+    let reals: Vec<(&str, f64)> = reals.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let c = instance::<StewartPlatform>(
+        &reals,
+        &[("trajectory.source", 2), ("control.wrench_feedforward", 0)],
+    )
+    .unwrap();
+    check_jacobian::<StewartPlatform>(c, &inputs);
+    unsafe { api::free_instance::<StewartPlatform>(c) };
+}
+
 #[test]
 fn plant_directional_derivatives_match_central_differences() {
-    let forces = [
-        ("force[1]", 900.0),
-        ("force[2]", 40.0),
-        ("force[3]", 170.0),
-        ("force[4]", -140.0),
-        ("force[5]", 800.0),
-        ("force[6]", -970.0),
+    let inputs = [
+        ("force[1]", 900.0, 10.0),
+        ("force[2]", 40.0, 10.0),
+        ("force[3]", 170.0, 10.0),
+        ("force[4]", -140.0, 10.0),
+        ("force[5]", 800.0, 10.0),
+        ("force[6]", -970.0, 10.0),
+        ("payload.force.y", -20.0, 10.0),
+        ("payload.moment.x", 4.0, 10.0),
     ];
-    let c = instance::<StewartPlatformPlant>(&forces, &[]).unwrap();
-    check_jacobian::<StewartPlatformPlant>(c, &forces);
+    let reals: Vec<(&str, f64)> = inputs.iter().map(|&(n, v, _)| (n, v)).collect();
+    let c = instance::<StewartPlatformPlant>(&reals, &[]).unwrap();
+    check_jacobian::<StewartPlatformPlant>(c, &inputs);
     unsafe { api::free_instance::<StewartPlatformPlant>(c) };
 }
 

@@ -9,14 +9,16 @@ use crate::kinematics::{check_legs, jacobian_of, legs, Unreachable, Vector18};
 use crate::linalg::finite;
 use crate::numbers::Num;
 use crate::params::Mechanism;
+use crate::scalar::{lift, Real};
 use crate::singularity::condition;
 use crate::stroke::Limit;
 use crate::trajectory::Trajectory;
 use nalgebra::{SVector, Vector6};
+use std::borrow::Cow;
 
 /// An input over a step: u(t) = u + u̇ (t − t_c) + ü (t − t_c)² / 2. A zero-order hold is the case
 /// with no derivatives, and then u(t) = u exactly.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Input<const D: usize> {
     pub value: SVector<f64, D>,
     /// (t_c, u̇, ü), if the input varies over the step.
@@ -38,6 +40,23 @@ impl<const D: usize> Input<D> {
             Some((t_c, rate, acceleration)) => {
                 let dt = t - t_c;
                 self.value + dt * rate + (0.5 * dt * dt) * acceleration
+            }
+        }
+    }
+
+    /// (u, u̇, ü) at t: the polynomial and its first two derivatives, in the scalar of t.
+    pub fn taylor<T: Real>(&self, t: T) -> (SVector<T, D>, SVector<T, D>, SVector<T, D>) {
+        let value = lift(&self.value);
+        match &self.derivatives {
+            None => (value, SVector::zeros(), SVector::zeros()),
+            Some((t_c, rate, acceleration)) => {
+                let dt = t - *t_c;
+                let (rate, acceleration) = (lift(rate), lift(acceleration));
+                (
+                    value + rate * dt + acceleration * (dt * dt * 0.5),
+                    rate + acceleration * dt,
+                    acceleration,
+                )
             }
         }
     }
@@ -115,18 +134,52 @@ fn rhs<P: Plant<N>, const N: usize>(
     y: &SVector<f64, N>,
 ) -> Result<SVector<f64, N>, SimError> {
     let e = P::equations(m, y);
-    let (f, legs_only) = match drive {
-        Drive::Forces { input, legs_only } => (input.at(t), *legs_only),
+    let (f, legs_only) = drive_forces(drive, t, y.as_slice(), |path, control| {
+        law::<P, N>(m, path, control, t, y, &e)
+    })?;
+    Ok(P::derivative(y, &e, &f, legs_only))
+}
+
+/// The generalized forces of `drive` at t (`law` evaluates the control law), in the scalar of
+/// `law`, and whether they act on the legs only; an error naming the state `y` if the law's are
+/// not finite.
+pub(crate) fn drive_forces<T: Real>(
+    drive: &Drive,
+    t: f64,
+    y: &[f64],
+    law: impl FnOnce(&Trajectory, &Control) -> Option<SVector<T, 18>>,
+) -> Result<(SVector<T, 18>, bool), SimError> {
+    Ok(match drive {
+        Drive::Forces { input, legs_only } => (lift(&input.at(t)), *legs_only),
         Drive::Law { path, control } => {
-            let f = P::control(m, path, control, t, y, &e).ok_or_else(|| SimError::NotFinite {
+            let f = law(path, control).ok_or_else(|| SimError::NotFinite {
                 time: t,
                 what: "control law's forces",
-                values: y.as_slice().to_vec(),
+                values: y.to_vec(),
             })?;
             (f, control.mode == crate::control::Mode::Actuated)
         }
-    };
-    Ok(P::derivative(y, &e, &f, legs_only))
+    })
+}
+
+/// The control law's forces at (t, y), from the controller's model of the plant `m`
+/// (`Control::model`): the plant's equations `e` when it is the same.
+#[inline(always)]
+fn law<P: Plant<N>, const N: usize>(
+    m: &Mechanism,
+    path: &Trajectory,
+    control: &Control,
+    t: f64,
+    y: &SVector<f64, N>,
+    e: &P::Equations,
+) -> Option<Vector18> {
+    if control.payload_known && control.wrench_feedforward {
+        return P::control(m, path, control, t, y, e);
+    }
+    match control.model(m) {
+        Cow::Borrowed(_) => P::control(m, path, control, t, y, e),
+        Cow::Owned(model) => P::control(&model, path, control, t, y, &P::equations(&model, y)),
+    }
 }
 
 /// The platform's state, time, integrator and cached derivative.
@@ -205,6 +258,14 @@ impl Motion {
         self.fsal = None;
     }
 
+    /// y of the reduced formulation; `None` in the paper's.
+    pub fn reduced_state(&self) -> Option<&SVector<f64, 12>> {
+        match &self.state {
+            State::Reduced(y) => Some(y),
+            State::Paper(_) => None,
+        }
+    }
+
     /// ẏ = f(t, y, inputs) at the current state.
     pub fn derivative(&self, m: &Mechanism, drive: &Drive) -> Result<Vec<f64>, SimError> {
         with_plant!(&self.state, |y, P| rhs::<P, _>(m, drive, self.time, y)
@@ -215,7 +276,7 @@ impl Motion {
     pub fn control(&self, m: &Mechanism, path: &Trajectory, control: &Control) -> Option<Vector18> {
         with_plant!(&self.state, |y, P| {
             let e = P::equations(m, y);
-            P::control(m, path, control, self.time, y, &e)
+            law::<P, _>(m, path, control, self.time, y, &e)
         })
     }
 

@@ -1,5 +1,6 @@
 //! The platform alone: one `Motion` under leg forces set from outside and held until set again.
 
+use super::exchange::InputChange;
 use super::motion::{Drive, Input, Motion};
 use super::{PlantOutputs, PlantParams, SimError};
 use crate::integrate::Stats;
@@ -66,6 +67,13 @@ impl OpenLoop {
             self.motion.inputs_changed();
         }
         Ok(())
+    }
+
+    /// The external wrench on the platform from now on (F at p, M about p, base frame; docs/model.md,
+    /// "Payload and wrench"); refused unless within `limits::FORCE`.
+    pub fn set_wrench(&mut self, w: &Vector6<f64>) -> Result<(), SimError> {
+        let time = self.time();
+        super::set_wrench(&mut self.params.mechanism, &mut self.motion, w, time)
     }
 
     /// The leg forces now.
@@ -181,23 +189,10 @@ impl OpenLoop {
             .derivative(&self.params.mechanism, &self.drive())
     }
 
-    /// (∂ẏ/∂y) d + (∂ẏ/∂f) df: the state part by `exchange::state_directional`, the force part
-    /// exactly (reduced formulation).
-    pub fn directional(&self, d: &[f64], df: &Vector6<f64>) -> Result<Vec<f64>, SimError> {
+    /// (∂ẏ/∂y) d + (∂ẏ/∂u) du (the leg forces and the wrench), exactly (see `exchange::directional`).
+    pub fn directional(&self, d: &[f64], du: &InputChange) -> Result<Vec<f64>, SimError> {
         let m = &self.params.mechanism;
-        let drive = self.drive();
-        let time = self.time();
-        let mut out = super::exchange::state_directional(
-            &self.motion,
-            d,
-            |motion| motion.derivative(m, &drive),
-            |motion, y| motion.set_state(m, time, y),
-        )?;
-        let by_force = super::exchange::leg_force_directional(m, &self.motion, df);
-        for (o, f) in out.iter_mut().zip(by_force) {
-            *o += f;
-        }
-        Ok(out)
+        super::exchange::directional(m, &self.motion, &self.drive(), d, du)
     }
 
     /// The event indicators, see `Motion::indicators`.
