@@ -156,11 +156,9 @@ impl StewartPlatformController {
 }
 
 /// dF/dt of the law's six leg forces along inputs that move with (`d_pose`, `d_pose_rate`) while
-/// the time runs: d/ds F(t + s, pose + s d_pose, pose_rate + s d_pose_rate) at s = 0, i.e.
-/// ∂F/∂pose · d_pose + ∂F/∂pose_rate · d_pose_rate + ∂F/∂t. A stand-in for the exact derivative
-/// (forward-mode dual numbers in the model crate), by forward differences at s = h, h/2, h/4
-/// (h = 1e-4 s) extrapolated twice (Richardson: O(h³), about 1e-10 relative): forward, because the
-/// rate is wanted for the step that starts at t, and the cubic path's acceleration jumps at its ends.
+/// the time runs: ∂F/∂pose · d_pose + ∂F/∂pose_rate · d_pose_rate + ∂F/∂t, exact (one dual pass of
+/// the law, [`Controller::forces_rate`]); at the path's ends the right-hand derivative, the one the
+/// step that starts at t needs.
 pub fn force_rate(
     c: &Controller,
     t: f64,
@@ -169,19 +167,9 @@ pub fn force_rate(
     d_pose: &Vector6<f64>,
     d_pose_rate: &Vector6<f64>,
 ) -> Result<Vector6<f64>, String> {
-    const H: f64 = 1e-4;
-    let force = |s: f64| -> Result<Vector6<f64>, String> {
-        let f = c
-            .forces(t + s, &(pose + s * d_pose), &(pose_rate + s * d_pose_rate))
-            .map_err(|e| e.to_string())?;
-        Ok(f.fixed_rows::<6>(0).into())
-    };
-    let f0 = force(0.0)?;
-    let slope = |h: f64| -> Result<Vector6<f64>, String> { Ok((force(h)? - f0) / h) };
-    let (d1, d2, d4) = (slope(H)?, slope(H / 2.0)?, slope(H / 4.0)?);
-    // D(h) = F' + a h + b h² + …: 2 D(h/2) − D(h) removes a, then (4 R(h/2) − R(h)) / 3 removes b.
-    let (r1, r2) = (2.0 * d2 - d1, 2.0 * d4 - d2);
-    Ok((4.0 * r2 - r1) / 3.0)
+    c.forces_rate(t, pose, pose_rate, d_pose, d_pose_rate)
+        .map(|(_, rate)| rate)
+        .map_err(|e| e.to_string())
 }
 
 /// The input now (on its polynomial, if derivatives were set).
