@@ -446,15 +446,11 @@ pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
     let iw = i_p * pl.omega;
     coriolis += mp * jp.transpose() * acc_p + jw.transpose() * (i_p * acc_w + pl.omega.cross(&iw));
     gravity += g * mp * jp.row(2).transpose();
-    add_loads(
-        m,
-        &pl,
-        (&jp, &jw),
-        (&acc_p, &acc_w),
-        &mut mass,
-        &mut coriolis,
-        &mut gravity,
-    );
+    if crate::payload::loaded(m) {
+        let (motion, jacobians, rates) = ((&pl.rot, &pl.omega), (&jp, &jw), (&acc_p, &acc_w));
+        let terms = (&mut mass, &mut coriolis, &mut gravity);
+        crate::payload::add_paper_loads(m, motion, jacobians, rates, terms);
+    }
     let (_, j_eta, j_eta_dot_q_dot) = closure(m, &legs);
     Terms {
         mass,
@@ -463,38 +459,6 @@ pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
         j_eta,
         j_eta_dot_q_dot,
         null: null_basis(m, &legs),
-    }
-}
-
-/// The payload and the external wrench (docs/model.md, "Payload and wrench"): the payload as one more
-/// body on the platform, its centre of mass at r = R c with J_c = J_pq − [r]× J_ωq; the wrench as
-/// the generalized force J_pqᵀ F + J_ωqᵀ M, taken off G (the legs need not supply it).
-fn add_loads(
-    m: &Mechanism,
-    pl: &Platform,
-    (jp, jw): (&Matrix3x18, &Matrix3x18),
-    (acc_p, acc_w): (&Vector3<f64>, &Vector3<f64>),
-    mass: &mut Matrix18,
-    coriolis: &mut Vector18,
-    gravity: &mut Vector18,
-) {
-    let payload = &m.mass.payload;
-    if payload.is_some() {
-        let mc = payload.mass;
-        let (r, i_c) = payload.at(&pl.rot);
-        let jc = jp - skew(&r) * jw;
-        let w = pl.omega;
-        // J̇_c q̇ = J̇_p q̇ − r × J̇_ω q̇ + ω × (ω × r).
-        let acc_c = acc_p - r.cross(acc_w) + w.cross(&w.cross(&r));
-        *mass += mc * jc.transpose() * jc + jw.transpose() * i_c * jw;
-        *coriolis +=
-            mc * jc.transpose() * acc_c + jw.transpose() * (i_c * acc_w + w.cross(&(i_c * w)));
-        *gravity += m.mass.gravity * mc * jc.row(2).transpose();
-    }
-    if m.wrench != Vector6::zeros() {
-        let f: Vector3<f64> = m.wrench.fixed_rows::<3>(0).into();
-        let moment: Vector3<f64> = m.wrench.fixed_rows::<3>(3).into();
-        *gravity -= jp.transpose() * f + jw.transpose() * moment;
     }
 }
 

@@ -8,9 +8,11 @@
 //! (F at p, M about p, base frame) is a generalized force that the legs need not supply: it is taken
 //! off h_t (reduced) or off G through J_pqᵀ F + J_ωqᵀ M (the paper's 18 coordinates).
 
+use crate::kinematics::Vector18;
 use crate::numbers::Num;
+use crate::paper::{Matrix18, Matrix3x18};
 use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
-use crate::rotation::rotation;
+use crate::rotation::{rotation, skew};
 use nalgebra::{Matrix3, Vector3, Vector6};
 
 /// A rigid body fixed to the platform. Zero mass is no payload.
@@ -198,6 +200,38 @@ pub fn fold(m: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> Folded {
         inertia,
         force: f - force,
         moment: r.cross(&f) - moment,
+    }
+}
+
+/// The payload and the external wrench (docs/model.md, "Payload and wrench"): the payload as one more
+/// body on the platform, its centre of mass at r = R c with J_c = J_pq − [r]× J_ωq; the wrench as
+/// the generalized force J_pqᵀ F + J_ωqᵀ M, taken off G (the legs need not supply it). The
+/// arguments: the platform's R and ω, J_pq and J_ωq, J̇_pq q̇ and J̇_ωq q̇, and M, C q̇ and G to add to.
+#[cold]
+pub fn add_paper_loads(
+    m: &Mechanism,
+    (rot, omega): (&Matrix3<f64>, &Vector3<f64>),
+    (jp, jw): (&Matrix3x18, &Matrix3x18),
+    (acc_p, acc_w): (&Vector3<f64>, &Vector3<f64>),
+    (mass, coriolis, gravity): (&mut Matrix18, &mut Vector18, &mut Vector18),
+) {
+    let payload = &m.mass.payload;
+    if payload.is_some() {
+        let mc = payload.mass;
+        let (r, i_c) = payload.at(rot);
+        let jc = jp - skew(&r) * jw;
+        let w = *omega;
+        // J̇_c q̇ = J̇_p q̇ − r × J̇_ω q̇ + ω × (ω × r).
+        let acc_c = acc_p - r.cross(acc_w) + w.cross(&w.cross(&r));
+        *mass += mc * jc.transpose() * jc + jw.transpose() * i_c * jw;
+        *coriolis +=
+            mc * jc.transpose() * acc_c + jw.transpose() * (i_c * acc_w + w.cross(&(i_c * w)));
+        *gravity += m.mass.gravity * mc * jc.row(2).transpose();
+    }
+    if m.wrench != Vector6::zeros() {
+        let f: Vector3<f64> = m.wrench.fixed_rows::<3>(0).into();
+        let moment: Vector3<f64> = m.wrench.fixed_rows::<3>(3).into();
+        *gravity -= jp.transpose() * f + jw.transpose() * moment;
     }
 }
 

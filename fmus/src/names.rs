@@ -102,7 +102,14 @@ mod tests {
         // The inputs too: the target's, when the loop follows it.
         let mut s = StewartPlatform::new();
         s.target_mut().follow = true;
-        let target = |p| name(StewartPlatform::variables(), &s, |s| s.model_params(), p);
+        let target = |p| {
+            name(
+                StewartPlatform::variables(),
+                &s,
+                StewartPlatform::model_params,
+                p,
+            )
+        };
         assert_eq!(target(Param::Target(Some(3))), "target.c1");
         assert_eq!(target(Param::Target(None)), "target");
         assert_eq!(target(Param::TargetAcc(2)), "target_acc.z");
