@@ -1,0 +1,6 @@
+"""Parameter studies of the project's FMUs on dask (scripts/sweep; the README's "Parameter studies").
+
+``spec`` reads and checks a SPEC, ``engine`` runs it (serially, on a local cluster or on any dask
+cluster), ``worker`` is the part shipped to the workers, ``plots`` draws the pictures. This file
+imports nothing: a worker imports ``srspm_sweep.worker`` alone.
+"""

@@ -1,0 +1,124 @@
+"""Runs a Spec: serially in this process, on a local dask.distributed cluster of processes, or on any
+running dask cluster. The table is keyed by run index and sorted by it, so the same SPEC gives the
+same table in every engine and worker count (wall_time aside)."""
+
+import contextlib
+import logging
+import os
+import pathlib
+import sys
+import tempfile
+import uuid
+import zipfile
+
+import pandas as pd
+
+from . import worker
+
+PACKAGE = pathlib.Path(__file__).resolve().parent
+# What a worker without the checkout imports: the worker module (numpy and fmpy only), in its package.
+# With a LocalCluster the scheduler runs in this process, and its half of upload_file re-imports the
+# package from the zip here too; so every module goes, and the CLI imports them all before.
+SHIPPED = sorted(p.name for p in PACKAGE.glob("*.py"))
+
+
+class SweepError(RuntimeError):
+    """A sweep that did not produce its table (never a single run's failure: that is a row)."""
+
+
+def table(spec, rows):
+    """The rows (dicts from worker.run, any order) with the run's parameters, sorted by run index."""
+    by_index = {}
+    for row in rows:
+        if row["run"] in by_index:
+            raise SweepError(f"run {row['run']} came back twice")
+        by_index[row["run"]] = row
+    runs = spec.runs()
+    missing = sorted(set(range(len(runs))) - set(by_index))
+    if missing:
+        raise SweepError(f"{len(missing)} runs missing from the results, e.g. {missing[:5]}")
+    records = [{"run": i, **runs[i], **{k: v for k, v in by_index[i].items() if k != "run"}} for i in range(len(runs))]
+    columns = ["run", *spec.parameters, *spec.metrics, "status", "message", "t_last", "wall_time"]
+    return pd.DataFrame.from_records(records, columns=columns)
+
+
+def _bar(total, enabled):
+    if not enabled:
+        return contextlib.nullcontext(None)
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit="run", file=sys.stderr, dynamic_ncols=True)
+
+
+def run_serial(spec, progress=False):
+    """Every run in this process, on one instance reset between runs: the reference engine."""
+    data = spec.fmu.read_bytes()
+    sha, setup = worker.sha256(data), spec.setup()
+    rows = []
+    with _bar(len(spec.runs()), progress) as bar:
+        for i, values in enumerate(spec.runs()):
+            rows.append(worker.run(i, values, data, sha, setup))
+            if bar is not None:
+                bar.update()
+    return table(spec, rows)
+
+
+def ship(client):
+    """Sends the worker module (as a zip of the package's shipped files) to every worker, current and
+    future, so that workers without this checkout can run it."""
+    directory = tempfile.mkdtemp(prefix="srspm-sweep-ship-")
+    path = os.path.join(directory, "srspm_sweep.zip")
+    with zipfile.ZipFile(path, "w") as z:
+        for name in SHIPPED:
+            z.write(PACKAGE / name, f"srspm_sweep/{name}")
+    client.upload_file(path)
+
+
+def run_on(client, spec, progress=False):
+    """Every run as one dask task on the client's cluster; rows gathered as they complete."""
+    from distributed import as_completed
+
+    ship(client)
+    data = spec.fmu.read_bytes()
+    sha, setup = worker.sha256(data), spec.setup()
+    fmu = client.scatter(data, broadcast=True, hash=False)  # one copy per worker, not one per task
+    token = uuid.uuid4().hex[:8]
+    futures = [
+        client.submit(worker.run, i, values, fmu, sha, setup, key=f"srspm-run-{token}-{i:06d}", pure=False)
+        for i, values in enumerate(spec.runs())
+    ]
+    rows = []
+    try:
+        with _bar(len(futures), progress) as bar:
+            for future in as_completed(futures):
+                rows.append(future.result())
+                if bar is not None:
+                    bar.update()
+    finally:
+        client.cancel(futures + [fmu])
+    return table(spec, rows)
+
+
+def run(spec, workers=None, scheduler=None, progress=False):
+    """The table of a Spec. workers = 0: serially in this process; scheduler: that cluster's workers;
+    otherwise a LocalCluster of `workers` processes (default: the cores), one thread each."""
+    if scheduler is None and workers == 0:
+        return run_serial(spec, progress)
+    from distributed import Client, LocalCluster
+
+    if scheduler is not None:
+        with Client(scheduler, timeout="30s") as client:
+            return run_on(client, spec, progress)
+    n = workers or os.cpu_count() or 1
+    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                      silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
+        return run_on(client, spec, progress)
+
+
+def write(frame, out):
+    """DIR/results.parquet."""
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / "results.parquet"
+    frame.to_parquet(path, index=False)
+    return path
