@@ -74,8 +74,10 @@ def ship(client):
     client.upload_file(path)
 
 
-def run_on(client, spec, progress=False):
-    """Every run as one dask task on the client's cluster; rows gathered as they complete."""
+def run_on(client, spec, progress=False, on_row=None, timeout=None):
+    """Every run as one dask task on the client's cluster; rows gathered as they complete (each passed
+    to on_row(row, client) first, if given). A worker lost mid-sweep costs nothing: the scheduler runs
+    its tasks again elsewhere, and the rows are keyed by run index. timeout (s): for the whole sweep."""
     from distributed import as_completed
 
     ship(client)
@@ -90,8 +92,10 @@ def run_on(client, spec, progress=False):
     rows = []
     try:
         with _bar(len(futures), progress) as bar:
-            for future in as_completed(futures):
+            for future in as_completed(futures, timeout=timeout):
                 rows.append(future.result())
+                if on_row is not None:
+                    on_row(rows[-1], client)
                 if bar is not None:
                     bar.update()
     finally:

@@ -38,6 +38,12 @@ def crosses_singularity(spec, row, samples=240):
     return bool(np.any(np.sign(det[1:]) != np.sign(det[:-1])))
 
 
+def describe(spec, metric):
+    """"max-abs of leg[1].force … leg[6].force": a metric in words."""
+    outputs, reduction = spec.metrics[metric]
+    return f"{reduction} of {outputs[0] if len(outputs) == 1 else outputs[0] + ' … ' + outputs[-1]}"
+
+
 def _reason(message):
     """Why a run stopped, from the FMU's message of the refused step (after "discarded:")."""
     refused = message.split("discarded:", 1)[-1]
@@ -58,7 +64,7 @@ def singularity_map(spec, frame, out):
     positive = z[np.isfinite(z) & (z > 0)]
     norm = LogNorm(vmin=positive.min(), vmax=positive.max()) if positive.size else None
     mesh = ax.pcolormesh(xs, ys, z, shading="nearest", norm=norm, cmap="viridis")
-    fig.colorbar(mesh, ax=ax, label=f"{value} ({spec.metrics[value][1]} of {spec.metrics[value][0]})")
+    fig.colorbar(mesh, ax=ax, label=f"{value} ({describe(spec, value)})")
     yy, xx = np.meshgrid(ys, xs, indexing="ij")
     for reason, marker, label in (("stroke", ".", "run stopped at a stroke limit"),
                                   ("singularity", "x", "run stopped at a singularity"),
@@ -97,7 +103,7 @@ def monte_carlo(spec, frame, out):
     for ax, name in zip(axes[0], names):
         values = frame.loc[ok, name].to_numpy(dtype=float)
         ax.hist(values[np.isfinite(values)], bins=30, color="tab:blue")
-        ax.set_xlabel(f"{name}\n({spec.metrics[name][1]} of {spec.metrics[name][0]})")
+        ax.set_xlabel(f"{name}\n({describe(spec, name)})")
         ax.set_ylabel("runs")
     fig.suptitle(f"{spec.model_name}: {ok.sum()} of {len(frame)} runs completed")
     fig.tight_layout()

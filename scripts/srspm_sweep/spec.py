@@ -37,7 +37,7 @@ class Spec:
     monte_carlo: dict  # name → ("uniform" | "normal", a, b)
     samples: int
     seed: int
-    metrics: dict  # name → (output, reduction)
+    metrics: dict  # name → ([outputs], reduction)
     plot: dict
     description: str = ""
     model_name: str = ""
@@ -53,7 +53,7 @@ class Spec:
             "start": dict(self.start),
             "stop_time": self.stop_time,
             "step": self.step,
-            "metrics": {k: list(v) for k, v in self.metrics.items()},
+            "metrics": {k: [list(o), r] for k, (o, r) in self.metrics.items()},
         }
 
     def runs(self):
@@ -273,10 +273,16 @@ def load(path, fmu=None):
             _fail(where, key, f"the name of a column already in the table ({', '.join(ROW_COLUMNS)} and the parameters)")
         if not isinstance(entry, dict) or set(entry) != {"output", "reduce"}:
             _fail(where, key, f"{{output = NAME, reduce = ...}} expected, got {entry!r}")
-        c.output(f"{key}.output", entry["output"])
+        outputs = entry["output"] if isinstance(entry["output"], list) else [entry["output"]]
+        if not outputs:
+            _fail(where, f"{key}.output", "an empty list")
+        for i, output in enumerate(outputs):
+            c.output(f"{key}.output" + (f"[{i}]" if isinstance(entry["output"], list) else ""), output)
         if entry["reduce"] not in REDUCTIONS:
             _fail(where, f"{key}.reduce", f"unknown metric {entry['reduce']!r}: one of {', '.join(REDUCTIONS)}")
-        metrics[name] = (entry["output"], entry["reduce"])
+        if entry["reduce"] == "final" and len(outputs) > 1:
+            _fail(where, f"{key}.reduce", "final takes one output, not a list")
+        metrics[name] = (outputs, entry["reduce"])
 
     plot = dict(_table(where, raw, "plot"))
     if plot:

@@ -138,7 +138,9 @@ def instance(sha, fmu_bytes):
 
 
 def reduce(name, times, values):
-    """One metric of a sampled output: max, min, final, max-abs or time-of-max (the first)."""
+    """One metric of sampled outputs, shape (samples, outputs): max, min, max-abs over all of them,
+    final (of one output), or time-of-max (the first time any of them reaches the max). NaN for a run
+    with no sample (refused at initialization)."""
     if values.size == 0:
         return float("nan")
     if name == "max":
@@ -146,11 +148,11 @@ def reduce(name, times, values):
     if name == "min":
         return float(np.min(values))
     if name == "final":
-        return float(values[-1])
+        return float(values[-1, 0])
     if name == "max-abs":
         return float(np.max(np.abs(values)))
     if name == "time-of-max":
-        return float(times[int(np.argmax(values))])
+        return float(times[int(np.argmax(np.max(values, axis=1)))])
     raise ValueError(f"unknown reduction {name!r}: one of {', '.join(REDUCTIONS)}")
 
 
@@ -192,12 +194,12 @@ def simulate(inst, start, stop_time, step, outputs):
 def run(index, values, fmu_bytes, sha, setup):
     """One run of a sweep → its row: run index, metrics, status, message, t_last, wall_time.
 
-    ``setup`` = {"start": fixed start values, "stop_time", "step", "metrics": {name: [output,
+    ``setup`` = {"start": fixed start values, "stop_time", "step", "metrics": {name: [[outputs],
     reduction]}}; ``values`` are the run's swept parameters (merged over the fixed ones)."""
     t0 = time.perf_counter()
     inst = instance(sha, fmu_bytes)
     inst.fresh()
-    outputs = sorted({output for output, _ in setup["metrics"].values()})
+    outputs = sorted({name for names, _ in setup["metrics"].values() for name in names})
     start = {**setup["start"], **values}
     try:
         times, samples, status, t_last = simulate(inst, start, setup["stop_time"], setup["step"], outputs)
@@ -206,8 +208,8 @@ def run(index, values, fmu_bytes, sha, setup):
         inst.fatal = True  # the next run starts from a new instance
         times, samples, status, t_last = np.zeros(0), np.zeros((0, len(outputs))), ERROR, float("nan")
     row = {"run": int(index)}
-    for name, (output, reduction) in setup["metrics"].items():
-        row[name] = reduce(reduction, times, samples[:, outputs.index(output)])
+    for name, (names, reduction) in setup["metrics"].items():
+        row[name] = reduce(reduction, times, samples[:, [outputs.index(n) for n in names]])
     row["status"] = STATUS_NAMES[status]
     row["message"] = "; ".join(m for s, m in inst.messages if s >= WARNING)[:MESSAGE_LIMIT]
     row["t_last"] = t_last

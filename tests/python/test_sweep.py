@@ -1,0 +1,287 @@
+"""scripts/sweep (issue 15): the dask engines against an independent serial loop, a worker killed
+mid-sweep, and the SPEC's errors. About 30 s: one local cluster, one scheduler with two workers.
+
+The reference is a plain loop here: a fresh fmpy instance per run (no fmi2Reset), stepped at the
+communication points k h, each metric reduced by numpy. Every engine must give its table bit for bit.
+"""
+
+import importlib.util
+import os
+import pathlib
+import signal
+import subprocess
+import time
+
+import dask
+import numpy as np
+import pandas as pd
+import pytest
+from conftest import REPO, Slave, fmu_file
+from fmpy import extract, read_model_description
+
+from srspm_sweep import engine, worker
+from srspm_sweep import spec as specs
+
+DASK = REPO / ".venv" / "bin" / "dask"
+SPEC = """
+fmu = "{fmu}"
+stop_time = 1.0
+step = 0.001
+
+[start]
+"trajectory.end.c3" = 0.9
+
+[grid]
+"trajectory.end.c1" = [0.3, 0.4]
+"control.kp" = [2000.0, -1.0]   # -1: refused at initialization, an Error row
+
+[monte_carlo]
+samples = 5
+seed = 15
+"trajectory.end.c2" = {{ uniform = [0.35, 0.65] }}
+
+[metrics]
+max_cond = {{ output = "jacobian.condition", reduce = "max" }}
+t_max_cond = {{ output = "jacobian.condition", reduce = "time-of-max" }}
+min_margin = {{ output = "stroke.margin", reduce = "min" }}
+force = {{ output = "leg[1].force", reduce = "max-abs" }}
+peak_force = {{ output = ["leg[1].force", "leg[2].force", "leg[3].force", "leg[4].force", "leg[5].force", "leg[6].force"], reduce = "max-abs" }}
+t_peak_error = {{ output = ["error.position", "error.orientation"], reduce = "time-of-max" }}
+c1 = {{ output = "pose.c1", reduce = "final" }}
+"""
+REDUCE = {"max": np.max, "min": np.min, "final": lambda v: v[-1, 0], "max-abs": lambda v: np.max(np.abs(v))}
+
+
+def write_spec(directory, fmu=None, old="", new=""):
+    """SPEC (one text replaced) in directory/spec.toml."""
+    text = SPEC.format(fmu=fmu or fmu_file().as_posix())
+    assert old in text
+    path = pathlib.Path(directory) / "spec.toml"
+    path.write_text(text.replace(old, new) if old else text)
+    return path
+
+
+@pytest.fixture(scope="module")
+def spec(tmp_path_factory):
+    return specs.load(write_spec(tmp_path_factory.mktemp("spec")))
+
+
+@pytest.fixture(scope="module")
+def reference(spec, tmp_path_factory):
+    """The serial loop: one fresh instance per run, metrics by numpy."""
+    unzipdir = str(tmp_path_factory.mktemp("unzip"))
+    extract(str(spec.fmu), unzipdir)
+    md = read_model_description(str(spec.fmu))
+    variables = {v.name: v for v in md.modelVariables}
+    n = round(spec.stop_time / spec.step)
+    rows = []
+    for i, values in enumerate(spec.runs()):
+        s = Slave(unzipdir, md, variables)
+        row = {"run": i, **values}
+        status = s.initialize({**spec.start, **values}, stop_time=spec.stop_time)
+        times, samples, t_last = [], [], float("nan")  # samples: [{metric: its outputs' values}]
+        get = lambda: {m: s.get(outputs) for m, (outputs, _) in spec.metrics.items()}  # noqa: E731
+        if status <= 1:
+            times, samples = [0.0], [get()]
+            for k in range(n):
+                status = max(status, worker._status(s.fmu.doStep, k * spec.step, spec.step))
+                if status > 1:
+                    break
+                times.append((k + 1) * spec.step)
+                samples.append(get())
+            t_last = times[-1]
+        for name, (_, reduction) in spec.metrics.items():
+            v = np.array([sample[name] for sample in samples])
+            if not len(v):
+                row[name] = float("nan")
+            elif reduction == "time-of-max":
+                row[name] = times[int(np.argmax(v.max(axis=1)))]
+            else:
+                row[name] = float(REDUCE[reduction](v))
+        row["status"] = worker.STATUS_NAMES[status]
+        row["message"] = s.log_text(1)
+        row["t_last"] = t_last
+        s.close()
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def same_table(frame, reference):
+    """Every column of the reference, bit for bit (NaN = NaN), and the messages as the FMU logged them."""
+    assert list(frame["run"]) == list(range(len(reference)))
+    for column in reference.columns:
+        if column == "message":
+            want = [m.replace("\n", "; ")[: worker.MESSAGE_LIMIT] for m in reference[column]]
+            assert list(frame[column]) == want
+            continue
+        a, b = frame[column].to_numpy(), reference[column].to_numpy()
+        if a.dtype.kind == "f":
+            assert np.array_equal(a, b.astype(float), equal_nan=True), (column, a, b)
+        else:
+            assert list(a) == list(b), column
+
+
+def test_the_runs_are_the_grid_times_the_seeded_samples(spec):
+    runs = spec.runs()
+    assert len(runs) == 20
+    draws = np.random.default_rng(15).uniform(0.35, 0.65, 5)
+    assert [r["trajectory.end.c2"] for r in runs[:5]] == list(draws)
+    assert [(r["trajectory.end.c1"], r["control.kp"]) for r in runs[::5]] == [
+        (0.3, 2000.0), (0.3, -1.0), (0.4, 2000.0), (0.4, -1.0)]
+
+
+def test_the_reference_loop_has_every_kind_of_row(reference):
+    """The sweep covers completed runs, a singularity's Discard and an initialization's Error."""
+    counts = reference["status"].value_counts()
+    assert counts["Error"] == 10 and counts.get("Discard", 0) >= 1 and counts.get("OK", 0) + counts.get("Warning", 0) >= 1
+    assert all("control.kp" in m for m in reference.loc[reference["status"] == "Error", "message"])
+    assert all("singularity" in m or "stroke" in m for m in reference.loc[reference["status"] == "Discard", "message"])
+
+
+def test_serial_engine_equals_the_loop(spec, reference):
+    same_table(engine.run(spec, workers=0), reference)
+
+
+def test_local_cluster_of_two_processes_equals_the_loop(spec, reference):
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        frame = engine.run_on(client, spec, timeout=120)
+        counts = client.run(worker.counters)
+    same_table(frame, reference)
+    assert frame["wall_time"].gt(0).all()
+    # Each worker process extracted once and instantiated once; every later run began with fmi2Reset.
+    assert sorted(c["extractions"] for c in counts.values()) <= [1, 1]
+    assert all(c["instantiations"] <= 1 for c in counts.values())
+    assert sum(c["instantiations"] + c["resets"] for c in counts.values()) == len(reference)
+
+
+class Processes:
+    """Processes started by a test, killed (the whole session) whatever happens."""
+
+    def __init__(self):
+        self.procs = []
+
+    def start(self, args, **kwargs):
+        p = subprocess.Popen(args, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, **kwargs)
+        self.procs.append(p)
+        return p
+
+    def close(self):
+        for p in self.procs:
+            if p.poll() is None:
+                os.killpg(p.pid, signal.SIGKILL)
+            p.wait(timeout=10)
+
+
+@pytest.fixture
+def processes():
+    procs = Processes()
+    yield procs
+    procs.close()
+
+
+def wait_for(condition, what, timeout=60):
+    deadline = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"{what} after {timeout} s")
+        time.sleep(0.1)
+
+
+def test_scheduler_and_two_workers_lose_nothing_when_one_is_killed(spec, reference, processes, tmp_path):
+    """A scheduler and two workers as separate processes on 127.0.0.1, in a directory without the
+    checkout and without it on their path; one worker is killed (SIGKILL) while it runs a task."""
+    from distributed import Client
+
+    scheduler_file = tmp_path / "scheduler.json"
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    common = dict(cwd=tmp_path, env=env)
+    processes.start([str(DASK), "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+                     "--scheduler-file", str(scheduler_file)], **common)
+    wait_for(scheduler_file.exists, "no scheduler file")
+    workers = [processes.start([str(DASK), "worker", "--scheduler-file", str(scheduler_file), "--nthreads", "1",
+                                "--no-nanny", "--no-dashboard", "--host", "127.0.0.1",
+                                "--local-directory", str(tmp_path / f"w{i}")], **common)
+               for i in range(2)]
+    killed = {}
+
+    def kill_one(row, client):
+        if killed or len(rows_seen) < 4:
+            rows_seen.append(row["run"])
+            return
+        busy = [address for address, tasks in client.processing().items() if tasks]
+        victim = busy[0] if busy else next(iter(client.scheduler_info()["workers"]))
+        pid = client.run(os.getpid, workers=[victim])[victim]
+        os.kill(pid, signal.SIGKILL)
+        killed.update(address=victim, pid=pid, busy=bool(busy), done=len(rows_seen))
+
+    rows_seen = []
+    # A result still on the killed worker is recomputed; a gather already started towards it retries its
+    # connection until this timeout (30 s by default) before the scheduler's news of the loss arrives.
+    with dask.config.set({"distributed.comm.timeouts.connect": "4s"}), \
+            Client(scheduler_file=str(scheduler_file), timeout="30s") as client:
+        client.wait_for_workers(2, timeout=60)
+        assert set(client.run(importlib.util.find_spec, "srspm_sweep").values()) == {None}  # no checkout there
+        frame = engine.run_on(client, spec, on_row=kill_one, timeout=120)
+        alive = list(client.scheduler_info()["workers"])
+    assert killed and killed["busy"], f"no worker was killed while it ran a task: {killed}"
+    print(f"killed {killed['address']} (pid {killed['pid']}) after {killed['done']} rows, while it ran a task")
+    assert killed["pid"] in {w.pid for w in workers if w.poll() is not None}
+    assert killed["address"] not in alive and len(alive) == 1
+    same_table(frame, reference)  # every row, exactly once, the same bits
+    assert frame["run"].is_unique
+
+
+# ---------------------------------------------------------------- the SPEC's errors
+
+BAD = {
+    "unknown parameter": ('"trajectory.end.c1" = [0.3, 0.4]', '"trajectory.end.c9" = [0.3, 0.4]',
+                          'grid."trajectory.end.c9": unknown parameter of StewartPlatform.fmu (did you mean'),
+    "output as parameter": ('"trajectory.end.c3" = 0.9', '"pose.x" = 0.9',
+                            'start."pose.x": is not a parameter or input'),
+    "bad grid range": ('"trajectory.end.c1" = [0.3, 0.4]', '"trajectory.end.c1" = { from = 0.4, to = 0.3, steps = 3 }',
+                       'grid."trajectory.end.c1": bad range: from = 0.4 must be less than to = 0.3'),
+    "bad steps": ('"trajectory.end.c1" = [0.3, 0.4]', '"trajectory.end.c1" = { from = 0.3, to = 0.4, steps = 1 }',
+                  'grid."trajectory.end.c1".steps: bad range: an integer >= 2, got 1'),
+    "bad uniform": ("uniform = [0.35, 0.65]", "uniform = [0.65, 0.35]",
+                    'monte_carlo."trajectory.end.c2".uniform: bad range: a = 0.65 must be less than b = 0.35'),
+    "bad normal": ("uniform = [0.35, 0.65]", "normal = [0.5, -0.1]",
+                   'monte_carlo."trajectory.end.c2".normal: bad range: sigma must be > 0, got -0.1'),
+    "unknown law": ("uniform = [0.35, 0.65]", "lognormal = [0.35, 0.65]",
+                    'monte_carlo."trajectory.end.c2": bad range: {uniform = [a, b]} or {normal = [mu, sigma]}'),
+    "unknown metric": ('reduce = "final"', 'reduce = "mean"',
+                       "metrics.c1.reduce: unknown metric 'mean': one of max, min, final, max-abs, time-of-max"),
+    "unknown output": ('output = "pose.c1"', 'output = "pose.c7"',
+                       "metrics.c1.output: unknown output 'pose.c7' of StewartPlatform.fmu (did you mean pose.c"),
+    "unknown output in a list": ('"leg[6].force"]', '"leg[7].force"]',
+                                 "metrics.peak_force.output[5]: unknown output 'leg[7].force'"),
+    "final of a list": ('"leg[6].force"], reduce = "max-abs"', '"leg[6].force"], reduce = "final"',
+                        "metrics.peak_force.reduce: final takes one output, not a list"),
+    "missing seed": ("seed = 15", "", "monte_carlo.seed: missing"),
+    "unknown key": ("stop_time = 1.0", "stop_time = 1.0\nstoptime = 2.0", "stoptime: unknown key (did you mean stop_time"),
+    "steps": ("step = 0.001", "step = 0.003", "step: stop_time = 1.0 is not a whole number of steps of 0.003"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_a_bad_spec_names_its_key(case, tmp_path):
+    old, new, message = BAD[case]
+    path = write_spec(tmp_path, old=old, new=new)
+    with pytest.raises(specs.SpecError) as e:
+        specs.load(path)
+    assert str(e.value).startswith(f"{path}: ")
+    assert message in str(e.value)
+
+
+def test_a_missing_fmu_is_named_and_the_cli_exits_2(tmp_path):
+    missing = tmp_path / "NoSuch.fmu"
+    path = write_spec(tmp_path, fmu=missing.as_posix())
+    with pytest.raises(specs.SpecError, match=rf"{path}: fmu: missing FMU: {missing} not found"):
+        specs.load(path)
+    cli = subprocess.run([str(REPO / "scripts" / "sweep"), str(path), "--out", str(tmp_path / "out")],
+                         capture_output=True, text=True, timeout=60)
+    assert cli.returncode == 2
+    assert f"fmu: missing FMU: {missing} not found" in cli.stderr
+    assert not (tmp_path / "out").exists()
