@@ -6,6 +6,7 @@ import contextlib
 import logging
 import os
 import pathlib
+import shutil
 import sys
 import tempfile
 import uuid
@@ -16,10 +17,7 @@ import pandas as pd
 from . import worker
 
 PACKAGE = pathlib.Path(__file__).resolve().parent
-# What a worker without the checkout imports: the worker module (numpy and fmpy only), in its package.
-# With a LocalCluster the scheduler runs in this process, and its half of upload_file re-imports the
-# package from the zip here too; so every module goes, and the CLI imports them all before.
-SHIPPED = sorted(p.name for p in PACKAGE.glob("*.py"))
+SHIPPED = ("__init__.py", "worker.py")  # what a worker without the checkout imports (numpy and fmpy only)
 
 
 class SweepError(RuntimeError):
@@ -64,14 +62,22 @@ def run_serial(spec, progress=False):
 
 
 def ship(client):
-    """Sends the worker module (as a zip of the package's shipped files) to every worker, current and
-    future, so that workers without this checkout can run it."""
+    """Sends the worker module (a zip of the package's shipped files) to every worker, current and
+    future, so that workers without this checkout can run it; and to the scheduler, which unpickles the
+    tasks, unless it runs in this process (a LocalCluster), where the package is imported already and
+    re-importing it from the zip would hide the modules not shipped."""
+    from distributed.diagnostics.plugin import UploadFile
+
     directory = tempfile.mkdtemp(prefix="srspm-sweep-ship-")
     path = os.path.join(directory, "srspm_sweep.zip")
     with zipfile.ZipFile(path, "w") as z:
         for name in SHIPPED:
             z.write(PACKAGE / name, f"srspm_sweep/{name}")
-    client.upload_file(path)
+    if getattr(getattr(client, "cluster", None), "scheduler", None) is not None:
+        client.register_plugin(UploadFile(path), name=f"srspm-sweep-{uuid.uuid4().hex[:8]}")
+    else:
+        client.upload_file(path)
+    shutil.rmtree(directory, ignore_errors=True)
 
 
 def run_on(client, spec, progress=False, on_row=None, timeout=None):

@@ -285,3 +285,21 @@ def test_a_missing_fmu_is_named_and_the_cli_exits_2(tmp_path):
     assert cli.returncode == 2
     assert f"fmu: missing FMU: {missing} not found" in cli.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_the_singularity_map_agrees_with_the_numpy_path_check():
+    """On a 5 x 5 subgrid of sweeps/singularity-map.toml: a run the FMU stops at a singularity has a
+    planned path on which the numpy model (independent of the FMU) finds det J changing sign, and a
+    run that reaches the end has none."""
+    from srspm_sweep import plots
+
+    spec = specs.load(REPO / "sweeps" / "singularity-map.toml", fmu=fmu_file())
+    spec.grid = {k: v[::3] for k, v in spec.grid.items()}
+    frame = engine.run(spec, workers=0)
+    assert len(frame) == 25
+    crossing = [plots.crosses_singularity(spec, r) for r in frame.to_dict("records")]
+    reached = (frame["t_last"] == spec.stop_time).to_list()
+    at_singularity = [s == "Discard" and plots._reason(m) == "singularity" for s, m in zip(frame["status"], frame["message"])]
+    assert any(reached) and any(at_singularity)
+    assert all(c for c, s in zip(crossing, at_singularity) if s)
+    assert not any(c for c, r in zip(crossing, reached) if r)
