@@ -45,7 +45,7 @@ def _bar(total, enabled):
         return contextlib.nullcontext(None)
     from tqdm import tqdm
 
-    return tqdm(total=total, unit="run", file=sys.stderr, dynamic_ncols=True)
+    return tqdm(total=total, unit="run", file=sys.stderr, dynamic_ncols=True, disable=None)  # none off a terminal
 
 
 def run_serial(spec, progress=False):

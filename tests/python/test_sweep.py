@@ -6,6 +6,7 @@ communication points k h, each metric reduced by numpy. Every engine must give i
 """
 
 import importlib.util
+import json
 import os
 import pathlib
 import signal
@@ -233,6 +234,13 @@ def test_scheduler_and_two_workers_lose_nothing_when_one_is_killed(spec, referen
     same_table(frame, reference)  # every row, exactly once, the same bits
     assert frame["run"].is_unique
 
+    # The CLI's --scheduler, on the surviving worker.
+    address = json.loads(scheduler_file.read_text())["address"]
+    cli = subprocess.run([str(REPO / "scripts" / "sweep"), str(spec.path), "--scheduler", address, "--no-plots",
+                          "--out", str(tmp_path / "out")], capture_output=True, text=True, timeout=120)
+    assert cli.returncode == 0, cli.stderr
+    same_table(pd.read_parquet(tmp_path / "out" / "results.parquet"), reference)
+
 
 # ---------------------------------------------------------------- the SPEC's errors
 
@@ -303,3 +311,17 @@ def test_the_singularity_map_agrees_with_the_numpy_path_check():
     assert any(reached) and any(at_singularity)
     assert all(c for c, s in zip(crossing, at_singularity) if s)
     assert not any(c for c, r in zip(crossing, reached) if r)
+
+
+def test_the_cli_writes_the_table_and_the_spec(reference, tmp_path):
+    path = write_spec(tmp_path)
+    out = tmp_path / "out"
+    cli = subprocess.run([str(REPO / "scripts" / "sweep"), str(path), "--workers", "0", "--out", str(out)],
+                         capture_output=True, text=True, timeout=120)
+    assert cli.returncode == 0, cli.stderr
+    assert "20 runs in" in cli.stderr and f"wrote {out / 'results.parquet'}" in cli.stderr
+    frame = pd.read_parquet(out / "results.parquet")
+    assert list(frame.columns) == ["run", "trajectory.end.c1", "control.kp", "trajectory.end.c2", *reference.columns[4:-3],
+                                   "status", "message", "t_last", "wall_time"]
+    same_table(frame, reference)
+    assert (out / "spec.toml").read_text() == path.read_text()
