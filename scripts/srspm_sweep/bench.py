@@ -34,7 +34,7 @@ def bare_loop(spec):
             fmu.exitInitializationMode()
             fmu.getReal(vrs)
             for k in range(n):
-                if worker._status(fmu.doStep, k * spec.step, spec.step) > worker.WARNING:
+                if worker.status_of(fmu.doStep, k * spec.step, spec.step) > worker.WARNING:
                     break
                 fmu.getReal(vrs)
 

@@ -17,7 +17,9 @@ import pandas as pd
 from . import worker
 
 PACKAGE = pathlib.Path(__file__).resolve().parent
-SHIPPED = ("__init__.py", "worker.py")  # what a worker without the checkout imports (numpy and fmpy only)
+# What a worker without the checkout imports (numpy and fmpy besides): zip name → file.
+SHIPPED = {"srspm_sweep/__init__.py": PACKAGE / "__init__.py", "srspm_sweep/worker.py": PACKAGE / "worker.py",
+           "srspm_reference.py": PACKAGE.parent / "srspm_reference.py"}
 
 
 class SweepError(RuntimeError):
@@ -71,8 +73,8 @@ def ship(client):
     directory = tempfile.mkdtemp(prefix="srspm-sweep-ship-")
     path = os.path.join(directory, "srspm_sweep.zip")
     with zipfile.ZipFile(path, "w") as z:
-        for name in SHIPPED:
-            z.write(PACKAGE / name, f"srspm_sweep/{name}")
+        for name, source in SHIPPED.items():
+            z.write(source, name)
     if getattr(getattr(client, "cluster", None), "scheduler", None) is not None:
         client.register_plugin(UploadFile(path), name=f"srspm-sweep-{uuid.uuid4().hex[:8]}")
     else:

@@ -1,7 +1,8 @@
 """The part of a sweep that runs on a dask worker: one FMU run, reduced to its metrics.
 
 This module is shipped to workers that do not have the checkout (``Client.upload_file`` of the
-package as a zip), so it imports only the standard library, numpy and fmpy. The FMU arrives as its
+package as a zip, with scripts/srspm_reference.py, the FMU wrapper it builds on), so it imports only
+the standard library, numpy, fmpy and that wrapper. The FMU arrives as its
 bytes; each worker process extracts it once (keyed by the bytes' SHA-256), each worker thread
 instantiates it once, and every later run on that thread starts with fmi2Reset: the shared library is
 never loaded again for a run.
@@ -13,25 +14,12 @@ import shutil
 import tempfile
 import threading
 import time
-from ctypes import byref
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (
-    FMU2Slave,
-    calloc,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    free,
-)
 
-try:  # fmpy's C proxy formats the printf-style message before it reaches the logger
-    from fmpy.logging import addLoggerProxy
-except ImportError:  # pragma: no cover - older fmpy: messages arrive unformatted
-    addLoggerProxy = None
+# The project's fmpy wrapper (numpy and fmpy only): shipped beside this module.
+from srspm_reference import Slave, status_of
 
 STATUS_NAMES = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 OK, WARNING, DISCARD, ERROR, FATAL = range(5)
@@ -48,15 +36,6 @@ def sha256(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
-def _status(call, *args):
-    """The fmi2Status of an fmpy call (fmpy raises for anything worse than fmi2Warning)."""
-    try:
-        status = call(*args)
-    except FMICallException as e:
-        return e.status
-    return OK if status is None else status
-
-
 def _extract(sha, fmu_bytes):
     with _lock:
         if sha not in _extracted:
@@ -71,61 +50,27 @@ def _extract(sha, fmu_bytes):
         return _extracted[sha]
 
 
-class Instance:
-    """One instantiated FMU2Slave, its log captured per run."""
+class Instance(Slave):
+    """One instantiated FMU2Slave (the project's Slave: its log captured), reused run after run."""
 
     def __init__(self, unzipdir, md):
-        self.md = md
-        self.vars = {v.name: v for v in md.modelVariables}
-        self.messages = []
-        self.fmu = FMU2Slave(
-            guid=md.guid,
-            unzipDirectory=unzipdir,
-            modelIdentifier=md.coSimulation.modelIdentifier,
-            instanceName="sweep",
-        )
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = fmi2CallbackLoggerTYPE(self._log)  # kept alive with self
-        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        if addLoggerProxy is not None:
-            addLoggerProxy(byref(self._callbacks))
-        self._instantiate()
-
-    def _instantiate(self):
-        self.fmu.instantiate(callbacks=self._callbacks, loggingOn=True)
-        self.used = False
-        self.fatal = False
+        super().__init__(unzipdir, md, {v.name: v for v in md.modelVariables}, name="sweep")
+        self.used = self.fatal = False
         stats["instantiations"] += 1
-
-    def _log(self, env, instance, status, category, message):
-        self.messages.append((status, message.decode(errors="replace")))
 
     def fresh(self):
         """Back to the instantiated state: fmi2Reset after a run (FMI 2.0 allows it after an Error
-        too); only after fmi2Fatal, or a refused reset, the instance is freed and made anew."""
+        too); only after fmi2Fatal, or a refused reset, the instance is freed and made anew (the
+        library stays loaded)."""
         if self.used:
-            if self.fatal or _status(self.fmu.reset) > WARNING:
-                self.fmu.fmi2FreeInstance(self.fmu.component)  # the library stays loaded
-                self._instantiate()
+            if self.fatal or status_of(self.fmu.reset) > WARNING:
+                self.fmu.fmi2FreeInstance(self.fmu.component)
+                self.fmu.instantiate(callbacks=self._callbacks, loggingOn=True)
+                stats["instantiations"] += 1
             else:
                 stats["resets"] += 1
-        self.used = True
-        self.fatal = False
+        self.used, self.fatal = True, False
         self.messages.clear()
-
-    def set(self, values):
-        for name, value in values.items():
-            v = self.vars[name]
-            vr = [v.valueReference]
-            if v.type == "Real":
-                self.fmu.setReal(vr, [float(value)])
-            elif v.type in ("Integer", "Enumeration"):
-                self.fmu.setInteger(vr, [int(value)])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean(vr, [bool(value)])
-            else:
-                self.fmu.setString(vr, [str(value)])
 
 
 def instance(sha, fmu_bytes):
@@ -164,11 +109,11 @@ def simulate(inst, start, stop_time, step, outputs):
     fmu.setupExperiment(startTime=0.0, stopTime=stop_time)
     try:
         inst.set(start)
-        worst = _status(fmu.enterInitializationMode)
+        worst = status_of(fmu.enterInitializationMode)
     except FMICallException as e:  # a start value the FMU refuses
         worst = e.status
     if worst <= WARNING:
-        worst = max(worst, _status(fmu.exitInitializationMode))
+        worst = max(worst, status_of(fmu.exitInitializationMode))
     if worst > WARNING:
         inst.fatal = worst >= FATAL
         return np.zeros(0), np.zeros((0, len(outputs))), worst, float("nan")
@@ -180,7 +125,7 @@ def simulate(inst, start, stop_time, step, outputs):
     done = 0
     for k in range(n):
         t = k * step  # the communication points k h, not a running sum: the same in every engine
-        status = _status(fmu.doStep, t, step)
+        status = status_of(fmu.doStep, t, step)
         worst = max(worst, status)
         if status > WARNING:
             inst.fatal = status >= FATAL
@@ -204,14 +149,14 @@ def run(index, values, fmu_bytes, sha, setup):
     try:
         times, samples, status, t_last = simulate(inst, start, setup["stop_time"], setup["step"], outputs)
     except Exception as e:  # noqa: BLE001 - a row, not a lost run: the message says what failed
-        inst.messages.append((ERROR, f"sweep worker: {type(e).__name__}: {e}"))
+        inst.messages.append((ERROR, "sweep", f"sweep worker: {type(e).__name__}: {e}"))
         inst.fatal = True  # the next run starts from a new instance
         times, samples, status, t_last = np.zeros(0), np.zeros((0, len(outputs))), ERROR, float("nan")
     row = {"run": int(index)}
     for name, (names, reduction) in setup["metrics"].items():
         row[name] = reduce(reduction, times, samples[:, [outputs.index(n) for n in names]])
     row["status"] = STATUS_NAMES[status]
-    row["message"] = "; ".join(m for s, m in inst.messages if s >= WARNING)[:MESSAGE_LIMIT]
+    row["message"] = "; ".join(m for s, _, m in inst.messages if s >= WARNING)[:MESSAGE_LIMIT]
     row["t_last"] = t_last
     row["wall_time"] = time.perf_counter() - t0
     return row
@@ -226,8 +171,7 @@ def forget():
     """Frees every instance and removes the extracted FMUs of this process."""
     with _lock:
         for inst in _instances.values():
-            _status(inst.fmu.terminate)
-            inst.fmu.freeInstance()
+            inst.close()
         _instances.clear()
         for unzipdir, _ in _extracted.values():
             shutil.rmtree(os.path.dirname(unzipdir), ignore_errors=True)

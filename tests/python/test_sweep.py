@@ -17,7 +17,7 @@ import dask
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import REPO, Slave, fmu_file
+from conftest import REPO, Slave, fmu_file, status_of
 from fmpy import extract, read_model_description
 
 from srspm_sweep import engine, worker
@@ -85,7 +85,7 @@ def reference(spec, tmp_path_factory):
         if status <= 1:
             times, samples = [0.0], [get()]
             for k in range(n):
-                status = max(status, worker._status(s.fmu.doStep, k * spec.step, spec.step))
+                status = max(status, status_of(s.fmu.doStep, k * spec.step, spec.step))
                 if status > 1:
                     break
                 times.append((k + 1) * spec.step)
