@@ -8,6 +8,7 @@ instantiates it once, and every later run on that thread starts with fmi2Reset: 
 never loaded again for a run.
 """
 
+import atexit
 import hashlib
 import os
 import shutil
@@ -17,6 +18,7 @@ import time
 
 import numpy as np
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
 
 # The project's fmpy wrapper (numpy and fmpy only): shipped beside this module.
 from srspm_reference import Slave, status_of
@@ -36,10 +38,22 @@ def sha256(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
+def _scratch():
+    """The dask worker's own directory (removed with the worker), or a temporary one removed at exit."""
+    try:
+        from distributed import get_worker
+
+        return tempfile.mkdtemp(prefix="srspm-sweep-", dir=get_worker().local_directory)
+    except (ImportError, ValueError):  # not in a dask worker: the serial engine
+        directory = tempfile.mkdtemp(prefix="srspm-sweep-")
+        atexit.register(shutil.rmtree, directory, ignore_errors=True)
+        return directory
+
+
 def _extract(sha, fmu_bytes):
     with _lock:
         if sha not in _extracted:
-            directory = tempfile.mkdtemp(prefix=f"srspm-sweep-{sha[:12]}-")
+            directory = _scratch()
             path = os.path.join(directory, "model.fmu")
             with open(path, "wb") as f:
                 f.write(fmu_bytes)
@@ -106,8 +120,8 @@ def simulate(inst, start, stop_time, step, outputs):
     Samples are taken after initialization and after every accepted step; the run stops at the first
     step refused (Discard, Error, Fatal)."""
     fmu = inst.fmu
-    fmu.setupExperiment(startTime=0.0, stopTime=stop_time)
     try:
+        fmu.setupExperiment(startTime=0.0, stopTime=stop_time)
         inst.set(start)
         worst = status_of(fmu.enterInitializationMode)
     except FMICallException as e:  # a start value the FMU refuses
@@ -166,13 +180,3 @@ def counters(dask_worker=None):
     """This process's extraction, instantiation and reset counts (for ``client.run``)."""
     return {**stats, "pid": os.getpid()}
 
-
-def forget():
-    """Frees every instance and removes the extracted FMUs of this process."""
-    with _lock:
-        for inst in _instances.values():
-            inst.close()
-        _instances.clear()
-        for unzipdir, _ in _extracted.values():
-            shutil.rmtree(os.path.dirname(unzipdir), ignore_errors=True)
-        _extracted.clear()
