@@ -99,8 +99,13 @@ def monte_carlo(spec, frame, out):
     error, mismatch = spec.plot["error"], spec.plot["mismatch"]
     ok = frame["status"].isin(OK_STATUSES)
     names = list(spec.metrics)
-    fig, axes = plt.subplots(1, len(names), figsize=(4 * len(names), 3.4), squeeze=False)
-    for ax, name in zip(axes[0], names):
+    cols = min(3, len(names))
+    rows = -(-len(names) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+    for ax in axes.flat[len(names):]:
+        ax.set_visible(False)
+    for ax, name in zip(axes.flat, names):
+        ax.tick_params(axis="x", labelrotation=25)
         values = frame.loc[ok, name].to_numpy(dtype=float)
         ax.hist(values[np.isfinite(values)], bins=30, color="tab:blue")
         ax.set_xlabel(f"{name}\n({describe(spec, name)})")
@@ -111,8 +116,12 @@ def monte_carlo(spec, frame, out):
     fig.savefig(histograms, dpi=130)
     plt.close(fig)
 
-    fig, axes = plt.subplots(1, len(mismatch), figsize=(4.2 * len(mismatch), 3.6), squeeze=False)
-    for ax, name in zip(axes[0], mismatch):
+    cols = min(4, len(mismatch))
+    rows = -(-len(mismatch) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.6 * rows), squeeze=False)
+    for ax in axes.flat[len(mismatch):]:
+        ax.set_visible(False)
+    for ax, name in zip(axes.flat, mismatch):
         ax.scatter(frame.loc[ok, name], frame.loc[ok, error], s=8, label="completed")
         if (~ok).any():
             ax.scatter(frame.loc[~ok, name], frame.loc[~ok, error], s=14, marker="x", c="red", label="stopped")

@@ -49,6 +49,10 @@ force = {{ output = "leg[1].force", reduce = "max-abs" }}
 peak_force = {{ output = ["leg[1].force", "leg[2].force", "leg[3].force", "leg[4].force", "leg[5].force", "leg[6].force"], reduce = "max-abs" }}
 t_peak_error = {{ output = ["error.position", "error.orientation"], reduce = "time-of-max" }}
 c1 = {{ output = "pose.c1", reduce = "final" }}
+
+[plot]
+kind = "monte-carlo"
+error = "max_cond"
 """
 REDUCE = {"max": np.max, "min": np.min, "final": lambda v: v[-1, 0], "max-abs": lambda v: np.max(np.abs(v))}
 
@@ -153,8 +157,8 @@ def test_local_cluster_of_two_processes_equals_the_loop(spec, reference):
     same_table(frame, reference)
     assert frame["wall_time"].gt(0).all()
     # Each worker process extracted once and instantiated once; every later run began with fmi2Reset.
-    assert sorted(c["extractions"] for c in counts.values()) <= [1, 1]
-    assert all(c["instantiations"] <= 1 for c in counts.values())
+    assert len(counts) == 2
+    assert all(c["extractions"] <= 1 and c["instantiations"] == c["extractions"] for c in counts.values())
     assert sum(c["instantiations"] + c["resets"] for c in counts.values()) == len(reference)
 
 
@@ -295,7 +299,7 @@ def test_a_missing_fmu_is_named_and_the_cli_exits_2(tmp_path):
     assert not (tmp_path / "out").exists()
 
 
-def test_the_singularity_map_agrees_with_the_numpy_path_check():
+def test_the_singularity_map_agrees_with_the_numpy_path_check(tmp_path):
     """On a 5 x 5 subgrid of sweeps/singularity-map.toml: a run the FMU stops at a singularity has a
     planned path on which the numpy model (independent of the FMU) finds det J changing sign, and a
     run that reaches the end has none."""
@@ -311,6 +315,7 @@ def test_the_singularity_map_agrees_with_the_numpy_path_check():
     assert any(reached) and any(at_singularity)
     assert all(c for c, s in zip(crossing, at_singularity) if s)
     assert not any(c for c, r in zip(crossing, reached) if r)
+    assert [p.name for p in plots.draw(spec, frame, tmp_path)] == ["singularity-map.png"]
 
 
 def test_the_cli_writes_the_table_and_the_spec(reference, tmp_path):
@@ -325,3 +330,5 @@ def test_the_cli_writes_the_table_and_the_spec(reference, tmp_path):
                                    "status", "message", "t_last", "wall_time"]
     same_table(frame, reference)
     assert (out / "spec.toml").read_text() == path.read_text()
+    for picture in ("histograms.png", "scatter.png"):
+        assert (out / picture).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", picture
