@@ -4,7 +4,9 @@ the same runs (one instance, fmi2Reset, the same start values, steps and outputs
 no dask): the per-run overhead of each engine is the difference of the times per run.
 
 Each figure is the best of N repeats (default 3) of the whole sweep; the dask ones include shipping the
-module and the FMU and each worker's one extraction, not the cluster's start (given apart)."""
+module and the FMU and each worker's one extraction, not the cluster's start (given apart). Beside the
+wall times, the CPU time of every process involved per run: on a shared machine the wall times follow
+the load, the CPU times much less."""
 
 import argparse
 import os
@@ -41,13 +43,20 @@ def bare_loop(spec):
     return sweep
 
 
-def best(f, repeats):
-    times = []
+def best(f, repeats, client=None):
+    """(wall s, CPU s) of f(), each the least of the repeats. CPU: this process's (with a LocalCluster,
+    the client's and the scheduler's too) plus every worker's."""
+
+    def cpu():
+        return time.process_time() + (sum(client.run(time.process_time).values()) if client else 0.0)
+
+    walls, cpus = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        c0, t0 = cpu(), time.perf_counter()
         f()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+        walls.append(time.perf_counter() - t0)
+        cpus.append(cpu() - c0)
+    return min(walls), min(cpus)
 
 
 def main(argv=None):
@@ -69,16 +78,18 @@ def main(argv=None):
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
                           silence_logs=50) as cluster, Client(cluster) as client:
             start = time.perf_counter() - t0
-            results.append((f"local cluster, {n} worker{'s' if n > 1 else ''}",
-                            best(lambda: engine.run_on(client, spec), args.repeats)))
+            for chunk in (1, None):
+                what = "1 run a task" if chunk else f"{engine.chunk_size(runs, n)} runs a task"
+                results.append((f"local cluster, {n} worker{'s' if n > 1 else ''}, {what}",
+                                best(lambda: engine.run_on(client, spec, chunk=chunk), args.repeats, client)))
         print(f"  (starting the cluster of {n}: {start:.2f} s)")
-    bare = results[0][1] / runs
-    print(f"  {'engine':32s} {'runs/s':>8s} {'ms/run':>8s} {'overhead ms/run':>16s} {'speed-up':>9s}")
-    for name, seconds in results:
-        per = seconds / runs
-        print(f"  {name:32s} {runs / seconds:8.1f} {1e3 * per:8.2f} {1e3 * (per - bare):16.2f}"
-              f" {results[1][1] / seconds:8.2f}x")
-    print("  (overhead: the time per run minus the bare loop's; speed-up: against the serial engine)")
+    bare_wall, bare_cpu = (x / runs for x in results[0][1])
+    print(f"  {'engine':40s} {'runs/s':>7s} {'ms/run':>7s} {'overhead':>9s} {'speed-up':>9s} {'CPU ms/run':>11s} {'CPU overhead':>13s}")
+    for name, (wall, cpu) in results:
+        print(f"  {name:40s} {runs / wall:7.1f} {1e3 * wall / runs:7.2f} {1e3 * (wall / runs - bare_wall):9.2f}"
+              f" {results[1][1][0] / wall:8.2f}x {1e3 * cpu / runs:11.2f} {1e3 * (cpu / runs - bare_cpu):13.2f}")
+    print("  (ms/run: wall time per run; overhead: minus the bare loop's; speed-up: against the serial engine;\n"
+          "   CPU: the processor time of every process involved, per run, which the machine's load barely changes)")
     return 0
 
 

@@ -18,11 +18,15 @@ def parse(argv):
     p.add_argument("--scheduler", help="address of a running dask scheduler (e.g. tcp://127.0.0.1:8786)")
     p.add_argument("--out", help="output directory (default: results/sweep-<SPEC name>)")
     p.add_argument("--fmu", help="the FMU to sweep instead of the SPEC's `fmu`")
+    p.add_argument("--chunk", type=int, default=None,
+                   help=f"runs per dask task (default: about ten tasks per worker, at most {engine.MAX_CHUNK})")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-plots", action="store_true", help="the table only")
     args = p.parse_args(argv)
     if args.workers is not None and args.workers < 0:
         p.error(f"--workers: must be >= 0, got {args.workers}")
+    if args.chunk is not None and args.chunk < 1:
+        p.error(f"--chunk: must be >= 1, got {args.chunk}")
     if args.workers is not None and args.scheduler:
         p.error("--workers and --scheduler exclude each other: a scheduler's cluster has its own workers")
     return args
@@ -40,7 +44,8 @@ def main(argv=None):
     engine_name = args.scheduler or ("serial" if args.workers == 0 else f"local cluster of {args.workers or 'all cores'}")
     print(f"sweep: {spec.path.name}: {n} runs of {spec.fmu.name} on {engine_name}", file=sys.stderr)
     t0 = time.perf_counter()
-    frame = engine.run(spec, workers=args.workers, scheduler=args.scheduler, progress=not args.no_progress)
+    frame = engine.run(spec, workers=args.workers, scheduler=args.scheduler, progress=not args.no_progress,
+                       chunk=args.chunk)
     elapsed = time.perf_counter() - t0
     path = engine.write(frame, out)
     shutil.copyfile(spec.path, out / "spec.toml")

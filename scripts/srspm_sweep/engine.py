@@ -22,6 +22,9 @@ SHIPPED = {"srspm_sweep/__init__.py": PACKAGE / "__init__.py", "srspm_sweep/work
            "srspm_reference.py": PACKAGE.parent / "srspm_reference.py"}
 
 
+MAX_CHUNK = 8
+
+
 class SweepError(RuntimeError):
     """A sweep that did not produce its table (never a single run's failure: that is a row)."""
 
@@ -82,10 +85,17 @@ def ship(client):
     shutil.rmtree(directory, ignore_errors=True)
 
 
-def run_on(client, spec, progress=False, on_row=None, timeout=None):
-    """Every run as one dask task on the client's cluster; rows gathered as they complete (each passed
-    to on_row(row, client) first, if given). A worker lost mid-sweep costs nothing: the scheduler runs
-    its tasks again elsewhere, and the rows are keyed by run index. timeout (s): for the whole sweep."""
+def chunk_size(runs, workers):
+    """Runs per task: about ten tasks per worker, at most MAX_CHUNK runs each (a task costs a few ms of
+    the scheduler's and the client's time; a lost worker costs its tasks' runs again)."""
+    return max(1, min(MAX_CHUNK, -(-runs // (10 * max(1, workers)))))
+
+
+def run_on(client, spec, progress=False, on_row=None, timeout=None, chunk=None):
+    """The runs as dask tasks of `chunk` consecutive runs each (default: chunk_size) on the client's
+    cluster; rows gathered as they complete (each passed to on_row(row, client) first, if given). A
+    worker lost mid-sweep costs nothing: the scheduler runs its tasks again elsewhere, and the rows are
+    keyed by run index. timeout (s): for the whole sweep."""
     from distributed import as_completed
 
     ship(client)
@@ -93,25 +103,29 @@ def run_on(client, spec, progress=False, on_row=None, timeout=None):
     sha, setup = worker.sha256(data), spec.setup()
     fmu = client.scatter(data, broadcast=True, hash=False)  # one copy per worker, not one per task
     token = uuid.uuid4().hex[:8]
+    runs = list(enumerate(spec.runs()))
+    chunk = chunk or chunk_size(len(runs), len(client.scheduler_info()["workers"]))
     futures = [
-        client.submit(worker.run, i, values, fmu, sha, setup, key=f"srspm-run-{token}-{i:06d}", pure=False)
-        for i, values in enumerate(spec.runs())
+        client.submit(worker.run_many, runs[i : i + chunk], fmu, sha, setup, pure=False,
+                      key=f"srspm-runs-{token}-{i:06d}-{min(i + chunk, len(runs)) - 1:06d}")
+        for i in range(0, len(runs), chunk)
     ]
     rows = []
     try:
-        with _bar(len(futures), progress) as bar:
+        with _bar(len(runs), progress) as bar:
             for future in as_completed(futures, timeout=timeout):
-                rows.append(future.result())
-                if on_row is not None:
-                    on_row(rows[-1], client)
+                for row in future.result():
+                    rows.append(row)
+                    if on_row is not None:
+                        on_row(row, client)
                 if bar is not None:
-                    bar.update()
+                    bar.update(len(rows) - bar.n)
     finally:
         client.cancel(futures + [fmu])
     return table(spec, rows)
 
 
-def run(spec, workers=None, scheduler=None, progress=False):
+def run(spec, workers=None, scheduler=None, progress=False, chunk=None):
     """The table of a Spec. workers = 0: serially in this process; scheduler: that cluster's workers;
     otherwise a LocalCluster of `workers` processes (default: the cores), one thread each."""
     if scheduler is None and workers == 0:
@@ -120,11 +134,11 @@ def run(spec, workers=None, scheduler=None, progress=False):
 
     if scheduler is not None:
         with Client(scheduler, timeout="30s") as client:
-            return run_on(client, spec, progress)
+            return run_on(client, spec, progress, chunk=chunk)
     n = workers or os.cpu_count() or 1
     with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
-        return run_on(client, spec, progress)
+        return run_on(client, spec, progress, chunk=chunk)
 
 
 def write(frame, out):

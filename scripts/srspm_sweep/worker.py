@@ -176,6 +176,11 @@ def run(index, values, fmu_bytes, sha, setup):
     return row
 
 
+def run_many(runs, fmu_bytes, sha, setup):
+    """Several runs, [(index, values)], in one task: their rows."""
+    return [run(index, values, fmu_bytes, sha, setup) for index, values in runs]
+
+
 def counters(dask_worker=None):
     """This process's extraction, instantiation and reset counts (for ``client.run``)."""
     return {**stats, "pid": os.getpid()}

@@ -148,11 +148,12 @@ def test_serial_engine_equals_the_loop(spec, reference):
 
 
 def test_local_cluster_of_two_processes_equals_the_loop(spec, reference):
+    """In tasks of 3 runs; the kill test below has one run a task (the default for 20 runs on 2 workers)."""
     from distributed import Client, LocalCluster
 
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
-        frame = engine.run_on(client, spec, timeout=120)
+        frame = engine.run_on(client, spec, timeout=120, chunk=3)  # 7 tasks, the last of 2 runs
         counts = client.run(worker.counters)
     same_table(frame, reference)
     assert frame["wall_time"].gt(0).all()
