@@ -28,6 +28,9 @@ def _value(spec, row, name):
 def crosses_singularity(spec, row, samples=240):
     """Whether the run's cubic path changes the sign of det J (the numpy model, independent of the
     FMU; docs/model.md, "Geometry"), or None when the SPEC changes the geometry or the path's shape."""
+    needed = [*GEOMETRY_KEYS, *(f"trajectory.{end}.{k}" for end in ("start", "end") for k in POSE_KEYS)]
+    if any(spec.defaults.get(name) is None for name in needed):
+        return None  # not the closed loop's FMU
     for name, value in GEOMETRY_KEYS.items():
         if abs(_value(spec, row, name) - value) > 1e-12:
             return None
