@@ -13,12 +13,12 @@ from . import engine, plots, spec as specs
 def parse(argv):
     p = argparse.ArgumentParser(prog="scripts/sweep", description="Runs a parameter study of an FMU on dask.")
     p.add_argument("spec", help="the SPEC (TOML; the README's \"Parameter studies\")")
-    p.add_argument("--workers", type=int, default=None,
+    p.add_argument("--workers", type=int, default=None, metavar="N",
                    help="local worker processes (default: the cores); 0 = serially in this process")
-    p.add_argument("--scheduler", help="address of a running dask scheduler (e.g. tcp://127.0.0.1:8786)")
-    p.add_argument("--out", help="output directory (default: results/sweep-<SPEC name>)")
-    p.add_argument("--fmu", help="the FMU to sweep instead of the SPEC's `fmu`")
-    p.add_argument("--chunk", type=int, default=None,
+    p.add_argument("--scheduler", metavar="ADDRESS", help="address of a running dask scheduler (e.g. tcp://127.0.0.1:8786)")
+    p.add_argument("--out", metavar="DIR", help="output directory (default: results/sweep-<SPEC name>)")
+    p.add_argument("--fmu", metavar="PATH", help="the FMU to sweep instead of the SPEC's `fmu`")
+    p.add_argument("--chunk", type=int, default=None, metavar="K",
                    help=f"runs per dask task (default: about ten tasks per worker, at most {engine.MAX_CHUNK})")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-plots", action="store_true", help="the table only")
@@ -44,8 +44,15 @@ def main(argv=None):
     engine_name = args.scheduler or ("serial" if args.workers == 0 else f"local cluster of {args.workers or 'all cores'}")
     print(f"sweep: {spec.path.name}: {n} runs of {spec.fmu.name} on {engine_name}", file=sys.stderr)
     t0 = time.perf_counter()
-    frame = engine.run(spec, workers=args.workers, scheduler=args.scheduler, progress=not args.no_progress,
-                       chunk=args.chunk)
+    try:
+        frame = engine.run(spec, workers=args.workers, scheduler=args.scheduler, progress=not args.no_progress,
+                           chunk=args.chunk)
+    except engine.SweepError as e:
+        print(f"sweep: {e}", file=sys.stderr)
+        return 1
+    except OSError as e:  # no scheduler at that address, or a lost connection to it
+        print(f"sweep: --scheduler {args.scheduler}: {e}" if args.scheduler else f"sweep: {e}", file=sys.stderr)
+        return 1
     elapsed = time.perf_counter() - t0
     path = engine.write(frame, out)
     shutil.copyfile(spec.path, out / "spec.toml")
