@@ -333,3 +333,26 @@ def test_the_cli_writes_the_table_and_the_spec(reference, tmp_path):
     assert (out / "spec.toml").read_text() == path.read_text()
     for picture in ("histograms.png", "scatter.png"):
         assert (out / picture).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", picture
+
+
+def test_payload_mismatch_spec_and_a_linear_error(tmp_path, variables):
+    """sweeps/payload-mismatch.toml is valid against the FMU; on a grid (Booleans too) of payload mass
+    and control.payload_known, a known payload is tracked exactly and an unknown one's error is linear
+    in its mass (a small disturbance of the PD loop: twice the mass, twice the error)."""
+    if "control.payload_known" not in variables:
+        pytest.skip("this StewartPlatform.fmu has no payload")
+    shipped = specs.load(REPO / "sweeps" / "payload-mismatch.toml", fmu=fmu_file())
+    assert len(shipped.runs()) == 200 and shipped.start["control.payload_known"] is False
+    text = (REPO / "sweeps" / "payload-mismatch.toml").read_text()
+    text = text[: text.index("[monte_carlo]")] + (
+        '[grid]\n"payload.mass" = [5.0, 10.0]\n"payload.com.x" = [0.1]\n'
+        '[metrics]\nmax_position_error = { output = "error.position", reduce = "max" }\n')
+    text = text.replace('"control.payload_known" = false\n', "").replace("[grid]", '[grid]\n"control.payload_known" = [true, false]')
+    path = tmp_path / "payload.toml"
+    path.write_text(text)
+    frame = engine.run(specs.load(path, fmu=fmu_file()), workers=0)
+    assert list(frame["status"]) == ["OK"] * 4, list(frame["message"])
+    known, unknown = frame[frame["control.payload_known"]], frame[~frame["control.payload_known"]]
+    assert known["max_position_error"].max() < 1e-8
+    small, large = unknown["max_position_error"]
+    assert small > 1e-5 and large / small == pytest.approx(2.0, rel=0.05)
