@@ -98,16 +98,22 @@ def singularity_map(spec, frame, out):
     return [path]
 
 
+def _panels(n, max_cols, height):
+    """A figure of n panels in rows of at most max_cols: (figure, the n axes)."""
+    cols = min(max_cols, n)
+    rows = -(-n // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, height * rows), squeeze=False)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    return fig, axes.flat[:n]
+
+
 def monte_carlo(spec, frame, out):
     error, mismatch = spec.plot["error"], spec.plot["mismatch"]
     ok = frame["status"].isin(OK_STATUSES)
     names = list(spec.metrics)
-    cols = min(3, len(names))
-    rows = -(-len(names) // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
-    for ax in axes.flat[len(names):]:
-        ax.set_visible(False)
-    for ax, name in zip(axes.flat, names):
+    fig, axes = _panels(len(names), 3, 3.4)
+    for ax, name in zip(axes, names):
         ax.tick_params(axis="x", labelrotation=25)
         values = frame.loc[ok, name].to_numpy(dtype=float)
         ax.hist(values[np.isfinite(values)], bins=30, color="tab:blue")
@@ -119,12 +125,8 @@ def monte_carlo(spec, frame, out):
     fig.savefig(histograms, dpi=130)
     plt.close(fig)
 
-    cols = min(4, len(mismatch))
-    rows = -(-len(mismatch) // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.6 * rows), squeeze=False)
-    for ax in axes.flat[len(mismatch):]:
-        ax.set_visible(False)
-    for ax, name in zip(axes.flat, mismatch):
+    fig, axes = _panels(len(mismatch), 4, 3.6)
+    for ax, name in zip(axes, mismatch):
         ax.scatter(frame.loc[ok, name], frame.loc[ok, error], s=8, label="completed")
         if (~ok).any():
             ax.scatter(frame.loc[~ok, name], frame.loc[~ok, error], s=14, marker="x", c="red", label="stopped")
