@@ -76,8 +76,11 @@ def singularity_map(spec, frame, out):
         if cells.any():
             ax.scatter(xx[cells], yy[cells], s=10, c="0.8", marker=marker, linewidths=0.7, label=label)
     if all(c is not None for c in crossing.flat) and crossing.shape[0] > 1 and crossing.shape[1] > 1:
-        ax.contour(xs, ys, crossing.astype(float), levels=[0.5], colors="red", linewidths=1.5)
-        ax.plot([], [], color="red", label="path crosses det J = 0 (numpy model)")
+        field = crossing.astype(float)
+        ax.contour(xs, ys, field, levels=[0.5], colors="red", linewidths=1.5)
+        hatched = ax.contourf(xs, ys, field, levels=[0.5, 1.5], colors="none", hatches=["//"])
+        hatched.set_edgecolor("red")
+        ax.fill([], [], facecolor="none", edgecolor="red", hatch="//", label="path crosses det J = 0 (numpy model)")
     others = {k[len("trajectory.end."):]: _value(spec, None, k) for k in ("trajectory.end.c1", "trajectory.end.c2",
                                                                          "trajectory.end.c3") if k not in (x, y)}
     if {x, y} == {"trajectory.end.c1", "trajectory.end.c2"}:
