@@ -1,10 +1,11 @@
 //! Singularity verification of a planned path (the paper's ref [5]): det J and cond J along it.
 
-use crate::kinematics::{check_legs, jacobian_of, leg_jacobian, legs, Unreachable};
+use crate::kinematics::{leg_jacobian, Unreachable};
 use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};
-use crate::params::Mechanism;
+use crate::params::{Mechanism, Points};
+use crate::rotation::rotation;
 use crate::trajectory::Trajectory;
-use nalgebra::{Matrix6, Vector6};
+use nalgebra::{Matrix6, Vector3, Vector6};
 
 /// det J and cond J = σ_max / σ_min of the leg Jacobian at a pose.
 pub fn measure(m: &Mechanism, x: &Vector6<f64>) -> (f64, f64) {
@@ -77,7 +78,168 @@ impl std::fmt::Display for Report {
     }
 }
 
+/// The leg Jacobian at a pose alone, rows [u_iᵀ, (R a_i × u_i)ᵀ] as `jacobian_of` builds them, without
+/// the legs' rates and angles: what each sample of the path check needs. Fails as `check_legs` does.
+fn pose_jacobian(points: &Points, x: &Vector6<f64>) -> Result<Matrix6<f64>, Unreachable> {
+    let p: Vector3<f64> = x.fixed_rows::<3>(0).into();
+    let rot = rotation(&x.fixed_rows::<3>(3).into());
+    let mut j = Matrix6::zeros();
+    for i in 0..6 {
+        let r = rot * points.a[i];
+        let d = (p + r) - points.b[i];
+        let l = d.norm();
+        let u = d / l;
+        if !(l > 1e-9 && u.z > 1e-9) {
+            return Err(Unreachable::Leg {
+                leg: i + 1,
+                length: l,
+                u_z: u.z,
+            });
+        }
+        let w = r.cross(&u);
+        for k in 0..3 {
+            j[(i, k)] = u[k];
+            j[(i, 3 + k)] = w[k];
+        }
+    }
+    Ok(j)
+}
+
+/// P J = L U with partial pivoting, for det J and the solves with J and Jᵀ of the condition estimate.
+struct Lu {
+    lu: Matrix6<f64>,
+    perm: [usize; 6],
+    det: f64,
+}
+
+impl Lu {
+    fn new(mut lu: Matrix6<f64>) -> Self {
+        let mut perm = [0, 1, 2, 3, 4, 5];
+        let mut det = 1.0;
+        for c in 0..6 {
+            let pivot = (c..6)
+                .max_by(|&a, &b| lu[(a, c)].abs().total_cmp(&lu[(b, c)].abs()))
+                .unwrap_or(c);
+            if pivot != c {
+                lu.swap_rows(pivot, c);
+                perm.swap(pivot, c);
+                det = -det;
+            }
+            let d = lu[(c, c)];
+            det *= d;
+            if d == 0.0 {
+                continue;
+            }
+            for r in c + 1..6 {
+                let f = lu[(r, c)] / d;
+                lu[(r, c)] = f;
+                for k in c + 1..6 {
+                    lu[(r, k)] -= f * lu[(c, k)];
+                }
+            }
+        }
+        Self { lu, perm, det }
+    }
+
+    /// J⁻¹ b.
+    fn solve(&self, b: &Vector6<f64>) -> Vector6<f64> {
+        let a = &self.lu;
+        let mut y = Vector6::from_fn(|i, _| b[self.perm[i]]);
+        for r in 0..6 {
+            for k in 0..r {
+                y[r] -= a[(r, k)] * y[k];
+            }
+        }
+        for r in (0..6).rev() {
+            for k in r + 1..6 {
+                y[r] -= a[(r, k)] * y[k];
+            }
+            y[r] /= a[(r, r)];
+        }
+        y
+    }
+
+    /// J⁻ᵀ b (Jᵀ = Uᵀ Lᵀ P).
+    fn solve_transpose(&self, b: &Vector6<f64>) -> Vector6<f64> {
+        let a = &self.lu;
+        let mut z = *b;
+        for r in 0..6 {
+            for k in 0..r {
+                z[r] -= a[(k, r)] * z[k];
+            }
+            z[r] /= a[(r, r)];
+        }
+        for r in (0..6).rev() {
+            for k in r + 1..6 {
+                z[r] -= a[(k, r)] * z[k];
+            }
+        }
+        let mut y = Vector6::zeros();
+        for (i, &p) in self.perm.iter().enumerate() {
+            y[p] = z[i];
+        }
+        y
+    }
+}
+
+/// The largest eigenvalue of Aᵀ A by power iteration from the unit vector `v` (left at its eigenvector):
+/// the Rayleigh quotient |A v|², a lower bound that converges quadratically in the vector's error. `None`
+/// if it has not settled to 1e-13 in 60 iterations or is not finite.
+fn power(
+    a: impl Fn(&Vector6<f64>) -> Vector6<f64>,
+    at: impl Fn(&Vector6<f64>) -> Vector6<f64>,
+    v: &mut Vector6<f64>,
+) -> Option<f64> {
+    let mut previous = f64::NAN;
+    for _ in 0..60 {
+        let w = a(v);
+        let rho = w.norm_squared();
+        let next = at(&w);
+        let n = next.norm();
+        if !(rho.is_finite() && n.is_finite() && n > 0.0) {
+            return None;
+        }
+        *v = next / n;
+        if (rho - previous).abs() <= 1e-13 * rho {
+            return Some(rho);
+        }
+        previous = rho;
+    }
+    None
+}
+
+/// cond J along a path: σ_max² and σ_min⁻² by power iteration on Jᵀ J and J⁻¹ J⁻ᵀ, each started from
+/// the previous sample's singular vector (the path is smooth, so a few iterations settle); the SVD where
+/// they do not.
+struct Condition {
+    v_max: Vector6<f64>,
+    v_min: Vector6<f64>,
+}
+
+impl Condition {
+    fn new() -> Self {
+        let v = Vector6::from_element(1.0 / 6f64.sqrt());
+        Self { v_max: v, v_min: v }
+    }
+
+    fn at(&mut self, j: &Matrix6<f64>, lu: &Lu) -> f64 {
+        if lu.det == 0.0 || !lu.det.is_finite() {
+            return condition(j);
+        }
+        let max = power(|v| j * v, |w| j.tr_mul(w), &mut self.v_max);
+        let min = power(|v| lu.solve_transpose(v), |w| lu.solve(w), &mut self.v_min);
+        match (max, min) {
+            (Some(max), Some(inv_min)) => (max * inv_min).sqrt(),
+            _ => {
+                *self = Self::new();
+                condition(j)
+            }
+        }
+    }
+}
+
 /// Samples the path at `samples` + 1 equal time steps over [0, t_f] and bisects each sign change of det J.
+/// The largest cond J of the samples is the SVD's at the sample the estimate picks.
 /// Fails with the time and the leg at the first unreachable pose.
 pub fn check(
     m: &Mechanism,
@@ -92,7 +254,9 @@ pub fn check(
         },
         time: t,
     };
-    let det_at = |t: f64| measure(m, &path.at(t).x).0;
+    let points = m.points();
+    let jacobian = |t: f64| pose_jacobian(&points, &path.at(t).x).map_err(|e| (t, e));
+    let det_at = |t: f64| jacobian(t).map_or(f64::NAN, |j| Lu::new(j).det);
     let mut report = Report {
         samples: samples + 1,
         min_abs_det: f64::INFINITY,
@@ -101,14 +265,14 @@ pub fn check(
         max_cond_at: point(0.0),
         crossings: Vec::new(),
     };
+    let mut estimate = Condition::new();
+    let mut max_cond_j = None;
     let mut previous: Option<(f64, f64)> = None;
     for k in 0..=samples {
         let t = tf * k as f64 / samples as f64;
-        let zero = Vector6::zeros();
-        let legs = legs(m, &path.at(t).x, &zero, &zero);
-        check_legs(&legs).map_err(|e| (t, e))?;
-        let j = jacobian_of(&legs);
-        let (det, cond) = (j.determinant(), condition(&j));
+        let j = jacobian(t)?;
+        let lu = Lu::new(j);
+        let (det, cond) = (lu.det, estimate.at(&j, &lu));
         if det.abs() < report.min_abs_det {
             report.min_abs_det = det.abs();
             report.min_abs_det_at = point(t);
@@ -116,6 +280,7 @@ pub fn check(
         if cond > report.max_cond {
             report.max_cond = cond;
             report.max_cond_at = point(t);
+            max_cond_j = Some(j);
         }
         if let Some((t0, det0)) = previous {
             if det0.signum() != det.signum() {
@@ -136,6 +301,9 @@ pub fn check(
             }
         }
         previous = Some((t, det));
+    }
+    if let Some(j) = max_cond_j {
+        report.max_cond = condition(&j);
     }
     Ok(report)
 }
@@ -174,6 +342,37 @@ mod tests {
         let r = check(&m, &path(halfway_end(), 1.0), 1000).unwrap();
         assert!(r.is_clean(), "{r}");
         assert!(r.max_cond < 100.0, "{r}");
+    }
+
+    /// The SVD at every sample, for the paths that reach near the singularity and stay clear of it.
+    #[test]
+    fn the_estimated_condition_is_the_svds_at_every_sample() {
+        let m = Mechanism::default();
+        for (end, n) in [
+            (paper_end(), 200),
+            (halfway_end(), 200),
+            (paper_end(), 1000),
+        ] {
+            let p = path(end, 1.0);
+            let r = check(&m, &p, n).unwrap();
+            let mut estimate = Condition::new();
+            let (mut max, mut at) = (0.0, 0.0);
+            for k in 0..=n {
+                let t = k as f64 / n as f64;
+                let j = leg_jacobian(&m, &p.at(t).x);
+                let lu = Lu::new(j);
+                assert!((lu.det - j.determinant()).abs() <= 1e-12 * j.norm().powi(6));
+                let b = Vector6::new(0.3, -1.0, 2.0, 0.5, -0.7, 1.1);
+                assert!((j * lu.solve(&b) - b).norm() < 1e-9 * r.max_cond);
+                assert!((j.transpose() * lu.solve_transpose(&b) - b).norm() < 1e-9 * r.max_cond);
+                let svd = condition(&j);
+                assert!((estimate.at(&j, &lu) - svd).abs() < 1e-9 * svd, "t = {t}");
+                if svd > max {
+                    (max, at) = (svd, t);
+                }
+            }
+            assert_eq!((r.max_cond, r.max_cond_at.time), (max, at), "{r}");
+        }
     }
 
     #[test]
