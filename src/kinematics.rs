@@ -149,6 +149,29 @@ pub fn legs(
     })
 }
 
+/// The legs' lengths l_i and rates l̇_i = u_i · (ṗ + ω × R a_i) alone, as `legs` gives them (same
+/// operations, so the same values), without the angles and accelerations: the planned path's stroke check.
+pub fn lengths_and_rates(
+    m: &Mechanism,
+    x: &Vector6<f64>,
+    x_dot: &Vector6<f64>,
+) -> (Vector6<f64>, Vector6<f64>) {
+    let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
+    let c_dot: Vector3<f64> = x_dot.fixed_rows::<3>(3).into();
+    let (p, p_dot): (Vector3<f64>, Vector3<f64>) =
+        (x.fixed_rows::<3>(0).into(), x_dot.fixed_rows::<3>(0).into());
+    let (rot, omega) = (rotation(&c), omega_map(&c) * c_dot);
+    let points = m.points();
+    let (mut l, mut l_dot) = (Vector6::zeros(), Vector6::zeros());
+    for i in 0..6 {
+        let r = rot * points.a[i];
+        let d = (p + r) - points.b[i];
+        l[i] = d.norm();
+        l_dot[i] = (d / l[i]).dot(&(p_dot + omega.cross(&r)));
+    }
+    (l, l_dot)
+}
+
 /// (q, q̇, q̈) from the six legs.
 #[allow(clippy::type_complexity)]
 pub fn joint_coordinates<T: Real>(
@@ -322,6 +345,17 @@ mod tests {
         let d1 = (at(h) - at(-h)) / (2.0 * h);
         let d2 = (at(h) - 2.0 * at(0.0) + at(-h)) / (h * h);
         (d1, d2)
+    }
+
+    #[test]
+    fn lengths_and_rates_are_the_legs_own() {
+        let m = Mechanism::default();
+        let (x, x_dot, x_ddot) = state();
+        let legs = legs(&m, &x, &x_dot, &x_ddot);
+        let (l, l_dot) = lengths_and_rates(&m, &x, &x_dot);
+        for (i, leg) in legs.iter().enumerate() {
+            assert_eq!((l[i], l_dot[i]), (leg.l, leg.l_dot), "leg {i}");
+        }
     }
 
     #[test]

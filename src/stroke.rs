@@ -1,7 +1,7 @@
 //! The legs' stroke and velocity limits (docs/model.md, "Stroke limits"): the margin to them, the
 //! crossing of a limit located inside an integrator step, and the planned path's check.
 
-use crate::kinematics::legs;
+use crate::kinematics::lengths_and_rates;
 use crate::numbers::{Fixed, Num};
 use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
 use crate::trajectory::Trajectory;
@@ -179,10 +179,7 @@ impl Stroke {
     pub fn check_path(&self, m: &Mechanism, path: &Trajectory, samples: usize) -> Option<Crossing> {
         let at = |t: f64| {
             let r = path.at(t);
-            let legs = legs(m, &r.x, &r.x_dot, &Vector6::zeros());
-            let l = Vector6::from_fn(|i, _| legs[i].l);
-            let v = Vector6::from_fn(|i, _| legs[i].l_dot);
-            (l, v)
+            lengths_and_rates(m, &r.x, &r.x_dot)
         };
         let first = |t: f64| {
             let (l, v) = at(t);
@@ -242,6 +239,7 @@ fn bisect(mut a: f64, mut b: f64, tol: f64, outside: impl Fn(f64) -> bool) -> f6
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kinematics::legs;
     use crate::kinematics::{halfway_end, paper_end, paper_start};
 
     fn path(end: Vector6<f64>) -> Trajectory {
