@@ -184,7 +184,7 @@ impl Lu {
 
 /// The largest eigenvalue of Aᵀ A by power iteration from the unit vector `v` (left at its eigenvector):
 /// the Rayleigh quotient |A v|², a lower bound that converges quadratically in the vector's error. `None`
-/// if it has not settled to 1e-13 in 60 iterations or is not finite.
+/// if it has not settled to 1e-11 in 60 iterations or is not finite.
 fn power(
     a: impl Fn(&Vector6<f64>) -> Vector6<f64>,
     at: impl Fn(&Vector6<f64>) -> Vector6<f64>,
@@ -200,7 +200,7 @@ fn power(
             return None;
         }
         *v = next / n;
-        if (rho - previous).abs() <= 1e-13 * rho {
+        if (rho - previous).abs() <= 1e-11 * rho {
             return Some(rho);
         }
         previous = rho;
