@@ -79,8 +79,9 @@ impl std::fmt::Display for Report {
 }
 
 /// The leg Jacobian at a pose alone, rows [u_iᵀ, (R a_i × u_i)ᵀ] as `jacobian_of` builds them, without
-/// the legs' rates and angles: what each sample of the path check needs. Fails as `check_legs` does.
-fn pose_jacobian(points: &Points, x: &Vector6<f64>) -> Result<Matrix6<f64>, Unreachable> {
+/// the legs' rates and angles: what each sample of the path check and each step's guard need. Fails as
+/// `check_legs` does.
+pub fn pose_jacobian(points: &Points, x: &Vector6<f64>) -> Result<Matrix6<f64>, Unreachable> {
     let p: Vector3<f64> = x.fixed_rows::<3>(0).into();
     let rot = rotation(&x.fixed_rows::<3>(3).into());
     let mut j = Matrix6::zeros();
@@ -103,6 +104,11 @@ fn pose_jacobian(points: &Points, x: &Vector6<f64>) -> Result<Matrix6<f64>, Unre
         }
     }
     Ok(j)
+}
+
+/// det J by the LU below (the guard's sign test on every accepted step).
+pub fn determinant(j: &Matrix6<f64>) -> f64 {
+    Lu::new(*j).det
 }
 
 /// P J = L U with partial pivoting, for det J and the solves with J and Jᵀ of the condition estimate.
@@ -373,6 +379,20 @@ mod tests {
             }
             assert_eq!((r.max_cond, r.max_cond_at.time), (max, at), "{r}");
         }
+    }
+
+    /// The located time against a second determinant (nalgebra's LU of the full legs' Jacobian).
+    #[test]
+    fn the_crossing_is_where_the_legs_determinant_changes_sign() {
+        let m = Mechanism::default();
+        let p = path(paper_end(), 1.0);
+        let c = check(&m, &p, 200).unwrap().crossings[0];
+        let det = |t: f64| measure(&m, &p.at(t).x).0;
+        assert!(
+            det(c.time - 1e-11) * det(c.time + 1e-11) < 0.0,
+            "{}",
+            c.time
+        );
     }
 
     #[test]

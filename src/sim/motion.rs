@@ -5,12 +5,12 @@ use super::plant::{PaperPlant, Plant, ReducedPlant};
 use super::{count, Formulation, SimError};
 use crate::control::Control;
 use crate::integrate::{Dopri5, Failure, Stats, Tolerance};
-use crate::kinematics::{check_legs, jacobian_of, legs, Unreachable, Vector18};
+use crate::kinematics::{leg_jacobian, Unreachable, Vector18};
 use crate::linalg::finite;
 use crate::numbers::Num;
 use crate::params::Mechanism;
 use crate::scalar::{lift, Real};
-use crate::singularity::condition;
+use crate::singularity::{condition, determinant, pose_jacobian};
 use crate::stroke::Limit;
 use crate::trajectory::Trajectory;
 use nalgebra::{SVector, Vector6};
@@ -312,9 +312,9 @@ impl Motion {
 
     /// det J at the current pose: the event indicator of a platform singularity.
     pub fn det_j(&self, m: &Mechanism) -> f64 {
-        let zero = Vector6::zeros();
         self.position(m).map_or(f64::NAN, |x| {
-            jacobian_of(&legs(m, &x, &zero, &zero)).determinant()
+            let j = pose_jacobian(&m.points(), &x);
+            j.map_or_else(|_| leg_jacobian(m, &x).determinant(), |j| determinant(&j))
         })
     }
 
@@ -529,12 +529,9 @@ fn check(
         time: t,
         why: Unreachable::Orientation,
     })?;
-    let zero = Vector6::zeros();
-    let legs = legs(m, &x, &zero, &zero);
-    check_legs(&legs).map_err(|why| SimError::Unreachable { time: t, why })?;
+    let j = pose_jacobian(&m.points(), &x).map_err(|why| SimError::Unreachable { time: t, why })?;
     if let Some(sign) = guard {
-        let j = jacobian_of(&legs);
-        let det = j.determinant();
+        let det = determinant(&j);
         if det.signum() != sign {
             let (t0, det0) = *previous;
             return Err(SimError::Singular {

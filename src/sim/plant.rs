@@ -2,7 +2,7 @@
 //! generalized forces, and what the state implies (pose, legs, residual).
 
 use crate::control::Control;
-use crate::kinematics::{forward, legs, Vector18};
+use crate::kinematics::{forward, lengths_and_rates, Vector18};
 use crate::paper;
 use crate::params::Mechanism;
 use crate::reduced::Dynamics;
@@ -130,15 +130,12 @@ impl Plant<12> for ReducedPlant {
 
     fn leg_lengths(m: &Mechanism, y: &SVector<f64, 12>) -> Vector6<f64> {
         let (x, _) = halves(y);
-        let zero = Vector6::zeros();
-        let legs = legs(m, &x, &zero, &zero);
-        Vector6::from_fn(|i, _| legs[i].l)
+        lengths_and_rates(m, &x, &Vector6::zeros()).0
     }
 
     fn leg_rates(m: &Mechanism, y: &SVector<f64, 12>) -> Vector6<f64> {
         let (x, x_dot) = halves(y);
-        let legs = legs(m, &x, &x_dot, &Vector6::zeros());
-        Vector6::from_fn(|i, _| legs[i].l_dot)
+        lengths_and_rates(m, &x, &x_dot).1
     }
 
     fn residual(_: &Mechanism, _: &SVector<f64, 12>) -> f64 {
