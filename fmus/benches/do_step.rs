@@ -1,7 +1,8 @@
 //! The cost of one fmi2DoStep's model work at h = 1 ms, alone and with a read of every output (they
 //! are computed when first read), of the whole 1 s run, through the binding as the FMI layer calls
 //! it, and of an instance's life through the FMI functions: fmi2Instantiate + fmi2FreeInstance, and
-//! fmi2Instantiate through fmi2ExitInitializationMode (`cargo bench -p srspm-fmus`).
+//! fmi2Instantiate through fmi2ExitInitializationMode (`cargo bench -p srspm-fmus`); with `none`,
+//! `setup` or `steps`, the callgrind target of `scripts/bench` (see `c_api`).
 
 use fmi2::types::*;
 use fmi2::{api, Access, Causality, Log, Slave};
@@ -46,25 +47,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// `fmi2ExitInitializationMode` (+ free), over `n` instances each.
 fn instance_life<S: Slave>(n: usize) -> (f64, f64) {
     let cb = callbacks();
-    let name = CString::new("bench").unwrap();
-    let guid = CString::new(S::GUID).unwrap();
-    let uri = CString::new("file:///tmp/resources").unwrap();
-    let make = || {
-        // SAFETY: valid strings and callbacks for the call.
-        let c = unsafe {
-            api::instantiate::<S>(
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                uri.as_ptr(),
-                &cb,
-                fmi2False,
-                fmi2False,
-            )
-        };
-        assert!(!c.is_null());
-        c
-    };
+    let make = || instantiate::<S>(&cb);
     // The first instantiation of the process validates the table: not part of the figure.
     // SAFETY: `make` gives a live instance.
     unsafe { api::free_instance::<S>(make()) };
@@ -90,7 +73,59 @@ fn instance_life<S: Slave>(n: usize) -> (f64, f64) {
     (median(free), median(init))
 }
 
+/// A live instance of `S` (fmi2Instantiate with valid strings and `cb`).
+fn instantiate<S: Slave>(cb: &fmi2CallbackFunctions) -> fmi2Component {
+    let name = CString::new("bench").unwrap();
+    let guid = CString::new(S::GUID).unwrap();
+    let uri = CString::new("file:///tmp/resources").unwrap();
+    // SAFETY: valid strings and callbacks for the call.
+    let c = unsafe {
+        api::instantiate::<S>(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            uri.as_ptr(),
+            cb,
+            fmi2False,
+            fmi2False,
+        )
+    };
+    assert!(!c.is_null());
+    c
+}
+
+/// The callgrind target of `scripts/bench` (`do_step none|setup|steps`): StewartPlatform's default case
+/// through the exported C API, fmi2Instantiate through the first fmi2DoStep at h = 1 ms (`setup`), then
+/// 1000 more (`steps`); `none` only starts the process. The counts' differences are the figures.
+fn c_api(mode: &str) {
+    if mode == "none" {
+        return;
+    }
+    let cb = callbacks();
+    let c = instantiate::<StewartPlatform>(&cb);
+    let h = 1e-3;
+    let steps = if mode == "setup" { 1 } else { 1001 };
+    // SAFETY: a live instance driven through the state machine, freed once.
+    unsafe {
+        assert_eq!(
+            api::setup_experiment::<StewartPlatform>(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2OK
+        );
+        assert_eq!(api::enter_initialization_mode::<StewartPlatform>(c), fmi2OK);
+        assert!(api::exit_initialization_mode::<StewartPlatform>(c) <= fmi2Warning);
+        for k in 0..steps {
+            let status = api::do_step::<StewartPlatform>(c, f64::from(k) * h, h, fmi2True);
+            assert_eq!(status, fmi2OK, "step {k}");
+        }
+        api::free_instance::<StewartPlatform>(c);
+    }
+}
+
 fn main() {
+    let mode = std::env::args().nth(1).unwrap_or_default();
+    if ["none", "setup", "steps"].contains(&mode.as_str()) {
+        return c_api(&mode);
+    }
     let outputs: Vec<_> = StewartPlatform::variables()
         .iter()
         .filter_map(|v| match (&v.causality, &v.access) {
