@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="StewartPlatform"
-  instantiationToken="578e4299-3ec3-8d13-9b74-8d8090955bfb"
+  instantiationToken="b4b54af6-3a2b-841b-b3f3-cc8a4208a497"
   description="Semi-regular Stewart platform under computed-torque trajectory tracking (Anwar &amp; Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics"
   author="SRSPM contributors"
   version="0.1.0"
@@ -60,6 +60,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -947,29 +950,383 @@
       initial="calculated"
       unit="rad/s2"/>
     <Float64
-      name="time"
+      name="payload.mass"
       valueReference="102"
+      description="Mass of a rigid payload fixed to the platform; 0 = none"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg"
+      min="0.0"
+      start="0.0"/>
+    <Float64
+      name="payload.com.x"
+      valueReference="103"
+      description="Payload centre of mass in the platform frame, from the platform centre: x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="payload.com.y"
+      valueReference="104"
+      description="Payload centre of mass in the platform frame, from the platform centre: y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="payload.com.z"
+      valueReference="105"
+      description="Payload centre of mass in the platform frame, from the platform centre: z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="payload.Ixx"
+      valueReference="106"
+      description="Payload inertia tensor about its centre of mass, platform frame: xx"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Iyy"
+      valueReference="107"
+      description="Payload inertia tensor about its centre of mass, platform frame: yy"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Izz"
+      valueReference="108"
+      description="Payload inertia tensor about its centre of mass, platform frame: zz"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Ixy"
+      valueReference="109"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xy (= yx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Ixz"
+      valueReference="110"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xz (= zx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Iyz"
+      valueReference="111"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element yz (= zy)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Int32
+      name="trajectory.source"
+      valueReference="112"
+      description="1 = the built-in cubic path, 2 = the target inputs (target.*, target_rate.*, target_acc.*)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      min="1"
+      max="2"
+      start="1"/>
+    <Boolean
+      name="control.payload_known"
+      valueReference="113"
+      description="The controller&apos;s model includes the payload (false: the PD alone holds it)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      start="true"/>
+    <Boolean
+      name="control.wrench_feedforward"
+      valueReference="114"
+      description="The controller feeds the external wrench forward (false: the PD alone holds it)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      start="true"/>
+    <Float64
+      name="target.x"
+      valueReference="115"
+      description="External target (trajectory.source = 2): platform centre x"
+      causality="input"
+      variability="continuous"
+      unit="m"
+      min="-1000.0"
+      max="1000.0"
+      start="0.352"/>
+    <Float64
+      name="target.y"
+      valueReference="116"
+      description="External target (trajectory.source = 2): platform centre y"
+      causality="input"
+      variability="continuous"
+      unit="m"
+      min="-1000.0"
+      max="1000.0"
+      start="0.704"/>
+    <Float64
+      name="target.z"
+      valueReference="117"
+      description="External target (trajectory.source = 2): platform centre z"
+      causality="input"
+      variability="continuous"
+      unit="m"
+      min="-1000.0"
+      max="1000.0"
+      start="1.704"/>
+    <Float64
+      name="target.c1"
+      valueReference="118"
+      description="External target (trajectory.source = 2): Rodrigues parameter c1"
+      causality="input"
+      variability="continuous"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.2056"/>
+    <Float64
+      name="target.c2"
+      valueReference="119"
+      description="External target (trajectory.source = 2): Rodrigues parameter c2"
+      causality="input"
+      variability="continuous"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.3408"/>
+    <Float64
+      name="target.c3"
+      valueReference="120"
+      description="External target (trajectory.source = 2): Rodrigues parameter c3"
+      causality="input"
+      variability="continuous"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.576"/>
+    <Float64
+      name="target_rate.x"
+      valueReference="121"
+      description="Time derivative of the target: platform centre x"
+      causality="input"
+      variability="continuous"
+      unit="m/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_rate.y"
+      valueReference="122"
+      description="Time derivative of the target: platform centre y"
+      causality="input"
+      variability="continuous"
+      unit="m/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_rate.z"
+      valueReference="123"
+      description="Time derivative of the target: platform centre z"
+      causality="input"
+      variability="continuous"
+      unit="m/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_rate.c1"
+      valueReference="124"
+      description="Time derivative of the target: Rodrigues parameter c1"
+      causality="input"
+      variability="continuous"
+      unit="1/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_rate.c2"
+      valueReference="125"
+      description="Time derivative of the target: Rodrigues parameter c2"
+      causality="input"
+      variability="continuous"
+      unit="1/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_rate.c3"
+      valueReference="126"
+      description="Time derivative of the target: Rodrigues parameter c3"
+      causality="input"
+      variability="continuous"
+      unit="1/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.x"
+      valueReference="127"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre x"
+      causality="input"
+      variability="continuous"
+      unit="m/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.y"
+      valueReference="128"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre y"
+      causality="input"
+      variability="continuous"
+      unit="m/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.z"
+      valueReference="129"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre z"
+      causality="input"
+      variability="continuous"
+      unit="m/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.c1"
+      valueReference="130"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c1"
+      causality="input"
+      variability="continuous"
+      unit="1/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.c2"
+      valueReference="131"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c2"
+      causality="input"
+      variability="continuous"
+      unit="1/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.c3"
+      valueReference="132"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c3"
+      causality="input"
+      variability="continuous"
+      unit="1/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.force.x"
+      valueReference="133"
+      description="External force on the platform at its centre, base frame: x"
+      causality="input"
+      variability="continuous"
+      unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.force.y"
+      valueReference="134"
+      description="External force on the platform at its centre, base frame: y"
+      causality="input"
+      variability="continuous"
+      unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.force.z"
+      valueReference="135"
+      description="External force on the platform at its centre, base frame: z"
+      causality="input"
+      variability="continuous"
+      unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.moment.x"
+      valueReference="136"
+      description="External moment on the platform about its centre, base frame: x"
+      causality="input"
+      variability="continuous"
+      unit="N.m"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.moment.y"
+      valueReference="137"
+      description="External moment on the platform about its centre, base frame: y"
+      causality="input"
+      variability="continuous"
+      unit="N.m"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.moment.z"
+      valueReference="138"
+      description="External moment on the platform about its centre, base frame: z"
+      causality="input"
+      variability="continuous"
+      unit="N.m"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="time"
+      valueReference="139"
       description="Simulation time"
       causality="independent"
       variability="continuous"
       unit="s"/>
     <Float64
       name="eventIndicator[1]"
-      valueReference="103"
+      valueReference="140"
       description="Event indicator 1: a state event where it changes sign (Model Exchange)"
       causality="local"
       variability="continuous"
       initial="calculated"/>
     <Float64
       name="eventIndicator[2]"
-      valueReference="104"
+      valueReference="141"
       description="Event indicator 2: a state event where it changes sign (Model Exchange)"
       causality="local"
       variability="continuous"
       initial="calculated"/>
     <Float64
       name="eventIndicator[3]"
-      valueReference="105"
+      valueReference="142"
       description="Event indicator 3: a state event where it changes sign (Model Exchange)"
       causality="local"
       variability="continuous"
@@ -982,28 +1339,28 @@
     <Output valueReference="53" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="54" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="55" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="56" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="57" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="58" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="59" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="60" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="61" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="56" dependencies="50 51 52 53 54 55 80 81 82 83 84 85 115 116 117 118 119 120" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="57" dependencies="50 51 52 53 54 55 80 81 82 83 84 85 115 116 117 118 119 120" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="58" dependencies="50 51 52 53 54 55 80 81 82 83 84 85 115 116 117 118 119 120" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="59" dependencies="50 51 52 53 54 55 80 81 82 83 84 85 115 116 117 118 119 120" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="60" dependencies="50 51 52 53 54 55 80 81 82 83 84 85 115 116 117 118 119 120" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="61" dependencies="50 51 52 53 54 55 80 81 82 83 84 85 115 116 117 118 119 120" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="62" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="63" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="64" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="65" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="66" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="67" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="68" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="69" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="70" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="71" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="72" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="73" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="74" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="75" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="76" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="77" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="68"/>
+    <Output valueReference="69"/>
+    <Output valueReference="70"/>
+    <Output valueReference="71"/>
+    <Output valueReference="72"/>
+    <Output valueReference="73"/>
+    <Output valueReference="74"/>
+    <Output valueReference="75"/>
+    <Output valueReference="76"/>
+    <Output valueReference="77"/>
     <Output valueReference="78" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="79" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="80" dependencies="50 51 52 53 54 55 80 81 82 83 84 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1092,8 +1449,8 @@
     <InitialUnknown valueReference="99"/>
     <InitialUnknown valueReference="100"/>
     <InitialUnknown valueReference="101"/>
-    <EventIndicator valueReference="103"/>
-    <EventIndicator valueReference="104"/>
-    <EventIndicator valueReference="105"/>
+    <EventIndicator valueReference="140"/>
+    <EventIndicator valueReference="141"/>
+    <EventIndicator valueReference="142"/>
   </ModelStructure>
 </fmiModelDescription>

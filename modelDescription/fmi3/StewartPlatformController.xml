@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="StewartPlatformController"
-  instantiationToken="9ce2082a-c0e6-8459-89e9-b7a68ab34edd"
+  instantiationToken="73b8ce69-c4bb-8e1b-87aa-47ca904e4e67"
   description="Computed-torque trajectory-tracking controller for the semi-regular Stewart platform (Anwar &amp; Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces"
   author="SRSPM contributors"
   version="0.1.0"
@@ -49,6 +49,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -611,27 +614,365 @@
       initial="calculated"
       unit="m"/>
     <Float64
-      name="time"
+      name="payload.mass"
       valueReference="64"
+      description="Mass of a rigid payload fixed to the platform; 0 = none"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg"
+      min="0.0"
+      start="0.0"/>
+    <Float64
+      name="payload.com.x"
+      valueReference="65"
+      description="Payload centre of mass in the platform frame, from the platform centre: x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="payload.com.y"
+      valueReference="66"
+      description="Payload centre of mass in the platform frame, from the platform centre: y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="payload.com.z"
+      valueReference="67"
+      description="Payload centre of mass in the platform frame, from the platform centre: z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="payload.Ixx"
+      valueReference="68"
+      description="Payload inertia tensor about its centre of mass, platform frame: xx"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Iyy"
+      valueReference="69"
+      description="Payload inertia tensor about its centre of mass, platform frame: yy"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Izz"
+      valueReference="70"
+      description="Payload inertia tensor about its centre of mass, platform frame: zz"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Ixy"
+      valueReference="71"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xy (= yx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Ixz"
+      valueReference="72"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xz (= zx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Iyz"
+      valueReference="73"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element yz (= zy)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Int32
+      name="trajectory.source"
+      valueReference="74"
+      description="1 = the built-in cubic path, 2 = the target inputs (target.*, target_rate.*, target_acc.*)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      min="1"
+      max="2"
+      start="1"/>
+    <Float64
+      name="target.x"
+      valueReference="75"
+      description="External target (trajectory.source = 2): platform centre x"
+      causality="input"
+      variability="continuous"
+      unit="m"
+      min="-1000.0"
+      max="1000.0"
+      start="0.352"/>
+    <Float64
+      name="target.y"
+      valueReference="76"
+      description="External target (trajectory.source = 2): platform centre y"
+      causality="input"
+      variability="continuous"
+      unit="m"
+      min="-1000.0"
+      max="1000.0"
+      start="0.704"/>
+    <Float64
+      name="target.z"
+      valueReference="77"
+      description="External target (trajectory.source = 2): platform centre z"
+      causality="input"
+      variability="continuous"
+      unit="m"
+      min="-1000.0"
+      max="1000.0"
+      start="1.704"/>
+    <Float64
+      name="target.c1"
+      valueReference="78"
+      description="External target (trajectory.source = 2): Rodrigues parameter c1"
+      causality="input"
+      variability="continuous"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.2056"/>
+    <Float64
+      name="target.c2"
+      valueReference="79"
+      description="External target (trajectory.source = 2): Rodrigues parameter c2"
+      causality="input"
+      variability="continuous"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.3408"/>
+    <Float64
+      name="target.c3"
+      valueReference="80"
+      description="External target (trajectory.source = 2): Rodrigues parameter c3"
+      causality="input"
+      variability="continuous"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.576"/>
+    <Float64
+      name="target_rate.x"
+      valueReference="81"
+      description="Time derivative of the target: platform centre x"
+      causality="input"
+      variability="continuous"
+      unit="m/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_rate.y"
+      valueReference="82"
+      description="Time derivative of the target: platform centre y"
+      causality="input"
+      variability="continuous"
+      unit="m/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_rate.z"
+      valueReference="83"
+      description="Time derivative of the target: platform centre z"
+      causality="input"
+      variability="continuous"
+      unit="m/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_rate.c1"
+      valueReference="84"
+      description="Time derivative of the target: Rodrigues parameter c1"
+      causality="input"
+      variability="continuous"
+      unit="1/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_rate.c2"
+      valueReference="85"
+      description="Time derivative of the target: Rodrigues parameter c2"
+      causality="input"
+      variability="continuous"
+      unit="1/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_rate.c3"
+      valueReference="86"
+      description="Time derivative of the target: Rodrigues parameter c3"
+      causality="input"
+      variability="continuous"
+      unit="1/s"
+      min="-1000.0"
+      max="1000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.x"
+      valueReference="87"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre x"
+      causality="input"
+      variability="continuous"
+      unit="m/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.y"
+      valueReference="88"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre y"
+      causality="input"
+      variability="continuous"
+      unit="m/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.z"
+      valueReference="89"
+      description="Second time derivative of the target (the law&apos;s feed-forward): platform centre z"
+      causality="input"
+      variability="continuous"
+      unit="m/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.c1"
+      valueReference="90"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c1"
+      causality="input"
+      variability="continuous"
+      unit="1/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.c2"
+      valueReference="91"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c2"
+      causality="input"
+      variability="continuous"
+      unit="1/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="target_acc.c3"
+      valueReference="92"
+      description="Second time derivative of the target (the law&apos;s feed-forward): Rodrigues parameter c3"
+      causality="input"
+      variability="continuous"
+      unit="1/s2"
+      min="-1000000.0"
+      max="1000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.force.x"
+      valueReference="93"
+      description="Measured external force on the platform at its centre, base frame (fed forward): x"
+      causality="input"
+      variability="continuous"
+      unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.force.y"
+      valueReference="94"
+      description="Measured external force on the platform at its centre, base frame (fed forward): y"
+      causality="input"
+      variability="continuous"
+      unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.force.z"
+      valueReference="95"
+      description="Measured external force on the platform at its centre, base frame (fed forward): z"
+      causality="input"
+      variability="continuous"
+      unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.moment.x"
+      valueReference="96"
+      description="Measured external moment on the platform about its centre, base frame (fed forward): x"
+      causality="input"
+      variability="continuous"
+      unit="N.m"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.moment.y"
+      valueReference="97"
+      description="Measured external moment on the platform about its centre, base frame (fed forward): y"
+      causality="input"
+      variability="continuous"
+      unit="N.m"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.moment.z"
+      valueReference="98"
+      description="Measured external moment on the platform about its centre, base frame (fed forward): z"
+      causality="input"
+      variability="continuous"
+      unit="N.m"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="time"
+      valueReference="99"
       description="Simulation time"
       causality="independent"
       variability="continuous"
       unit="s"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="50" dependencies="38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="51" dependencies="38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="52" dependencies="38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="53" dependencies="38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="54" dependencies="38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="55" dependencies="38 39 40 41 42 43 44 45 46 47 48 49" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="56" dependencies=""/>
-    <Output valueReference="57" dependencies=""/>
-    <Output valueReference="58" dependencies=""/>
-    <Output valueReference="59" dependencies=""/>
-    <Output valueReference="60" dependencies=""/>
-    <Output valueReference="61" dependencies=""/>
-    <Output valueReference="62" dependencies="38 39 40" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="50" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="51" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="52" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="53" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="54" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="55" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="56" dependencies="75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="57" dependencies="75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="58" dependencies="75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="59" dependencies="75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="60" dependencies="75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="61" dependencies="75 76 77 78 79 80" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="62" dependencies="38 39 40 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="63" dependencies="38 39 40 41 42 43" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="50"/>
     <InitialUnknown valueReference="51"/>

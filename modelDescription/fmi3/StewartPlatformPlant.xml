@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="StewartPlatformPlant"
-  instantiationToken="2e73e4ff-9a31-8d83-aa9e-f2a081a212dd"
+  instantiationToken="4128d55d-bd6d-809a-8bf2-03825d9783dc"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
   version="0.1.0"
@@ -60,6 +60,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -814,29 +817,180 @@
       initial="calculated"
       unit="rad/s2"/>
     <Float64
-      name="time"
+      name="payload.mass"
       valueReference="86"
+      description="Mass of a rigid payload fixed to the platform; 0 = none"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg"
+      min="0.0"
+      start="0.0"/>
+    <Float64
+      name="payload.com.x"
+      valueReference="87"
+      description="Payload centre of mass in the platform frame, from the platform centre: x"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="payload.com.y"
+      valueReference="88"
+      description="Payload centre of mass in the platform frame, from the platform centre: y"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="payload.com.z"
+      valueReference="89"
+      description="Payload centre of mass in the platform frame, from the platform centre: z"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="m"
+      start="0.0"/>
+    <Float64
+      name="payload.Ixx"
+      valueReference="90"
+      description="Payload inertia tensor about its centre of mass, platform frame: xx"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Iyy"
+      valueReference="91"
+      description="Payload inertia tensor about its centre of mass, platform frame: yy"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Izz"
+      valueReference="92"
+      description="Payload inertia tensor about its centre of mass, platform frame: zz"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Ixy"
+      valueReference="93"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xy (= yx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Ixz"
+      valueReference="94"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element xz (= zx)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.Iyz"
+      valueReference="95"
+      description="Payload inertia tensor about its centre of mass, platform frame: the element yz (= zy)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact"
+      unit="kg.m2"
+      start="0.0"/>
+    <Float64
+      name="payload.force.x"
+      valueReference="96"
+      description="External force on the platform at its centre, base frame: x"
+      causality="input"
+      variability="continuous"
+      unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.force.y"
+      valueReference="97"
+      description="External force on the platform at its centre, base frame: y"
+      causality="input"
+      variability="continuous"
+      unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.force.z"
+      valueReference="98"
+      description="External force on the platform at its centre, base frame: z"
+      causality="input"
+      variability="continuous"
+      unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.moment.x"
+      valueReference="99"
+      description="External moment on the platform about its centre, base frame: x"
+      causality="input"
+      variability="continuous"
+      unit="N.m"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.moment.y"
+      valueReference="100"
+      description="External moment on the platform about its centre, base frame: y"
+      causality="input"
+      variability="continuous"
+      unit="N.m"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="payload.moment.z"
+      valueReference="101"
+      description="External moment on the platform about its centre, base frame: z"
+      causality="input"
+      variability="continuous"
+      unit="N.m"
+      min="-1000000000.0"
+      max="1000000000.0"
+      start="0.0"/>
+    <Float64
+      name="time"
+      valueReference="102"
       description="Simulation time"
       causality="independent"
       variability="continuous"
       unit="s"/>
     <Float64
       name="eventIndicator[1]"
-      valueReference="87"
+      valueReference="103"
       description="Event indicator 1: a state event where it changes sign (Model Exchange)"
       causality="local"
       variability="continuous"
       initial="calculated"/>
     <Float64
       name="eventIndicator[2]"
-      valueReference="88"
+      valueReference="104"
       description="Event indicator 2: a state event where it changes sign (Model Exchange)"
       causality="local"
       variability="continuous"
       initial="calculated"/>
     <Float64
       name="eventIndicator[3]"
-      valueReference="89"
+      valueReference="105"
       description="Event indicator 3: a state event where it changes sign (Model Exchange)"
       causality="local"
       variability="continuous"
@@ -939,8 +1093,8 @@
     <InitialUnknown valueReference="83"/>
     <InitialUnknown valueReference="84"/>
     <InitialUnknown valueReference="85"/>
-    <EventIndicator valueReference="87"/>
-    <EventIndicator valueReference="88"/>
-    <EventIndicator valueReference="89"/>
+    <EventIndicator valueReference="103"/>
+    <EventIndicator valueReference="104"/>
+    <EventIndicator valueReference="105"/>
   </ModelStructure>
 </fmiModelDescription>
