@@ -1,7 +1,7 @@
 //! Stepping, status, and the asynchronous steps the FMUs do not offer.
 
 use crate::api::time_tolerance;
-use crate::boundary::{out, Error};
+use crate::boundary::{out, Ctx, Error};
 use crate::state::{allowed, Data, ModelLog, State};
 use crate::types::*;
 use crate::variables::{Num, Slave, StepError};
@@ -33,60 +33,74 @@ pub unsafe fn do_step<S: Slave>(
     const F: &str = "fmi2DoStep";
     on_instance!(c, F, allowed::DO_STEP, |inst| {
         let (t, h) = (current_communication_point, communication_step_size);
-        let now = inst.data.time;
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Error(format!(
-                "{F}: communicationStepSize = {} must be finite and > 0",
-                Num(h)
-            )));
-        }
-        if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
-            return Err(Error(format!(
-                "{F}: currentCommunicationPoint = {} differs from the FMU's time {}",
-                Num(t),
-                Num(now)
-            )));
-        }
-        let end = t + h;
-        if let Some(stop) = inst.data.stop_time {
-            if end > stop + time_tolerance(stop) {
-                return Err(Error(format!(
-                    "{F}: currentCommunicationPoint + communicationStepSize = {} passes the stopTime {} of fmi2SetupExperiment",
-                    Num(end),
-                    Num(stop)
-                )));
-            }
-        }
-        let mut log = ModelLog {
-            logger: inst.logger,
-            warned: false,
-        };
-        let d = &mut inst.body.data;
-        match d.slave.do_step(t, h, &mut log) {
-            Ok(()) => {
-                d.time = end;
-                d.last_successful_time = end;
-                Ok(if log.warned { fmi2Warning } else { fmi2OK })
-            }
-            Err(StepError::Discard(msg)) => {
-                d.state = State::StepFailed;
-                d.terminated = true;
-                d.last_successful_time = now;
-                inst.logger.log(
-                    fmi2Discard,
-                    &format!("{F}: step from t = {} discarded: {msg}", Num(now)),
-                );
-                Ok(fmi2Discard)
-            }
-            Err(StepError::Error(msg)) => {
-                d.state = State::Error;
-                Err(Error(format!(
-                    "{F}: step from t = {} failed: {msg}",
-                    Num(now)
-                )))
-            }
-        }
+        step(inst, F, "fmi2SetupExperiment", t, h)
     })
+}
+
+/// One communication step from `t` to exactly `t + h`, shared by fmi2DoStep and fmi3DoStep
+/// (`setup` names the call that set the stop time): the checks of `t` and `h`, the model's step,
+/// and the instance's time and state after it. A discard leaves `last_successful_time` at the
+/// step's start and the instance terminated.
+pub fn step<S: Slave>(
+    inst: &mut Ctx<'_, S>,
+    func: &str,
+    setup: &str,
+    t: f64,
+    h: f64,
+) -> Result<fmi2Status, Error> {
+    let now = inst.data.time;
+    if !(h.is_finite() && h > 0.0) {
+        return Err(Error(format!(
+            "{func}: communicationStepSize = {} must be finite and > 0",
+            Num(h)
+        )));
+    }
+    if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
+        return Err(Error(format!(
+            "{func}: currentCommunicationPoint = {} differs from the FMU's time {}",
+            Num(t),
+            Num(now)
+        )));
+    }
+    let end = t + h;
+    if let Some(stop) = inst.data.stop_time {
+        if end > stop + time_tolerance(stop) {
+            return Err(Error(format!(
+                "{func}: currentCommunicationPoint + communicationStepSize = {} passes the stopTime {} of {setup}",
+                Num(end),
+                Num(stop)
+            )));
+        }
+    }
+    let mut log = ModelLog {
+        logger: inst.logger,
+        warned: false,
+    };
+    let d = &mut inst.body.data;
+    match d.slave.do_step(t, h, &mut log) {
+        Ok(()) => {
+            d.time = end;
+            d.last_successful_time = end;
+            Ok(if log.warned { fmi2Warning } else { fmi2OK })
+        }
+        Err(StepError::Discard(msg)) => {
+            d.state = State::StepFailed;
+            d.terminated = true;
+            d.last_successful_time = now;
+            inst.logger.log(
+                fmi2Discard,
+                &format!("{func}: step from t = {} discarded: {msg}", Num(now)),
+            );
+            Ok(fmi2Discard)
+        }
+        Err(StepError::Error(msg)) => {
+            d.state = State::Error;
+            Err(Error(format!(
+                "{func}: step from t = {} failed: {msg}",
+                Num(now)
+            )))
+        }
+    }
 }
 
 unsafe fn status_query<S: Slave, T>(

@@ -1,10 +1,9 @@
 //! Co-Simulation (§4.2): fmi3DoStep, fmi3EnterStepMode, fmi3GetOutputDerivatives.
 
-use fmi2::api::time_tolerance;
+use fmi2::api::step;
 use fmi2::boundary::{out, Error};
-use fmi2::state::{ModelLog, State};
-use fmi2::types::{fmi2Discard, fmi2OK, fmi2Warning};
-use fmi2::variables::{Num, Slave, StepError};
+use fmi2::types::fmi2Discard;
+use fmi2::variables::Slave;
 
 use super::allowed;
 use super::unsupported::refuse;
@@ -40,62 +39,15 @@ pub unsafe fn do_step<S: Slave>(
             )
         };
         let (t, h) = (current_communication_point, communication_step_size);
-        let now = inst.data.time;
-        (*event, *stop, *early, *last) = (fmi3False, fmi3False, fmi3False, now);
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Error(format!(
-                "{F}: communicationStepSize = {} must be finite and > 0",
-                Num(h)
-            )));
-        }
-        if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
-            return Err(Error(format!(
-                "{F}: currentCommunicationPoint = {} differs from the FMU's time {}",
-                Num(t),
-                Num(now)
-            )));
-        }
-        let end = t + h;
-        if let Some(stop_time) = inst.data.stop_time {
-            if end > stop_time + time_tolerance(stop_time) {
-                return Err(Error(format!(
-                    "{F}: currentCommunicationPoint + communicationStepSize = {} passes the stopTime {} of fmi3EnterInitializationMode",
-                    Num(end),
-                    Num(stop_time)
-                )));
-            }
-        }
-        let mut log = ModelLog {
-            logger: inst.logger,
-            warned: false,
+        (*event, *stop, *early, *last) = (fmi3False, fmi3False, fmi3False, inst.data.time);
+        let status = step(inst, F, "fmi3EnterInitializationMode", t, h)?;
+        *last = inst.data.last_successful_time;
+        *stop = if status == fmi2Discard {
+            fmi3True
+        } else {
+            fmi3False
         };
-        let d = &mut inst.body.data;
-        match d.slave.do_step(t, h, &mut log) {
-            Ok(()) => {
-                d.time = end;
-                d.last_successful_time = end;
-                *last = end;
-                Ok(if log.warned { fmi2Warning } else { fmi2OK })
-            }
-            Err(StepError::Discard(msg)) => {
-                d.state = State::StepFailed;
-                d.terminated = true;
-                d.last_successful_time = now;
-                *stop = fmi3True;
-                inst.logger.log(
-                    fmi2Discard,
-                    &format!("{F}: step from t = {} discarded: {msg}", Num(now)),
-                );
-                Ok(fmi2Discard)
-            }
-            Err(StepError::Error(msg)) => {
-                d.state = State::Error;
-                Err(Error(format!(
-                    "{F}: step from t = {} failed: {msg}",
-                    Num(now)
-                )))
-            }
-        }
+        Ok(status)
     })
 }
 
