@@ -230,7 +230,7 @@ def test_bad_payload_parameters_are_refused_by_name(name, tmp_path):
 
 
 @pytest.mark.parametrize("name", [PLANT_FMU, CONTROLLER_FMU, "StewartPlatform.fmu"])
-def test_non_finite_and_out_of_range_inputs_are_refused_by_name(name, tmp_path):
+def test_non_finite_and_out_of_range_inputs_are_refused_naming_the_input_and_the_time(name, tmp_path):
     from srspm_reference import Packaged
 
     fmu = Packaged(existing(name), str(tmp_path))
@@ -243,7 +243,8 @@ def test_non_finite_and_out_of_range_inputs_are_refused_by_name(name, tmp_path):
                 before = len(s.messages)
                 with pytest.raises(FMICallException):
                     s.set({n: bad})
-                assert n in " ".join(m for _, _, m in s.messages[before:]), (n, bad)
+                said = " ".join(m for _, _, m in s.messages[before:])
+                assert n in said and "at t = 0" in said, (n, bad, said)
         assert s.step() == fmi2OK, s.log_text()
     finally:
         s.close()

@@ -3,7 +3,7 @@
 use crate::boundary::{slice, slice_mut, Error};
 use crate::state::{allowed, State};
 use crate::types::*;
-use crate::variables::{Accessor, Causality, Slave, Value, Variability, Variable};
+use crate::variables::{Accessor, Causality, Num, Slave, Value, Variability, Variable};
 
 /// The variable behind `vr` with its typed accessor, if it has type `T`; else a message
 /// naming the reference.
@@ -109,8 +109,13 @@ unsafe fn set_values<S: Slave, T: Value + CValue>(
             let set = settable(func, r, v, &a, inst.data.state)?;
             let x = T::from_c(x);
             if let Some(n) = x.number() {
+                let t = inst.data.time;
                 v.check(n).map_err(|e| {
-                    format!("{func}: variable {:?} (value reference {r}): {e}", v.name)
+                    format!(
+                        "{func}: variable {:?} (value reference {r}) at t = {}: {e}",
+                        v.name,
+                        Num(t)
+                    )
                 })?;
             }
             checked.push((v, set, x));
