@@ -387,6 +387,12 @@ pub trait Slave: Clone + Send + Sized + 'static {
     /// input's derivatives to 0 when fmi2SetReal sets its value (the standard is silent; a value
     /// set alone is then held, as without interpolation).
     fn set_input_derivative(&mut self, _vr: usize, _order: i32, _value: f64) {}
+    /// Why the continuous Real input `vr` takes no derivative of `order`, if it does not (an
+    /// input the model holds over a step): fmi2SetRealInputDerivatives then refuses the whole
+    /// call with this reason before it sets anything.
+    fn input_derivative_refused(_vr: usize, _order: i32) -> Option<String> {
+        None
+    }
     /// fmi2GetRealOutputDerivatives: the `order`-th time derivative of the Real output `vr` at
     /// the FMU's time. Called after [`Slave::outputs`] succeeded; the layer has checked that `vr`
     /// is an output and `order` in 1 ..= `MAX_OUTPUT_DERIVATIVE_ORDER`. `Err(msg)` (an order

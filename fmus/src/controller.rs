@@ -350,6 +350,20 @@ impl Slave for StewartPlatformController {
         }
     }
 
+    fn input_derivative_refused(vr: usize, order: i32) -> Option<String> {
+        let v = &Self::variables()[vr];
+        match v.name.split('.').next() {
+            Some("pose" | "pose_rate") => None,
+            Some("target" | "target_rate") if v.index + 6 * (order as usize) < 18 => None,
+            Some(name) if name.starts_with("target") => Some(format!(
+                "the target follows its Taylor polynomial to target_acc; order {order} of {} \
+                 is beyond it",
+                v.name
+            )),
+            _ => Some(crate::plant::HELD_WRENCH.to_string()),
+        }
+    }
+
     /// dF/dt of force[i] along the inputs' derivatives as set ([`force_rate`]); the other outputs
     /// give none.
     fn output_derivative(&self, vr: usize, _order: i32) -> Result<f64, String> {

@@ -100,6 +100,10 @@ fn residual(s: &S, _: usize) -> f64 {
 }
 
 #[rustfmt::skip]
+/// Why the wrench inputs take no derivatives: the model holds the wrench over a step.
+pub(crate) const HELD_WRENCH: &str =
+    "the wrench (payload.force.*, payload.moment.*) is held over a step";
+
 const INITIAL: [Variable<S>; 12] = [
     param::<S, Path>("initial.x", M, "Initial pose: platform centre x", 0),
     param::<S, Path>("initial.y", M, "Initial pose: platform centre y", 1),
@@ -107,9 +111,24 @@ const INITIAL: [Variable<S>; 12] = [
     param::<S, Path>("initial.c1", ONE, "Initial pose: Rodrigues parameter c1", 3),
     param::<S, Path>("initial.c2", ONE, "Initial pose: Rodrigues parameter c2", 4),
     param::<S, Path>("initial.c3", ONE, "Initial pose: Rodrigues parameter c3", 5),
-    param::<S, Rate>("initial.rate.x", M_S, "Initial rate of the platform centre x", 0),
-    param::<S, Rate>("initial.rate.y", M_S, "Initial rate of the platform centre y", 1),
-    param::<S, Rate>("initial.rate.z", M_S, "Initial rate of the platform centre z", 2),
+    param::<S, Rate>(
+        "initial.rate.x",
+        M_S,
+        "Initial rate of the platform centre x",
+        0,
+    ),
+    param::<S, Rate>(
+        "initial.rate.y",
+        M_S,
+        "Initial rate of the platform centre y",
+        1,
+    ),
+    param::<S, Rate>(
+        "initial.rate.z",
+        M_S,
+        "Initial rate of the platform centre z",
+        2,
+    ),
     param::<S, Rate>("initial.rate.c1", PER_S, "Initial rate of c1", 3),
     param::<S, Rate>("initial.rate.c2", PER_S, "Initial rate of c2", 4),
     param::<S, Rate>("initial.rate.c3", PER_S, "Initial rate of c3", 5),
@@ -265,6 +284,11 @@ impl Slave for StewartPlatformPlant {
         if v.name.starts_with("force[") {
             self.set_forces(v.index, order as usize, value);
         }
+    }
+
+    fn input_derivative_refused(vr: usize, _order: i32) -> Option<String> {
+        let v = &Self::variables()[vr];
+        (!v.name.starts_with("force[")).then(|| HELD_WRENCH.to_string())
     }
 
     /// The exact time derivatives of the pose and its rate: the state's own ẋ and the dynamics' ẍ

@@ -204,6 +204,8 @@ BAD = [
     ("set", "force[1]", 1, float("-inf"), "derivative of order 1 = -inf is not finite"),
     ("set", "pose.x", 1, 1.0, 'variable "pose.x" (value reference {vr}) has causality output, not input'),
     ("set", "platform.mass", 1, 1.0, "has causality parameter, not input"),
+    # The wrench is held over a step, so it takes no derivatives rather than ignoring them.
+    ("set", "payload.force.z", 1, 1.0, "no derivative of order 1: the wrench (payload.force.*, payload.moment.*) is held"),
     ("get", "pose.x", 3, None, "order 3 is not in 1 ..= 2"),
     ("get", "force[1]", 1, None, "has causality input, not output"),
     ("get", "pose_rate.x", 2, None, "order 2 of pose_rate.x (the jerk) is not provided"),

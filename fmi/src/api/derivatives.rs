@@ -103,6 +103,12 @@ pub unsafe fn set_real_input_derivatives<S: Slave>(
         for ((&r, &k), &x) in vrs.iter().zip(orders).zip(values) {
             let v = real_row::<S>(F, r, Causality::Input)?;
             check_order(F, r, v.name, k, max)?;
+            if let Some(why) = S::input_derivative_refused(r as usize, k) {
+                return Err(Error(format!(
+                    "{F}: variable {:?} (value reference {r}): no derivative of order {k}: {why}",
+                    v.name
+                )));
+            }
             if !x.is_finite() {
                 return Err(Error(format!(
                     "{F}: variable {:?} (value reference {r}): derivative of order {k} = {} is not finite",
