@@ -227,6 +227,18 @@ def test_bad_derivative_calls_are_refused_with_a_message(component, plant_fmu, f
     assert p.step(1e-3) == fmi2OK
 
 
+def test_the_controllers_target_takes_derivatives_up_to_its_acceleration_only(component, controller_fmu):
+    """target.x's first and second derivatives set target_rate.x and target_acc.x; target_acc.x itself
+    takes none (the target's polynomial ends there), and the wrench is held: both refused by name."""
+    c = component(controller_fmu, {"trajectory.source": 2})
+    ok = status_of(c.fmu.setRealInputDerivatives, [controller_fmu.vr("target.x")] * 2, [1, 2], [0.1, 0.2])
+    assert ok == fmi2OK, c.log_text()
+    assert (c.get(["target_rate.x", "target_acc.x"]) == [0.1, 0.2]).all()
+    for name in ("target_acc.x", "payload.moment.y"):
+        assert status_of(c.fmu.setRealInputDerivatives, [controller_fmu.vr(name)], [1], [1.0]) == fmi2Error
+        assert f'"{name}"' in c.log_text(fmi2Error) and "no derivative of order 1" in c.log_text(fmi2Error)
+
+
 # ---------------------------------------------------------------- 5. the README example
 
 
