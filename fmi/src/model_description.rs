@@ -5,7 +5,7 @@ use std::fmt::Write;
 
 use crate::model_exchange::{derivative_rows, state_rows};
 use crate::state::CATEGORIES;
-use crate::variables::{validate, Access, Causality, Dependencies, Slave};
+use crate::variables::{validate, Access, Causality, Dependencies, Slave, Variable};
 
 /// XML attribute/text escaping; control characters other than tab/LF/CR become spaces.
 pub fn escape(s: &str) -> String {
@@ -43,6 +43,25 @@ pub fn initial(causality: Causality) -> Option<&'static str> {
 
 /// UnitDefinitions, LogCategories and DefaultExperiment of `S`, alike in FMI 2.0 and 3.0 but
 /// for the status names in the categories' descriptions (`version`: "fmi2" or "fmi3").
+/// The attributes every variable element has in both versions: description, causality,
+/// variability and initial (returned, since it decides whether a start value follows).
+pub fn roles<S>(x: &mut String, v: &Variable<S>) -> Option<&'static str> {
+    if !v.description.is_empty() {
+        let _ = write!(x, "\n      description=\"{}\"", escape(v.description));
+    }
+    let _ = write!(
+        x,
+        "\n      causality=\"{}\"\n      variability=\"{}\"",
+        v.causality.as_str(),
+        v.variability.as_str()
+    );
+    let init = initial(v.causality);
+    if let Some(i) = init {
+        let _ = write!(x, "\n      initial=\"{i}\"");
+    }
+    init
+}
+
 pub fn units_categories_experiment<S: Slave>(x: &mut String, version: &str) {
     if !S::UNITS.is_empty() {
         x.push_str("  <UnitDefinitions>\n");
@@ -136,19 +155,7 @@ pub fn model_description<S: Slave>() -> String {
             vr + 1,
             escape(v.name)
         );
-        if !v.description.is_empty() {
-            let _ = write!(x, "\n      description=\"{}\"", escape(v.description));
-        }
-        let _ = write!(
-            x,
-            "\n      causality=\"{}\"\n      variability=\"{}\"",
-            v.causality.as_str(),
-            v.variability.as_str()
-        );
-        let init = initial(v.causality);
-        if let Some(i) = init {
-            let _ = write!(x, "\n      initial=\"{i}\"");
-        }
+        let init = roles(&mut x, v);
         x.push_str(">\n      <");
         x.push_str(v.access.type_name());
         let with_start = init != Some("calculated");

@@ -5,7 +5,7 @@
 
 use std::fmt::Write;
 
-use fmi2::model_description::{escape, initial, real, units_categories_experiment};
+use fmi2::model_description::{escape, initial, real, roles, units_categories_experiment};
 use fmi2::model_exchange::{derivative_rows, state_rows};
 use fmi2::variables::{validate, Access, Causality, Dependencies, Slave};
 
@@ -54,19 +54,7 @@ fn variables<S: Slave>(x: &mut String) {
             "    <{ty}\n      name=\"{}\"\n      valueReference=\"{vr}\"",
             escape(v.name)
         );
-        if !v.description.is_empty() {
-            let _ = write!(x, "\n      description=\"{}\"", escape(v.description));
-        }
-        let _ = write!(
-            x,
-            "\n      causality=\"{}\"\n      variability=\"{}\"",
-            v.causality.as_str(),
-            v.variability.as_str()
-        );
-        let init = initial(v.causality);
-        if let Some(i) = init {
-            let _ = write!(x, "\n      initial=\"{i}\"");
-        }
+        let init = roles(x, v);
         let with_start = init != Some("calculated");
         match v.access {
             Access::Real { get, .. } => {
