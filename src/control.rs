@@ -236,7 +236,7 @@ impl Control {
 /// B^# picks in it the F − C q̇ − G of least norm: F = C q̇ + G + Q_t (Q_tᵀ Q_t)⁻¹ (w − Q_tᵀ (C q̇ + G)).
 /// The joint state is on the constraint manifold, where the paper's R(q) is the pose's R(c).
 fn eq17_forces<T: Real>(m: &Mechanism, d: &Dynamics<T>, w: &Vector6<T>) -> SVector<T, 18> {
-    let (q, q_dot, _) = joint_coordinates(&d.legs);
+    let (q, q_dot, _) = joint_coordinates(&d.legs(m));
     let b = paper::bias(m, &q, &q_dot, rotation(&d.rodrigues()));
     b + d.min_norm_forces(&(w - d.wrench_of(&b)))
 }

@@ -86,7 +86,9 @@ pub struct LegMotion<T = f64> {
 }
 
 impl<T: Real> LegMotion<T> {
-    /// The leg from b to the top joint p + r moving with velocity v and acceleration acc.
+    /// The leg from b to the top joint p + r moving with velocity v and acceleration acc. Inlined,
+    /// so that a loop over the legs keeps only the fields it reads (`reduced`).
+    #[inline(always)]
     pub fn new(
         b: &Vector3<T>,
         top: &Vector3<T>,

@@ -93,44 +93,59 @@ pub fn spd_solve<T: Real, const N: usize, const K: usize>(
     Some(x)
 }
 
-/// x with A x = b for a general 6×6 A, by LU with partial pivoting; `None` at an exactly zero pivot.
+/// x with A x = b for a general 6×6 A given by its rows, by LU with partial pivoting; `None` at an
+/// exactly zero pivot. One `eliminate` per column, each at a constant column, so that the whole
+/// solve unrolls; the back substitution's loops run over all of 0..6 as in `spd_solve`.
 #[allow(clippy::needless_range_loop)]
-pub fn solve6<T: Real>(a: &SMatrix<T, 6, 6>, b: &Vector6<T>) -> Option<Vector6<T>> {
-    let mut a: [[T; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| a[(r, c)]));
+pub fn solve_rows<T: Real>(mut a: [[T; 6]; 6], b: &Vector6<T>) -> Option<Vector6<T>> {
     let mut x: [T; 6] = (*b).into();
-    for k in 0..6 {
-        let mut p = k;
-        let mut best = a[k][k].value().abs();
-        for i in k + 1..6 {
-            if a[i][k].value().abs() > best {
-                best = a[i][k].value().abs();
-                p = i;
-            }
-        }
-        if best == 0.0 || best.is_nan() {
-            return None;
-        }
-        if p != k {
-            a.swap(p, k);
-            x.swap(p, k);
-        }
-        let inv = T::one() / a[k][k];
-        for i in k + 1..6 {
-            let f = a[i][k] * inv;
-            for j in k + 1..6 {
-                a[i][j] -= f * a[k][j];
-            }
-            x[i] -= f * x[k];
-        }
-    }
-    for i in (0..6).rev() {
+    eliminate::<T, 0>(&mut a, &mut x)?;
+    eliminate::<T, 1>(&mut a, &mut x)?;
+    eliminate::<T, 2>(&mut a, &mut x)?;
+    eliminate::<T, 3>(&mut a, &mut x)?;
+    eliminate::<T, 4>(&mut a, &mut x)?;
+    eliminate::<T, 5>(&mut a, &mut x)?;
+    for n in 0..6 {
+        let i = 5 - n;
         let mut v = x[i];
-        for j in i + 1..6 {
-            v -= a[i][j] * x[j];
+        for j in 0..6 {
+            if j > i {
+                v -= a[i][j] * x[j];
+            }
         }
         x[i] = v / a[i][i];
     }
     Some(Vector6::from(x))
+}
+
+/// Column K of `solve_rows`' elimination: the pivot (the largest |a_iK|, i ≥ K) to row K, then
+/// column K cleared below it (columns before K are done and no longer read); `None` at a zero (or NaN) pivot.
+#[inline(always)]
+fn eliminate<T: Real, const K: usize>(a: &mut [[T; 6]; 6], x: &mut [T; 6]) -> Option<()> {
+    let mut p = K;
+    let mut best = a[K][K].value().abs();
+    for (i, row) in a.iter().enumerate().skip(K + 1) {
+        if row[K].value().abs() > best {
+            best = row[K].value().abs();
+            p = i;
+        }
+    }
+    if best == 0.0 || best.is_nan() {
+        return None;
+    }
+    for j in K..6 {
+        (a[K][j], a[p][j]) = (a[p][j], a[K][j]);
+    }
+    x.swap(p, K);
+    let inv = T::one() / a[K][K];
+    for i in K + 1..6 {
+        let f = a[i][K] * inv;
+        for j in K + 1..6 {
+            a[i][j] -= f * a[K][j];
+        }
+        x[i] -= f * x[K];
+    }
+    Some(())
 }
 
 /// The minimum-norm x with J x = r for a J of full row rank: x = Jᵀ (J Jᵀ)⁻¹ r; `None` if J Jᵀ is
@@ -178,11 +193,15 @@ mod tests {
     }
 
     #[test]
-    fn solve6_inverts_a_general_matrix() {
+    fn solve_rows_inverts_a_general_matrix() {
+        // Rows reversed, so that every step pivots.
         let a = spd() + Matrix6::from_fn(|i, j| (i as f64) - (j as f64));
+        let a = Matrix6::from_fn(|i, j| a[(5 - i, j)]);
         let b = Vector6::new(1.0, -2.0, 0.5, 3.0, -1.0, 2.0);
-        assert!((a * solve6(&a, &b).unwrap() - b).norm() < 1e-12);
-        assert!(solve6(&Matrix6::zeros(), &b).is_none());
+        let x = solve_rows(a.transpose().data.0, &b).unwrap();
+        assert!((a * x - b).norm() < 1e-12);
+        assert!((x - a.lu().solve(&b).unwrap()).norm() < 1e-12 * x.norm());
+        assert!(solve_rows([[0.0; 6]; 6], &b).is_none());
     }
 
     #[test]

@@ -87,13 +87,22 @@ pub struct Points {
     pub b: [Vector3<f64>; 6],
     /// a_i in the platform frame.
     pub a: [Vector3<f64>; 6],
+    /// The same axis by axis, `b_axes[k][i]` = b_i's coordinate k: what the loops over the legs
+    /// read, so that they vectorize (`reduced`).
+    pub b_axes: [[f64; 6]; 3],
+    pub a_axes: [[f64; 6]; 3],
 }
 
 impl Points {
     fn of(geometry: Geometry) -> Self {
+        let (b, a) = (geometry.base_points(), geometry.platform_points());
+        let axes =
+            |v: &[Vector3<f64>; 6]| std::array::from_fn(|k| std::array::from_fn(|i| v[i][k]));
         Self {
-            b: geometry.base_points(),
-            a: geometry.platform_points(),
+            b_axes: axes(&b),
+            a_axes: axes(&a),
+            b,
+            a,
             geometry,
         }
     }

@@ -6,15 +6,45 @@
 //!   M_t ṫ + h_t = w,    w = Jᵀ f  (leg forces)  or  w = Q_tᵀ F  (any 18-vector of generalized forces),
 //!
 //! where q̇ = Q_t t. This is the fast path; the paper's 18-coordinate form is `paper`.
+//!
+//! The per-leg terms are kept leg by leg in arrays (`Six`, `Legs3`) and computed in loops over the
+//! legs with the sums after them, so that the loops vectorize (two legs to an SSE2 instruction in f64).
 
 use crate::kinematics::LegMotion;
 pub use crate::linalg::Matrix18x6;
-use crate::linalg::{solve6, spd_solve};
+use crate::linalg::{solve_rows, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::rotation;
 use crate::scalar::{lift, Real};
-use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
+use nalgebra::{ArrayStorage, Matrix3, Matrix6, SVector, Vector3, Vector6};
+use std::array::from_fn;
 use std::ops::AddAssign;
+
+/// One number per leg.
+type Six<T> = [T; 6];
+
+/// A 3-vector per leg, axis by axis: `v[k][n]` is component k of leg n's.
+type Legs3<T> = [Six<T>; 3];
+
+/// Leg n's vector of `v`.
+fn leg_of<T: Real>(v: &Legs3<T>, n: usize) -> Vector3<T> {
+    Vector3::new(v[0][n], v[1][n], v[2][n])
+}
+
+/// Leg n's vector of `v` := a.
+fn set_leg<T: Real>(v: &mut Legs3<T>, n: usize, a: &Vector3<T>) {
+    (v[0][n], v[1][n], v[2][n]) = (a.x, a.y, a.z);
+}
+
+/// Σ over the legs, in pairs of legs (so that it vectorizes).
+fn total<T: Real>(a: &Six<T>) -> T {
+    (a[0] + a[2] + a[4]) + (a[1] + a[3] + a[5])
+}
+
+/// Σ a_n b_n over the legs.
+fn dot<T: Real>(a: &Six<T>, b: &Six<T>) -> T {
+    total(&from_fn(|n| a[n] * b[n]))
+}
 
 /// The row [vᵀ, (r × v)ᵀ] = vᵀ T.
 fn wrench_row<T: Real>(r: &Vector3<T>, v: &Vector3<T>) -> Vector6<T> {
@@ -27,39 +57,41 @@ fn stack<T: Real>(a: &Vector3<T>, b: &Vector3<T>) -> Vector6<T> {
     Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
 }
 
+/// The rows ŵ_n = [g_n; r_n × g_n] of the legs' g_n, component by component (`w[j][n]` = ŵ_n's j).
+fn wrench_rows<T: Real>(r: &Legs3<T>, g: &Legs3<T>) -> [Six<T>; 6] {
+    let mut w = [[T::zero(); 6]; 6];
+    for n in 0..6 {
+        let m = leg_of(r, n).cross(&leg_of(g, n));
+        for k in 0..3 {
+            (w[k][n], w[3 + k][n]) = (g[k][n], m[k]);
+        }
+    }
+    w
+}
+
 /// A symmetric 6×6 matrix being summed, lower triangle only, row by row.
 #[derive(Clone, Copy)]
 struct Symmetric<T>([[T; 6]; 6]);
 
 impl<T: Real> Symmetric<T> {
-    /// Σ_n a_n ŵ_n ŵ_nᵀ + b_n v̂_n v̂_nᵀ over the six legs, ŵ_n = `rows_u[n]`, v̂_n = `rows_phi[n]`.
-    /// Column by column, each from the even row at or above the diagonal (so in pairs of rows); the
-    /// sums stay in locals.
-    fn sum_outer(
-        rows_u: &[Vector6<T>; 6],
-        rows_phi: &[Vector6<T>; 6],
-        a: &[T; 6],
-        b: &[T; 6],
-    ) -> Self {
-        let mut col = [[T::zero(); 6]; 6];
-        for n in 0..6 {
-            for (w, c) in [(&rows_u[n], a[n]), (&rows_phi[n], b[n])] {
-                for (j, col) in col.iter_mut().enumerate() {
-                    let s = c * w[j];
-                    for (i, m) in col.iter_mut().enumerate() {
-                        if i >= j & !1 {
-                            *m += s * w[i];
-                        }
-                    }
-                }
+    /// Σ_n a_n ŵ_n ŵ_nᵀ + b_n v̂_n v̂_nᵀ over the six legs, from ŵ's and v̂'s components (`w[j][n]` =
+    /// ŵ_n's j): each element one sum over the legs.
+    fn sum_outer(w: &[Six<T>; 6], v: &[Six<T>; 6], a: &Six<T>, b: &Six<T>) -> Self {
+        let mut s = [[T::zero(); 6]; 6];
+        for j in 0..6 {
+            let aw: Six<T> = from_fn(|n| a[n] * w[j][n]);
+            let bv: Six<T> = from_fn(|n| b[n] * v[j][n]);
+            for i in j..6 {
+                s[i][j] = total(&from_fn(|n| aw[n] * w[i][n] + bv[n] * v[i][n]));
             }
         }
-        Self(std::array::from_fn(|i| std::array::from_fn(|j| col[j][i])))
+        Self(s)
     }
 
     /// += Σ_i k_i Tᵢᵀ Tᵢ, Tᵢ = [I, S_i], S_i = −[r_i]×, from the sums K = Σ k, KR = Σ k r,
-    /// KR2 = Σ k |r|² and KRR = Σ k r rᵀ (lower triangle: xx, yx, yy, zx, zy, zz).
-    fn add_frames(&mut self, k: T, kr: &Vector3<T>, kr2: T, krr: &[T; 6]) {
+    /// KR2 = Σ k |r|² and KRR = Σ k r rᵀ (`FrameSums`).
+    fn add_frames(&mut self, s: &FrameSums<T>) {
+        let (k, kr, kr2, krr) = (s.k, &s.kr, s.kr2, &s.krr);
         let a = &mut self.0;
         for i in 0..3 {
             a[i][i] += k;
@@ -86,24 +118,48 @@ impl<T: Real> Symmetric<T> {
     }
 }
 
-/// Σ k r rᵀ, lower triangle, += k r rᵀ.
-#[inline(always)]
-fn add_rr<T: Real>(krr: &mut [T; 6], k: T, r: &Vector3<T>) {
-    let (kx, ky, kz) = (k * r.x, k * r.y, k * r.z);
-    krr[0] += kx * r.x;
-    krr[1] += ky * r.x;
-    krr[2] += ky * r.y;
-    krr[3] += kz * r.x;
-    krr[4] += kz * r.y;
-    krr[5] += kz * r.z;
+/// Σ k, Σ k r, Σ k |r|² and Σ k r rᵀ (lower triangle: xx, yx, yy, zx, zy, zz) over point masses k at r.
+struct FrameSums<T> {
+    k: T,
+    kr: Vector3<T>,
+    kr2: T,
+    krr: [T; 6],
+}
+
+impl<T: Real> FrameSums<T> {
+    /// Over the legs' k_n at r_n.
+    fn of(k: &Six<T>, r: &Legs3<T>) -> Self {
+        let kr: Legs3<T> = from_fn(|i| from_fn(|n| k[n] * r[i][n]));
+        let krr = [(0, 0), (1, 0), (1, 1), (2, 0), (2, 1), (2, 2)].map(|(i, j)| dot(&kr[i], &r[j]));
+        Self {
+            k: total(k),
+            kr: Vector3::new(total(&kr[0]), total(&kr[1]), total(&kr[2])),
+            kr2: krr[0] + krr[2] + krr[5],
+            krr,
+        }
+    }
+
+    /// += a point mass k at r.
+    fn add(&mut self, k: T, r: &Vector3<T>) {
+        self.k += k;
+        self.kr += r * k;
+        self.kr2 += k * r.norm_squared();
+        let (kx, ky, kz) = (k * r.x, k * r.y, k * r.z);
+        let krr = &mut self.krr;
+        krr[0] += kx * r.x;
+        krr[1] += ky * r.x;
+        krr[2] += ky * r.y;
+        krr[3] += kz * r.x;
+        krr[4] += kz * r.y;
+        krr[5] += kz * r.z;
+    }
 }
 
 /// The reduced equations of motion at one state (x, ẋ), in the scalar `T` (`f64`, or a dual number
-/// for exact derivatives: `crate::scalar`).
+/// for exact derivatives: `crate::scalar`). The legs' own terms are kept leg by leg; `legs` gives
+/// their full motion.
 #[derive(Clone, Debug)]
 pub struct Dynamics<T = f64> {
-    /// The legs at ṫ = 0: their accelerations are the velocity-dependent parts.
-    pub legs: [LegMotion<T>; 6],
     /// t = (ṗ, ω).
     pub twist: Vector6<T>,
     /// The leg Jacobian, l̇ = J t: row i is [u_iᵀ, (r_i × u_i)ᵀ], leg i's l̇ row of Q_t.
@@ -112,12 +168,15 @@ pub struct Dynamics<T = f64> {
     pub mass: Matrix6<T>,
     /// h_t: velocity-dependent inertial forces plus gravity.
     pub bias: Vector6<T>,
-    /// The rows of `jacobian`, leg i's l̇ row of Q_t.
-    u_rows: [Vector6<T>; 6],
-    /// Leg i's φ̇ row of Q_t, [g_φᵀ, (r × g_φ)ᵀ]: φ̇ = g_φ · v; g_φ = e_ψ / (l cos ψ), e_ψ = R_y(φ) e_x.
-    phi_rows: [Vector6<T>; 6],
+    /// r_i = R a_i: the top joints relative to p.
+    r: Legs3<T>,
+    /// φ̇ = g_φ · v; g_φ = e_ψ / (l cos ψ), e_ψ = R_y(φ) e_x.
+    g_phi: Legs3<T>,
     /// ψ̇ = g_ψ · v; g_ψ = −R_l e_y / l.
-    g_psi: [Vector3<T>; 6],
+    g_psi: Legs3<T>,
+    l: Six<T>,
+    l_dot: Six<T>,
+    p: Vector3<T>,
     c: Vector3<T>,
     /// Ḣ ċ, so that ω̇ = H c̈ + Ḣ ċ.
     omega_rate_bias: Vector3<T>,
@@ -152,8 +211,6 @@ impl<T: Real> Dynamics<T> {
         let (com_lower, com_upper) = (T::from(lower.com), T::from(upper.com));
         let gravity = Vector3::new(T::zero(), T::zero(), T::from(md.gravity));
         let i: Vector3<T> = lift(&(lower.body.inertia + upper.body.inertia));
-        let mut platform_inertia =
-            rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * rot.transpose();
 
         // M_t = platform + Σ Tᵀ A_i T with T = [I, S], S = −[r]×, and the leg's effective mass at its
         // top joint A = m_u uuᵀ + k (I − uuᵀ) + i_yy g_φ g_φᵀ + i_x g_ψ g_ψᵀ (V_lower = s_a P / l,
@@ -162,33 +219,17 @@ impl<T: Real> Dynamics<T> {
         // A = k' I + (m_u − k') uuᵀ + (i_yy − i_x cos²ψ) g_φ g_φᵀ, k' = k + i_x/l², and
         // Tᵀ A T = k' TᵀT + (m_u − k') ŵ_u ŵ_uᵀ + (…) ŵ_φ ŵ_φᵀ with ŵ = Tᵀ g = [g; r × g].
         let zero = T::zero();
-        let (mut coef_u, mut coef_phi) = ([zero; 6], [zero; 6]);
-        let (mut k_sum, mut kr, mut kr2, mut krr) = (zero, Vector3::zeros(), zero, [zero; 6]);
-        let mut bias_f = gravity * T::from(md.platform.mass);
-        let mut bias_m = Vector3::zeros();
-        // A payload is a point mass at r in the frame sums and I_c in the platform's inertia;
-        // the wrench is taken off the bias (docs/model.md, "Payload and wrench").
-        if let Some(l) = &loads {
-            platform_inertia += l.inertia;
-            k_sum += l.mass;
-            kr += l.r * l.mass;
-            kr2 += l.mass * l.r.norm_squared();
-            add_rr(&mut krr, l.mass, &l.r);
-            bias_f += l.force;
-            bias_m += l.moment;
-        }
-        bias_m += omega.cross(&(platform_inertia * omega));
-        let mut jacobian = Matrix6::zeros();
-        let mut u_rows = [Vector6::zeros(); 6];
-        let mut phi_rows = [Vector6::zeros(); 6];
-        let mut g_psi = [Vector3::zeros(); 6];
+        let (mut coef_u, mut coef_phi, mut k) = ([zero; 6], [zero; 6], [zero; 6]);
+        let (mut l_all, mut l_dot) = ([zero; 6], [zero; 6]);
+        let [mut r_all, mut g_phi_all, mut g_psi, mut force, mut moment] = [[[zero; 6]; 3]; 5];
+        let mut jacobian = [[zero; 6]; 6];
         let points = m.points();
-        let legs: [LegMotion<T>; 6] = std::array::from_fn(|n| {
-            let r = rot * lift::<T, 3, 1>(&points.a[n]);
+        let (a, b) = (&points.a_axes, &points.b_axes);
+        for n in 0..6 {
+            let r = rot * Vector3::new(T::from(a[0][n]), T::from(a[1][n]), T::from(a[2][n]));
             let w_r = omega.cross(&r);
-            let v = p_dot + w_r;
-            let acc = omega.cross(&w_r);
-            let leg = LegMotion::new(&lift(&points.b[n]), &(p + r), r, v, acc);
+            let b_n = Vector3::new(T::from(b[0][n]), T::from(b[1][n]), T::from(b[2][n]));
+            let leg = LegMotion::new(&b_n, &(p + r), r, p_dot + w_r, omega.cross(&w_r));
             let (u, l) = (leg.u, leg.l);
             let inv_l = T::one() / l;
             // u = (sin φ cos ψ, −sin ψ, cos φ cos ψ), with cos ψ > 0.
@@ -198,7 +239,7 @@ impl<T: Real> Dynamics<T> {
             let e_psi = Vector3::new(cos_phi, zero, -sin_phi);
             let e_2 = Vector3::new(sin_phi * sin_psi, cos_psi, cos_phi * sin_psi);
             let g_phi = e_psi * (inv_cos * inv_l);
-            g_psi[n] = e_2 * -inv_l;
+            let g_psi_n = e_2 * -inv_l;
 
             // The leg's inertial and gravity forces reduced to its top joint. Angular velocity and
             // acceleration in the leg frame (e_ψ, e_2, u) (eq 8), ω_l = φ̇ e_y + ψ̇ e_ψ:
@@ -222,43 +263,77 @@ impl<T: Real> Dynamics<T> {
                     * m_upper;
             let y = f_lower * com_lower + f_upper * s_b;
             let f =
-                (y - u * u.dot(&y)) * inv_l + u * u.dot(&f_upper) + g_phi * h_ey + g_psi[n] * h_x;
-            bias_f += f;
-            bias_m += r.cross(&f);
+                (y - u * u.dot(&y)) * inv_l + u * u.dot(&f_upper) + g_phi * h_ey + g_psi_n * h_x;
+            set_leg(&mut force, n, &f);
+            set_leg(&mut moment, n, &r.cross(&f));
 
-            let row_u = wrench_row(&r, &u);
-            let row_phi = wrench_row(&r, &g_phi);
-            jacobian.set_row(n, &row_u.transpose());
-            u_rows[n] = row_u;
-            phi_rows[n] = row_phi;
-            let k = (m_lower * com_lower * com_lower + m_upper * s_b * s_b + i.x) * (inv_l * inv_l);
-            let cos2 = cos_psi * cos_psi;
-            coef_u[n] = m_upper - k;
-            coef_phi[n] = (i.y - i.x) * cos2 + i.z * sin_psi * sin_psi;
-            k_sum += k;
-            kr += r * k;
-            kr2 += k * r.norm_squared();
-            add_rr(&mut krr, k, &r);
-            leg
-        });
-        let mut mass = Symmetric::sum_outer(&u_rows, &phi_rows, &coef_u, &coef_phi);
-        mass.add_frames(k_sum + md.platform.mass, &kr, kr2, &krr);
+            let ru = r.cross(&u);
+            for j in 0..3 {
+                (jacobian[j][n], jacobian[3 + j][n]) = (u[j], ru[j]);
+            }
+            set_leg(&mut r_all, n, &r);
+            set_leg(&mut g_phi_all, n, &g_phi);
+            set_leg(&mut g_psi, n, &g_psi_n);
+            (l_all[n], l_dot[n]) = (l, leg.l_dot);
+            k[n] = (m_lower * com_lower * com_lower + m_upper * s_b * s_b + i.x) * (inv_l * inv_l);
+            coef_u[n] = m_upper - k[n];
+            coef_phi[n] = (i.y - i.x) * cos_psi * cos_psi + i.z * sin_psi * sin_psi;
+        }
+        let mut frames = FrameSums::of(&k, &r_all);
+        frames.k = frames.k + md.platform.mass;
+        let mut platform_inertia =
+            rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * rot.transpose();
+        let mut bias_f = gravity * T::from(md.platform.mass);
+        let mut bias_m = Vector3::zeros();
+        // A payload is a point mass at r in the frame sums and I_c in the platform's inertia;
+        // the wrench is taken off the bias (docs/model.md, "Payload and wrench").
+        if let Some(l) = &loads {
+            platform_inertia += l.inertia;
+            frames.add(l.mass, &l.r);
+            bias_f += l.force;
+            bias_m += l.moment;
+        }
+        bias_f += Vector3::from_fn(|j, _| total(&force[j]));
+        bias_m +=
+            Vector3::from_fn(|j, _| total(&moment[j])) + omega.cross(&(platform_inertia * omega));
+        let mut mass = Symmetric::sum_outer(
+            &jacobian,
+            &wrench_rows(&r_all, &g_phi_all),
+            &coef_u,
+            &coef_phi,
+        );
+        mass.add_frames(&frames);
         let mut mass = mass.matrix();
         mass.fixed_view_mut::<3, 3>(3, 3)
             .add_assign(&platform_inertia);
-        let bias = stack(&bias_f, &bias_m);
         Self {
-            legs,
             twist,
-            jacobian,
+            jacobian: Matrix6::from_array_storage(ArrayStorage(jacobian)),
             mass,
-            bias,
-            u_rows,
-            phi_rows,
+            bias: stack(&bias_f, &bias_m),
+            r: r_all,
+            g_phi: g_phi_all,
             g_psi,
+            l: l_all,
+            l_dot,
+            p,
             c,
             omega_rate_bias,
         }
+    }
+
+    /// The six legs' full motion at ṫ = 0 (their accelerations are the velocity-dependent parts),
+    /// as `new` computed it; `m` is the mechanism of `new`.
+    pub fn legs(&self, m: &Mechanism) -> [LegMotion<T>; 6] {
+        let p_dot: Vector3<T> = self.twist.fixed_rows::<3>(0).into();
+        let omega: Vector3<T> = self.twist.fixed_rows::<3>(3).into();
+        let b = &m.points().b_axes;
+        from_fn(|n| {
+            let r = leg_of(&self.r, n);
+            let w_r = omega.cross(&r);
+            let b_n = Vector3::new(T::from(b[0][n]), T::from(b[1][n]), T::from(b[2][n]));
+            LegMotion::new(&b_n, &(self.p + r), r, p_dot + w_r, omega.cross(&w_r))
+        })
     }
 
     /// ṫ = (p̈, ω̇) of ẍ.
@@ -299,7 +374,7 @@ impl<T: Real> Dynamics<T> {
 
     /// Inverse dynamics: the wrench that gives ẍ.
     pub fn required_wrench(&self, x_ddot: &Vector6<T>) -> Vector6<T> {
-        self.mass * self.twist_rate(x_ddot) + self.bias
+        &self.mass * self.twist_rate(x_ddot) + self.bias
     }
 
     /// Jᵀ f.
@@ -309,16 +384,18 @@ impl<T: Real> Dynamics<T> {
 
     /// The leg forces with Jᵀ f = w; `None` at a singular J.
     pub fn leg_forces(&self, wrench: &Vector6<T>) -> Option<Vector6<T>> {
-        solve6(&self.jacobian.transpose(), wrench)
+        // J's columns, as stored, are the rows of Jᵀ.
+        solve_rows(self.jacobian.data.0, wrench)
+    }
+
+    /// u_i.
+    fn u(&self, i: usize) -> Vector3<T> {
+        self.jacobian.fixed_view::<1, 3>(i, 0).transpose()
     }
 
     /// The rows of Q_t for leg i, as 3-vectors acting on its top joint's velocity: l̇, φ̇, ψ̇ = g · v.
     fn joint_rows(&self, i: usize) -> [Vector3<T>; 3] {
-        [
-            self.legs[i].u,
-            self.phi_rows[i].fixed_rows::<3>(0).into(),
-            self.g_psi[i],
-        ]
+        [self.u(i), leg_of(&self.g_phi, i), leg_of(&self.g_psi, i)]
     }
 
     /// Q_tᵀ F: the wrench of any generalized force on the 18 coordinates, leg by leg.
@@ -328,7 +405,7 @@ impl<T: Real> Dynamics<T> {
             let [u, g_phi, g_psi] = self.joint_rows(i);
             let v = u * f[i] + g_phi * f[6 + i] + g_psi * f[12 + i];
             w_f += v;
-            w_m += self.legs[i].r.cross(&v);
+            w_m += leg_of(&self.r, i).cross(&v);
         }
         stack(&w_f, &w_m)
     }
@@ -339,22 +416,16 @@ impl<T: Real> Dynamics<T> {
     /// g_ψ g_ψᵀ = (I − uuᵀ)/l² − cos²ψ g_φ g_φᵀ that is
     /// TᵀT / l² + (1 − 1/l²) ŵ_u ŵ_uᵀ + sin²ψ ŵ_φ ŵ_φᵀ.
     pub fn min_norm_forces(&self, wrench: &Vector6<T>) -> SVector<T, 18> {
-        let zero = T::zero();
-        let (mut coef_u, mut coef_phi) = ([zero; 6], [zero; 6]);
-        let (mut k_sum, mut kr, mut kr2, mut krr) = (zero, Vector3::zeros(), zero, [zero; 6]);
-        for (i, leg) in self.legs.iter().enumerate() {
-            let inv_l = T::one() / leg.l;
-            let k = inv_l * inv_l;
-            coef_u[i] = T::one() - k;
-            coef_phi[i] = leg.u.y * leg.u.y;
-            let r = &leg.r;
-            k_sum += k;
-            kr += r * k;
-            kr2 += k * r.norm_squared();
-            add_rr(&mut krr, k, r);
-        }
-        let mut gram = Symmetric::sum_outer(&self.u_rows, &self.phi_rows, &coef_u, &coef_phi);
-        gram.add_frames(k_sum, &kr, kr2, &krr);
+        let k: Six<T> = from_fn(|n| {
+            let inv_l = T::one() / self.l[n];
+            inv_l * inv_l
+        });
+        let coef_u = k.map(|k| T::one() - k);
+        let u_y = &self.jacobian.data.0[1];
+        let coef_phi = from_fn(|n| u_y[n] * u_y[n]);
+        let phi_rows = wrench_rows(&self.r, &self.g_phi);
+        let mut gram = Symmetric::sum_outer(&self.jacobian.data.0, &phi_rows, &coef_u, &coef_phi);
+        gram.add_frames(&FrameSums::of(&k, &self.r));
         let Some(z) = spd_solve(&gram.matrix(), wrench) else {
             return SVector::repeat(T::from(f64::NAN));
         };
@@ -362,7 +433,7 @@ impl<T: Real> Dynamics<T> {
             (z.fixed_rows::<3>(0).into(), z.fixed_rows::<3>(3).into());
         let mut f = SVector::zeros();
         for i in 0..6 {
-            let v = z_p + z_omega.cross(&self.legs[i].r);
+            let v = z_p + z_omega.cross(&leg_of(&self.r, i));
             let [u, g_phi, g_psi] = self.joint_rows(i);
             (f[i], f[6 + i], f[12 + i]) = (u.dot(&v), g_phi.dot(&v), g_psi.dot(&v));
         }
@@ -376,7 +447,7 @@ impl<T: Real> Dynamics<T> {
 
     /// l̇.
     pub fn leg_rates(&self) -> Vector6<T> {
-        Vector6::from_fn(|i, _| self.legs[i].l_dot)
+        Vector6::from(self.l_dot)
     }
 }
 
@@ -384,10 +455,10 @@ impl Dynamics {
     /// Q_t = ∂q/∂t, so that q̇ = Q_t t.
     pub fn joint_map(&self) -> Matrix18x6 {
         let mut q = Matrix18x6::zeros();
-        for (i, leg) in self.legs.iter().enumerate() {
+        for i in 0..6 {
             for (k, g) in self.joint_rows(i).iter().enumerate() {
                 q.fixed_view_mut::<1, 6>(6 * k + i, 0)
-                    .copy_from(&wrench_row(&leg.r, g).transpose());
+                    .copy_from(&wrench_row(&leg_of(&self.r, i), g).transpose());
             }
         }
         q
@@ -401,13 +472,12 @@ impl Dynamics {
     /// V = Σ m g z over the platform and the twelve leg parts (base plane datum).
     pub fn potential_energy(&self, m: &Mechanism, x: &Vector6<f64>) -> f64 {
         let md = &m.mass;
-        let legs: f64 = self
-            .legs
-            .iter()
+        let legs: f64 = (0..6)
             .zip(&m.b())
-            .map(|(leg, b)| {
-                md.lower.body.mass * (b.z + md.lower.com * leg.u.z)
-                    + md.upper.body.mass * (b.z + (leg.l - md.upper.com) * leg.u.z)
+            .map(|(i, b)| {
+                let (l, u_z) = (self.l[i], self.jacobian[(i, 2)]);
+                md.lower.body.mass * (b.z + md.lower.com * u_z)
+                    + md.upper.body.mass * (b.z + (l - md.upper.com) * u_z)
             })
             .sum();
         let payload = if md.payload.is_some() {
