@@ -41,11 +41,6 @@ fn total<T: Real>(a: &Six<T>) -> T {
     (a[0] + a[2] + a[4]) + (a[1] + a[3] + a[5])
 }
 
-/// Σ a_n b_n over the legs.
-fn dot<T: Real>(a: &Six<T>, b: &Six<T>) -> T {
-    total(&from_fn(|n| a[n] * b[n]))
-}
-
 /// The row [vᵀ, (r × v)ᵀ] = vᵀ T.
 fn wrench_row<T: Real>(r: &Vector3<T>, v: &Vector3<T>) -> Vector6<T> {
     let w = r.cross(v);
@@ -57,102 +52,81 @@ fn stack<T: Real>(a: &Vector3<T>, b: &Vector3<T>) -> Vector6<T> {
     Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
 }
 
-/// The rows ŵ_n = [g_n; r_n × g_n] of the legs' g_n, component by component (`w[j][n]` = ŵ_n's j).
-fn wrench_rows<T: Real>(r: &Legs3<T>, g: &Legs3<T>) -> [Six<T>; 6] {
-    let mut w = [[T::zero(); 6]; 6];
-    for n in 0..6 {
-        let m = leg_of(r, n).cross(&leg_of(g, n));
-        for k in 0..3 {
-            (w[k][n], w[3 + k][n]) = (g[k][n], m[k]);
-        }
-    }
-    w
+/// Index of element (i, j), j ≤ i, of a symmetric 6×6 matrix's lower triangle, row by row.
+const fn tri(i: usize, j: usize) -> usize {
+    i * (i + 1) / 2 + j
 }
 
-/// A symmetric 6×6 matrix being summed, lower triangle only, row by row.
-#[derive(Clone, Copy)]
-struct Symmetric<T>([[T; 6]; 6]);
-
-impl<T: Real> Symmetric<T> {
-    /// Σ_n a_n ŵ_n ŵ_nᵀ + b_n v̂_n v̂_nᵀ over the six legs, from ŵ's and v̂'s components (`w[j][n]` =
-    /// ŵ_n's j): each element one sum over the legs.
-    fn sum_outer(w: &[Six<T>; 6], v: &[Six<T>; 6], a: &Six<T>, b: &Six<T>) -> Self {
-        let mut s = [[T::zero(); 6]; 6];
-        for j in 0..6 {
-            let aw: Six<T> = from_fn(|n| a[n] * w[j][n]);
-            let bv: Six<T> = from_fn(|n| b[n] * v[j][n]);
-            for i in j..6 {
-                s[i][j] = total(&from_fn(|n| aw[n] * w[i][n] + bv[n] * v[i][n]));
+/// Tᵀ A T, T = [I, S], S = −[r]×, of the 3×3 mass A = k I + a u uᵀ + b g gᵀ at the point r (from
+/// p): [A, ·; Sᵀ A, Sᵀ A S], its lower triangle (`tri`). Sᵀ A = [r]× A column by column, and
+/// Sᵀ A S = (Sᵀ A) [r]×ᵀ row by row.
+#[inline(always)]
+fn frame_mass<T: Real>(
+    k: T,
+    a: T,
+    u: &Vector3<T>,
+    b: T,
+    g: &Vector3<T>,
+    r: &Vector3<T>,
+) -> [T; 21] {
+    let (au, bg) = (u * a, g * b);
+    let e = |i: usize, j: usize| au[i] * u[j] + bg[i] * g[j];
+    let (xx, yx, yy, zx, zy, zz) = (
+        e(0, 0) + k,
+        e(1, 0),
+        e(1, 1) + k,
+        e(2, 0),
+        e(2, 1),
+        e(2, 2) + k,
+    );
+    let sa = [
+        r.cross(&Vector3::new(xx, yx, zx)),
+        r.cross(&Vector3::new(yx, yy, zy)),
+        r.cross(&Vector3::new(zx, zy, zz)),
+    ];
+    let sas: [Vector3<T>; 3] = from_fn(|i| r.cross(&Vector3::new(sa[0][i], sa[1][i], sa[2][i])));
+    let mut t = [T::zero(); 21];
+    (t[0], t[1], t[2], t[3], t[4], t[5]) = (xx, yx, yy, zx, zy, zz);
+    for i in 0..3 {
+        for j in 0..3 {
+            t[tri(3 + i, j)] = sa[j][i];
+            if j <= i {
+                t[tri(3 + i, 3 + j)] = sas[i][j];
             }
         }
-        Self(s)
     }
-
-    /// += Σ_i k_i Tᵢᵀ Tᵢ, Tᵢ = [I, S_i], S_i = −[r_i]×, from the sums K = Σ k, KR = Σ k r,
-    /// KR2 = Σ k |r|² and KRR = Σ k r rᵀ (`FrameSums`).
-    fn add_frames(&mut self, s: &FrameSums<T>) {
-        let (k, kr, kr2, krr) = (s.k, &s.kr, s.kr2, &s.krr);
-        let a = &mut self.0;
-        for i in 0..3 {
-            a[i][i] += k;
-            a[3 + i][3 + i] += kr2;
-        }
-        // Rows 3..6, columns 0..3: k Sᵀ = k [r]×.
-        a[3][1] -= kr.z;
-        a[3][2] += kr.y;
-        a[4][0] += kr.z;
-        a[4][2] -= kr.x;
-        a[5][0] -= kr.y;
-        a[5][1] += kr.x;
-        // k SᵀS = k (|r|² I − r rᵀ).
-        a[3][3] -= krr[0];
-        a[4][3] -= krr[1];
-        a[4][4] -= krr[2];
-        a[5][3] -= krr[3];
-        a[5][4] -= krr[4];
-        a[5][5] -= krr[5];
-    }
-
-    fn matrix(&self) -> Matrix6<T> {
-        Matrix6::from_fn(|i, j| if j <= i { self.0[i][j] } else { self.0[j][i] })
-    }
+    t
 }
 
-/// Σ k, Σ k r, Σ k |r|² and Σ k r rᵀ (lower triangle: xx, yx, yy, zx, zy, zz) over point masses k at r.
-struct FrameSums<T> {
-    k: T,
-    kr: Vector3<T>,
-    kr2: T,
-    krr: [T; 6],
+/// The symmetric matrix of a lower triangle (`tri`).
+fn symmetric<T: Real>(t: &[T; 21]) -> Matrix6<T> {
+    Matrix6::from_fn(|i, j| t[if j <= i { tri(i, j) } else { tri(j, i) }])
 }
 
-impl<T: Real> FrameSums<T> {
-    /// Over the legs' k_n at r_n.
-    fn of(k: &Six<T>, r: &Legs3<T>) -> Self {
-        let kr: Legs3<T> = from_fn(|i| from_fn(|n| k[n] * r[i][n]));
-        let krr = [(0, 0), (1, 0), (1, 1), (2, 0), (2, 1), (2, 2)].map(|(i, j)| dot(&kr[i], &r[j]));
-        Self {
-            k: total(k),
-            kr: Vector3::new(total(&kr[0]), total(&kr[1]), total(&kr[2])),
-            kr2: krr[0] + krr[2] + krr[5],
-            krr,
+/// Σ_n Tᵀ A_n T over the legs (`frame_mass` with the legs' k, a, u, b, g, r).
+fn legs_mass<T: Real>(
+    k: &Six<T>,
+    a: &Six<T>,
+    u: &Legs3<T>,
+    b: &Six<T>,
+    g: &Legs3<T>,
+    r: &Legs3<T>,
+) -> Matrix6<T> {
+    let mut each = [[T::zero(); 6]; 21];
+    for n in 0..6 {
+        let t = frame_mass(
+            k[n],
+            a[n],
+            &leg_of(u, n),
+            b[n],
+            &leg_of(g, n),
+            &leg_of(r, n),
+        );
+        for (e, v) in each.iter_mut().zip(t) {
+            e[n] = v;
         }
     }
-
-    /// += a point mass k at r.
-    fn add(&mut self, k: T, r: &Vector3<T>) {
-        self.k += k;
-        self.kr += r * k;
-        self.kr2 += k * r.norm_squared();
-        let (kx, ky, kz) = (k * r.x, k * r.y, k * r.z);
-        let krr = &mut self.krr;
-        krr[0] += kx * r.x;
-        krr[1] += ky * r.x;
-        krr[2] += ky * r.y;
-        krr[3] += kz * r.x;
-        krr[4] += kz * r.y;
-        krr[5] += kz * r.z;
-    }
+    symmetric(&each.map(|e| total(&e)))
 }
 
 /// The reduced equations of motion at one state (x, ẋ), in the scalar `T` (`f64`, or a dual number
@@ -279,31 +253,26 @@ impl<T: Real> Dynamics<T> {
             coef_u[n] = m_upper - k[n];
             coef_phi[n] = (i.y - i.x) * cos_psi * cos_psi + i.z * sin_psi * sin_psi;
         }
-        let mut frames = FrameSums::of(&k, &r_all);
-        frames.k = frames.k + md.platform.mass;
         let mut platform_inertia =
             rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * rot.transpose();
         let mut bias_f = gravity * T::from(md.platform.mass);
         let mut bias_m = Vector3::zeros();
-        // A payload is a point mass at r in the frame sums and I_c in the platform's inertia;
-        // the wrench is taken off the bias (docs/model.md, "Payload and wrench").
+        let u = [jacobian[0], jacobian[1], jacobian[2]];
+        let mut mass = legs_mass(&k, &coef_u, &u, &coef_phi, &g_phi_all, &r_all);
+        // A payload is a point mass at r and I_c in the platform's inertia; the wrench is taken
+        // off the bias (docs/model.md, "Payload and wrench").
         if let Some(l) = &loads {
+            mass += symmetric(&frame_mass(l.mass, zero, &l.r, zero, &l.r, &l.r));
             platform_inertia += l.inertia;
-            frames.add(l.mass, &l.r);
             bias_f += l.force;
             bias_m += l.moment;
         }
         bias_f += Vector3::from_fn(|j, _| total(&force[j]));
         bias_m +=
             Vector3::from_fn(|j, _| total(&moment[j])) + omega.cross(&(platform_inertia * omega));
-        let mut mass = Symmetric::sum_outer(
-            &jacobian,
-            &wrench_rows(&r_all, &g_phi_all),
-            &coef_u,
-            &coef_phi,
-        );
-        mass.add_frames(&frames);
-        let mut mass = mass.matrix();
+        for j in 0..3 {
+            mass[(j, j)] = mass[(j, j)] + md.platform.mass;
+        }
         mass.fixed_view_mut::<3, 3>(3, 3)
             .add_assign(&platform_inertia);
         Self {
@@ -421,12 +390,17 @@ impl<T: Real> Dynamics<T> {
             inv_l * inv_l
         });
         let coef_u = k.map(|k| T::one() - k);
-        let u_y = &self.jacobian.data.0[1];
-        let coef_phi = from_fn(|n| u_y[n] * u_y[n]);
-        let phi_rows = wrench_rows(&self.r, &self.g_phi);
-        let mut gram = Symmetric::sum_outer(&self.jacobian.data.0, &phi_rows, &coef_u, &coef_phi);
-        gram.add_frames(&FrameSums::of(&k, &self.r));
-        let Some(z) = spd_solve(&gram.matrix(), wrench) else {
+        let j = &self.jacobian.data.0;
+        let coef_phi = from_fn(|n| j[1][n] * j[1][n]);
+        let gram = legs_mass(
+            &k,
+            &coef_u,
+            &[j[0], j[1], j[2]],
+            &coef_phi,
+            &self.g_phi,
+            &self.r,
+        );
+        let Some(z) = spd_solve(&gram, wrench) else {
             return SVector::repeat(T::from(f64::NAN));
         };
         let (z_p, z_omega): (Vector3<T>, Vector3<T>) =
