@@ -97,8 +97,9 @@ pub fn spd_solve<T: Real, const N: usize, const K: usize>(
 /// exactly zero pivot. One `eliminate` per column, each at a constant column, so that the whole
 /// solve unrolls; the back substitution's loops run over all of 0..6 as in `spd_solve`.
 #[allow(clippy::needless_range_loop)]
-pub fn solve_rows<T: Real>(mut a: [[T; 6]; 6], b: &Vector6<T>) -> Option<Vector6<T>> {
-    let mut x: [T; 6] = (*b).into();
+#[inline]
+pub fn solve_rows<T: Real>(a: &[[T; 6]; 6], b: &Vector6<T>) -> Option<Vector6<T>> {
+    let (mut a, mut x): (_, [T; 6]) = (*a, (*b).into());
     eliminate::<T, 0>(&mut a, &mut x)?;
     eliminate::<T, 1>(&mut a, &mut x)?;
     eliminate::<T, 2>(&mut a, &mut x)?;
@@ -198,10 +199,10 @@ mod tests {
         let a = spd() + Matrix6::from_fn(|i, j| (i as f64) - (j as f64));
         let a = Matrix6::from_fn(|i, j| a[(5 - i, j)]);
         let b = Vector6::new(1.0, -2.0, 0.5, 3.0, -1.0, 2.0);
-        let x = solve_rows(a.transpose().data.0, &b).unwrap();
+        let x = solve_rows(&a.transpose().data.0, &b).unwrap();
         assert!((a * x - b).norm() < 1e-12);
         assert!((x - a.lu().solve(&b).unwrap()).norm() < 1e-12 * x.norm());
-        assert!(solve_rows([[0.0; 6]; 6], &b).is_none());
+        assert!(solve_rows(&[[0.0; 6]; 6], &b).is_none());
     }
 
     #[test]

@@ -129,6 +129,19 @@ fn legs_mass<T: Real>(
     symmetric(&each.map(|e| total(&e)))
 }
 
+/// (g_φ, g_ψ, cos ψ) of the leg along u (1/l = `inv_l`): φ̇ = g_φ · v and ψ̇ = g_ψ · v for its top
+/// joint's velocity v, g_φ = e_ψ / (l cos ψ), e_ψ = R_y(φ) e_x, g_ψ = −R_l e_y / l, from
+/// u = (sin φ cos ψ, −sin ψ, cos φ cos ψ) with cos ψ > 0.
+#[inline(always)]
+fn joint_gradients<T: Real>(u: &Vector3<T>, inv_l: T) -> (Vector3<T>, Vector3<T>, T) {
+    let cos_psi = (u.x * u.x + u.z * u.z).sqrt();
+    let inv_cos = T::one() / cos_psi;
+    let (sin_phi, cos_phi, sin_psi) = (u.x * inv_cos, u.z * inv_cos, -u.y);
+    let e_psi = Vector3::new(cos_phi, T::zero(), -sin_phi);
+    let e_2 = Vector3::new(sin_phi * sin_psi, cos_psi, cos_phi * sin_psi);
+    (e_psi * (inv_cos * inv_l), e_2 * -inv_l, cos_psi)
+}
+
 /// The reduced equations of motion at one state (x, ẋ), in the scalar `T` (`f64`, or a dual number
 /// for exact derivatives: `crate::scalar`). The legs' own terms are kept leg by leg; `legs` gives
 /// their full motion.
@@ -144,10 +157,6 @@ pub struct Dynamics<T = f64> {
     pub bias: Vector6<T>,
     /// r_i = R a_i: the top joints relative to p.
     r: Legs3<T>,
-    /// φ̇ = g_φ · v; g_φ = e_ψ / (l cos ψ), e_ψ = R_y(φ) e_x.
-    g_phi: Legs3<T>,
-    /// ψ̇ = g_ψ · v; g_ψ = −R_l e_y / l.
-    g_psi: Legs3<T>,
     l: Six<T>,
     l_dot: Six<T>,
     p: Vector3<T>,
@@ -195,7 +204,7 @@ impl<T: Real> Dynamics<T> {
         let zero = T::zero();
         let (mut coef_u, mut coef_phi, mut k) = ([zero; 6], [zero; 6], [zero; 6]);
         let (mut l_all, mut l_dot) = ([zero; 6], [zero; 6]);
-        let [mut r_all, mut g_phi_all, mut g_psi, mut force, mut moment] = [[[zero; 6]; 3]; 5];
+        let [mut r_all, mut g_phi_all, mut force, mut moment] = [[[zero; 6]; 3]; 4];
         let mut jacobian = [[zero; 6]; 6];
         let points = m.points();
         let (a, b) = (&points.a_axes, &points.b_axes);
@@ -206,14 +215,8 @@ impl<T: Real> Dynamics<T> {
             let leg = LegMotion::new(&b_n, &(p + r), r, p_dot + w_r, omega.cross(&w_r));
             let (u, l) = (leg.u, leg.l);
             let inv_l = T::one() / l;
-            // u = (sin φ cos ψ, −sin ψ, cos φ cos ψ), with cos ψ > 0.
-            let cos_psi = (u.x * u.x + u.z * u.z).sqrt();
-            let inv_cos = T::one() / cos_psi;
-            let (sin_phi, cos_phi, sin_psi) = (u.x * inv_cos, u.z * inv_cos, -u.y);
-            let e_psi = Vector3::new(cos_phi, zero, -sin_phi);
-            let e_2 = Vector3::new(sin_phi * sin_psi, cos_psi, cos_phi * sin_psi);
-            let g_phi = e_psi * (inv_cos * inv_l);
-            let g_psi_n = e_2 * -inv_l;
+            let (g_phi, g_psi, cos_psi) = joint_gradients(&u, inv_l);
+            let sin_psi = -u.y;
 
             // The leg's inertial and gravity forces reduced to its top joint. Angular velocity and
             // acceleration in the leg frame (e_ψ, e_2, u) (eq 8), ω_l = φ̇ e_y + ψ̇ e_ψ:
@@ -236,8 +239,7 @@ impl<T: Real> Dynamics<T> {
                 (u * leg.l_ddot + leg.u_dot * (leg.l_dot * 2.0) + leg.u_ddot * s_b + gravity)
                     * m_upper;
             let y = f_lower * com_lower + f_upper * s_b;
-            let f =
-                (y - u * u.dot(&y)) * inv_l + u * u.dot(&f_upper) + g_phi * h_ey + g_psi_n * h_x;
+            let f = (y - u * u.dot(&y)) * inv_l + u * u.dot(&f_upper) + g_phi * h_ey + g_psi * h_x;
             set_leg(&mut force, n, &f);
             set_leg(&mut moment, n, &r.cross(&f));
 
@@ -247,14 +249,17 @@ impl<T: Real> Dynamics<T> {
             }
             set_leg(&mut r_all, n, &r);
             set_leg(&mut g_phi_all, n, &g_phi);
-            set_leg(&mut g_psi, n, &g_psi_n);
             (l_all[n], l_dot[n]) = (l, leg.l_dot);
             k[n] = (m_lower * com_lower * com_lower + m_upper * s_b * s_b + i.x) * (inv_l * inv_l);
             coef_u[n] = m_upper - k[n];
             coef_phi[n] = (i.y - i.x) * cos_psi * cos_psi + i.z * sin_psi * sin_psi;
         }
-        let mut platform_inertia =
-            rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * rot.transpose();
+        // R diag(I_p) Rᵀ = Σ_k I_k R_k R_kᵀ over R's columns.
+        let mut platform_inertia = Matrix3::zeros();
+        for (k, i_k) in md.platform.inertia.iter().enumerate() {
+            let col = rot.column(k);
+            platform_inertia += col * (col.transpose() * T::from(*i_k));
+        }
         let mut bias_f = gravity * T::from(md.platform.mass);
         let mut bias_m = Vector3::zeros();
         let u = [jacobian[0], jacobian[1], jacobian[2]];
@@ -281,8 +286,6 @@ impl<T: Real> Dynamics<T> {
             mass,
             bias: stack(&bias_f, &bias_m),
             r: r_all,
-            g_phi: g_phi_all,
-            g_psi,
             l: l_all,
             l_dot,
             p,
@@ -354,7 +357,7 @@ impl<T: Real> Dynamics<T> {
     /// The leg forces with Jᵀ f = w; `None` at a singular J.
     pub fn leg_forces(&self, wrench: &Vector6<T>) -> Option<Vector6<T>> {
         // J's columns, as stored, are the rows of Jᵀ.
-        solve_rows(self.jacobian.data.0, wrench)
+        solve_rows(&self.jacobian.data.0, wrench)
     }
 
     /// u_i.
@@ -364,7 +367,9 @@ impl<T: Real> Dynamics<T> {
 
     /// The rows of Q_t for leg i, as 3-vectors acting on its top joint's velocity: l̇, φ̇, ψ̇ = g · v.
     fn joint_rows(&self, i: usize) -> [Vector3<T>; 3] {
-        [self.u(i), leg_of(&self.g_phi, i), leg_of(&self.g_psi, i)]
+        let u = self.u(i);
+        let (g_phi, g_psi, _) = joint_gradients(&u, T::one() / self.l[i]);
+        [u, g_phi, g_psi]
     }
 
     /// Q_tᵀ F: the wrench of any generalized force on the 18 coordinates, leg by leg.
@@ -392,14 +397,11 @@ impl<T: Real> Dynamics<T> {
         let coef_u = k.map(|k| T::one() - k);
         let j = &self.jacobian.data.0;
         let coef_phi = from_fn(|n| j[1][n] * j[1][n]);
-        let gram = legs_mass(
-            &k,
-            &coef_u,
-            &[j[0], j[1], j[2]],
-            &coef_phi,
-            &self.g_phi,
-            &self.r,
-        );
+        let mut g_phi = [[T::zero(); 6]; 3];
+        for n in 0..6 {
+            set_leg(&mut g_phi, n, &self.joint_rows(n)[1]);
+        }
+        let gram = legs_mass(&k, &coef_u, &[j[0], j[1], j[2]], &coef_phi, &g_phi, &self.r);
         let Some(z) = spd_solve(&gram, wrench) else {
             return SVector::repeat(T::from(f64::NAN));
         };
