@@ -96,21 +96,25 @@ impl<T: Real> LegMotion<T> {
         v: Vector3<T>,
         acc: Vector3<T>,
     ) -> Self {
+        // Two divisions, the rest by their reciprocals (a division costs several multiplications).
         let d = top - b;
         let l = d.norm();
-        let u = d / l;
+        let inv_l = T::one() / l;
+        let u = d * inv_l;
         let l_dot = u.dot(&v);
-        let u_dot = (v - u * l_dot) / l;
+        let u_dot = (v - u * l_dot) * inv_l;
         let l_ddot = u.dot(&acc) + u_dot.dot(&v);
-        let u_ddot = (acc - u * l_ddot - u_dot * (l_dot * 2.0)) / l;
+        let u_ddot = (acc - u * l_ddot - u_dot * (l_dot * 2.0)) * inv_l;
         let rho2 = u.x * u.x + u.z * u.z; // cos²ψ
         let (sin_psi, cos_psi) = (-u.y, rho2.sqrt());
-        let psi_dot = -u_dot.y / cos_psi;
-        let phi_dot = (u.z * u_dot.x - u.x * u_dot.z) / rho2;
-        let psi_ddot = (-u_ddot.y + sin_psi * psi_dot * psi_dot) / cos_psi;
+        let inv_cos = T::one() / cos_psi;
+        let inv_rho2 = inv_cos * inv_cos;
+        let psi_dot = -u_dot.y * inv_cos;
+        let phi_dot = (u.z * u_dot.x - u.x * u_dot.z) * inv_rho2;
+        let psi_ddot = (-u_ddot.y + sin_psi * psi_dot * psi_dot) * inv_cos;
         // d/dt(cos²ψ φ̇) = u_z ü_x − u_x ü_z
         let rho2_dot = cos_psi * sin_psi * psi_dot * -2.0;
-        let phi_ddot = (u.z * u_ddot.x - u.x * u_ddot.z - rho2_dot * phi_dot) / rho2;
+        let phi_ddot = (u.z * u_ddot.x - u.x * u_ddot.z - rho2_dot * phi_dot) * inv_rho2;
         Self {
             r,
             v,
@@ -169,7 +173,7 @@ pub fn lengths_and_rates(
         let r = rot * points.a[i];
         let d = (p + r) - points.b[i];
         l[i] = d.norm();
-        l_dot[i] = (d / l[i]).dot(&(p_dot + omega.cross(&r)));
+        l_dot[i] = (d * (1.0 / l[i])).dot(&(p_dot + omega.cross(&r)));
     }
     (l, l_dot)
 }

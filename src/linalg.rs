@@ -16,9 +16,10 @@ pub const SVD_ITERATIONS: usize = 1000;
 /// nalgebra's own convergence threshold for `svd`, so that a converging SVD gives the same result.
 pub const SVD_EPS: f64 = 5.0 * f64::EPSILON;
 
-/// True if every entry is finite.
+/// True if every entry is finite: v·0 is 0 for a finite v and NaN otherwise, so one sum tells,
+/// without a branch per entry.
 pub fn finite<T: Real, const R: usize, const C: usize>(a: &SMatrix<T, R, C>) -> bool {
-    a.iter().all(|v| v.value().is_finite())
+    a.iter().fold(0.0, |s, v| s + v.value() * 0.0) == 0.0
 }
 
 /// The proper rotation nearest to H, its polar factor: the orthogonal Procrustes fit R maximising
