@@ -96,11 +96,12 @@ impl<T: Real> LegMotion<T> {
         v: Vector3<T>,
         acc: Vector3<T>,
     ) -> Self {
-        // Two divisions, the rest by their reciprocals (a division costs several multiplications).
+        // u = d / l as `lengths_and_rates` and `singularity::pose_jacobian` divide (the same u to
+        // the bit); the other divisions by reciprocals (a division costs several multiplications).
         let d = top - b;
         let l = d.norm();
+        let u = d / l;
         let inv_l = T::one() / l;
-        let u = d * inv_l;
         let l_dot = u.dot(&v);
         let u_dot = (v - u * l_dot) * inv_l;
         let l_ddot = u.dot(&acc) + u_dot.dot(&v);
@@ -173,7 +174,7 @@ pub fn lengths_and_rates(
         let r = rot * points.a[i];
         let d = (p + r) - points.b[i];
         l[i] = d.norm();
-        l_dot[i] = (d * (1.0 / l[i])).dot(&(p_dot + omega.cross(&r)));
+        l_dot[i] = (d / l[i]).dot(&(p_dot + omega.cross(&r)));
     }
     (l, l_dot)
 }
