@@ -7,8 +7,8 @@
 //!
 //! where q̇ = Q_t t. This is the fast path; the paper's 18-coordinate form is `paper`.
 //!
-//! The per-leg terms are kept leg by leg in arrays (`Six`, `Legs3`) and computed in loops over the
-//! legs with the sums after them, so that the loops vectorize (two legs to an SSE2 instruction in f64).
+//! The per-leg terms are kept leg by leg in arrays (`legs`) and computed in loops over the legs with
+//! the sums after them, so that the loops vectorize (two legs to an SSE2 instruction in f64).
 
 use crate::kinematics::LegMotion;
 pub use crate::linalg::Matrix18x6;
@@ -16,30 +16,12 @@ use crate::linalg::{solve_rows, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::rotation;
 use crate::scalar::{lift, Real};
+use legs::{frame_mass, leg_of, legs_mass, set_leg, symmetric, total, Legs3, Six};
 use nalgebra::{ArrayStorage, Matrix3, Matrix6, SVector, Vector3, Vector6};
 use std::array::from_fn;
 use std::ops::AddAssign;
 
-/// One number per leg.
-type Six<T> = [T; 6];
-
-/// A 3-vector per leg, axis by axis: `v[k][n]` is component k of leg n's.
-type Legs3<T> = [Six<T>; 3];
-
-/// Leg n's vector of `v`.
-fn leg_of<T: Real>(v: &Legs3<T>, n: usize) -> Vector3<T> {
-    Vector3::new(v[0][n], v[1][n], v[2][n])
-}
-
-/// Leg n's vector of `v` := a.
-fn set_leg<T: Real>(v: &mut Legs3<T>, n: usize, a: &Vector3<T>) {
-    (v[0][n], v[1][n], v[2][n]) = (a.x, a.y, a.z);
-}
-
-/// Σ over the legs, in pairs of legs (so that it vectorizes).
-fn total<T: Real>(a: &Six<T>) -> T {
-    (a[0] + a[2] + a[4]) + (a[1] + a[3] + a[5])
-}
+mod legs;
 
 /// The row [vᵀ, (r × v)ᵀ] = vᵀ T.
 fn wrench_row<T: Real>(r: &Vector3<T>, v: &Vector3<T>) -> Vector6<T> {
@@ -50,83 +32,6 @@ fn wrench_row<T: Real>(r: &Vector3<T>, v: &Vector3<T>) -> Vector6<T> {
 /// (a, b) as one 6-vector.
 fn stack<T: Real>(a: &Vector3<T>, b: &Vector3<T>) -> Vector6<T> {
     Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
-}
-
-/// Index of element (i, j), j ≤ i, of a symmetric 6×6 matrix's lower triangle, row by row.
-const fn tri(i: usize, j: usize) -> usize {
-    i * (i + 1) / 2 + j
-}
-
-/// Tᵀ A T, T = [I, S], S = −[r]×, of the 3×3 mass A = k I + a u uᵀ + b g gᵀ at the point r (from
-/// p): [A, ·; Sᵀ A, Sᵀ A S], its lower triangle (`tri`). Sᵀ A = [r]× A column by column, and
-/// Sᵀ A S = (Sᵀ A) [r]×ᵀ row by row.
-#[inline(always)]
-fn frame_mass<T: Real>(
-    k: T,
-    a: T,
-    u: &Vector3<T>,
-    b: T,
-    g: &Vector3<T>,
-    r: &Vector3<T>,
-) -> [T; 21] {
-    let (au, bg) = (u * a, g * b);
-    let e = |i: usize, j: usize| au[i] * u[j] + bg[i] * g[j];
-    let (xx, yx, yy, zx, zy, zz) = (
-        e(0, 0) + k,
-        e(1, 0),
-        e(1, 1) + k,
-        e(2, 0),
-        e(2, 1),
-        e(2, 2) + k,
-    );
-    let sa = [
-        r.cross(&Vector3::new(xx, yx, zx)),
-        r.cross(&Vector3::new(yx, yy, zy)),
-        r.cross(&Vector3::new(zx, zy, zz)),
-    ];
-    let sas: [Vector3<T>; 3] = from_fn(|i| r.cross(&Vector3::new(sa[0][i], sa[1][i], sa[2][i])));
-    let mut t = [T::zero(); 21];
-    (t[0], t[1], t[2], t[3], t[4], t[5]) = (xx, yx, yy, zx, zy, zz);
-    for i in 0..3 {
-        for j in 0..3 {
-            t[tri(3 + i, j)] = sa[j][i];
-            if j <= i {
-                t[tri(3 + i, 3 + j)] = sas[i][j];
-            }
-        }
-    }
-    t
-}
-
-/// The symmetric matrix of a lower triangle (`tri`).
-fn symmetric<T: Real>(t: &[T; 21]) -> Matrix6<T> {
-    Matrix6::from_fn(|i, j| t[if j <= i { tri(i, j) } else { tri(j, i) }])
-}
-
-/// Σ_n Tᵀ A_n T over the legs (`frame_mass` with the legs' k, a, u, b, g, r).
-fn legs_mass<T: Real>(
-    k: &Six<T>,
-    a: &Six<T>,
-    u: &Legs3<T>,
-    b: &Six<T>,
-    g: &Legs3<T>,
-    r: &Legs3<T>,
-) -> Matrix6<T> {
-    let mut each = [[T::zero(); 6]; 21];
-    for n in 0..6 {
-        let t = frame_mass(
-            k[n],
-            a[n],
-            &leg_of(u, n),
-            b[n],
-            &leg_of(g, n),
-            &leg_of(r, n),
-        );
-        for (e, v) in each.iter_mut().zip(t) {
-            e[n] = v;
-        }
-    }
-    symmetric(&each.map(|e| total(&e)))
 }
 
 /// (g_φ, g_ψ, cos ψ) of the leg along u (1/l = `inv_l`): φ̇ = g_φ · v and ψ̇ = g_ψ · v for its top
