@@ -123,6 +123,7 @@ pub fn solve_rows<T: Real>(a: &[[T; 6]; 6], b: &Vector6<T>) -> Option<Vector6<T>
 /// Column K of `solve_rows`' elimination: the pivot (the largest |a_iK|, i ≥ K) to row K, then
 /// column K cleared below it (columns before K are done and no longer read); `None` at a zero (or NaN) pivot.
 #[inline(always)]
+#[allow(clippy::needless_range_loop)]
 fn eliminate<T: Real, const K: usize>(a: &mut [[T; 6]; 6], x: &mut [T; 6]) -> Option<()> {
     let mut p = K;
     let mut best = a[K][K].value().abs();

@@ -146,6 +146,7 @@ impl Mechanism {
 
     /// b_i and a_i of the geometry as it is now: the kept points, or computed afresh if the geometry
     /// was set since (call `refresh` to keep them).
+    #[inline]
     pub fn points(&self) -> Cow<'_, Points> {
         if self.points.geometry == self.geometry {
             Cow::Borrowed(&self.points)

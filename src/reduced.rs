@@ -16,7 +16,7 @@ use crate::linalg::{solve_rows, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::rotation;
 use crate::scalar::{lift, Real};
-use legs::{frame_mass, leg_of, legs_mass, set_leg, symmetric, total, Legs3, Six};
+use legs::{frame_mass, leg_of, legs_mass, set_leg, sum_legs, symmetric, total, Legs3, Six};
 use nalgebra::{ArrayStorage, Matrix3, Matrix6, SVector, Vector3, Vector6};
 use std::array::from_fn;
 use std::ops::AddAssign;
@@ -105,11 +105,11 @@ impl<T: Real> Dynamics<T> {
         // V_upper = uuᵀ + s_b P / l, P = I − uuᵀ, k = (m_l s_a² + m_u s_b²)/l², i_yy = i_y cos²ψ + i_z sin²ψ).
         // With u, e_ψ, e_2 orthonormal, g_ψ g_ψᵀ = (I − uuᵀ)/l² − cos²ψ g_φ g_φᵀ, so
         // A = k' I + (m_u − k') uuᵀ + (i_yy − i_x cos²ψ) g_φ g_φᵀ, k' = k + i_x/l², and
-        // Tᵀ A T = k' TᵀT + (m_u − k') ŵ_u ŵ_uᵀ + (…) ŵ_φ ŵ_φᵀ with ŵ = Tᵀ g = [g; r × g].
+        // Tᵀ A T leg by leg (`legs::frame_mass`), in the same loop as the rest.
         let zero = T::zero();
-        let (mut coef_u, mut coef_phi, mut k) = ([zero; 6], [zero; 6], [zero; 6]);
         let (mut l_all, mut l_dot) = ([zero; 6], [zero; 6]);
-        let [mut r_all, mut g_phi_all, mut force, mut moment] = [[[zero; 6]; 3]; 4];
+        let [mut r_all, mut force, mut moment] = [[[zero; 6]; 3]; 3];
+        let mut each = [[zero; 6]; 21];
         let mut jacobian = [[zero; 6]; 6];
         let points = m.points();
         let (a, b) = (&points.a_axes, &points.b_axes);
@@ -153,11 +153,13 @@ impl<T: Real> Dynamics<T> {
                 (jacobian[j][n], jacobian[3 + j][n]) = (u[j], ru[j]);
             }
             set_leg(&mut r_all, n, &r);
-            set_leg(&mut g_phi_all, n, &g_phi);
             (l_all[n], l_dot[n]) = (l, leg.l_dot);
-            k[n] = (m_lower * com_lower * com_lower + m_upper * s_b * s_b + i.x) * (inv_l * inv_l);
-            coef_u[n] = m_upper - k[n];
-            coef_phi[n] = (i.y - i.x) * cos_psi * cos_psi + i.z * sin_psi * sin_psi;
+            let k = (m_lower * com_lower * com_lower + m_upper * s_b * s_b + i.x) * (inv_l * inv_l);
+            let b = (i.y - i.x) * cos_psi * cos_psi + i.z * sin_psi * sin_psi;
+            let t = frame_mass(k, m_upper - k, &u, b, &g_phi, &r);
+            for (e, v) in each.iter_mut().zip(t) {
+                e[n] = v;
+            }
         }
         // R diag(I_p) Rᵀ = Σ_k I_k R_k R_kᵀ over R's columns.
         let mut platform_inertia = Matrix3::zeros();
@@ -167,8 +169,7 @@ impl<T: Real> Dynamics<T> {
         }
         let mut bias_f = gravity * T::from(md.platform.mass);
         let mut bias_m = Vector3::zeros();
-        let u = [jacobian[0], jacobian[1], jacobian[2]];
-        let mut mass = legs_mass(&k, &coef_u, &u, &coef_phi, &g_phi_all, &r_all);
+        let mut mass = sum_legs(&each);
         // A payload is a point mass at r and I_c in the platform's inertia; the wrench is taken
         // off the bias (docs/model.md, "Payload and wrench").
         if let Some(l) = &loads {
@@ -251,7 +252,9 @@ impl<T: Real> Dynamics<T> {
 
     /// Inverse dynamics: the wrench that gives ẍ.
     pub fn required_wrench(&self, x_ddot: &Vector6<T>) -> Vector6<T> {
-        &self.mass * self.twist_rate(x_ddot) + self.bias
+        let mut w = self.bias;
+        w.gemv(T::one(), &self.mass, &self.twist_rate(x_ddot), T::one());
+        w
     }
 
     /// Jᵀ f.

@@ -101,6 +101,11 @@ pub(super) fn legs_mass<T: Real>(
             e[n] = v;
         }
     }
+    sum_legs(&each)
+}
+
+/// Σ over the legs of lower triangles kept leg by leg (`each[e][n]`: element e of leg n's).
+pub(super) fn sum_legs<T: Real>(each: &[[T; 6]; 21]) -> Matrix6<T> {
     symmetric(&each.map(|e| total(&e)))
 }
 
