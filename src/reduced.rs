@@ -17,7 +17,7 @@ use crate::params::Mechanism;
 use crate::rotation::rotation;
 use crate::scalar::{lift, Real};
 use legs::{frame_mass, leg_of, legs_mass, set_leg, sum_legs, symmetric, total, Legs3, Six};
-use nalgebra::{ArrayStorage, Matrix3, Matrix6, SVector, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use std::array::from_fn;
 use std::ops::AddAssign;
 
@@ -107,10 +107,21 @@ impl<T: Real> Dynamics<T> {
         // A = k' I + (m_u − k') uuᵀ + (i_yy − i_x cos²ψ) g_φ g_φᵀ, k' = k + i_x/l², and
         // Tᵀ A T leg by leg (`legs::frame_mass`), in the same loop as the rest.
         let zero = T::zero();
-        let (mut l_all, mut l_dot) = ([zero; 6], [zero; 6]);
-        let [mut r_all, mut force, mut moment] = [[[zero; 6]; 3]; 3];
+        let [mut force, mut moment] = [[[zero; 6]; 3]; 2];
         let mut each = [[zero; 6]; 21];
-        let mut jacobian = [[zero; 6]; 6];
+        // Filled in place, so that it is built where it is returned and not copied there.
+        let mut d = Self {
+            twist,
+            jacobian: Matrix6::zeros(),
+            mass: Matrix6::zeros(),
+            bias: Vector6::zeros(),
+            r: [[zero; 6]; 3],
+            l: [zero; 6],
+            l_dot: [zero; 6],
+            p,
+            c,
+            omega_rate_bias,
+        };
         let points = m.points();
         let (a, b) = (&points.a_axes, &points.b_axes);
         for n in 0..6 {
@@ -149,11 +160,12 @@ impl<T: Real> Dynamics<T> {
             set_leg(&mut moment, n, &r.cross(&f));
 
             let ru = r.cross(&u);
+            let jacobian = &mut d.jacobian.data.0;
             for j in 0..3 {
                 (jacobian[j][n], jacobian[3 + j][n]) = (u[j], ru[j]);
             }
-            set_leg(&mut r_all, n, &r);
-            (l_all[n], l_dot[n]) = (l, leg.l_dot);
+            set_leg(&mut d.r, n, &r);
+            (d.l[n], d.l_dot[n]) = (l, leg.l_dot);
             let k = (m_lower * com_lower * com_lower + m_upper * s_b * s_b + i.x) * (inv_l * inv_l);
             let b = (i.y - i.x) * cos_psi * cos_psi + i.z * sin_psi * sin_psi;
             let t = frame_mass(k, m_upper - k, &u, b, &g_phi, &r);
@@ -186,18 +198,8 @@ impl<T: Real> Dynamics<T> {
         }
         mass.fixed_view_mut::<3, 3>(3, 3)
             .add_assign(&platform_inertia);
-        Self {
-            twist,
-            jacobian: Matrix6::from_array_storage(ArrayStorage(jacobian)),
-            mass,
-            bias: stack(&bias_f, &bias_m),
-            r: r_all,
-            l: l_all,
-            l_dot,
-            p,
-            c,
-            omega_rate_bias,
-        }
+        (d.mass, d.bias) = (mass, stack(&bias_f, &bias_m));
+        d
     }
 
     /// The six legs' full motion at ṫ = 0 (their accelerations are the velocity-dependent parts),
