@@ -17,15 +17,20 @@
 //! of the top joints): with M_N = Nᵀ M N, B = M N M_N⁻¹ Nᵀ, which is eq 17's B whenever M is invertible.
 
 mod bodies;
+mod closure;
+mod solve;
 
 use crate::kinematics::{self, l_index, phi_index, psi_index, Vector18};
+use crate::linalg::solve6;
 pub use crate::linalg::Matrix18x6;
-use crate::linalg::{least_squares, min_norm_solve, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::skew;
 use crate::scalar::{lift, Real};
 use bodies::{legs_of, Leg, Platform};
+use closure::{closure, null_basis, particular, Closure, J_ETA_ROWS};
+use nalgebra::Matrix6;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
+use solve::{gram_lower, least_squares, Cholesky};
 
 pub type Matrix18 = SMatrix<f64, 18, 18>;
 pub type Vector12 = SVector<f64, 12>;
@@ -86,120 +91,18 @@ pub fn jacobians(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Jacobians {
     }
 }
 
-/// Constant data of η: the side lengths |a_j − a_i| of triangle 1-2-3 and (α, β, γ)_k of points 4-6.
-struct Closure {
-    len: [f64; 3],
-    coef: [Vector3<f64>; 3],
-}
-
-const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 2), (1, 2)];
-
-impl Closure {
-    fn new(m: &Mechanism) -> Self {
-        let a = &m.a();
-        let (e2, e3) = (a[1] - a[0], a[2] - a[0]);
-        let basis = Matrix3::from_columns(&[e2, e3, e2.cross(&e3)]);
-        let inv = basis
-            .try_inverse()
-            .unwrap_or_else(|| Matrix3::from_element(f64::NAN));
-        Self {
-            len: PAIRS.map(|(i, j)| (a[j] - a[i]).norm()),
-            coef: std::array::from_fn(|k| inv * (a[k + 3] - a[0])),
-        }
-    }
-}
-
-/// η, J_η and J̇_η q̇ from the top joints.
-fn closure(m: &Mechanism, legs: &[Leg; 6]) -> (Vector12, Matrix12x18, Vector12) {
-    let cl = Closure::new(m);
-    let mut eta = Vector12::zeros();
-    let mut j = Matrix12x18::zeros();
-    let mut jdq = Vector12::zeros();
-    // Row blocks ∂η/∂p_i (1×3 or 3×3) times J_top of leg i.
-    let mut put = |row: usize, i: usize, e: &SMatrix<f64, 1, 3>| {
-        let jr = e * legs[i].jt;
-        for (k, c) in cols(i).into_iter().enumerate() {
-            j[(row, c)] += jr[k];
-        }
-    };
-    for (r, ((i, jj), len)) in PAIRS.iter().zip(cl.len).enumerate() {
-        let d = legs[*jj].top - legs[*i].top;
-        let dd = legs[*jj].v - legs[*i].v;
-        eta[r] = (d.norm_squared() - len * len) / (2.0 * len);
-        let g = d.transpose() / len;
-        put(r, *jj, &g);
-        put(r, *i, &-g);
-        jdq[r] = (dd.norm_squared() + d.dot(&(legs[*jj].acc() - legs[*i].acc()))) / len;
-    }
-    let (p1, v1, a1) = (legs[0].top, legs[0].v, legs[0].acc());
-    let (d2, d3) = (legs[1].top - p1, legs[2].top - p1);
-    let (dd2, dd3) = (legs[1].v - v1, legs[2].v - v1);
-    let (ad2, ad3) = (legs[1].acc() - a1, legs[2].acc() - a1);
-    let n = d2.cross(&d3);
-    for (k, c) in cl.coef.iter().enumerate() {
-        let (al, be, ga) = (c.x, c.y, c.z);
-        let row = 3 + 3 * k;
-        let leg = &legs[k + 3];
-        eta.fixed_rows_mut::<3>(row)
-            .copy_from(&(leg.top - p1 - al * d2 - be * d3 - ga * n));
-        let e2 = -al * Matrix3::identity() + ga * skew(&d3);
-        let e3 = -be * Matrix3::identity() - ga * skew(&d2);
-        let e1 = -Matrix3::identity() - e2 - e3;
-        for (i, e) in [(k + 3, Matrix3::identity()), (0, e1), (1, e2), (2, e3)] {
-            let jb = e * legs[i].jt;
-            for (kk, cc) in cols(i).into_iter().enumerate() {
-                j.fixed_view_mut::<3, 1>(row, cc).copy_from(&jb.column(kk));
-            }
-        }
-        let acc = leg.acc()
-            - a1
-            - al * ad2
-            - be * ad3
-            - ga * (ad2.cross(&d3) + 2.0 * dd2.cross(&dd3) + d2.cross(&ad3));
-        jdq.fixed_rows_mut::<3>(row).copy_from(&acc);
-    }
-    (eta, j, jdq)
-}
-
-/// N: 18×6 basis of null(J_η), columns the translations and rotations of the top joints, exact off the manifold
-/// too (η is equivariant under rigid motions).
-fn null_basis(m: &Mechanism, legs: &[Leg; 6]) -> Matrix18x6 {
-    let cl = Closure::new(m);
-    let p1 = legs[0].top;
-    let (d2, d3) = (legs[1].top - p1, legs[2].top - p1);
-    let n = d2.cross(&d3);
-    let s: [Vector3<f64>; 6] = std::array::from_fn(|i| match i {
-        0 => Vector3::zeros(),
-        1 => d2,
-        2 => d3,
-        k => cl.coef[k - 3].x * d2 + cl.coef[k - 3].y * d3 + cl.coef[k - 3].z * n,
-    });
-    let mut out = Matrix18x6::zeros();
-    for (i, (leg, si)) in legs.iter().zip(&s).enumerate() {
-        for k in 0..3 {
-            let e = Vector3::ith(k, 1.0);
-            let qt = leg.jt_inv(&e);
-            let qr = leg.jt_inv(&e.cross(si));
-            for (r, c) in cols(i).into_iter().enumerate() {
-                out[(c, k)] = qt[r];
-                out[(c, 3 + k)] = qr[r];
-            }
-        }
-    }
-    out
-}
-
 /// η(q): 12 independent loop-closure constraints, zero on the manifold.
 pub fn constraints(m: &Mechanism, q: &Vector18) -> Vector12 {
-    closure(m, &legs_of(m, q, &Vector18::zeros())).0
+    closure(&Closure::new(m), &legs_of(m, q, &Vector18::zeros())).0
 }
 
 /// J_η(q).
 pub fn constraint_jacobian(m: &Mechanism, q: &Vector18) -> Matrix12x18 {
-    closure(m, &legs_of(m, q, &Vector18::zeros())).1
+    closure(&Closure::new(m), &legs_of(m, q, &Vector18::zeros())).1
 }
 
-/// Everything eqs 14-19 need at one state.
+/// Everything eqs 14-19 need at one state, and what the forward dynamics and all three control modes
+/// share: M N, the factor of M_N, a particular q̈_0 and their projections on N.
 #[derive(Clone, Debug)]
 pub struct Terms {
     /// M, eqs 11-12.
@@ -212,6 +115,16 @@ pub struct Terms {
     pub j_eta_dot_q_dot: Vector12,
     /// N, a basis of null(J_η) (not in the paper: it replaces M⁻¹ in eqs 15-17).
     pub null: Matrix18x6,
+    /// M N.
+    m_null: Matrix18x6,
+    /// M_N = Nᵀ M N, and its Cholesky factor where it is positive definite.
+    m_n: Matrix6<f64>,
+    m_n_factor: Option<Cholesky<6>>,
+    /// q̈_0: J_η q̈_0 = −J̇_η q̇.
+    q0: Vector18,
+    /// Nᵀ M q̈_0 and Nᵀ (C q̇ + G).
+    n_m_q0: Vector6<f64>,
+    n_bias: Vector6<f64>,
 }
 
 fn add_block<T: Real>(mass: &mut SMatrix<T, 18, 18>, i: usize, block: &Matrix3<T>) {
@@ -232,14 +145,25 @@ pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
     let legs = legs_of(m, q, q_dot);
     let pl = Platform::new(m, &legs);
     let (mass, coriolis, gravity) = inertial::<f64, true>(m, &legs, &pl);
-    let (_, j_eta, j_eta_dot_q_dot) = closure(m, &legs);
+    let cl = Closure::new(m);
+    let (_, j_eta, j_eta_dot_q_dot) = closure(&cl, &legs);
+    let null = null_basis(&cl, &legs);
+    let q0 = particular(&cl, &legs);
+    let m_null = mass * null;
+    let m_n = null.tr_mul(&m_null); // M_N = Nᵀ M N
     Terms {
         mass,
         coriolis,
         gravity,
         j_eta,
         j_eta_dot_q_dot,
-        null: null_basis(m, &legs),
+        n_m_q0: m_null.tr_mul(&q0),
+        n_bias: null.tr_mul(&(coriolis + gravity)),
+        null,
+        m_null,
+        m_n,
+        m_n_factor: Cholesky::new(&m_n),
+        q0,
     }
 }
 
@@ -390,95 +314,81 @@ pub fn energy(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> (f64, f64) {
     (t, v)
 }
 
-/// M_N = Nᵀ M N and M N.
-fn reduced(t: &Terms) -> (SMatrix<f64, 6, 6>, Matrix18x6) {
-    let mn = t.mass * t.null;
-    (t.null.transpose() * mn, mn)
+fn nan6() -> Vector6<f64> {
+    Vector6::from_element(f64::NAN)
 }
 
-/// M_N⁻¹ b: M_N is positive definite unless the mass data make it singular (then LU, or NaN).
-fn solve6(a: &SMatrix<f64, 6, 6>, b: &Vector6<f64>) -> Vector6<f64> {
-    spd_solve(a, b)
-        .or_else(|| a.lu().solve(b))
-        .unwrap_or_else(|| Vector6::from_element(f64::NAN))
-}
+impl Terms {
+    /// M_N⁻¹ b: M_N is positive definite unless the mass data make it singular (then LU, or NaN).
+    fn solve_m_n(&self, b: &Vector6<f64>) -> Vector6<f64> {
+        match &self.m_n_factor {
+            Some(factor) => factor.solve(b),
+            None => self.m_n.lu().solve(b).unwrap_or_else(nan6),
+        }
+    }
 
-/// A particular q̈ with J_η q̈ = −J̇_η q̇ (minimum norm).
-fn particular(t: &Terms) -> Vector18 {
-    -min_norm_solve(&t.j_eta, &t.j_eta_dot_q_dot)
-        .unwrap_or_else(|| Vector18::from_element(f64::NAN))
+    /// M_N (M N)⁺ y, with (M N)⁺ y the least-squares fit of y by the columns of M N (full column rank).
+    fn fit(&self, y: &Vector18) -> Vector6<f64> {
+        self.m_n * least_squares(&self.m_null, y).unwrap_or_else(nan6)
+    }
+
+    /// N (NᵀN)⁻¹ z: the F in range(N) = null(J_η) with Nᵀ F = z.
+    fn from_null(&self, z: &Vector6<f64>) -> Vector18 {
+        match Cholesky::new(&self.null.tr_mul(&self.null)) {
+            Some(factor) => self.null * factor.solve(z),
+            None => Vector18::from_element(f64::NAN),
+        }
+    }
 }
 
 /// Forward dynamics, eqs 15-16: q̈ for a generalized force F. Solved as q̈ = q̈_0 + N a with
 /// M_N a = Nᵀ (f − M q̈_0), f = F − C q̇ − G: the same q̈ as eq 16 when M is invertible.
 pub fn forward_dynamics(t: &Terms, f: &Vector18) -> Vector18 {
-    let q0 = particular(t);
-    let (m_n, _) = reduced(t);
-    let rhs = t.null.transpose() * (f - t.coriolis - t.gravity - t.mass * q0);
-    q0 + t.null * solve6(&m_n, &rhs)
+    let rhs = t.null.transpose() * f - t.n_bias - t.n_m_q0;
+    t.q0 + t.null * t.solve_m_n(&rhs)
 }
 
-/// B y = M N M_N⁻¹ Nᵀ y. Eq 17's B = I − J_ηᵀ A⁻¹ J_η M⁻¹ is Pᵀ, P = N M_N⁻¹ Nᵀ M being the M-orthogonal
-/// projector onto null(J_η).
-fn b_apply(t: &Terms, y: &Vector18) -> Vector18 {
-    let (m_n, mn) = reduced(t);
-    mn * solve6(&m_n, &(t.null.transpose() * y))
-}
-
-/// B of eq 17.
+/// B of eq 17: M N M_N⁻¹ Nᵀ. Eq 17's B = I − J_ηᵀ A⁻¹ J_η M⁻¹ is Pᵀ, P = N M_N⁻¹ Nᵀ M being the
+/// M-orthogonal projector onto null(J_η).
 pub fn b_matrix(t: &Terms) -> Matrix18 {
-    let (m_n, mn) = reduced(t);
-    let inv = m_n
+    let inv = t
+        .m_n
         .try_inverse()
         .unwrap_or_else(|| SMatrix::from_element(f64::NAN));
-    mn * inv * t.null.transpose()
+    t.m_null * inv * t.null.transpose()
 }
 
-/// Least-squares solution of the full-column-rank system A x = y (NaN if it is not).
-fn lstsq(a: &Matrix18x6, y: &Vector18) -> Vector6<f64> {
-    least_squares(a, y).unwrap_or_else(|| Vector6::from_element(f64::NAN))
-}
-
-/// B^# y = N (B N)^+ y: the row space of B is null(J_η) = range(N).
+/// B^# y = N (B N)⁺ y: the row space of B is null(J_η) = range(N); B N = M N K with K = M_N⁻¹ NᵀN
+/// invertible and M N of full column rank, so (B N)⁺ = K⁻¹ (M N)⁺ = (NᵀN)⁻¹ M_N (M N)⁺.
 pub fn b_pinv(t: &Terms, y: &Vector18) -> Vector18 {
-    let (m_n, mn) = reduced(t);
-    let ntn = t.null.transpose() * t.null;
-    let Some(k) = spd_solve(&m_n, &ntn) else {
-        return Vector18::from_element(f64::NAN);
-    };
-    t.null * lstsq(&(mn * k), y)
+    t.from_null(&t.fit(y))
 }
 
-/// The right-hand side of eq 18: M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G),
-/// with J_ηᵀ A⁻¹ J̇_η q̇ = −(I − B) M q̈_0 for any q̈_0 with J_η q̈_0 = −J̇_η q̇.
-fn eq18_rhs(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
-    let m_q0 = t.mass * particular(t);
-    t.mass * q_ddot_cmd - m_q0 + b_apply(t, &(m_q0 + t.coriolis + t.gravity))
+/// M_N (M N)⁺ of the right-hand side of eq 18, M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G): with
+/// J_ηᵀ A⁻¹ J̇_η q̇ = −(I − B) M q̈_0 (any q̈_0 with J_η q̈_0 = −J̇_η q̇) and (M N)⁺ B = M_N⁻¹ Nᵀ, it is
+/// M_N (M N)⁺ M (q̈_cmd − q̈_0) + Nᵀ (M q̈_0 + C q̇ + G).
+fn eq18_fit(t: &Terms, q_ddot_cmd: &Vector18) -> Vector6<f64> {
+    t.fit(&(t.mass * (q_ddot_cmd - t.q0))) + t.n_m_q0 + t.n_bias
 }
 
 /// Minimum-norm mode, eqs 18-19: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G)), argmin |F| over
 /// all 18 generalized forces subject to eq 18.
 pub fn control_min_norm(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
-    b_pinv(t, &eq18_rhs(t, q_ddot_cmd))
+    t.from_null(&eq18_fit(t, q_ddot_cmd))
 }
 
 /// Eq 17 as printed: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇) + C q̇ + G. It satisfies eq 18 as the
 /// minimum-norm F does, since B B^# projects onto range(B), which holds B (C q̇ + G); of all such F it
-/// is the one with the least |F − C q̇ − G|.
+/// is the one with the least |F − C q̇ − G|. (M N)⁺ B (C q̇ + G) = M_N⁻¹ Nᵀ (C q̇ + G) leaves the fit.
 pub fn control_eq17(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
-    let m_q0 = t.mass * particular(t);
-    let y = t.mass * q_ddot_cmd - m_q0 + b_apply(t, &m_q0);
-    b_pinv(t, &y) + t.coriolis + t.gravity
+    t.from_null(&(eq18_fit(t, q_ddot_cmd) - t.n_bias)) + t.coriolis + t.gravity
 }
 
-/// Actuated mode: leg forces τ solving B S τ = rhs (eq 18) in least squares, S selecting the leg lengths.
+/// Actuated mode: leg forces τ solving B S τ = rhs (eq 18) in least squares, S selecting the leg lengths:
+/// B S = M N M_N⁻¹ Nᵀ S, so τ = (Nᵀ S)⁻¹ M_N (M N)⁺ rhs (NaN where Nᵀ S, the platform's Jᵀ, is singular).
 pub fn control_actuated(t: &Terms, q_ddot_cmd: &Vector18) -> Vector6<f64> {
-    let (m_n, mn) = reduced(t);
     let ns = SMatrix::<f64, 6, 6>::from_fn(|r, c| t.null[(l_index(c), r)]);
-    let Some(k) = spd_solve(&m_n, &ns) else {
-        return Vector6::from_element(f64::NAN);
-    };
-    lstsq(&(mn * k), &eq18_rhs(t, q_ddot_cmd))
+    solve6(&ns, &eq18_fit(t, q_ddot_cmd)).unwrap_or_else(nan6)
 }
 
 /// S τ: the leg forces as a generalized force.
@@ -490,21 +400,25 @@ pub fn leg_forces<T: crate::scalar::Real>(tau: &Vector6<T>) -> SVector<T, 18> {
     f
 }
 
-/// Drift control: project (q, q̇) back onto η = 0, J_η q̇ = 0 (Gauss-Newton minimum-norm steps).
+/// Drift control: project (q, q̇) back onto η = 0, J_η q̇ = 0 (Gauss-Newton minimum-norm steps
+/// J_ηᵀ (J_η J_ηᵀ)⁻¹ r, none where J_η J_ηᵀ is not positive definite).
 pub fn project(m: &Mechanism, q: &mut Vector18, q_dot: &mut Vector18) {
-    let min_norm =
-        |j: &Matrix12x18, r: &Vector12| min_norm_solve(j, r).unwrap_or_else(Vector18::zeros);
+    let cl = Closure::new(m);
+    let factor = |j: &Matrix12x18| Cholesky::new(&gram_lower(j, &J_ETA_ROWS));
     for _ in 0..8 {
-        let (eta, j, _) = closure(m, &legs_of(m, q, &Vector18::zeros()));
-        *q -= min_norm(&j, &eta);
+        let (eta, j, _) = closure(&cl, &legs_of(m, q, &Vector18::zeros()));
+        if let Some(f) = factor(&j) {
+            *q -= j.transpose() * f.solve(&eta);
+        }
         if eta.amax() < 1e-15 {
             break;
         }
     }
-    let j = constraint_jacobian(m, q);
-    for _ in 0..2 {
-        let r = j * *q_dot;
-        *q_dot -= min_norm(&j, &r);
+    let j = closure(&cl, &legs_of(m, q, &Vector18::zeros())).1;
+    if let Some(f) = factor(&j) {
+        for _ in 0..2 {
+            *q_dot -= j.transpose() * f.solve(&(j * *q_dot));
+        }
     }
 }
 
