@@ -215,7 +215,7 @@ impl Control {
         t: f64,
         q: &Vector18,
         q_dot: &Vector18,
-        terms: &paper::Terms,
+        terms: &paper::Equations,
     ) -> Option<Vector18> {
         let r = path.at(t);
         let (q_d, q_d_dot, q_d_ddot) = joint_coordinates(&legs(m, &r.x, &r.x_dot, &r.x_ddot));

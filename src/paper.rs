@@ -18,6 +18,7 @@
 
 mod bodies;
 mod closure;
+mod mass;
 mod solve;
 
 use crate::kinematics::{self, l_index, phi_index, psi_index, Vector18};
@@ -28,6 +29,7 @@ use crate::rotation::skew;
 use crate::scalar::{lift, Real};
 use bodies::{legs_of, Leg, Platform};
 use closure::{closure, null_basis, particular, Closure, J_ETA_ROWS};
+use mass::Mass;
 use nalgebra::Matrix6;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 use solve::{gram_lower, least_squares, Cholesky};
@@ -101,20 +103,18 @@ pub fn constraint_jacobian(m: &Mechanism, q: &Vector18) -> Matrix12x18 {
     closure(&Closure::new(m), &legs_of(m, q, &Vector18::zeros())).1
 }
 
-/// Everything eqs 14-19 need at one state, and what the forward dynamics and all three control modes
-/// share: M N, the factor of M_N, a particular q̈_0 and their projections on N.
+/// What eqs 15-19 need at one state, computed once and shared by the forward dynamics (eq 16) and all three
+/// control modes: C q̇, G, N, M by its structure, M N, the factor of M_N and a particular q̈_0.
 #[derive(Clone, Debug)]
-pub struct Terms {
-    /// M, eqs 11-12.
-    pub mass: Matrix18,
+pub struct Equations {
     /// C q̇.
     pub coriolis: Vector18,
     /// G = ∂V/∂q.
     pub gravity: Vector18,
-    pub j_eta: Matrix12x18,
-    pub j_eta_dot_q_dot: Vector12,
     /// N, a basis of null(J_η) (not in the paper: it replaces M⁻¹ in eqs 15-17).
     pub null: Matrix18x6,
+    /// M, eqs 11-12.
+    mass: Mass,
     /// M N.
     m_null: Matrix18x6,
     /// M_N = Nᵀ M N, and its Cholesky factor where it is positive definite.
@@ -127,43 +127,61 @@ pub struct Terms {
     n_bias: Vector6<f64>,
 }
 
-fn add_block<T: Real>(mass: &mut SMatrix<T, 18, 18>, i: usize, block: &Matrix3<T>) {
-    for (r, ri) in cols(i).into_iter().enumerate() {
-        for (c, ci) in cols(i).into_iter().enumerate() {
-            mass[(ri, ci)] += block[(r, c)];
-        }
+pub fn equations(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Equations {
+    let legs = legs_of(m, q, q_dot);
+    let pl = Platform::new(m, &legs);
+    let (coriolis, gravity) = inertial(m, &legs, &pl);
+    let mass = Mass::new(m, &legs, &pl);
+    let cl = Closure::new(m);
+    let null = null_basis(&cl, &legs);
+    let q0 = particular(&cl, &legs);
+    let m_null = mass.times(&null);
+    let m_n = null.tr_mul(&m_null); // M_N = Nᵀ M N
+    Equations {
+        coriolis,
+        gravity,
+        n_m_q0: m_null.tr_mul(&q0),
+        n_bias: null.tr_mul(&(coriolis + gravity)),
+        null,
+        mass,
+        m_null,
+        m_n,
+        m_n_factor: Cholesky::new(&m_n),
+        q0,
+    }
+}
+
+/// `Equations` with M and J_η as matrices, and J̇_η q̇: for the literal eqs 16-17, which need M⁻¹ and A⁻¹.
+#[derive(Clone, Debug)]
+pub struct Terms {
+    /// M, eqs 11-12.
+    pub mass: Matrix18,
+    pub j_eta: Matrix12x18,
+    pub j_eta_dot_q_dot: Vector12,
+    pub equations: Equations,
+}
+
+impl std::ops::Deref for Terms {
+    type Target = Equations;
+    fn deref(&self) -> &Equations {
+        &self.equations
+    }
+}
+
+pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
+    let equations = equations(m, q, q_dot);
+    let (_, j_eta, j_eta_dot_q_dot) = closure(&Closure::new(m), &legs_of(m, q, q_dot));
+    Terms {
+        mass: equations.mass.dense(),
+        j_eta,
+        j_eta_dot_q_dot,
+        equations,
     }
 }
 
 fn add_vec<T: Real>(v: &mut SVector<T, 18>, i: usize, block: &Vector3<T>) {
     for (r, ri) in cols(i).into_iter().enumerate() {
         v[ri] += block[r];
-    }
-}
-
-pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
-    let legs = legs_of(m, q, q_dot);
-    let pl = Platform::new(m, &legs);
-    let (mass, coriolis, gravity) = inertial::<f64, true>(m, &legs, &pl);
-    let cl = Closure::new(m);
-    let (_, j_eta, j_eta_dot_q_dot) = closure(&cl, &legs);
-    let null = null_basis(&cl, &legs);
-    let q0 = particular(&cl, &legs);
-    let m_null = mass * null;
-    let m_n = null.tr_mul(&m_null); // M_N = Nᵀ M N
-    Terms {
-        mass,
-        coriolis,
-        gravity,
-        j_eta,
-        j_eta_dot_q_dot,
-        n_m_q0: m_null.tr_mul(&q0),
-        n_bias: null.tr_mul(&(coriolis + gravity)),
-        null,
-        m_null,
-        m_n,
-        m_n_factor: Cholesky::new(&m_n),
-        q0,
     }
 }
 
@@ -177,23 +195,20 @@ pub fn bias<T: Real>(
 ) -> SVector<T, 18> {
     let legs = legs_of(m, q, q_dot);
     let pl = Platform::with_rotation(m, &legs, rot);
-    let (_, coriolis, gravity) = inertial::<T, false>(m, &legs, &pl);
+    let (coriolis, gravity) = inertial(m, &legs, &pl);
     coriolis + gravity
 }
 
-/// M (if `MASS`; else zero), C q̇ and G (eqs 11-13) of the legs and the platform, and the payload's
-/// and the wrench's.
-#[allow(clippy::type_complexity)]
-fn inertial<T: Real, const MASS: bool>(
+/// C q̇ and G (eqs 11-13) of the legs and the platform, and the payload's and the wrench's (M: `Mass`).
+fn inertial<T: Real>(
     m: &Mechanism,
     legs: &[Leg<T>; 6],
     pl: &Platform<T>,
-) -> (SMatrix<T, 18, 18>, SVector<T, 18>, SVector<T, 18>) {
+) -> (SVector<T, 18>, SVector<T, 18>) {
     let md = &m.mass;
     let g = T::from(md.gravity);
     let (ma, mb) = (T::from(md.lower.body.mass), T::from(md.upper.body.mass));
     let i_leg = Matrix3::from_diagonal(&lift(&(md.lower.body.inertia + md.upper.body.inertia)));
-    let mut mass = SMatrix::<T, 18, 18>::zeros();
     let mut coriolis = SVector::<T, 18>::zeros();
     let mut gravity = SVector::<T, 18>::zeros();
     // C q̇ in Newton-Euler form, Σ J_vᵀ m J̇_v q̇ + J_ωᵀ (I J̇_ω q̇ + ω × I ω): the same as Ṁ q̇ − ½ ∂(q̇ᵀMq̇)/∂q,
@@ -204,11 +219,6 @@ fn inertial<T: Real, const MASS: bool>(
         let (jw, jw_d) = leg.omega();
         let w = jw * leg.qd;
         let iw = i_leg * w;
-        if MASS {
-            let block =
-                ja.transpose() * ma * ja + jb.transpose() * mb * jb + jw.transpose() * i_leg * jw; // eq 12
-            add_block(&mut mass, i, &block);
-        }
         let c = ja.transpose() * ma * (ja_d * leg.qd)
             + jb.transpose() * mb * (jb_d * leg.qd)
             + jw.transpose() * (i_leg * (jw_d * leg.qd) + w.cross(&iw));
@@ -231,33 +241,28 @@ fn inertial<T: Real, const MASS: bool>(
     }
     let mp = T::from(md.platform.mass);
     let i_p = pl.rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * pl.rot.transpose();
-    if MASS {
-        mass += jp.transpose() * mp * jp + jw.transpose() * i_p * jw; // eq 11
-    }
     let iw = i_p * pl.omega;
     coriolis += jp.transpose() * mp * acc_p + jw.transpose() * (i_p * acc_w + pl.omega.cross(&iw));
     gravity += jp.row(2).transpose() * (g * mp);
-    add_loads::<T, MASS>(
+    add_loads(
         m,
         pl,
         (&jp, &jw),
         (&acc_p, &acc_w),
-        &mut mass,
         &mut coriolis,
         &mut gravity,
     );
-    (mass, coriolis, gravity)
+    (coriolis, gravity)
 }
 
 /// The payload and the external wrench (docs/model.md, "Payload and wrench"): the payload as one more
 /// body on the platform, its centre of mass at r = R c with J_c = J_pq − [r]× J_ωq; the wrench as
 /// the generalized force J_pqᵀ F + J_ωqᵀ M, taken off G (the legs need not supply it).
-fn add_loads<T: Real, const MASS: bool>(
+fn add_loads<T: Real>(
     m: &Mechanism,
     pl: &Platform<T>,
     (jp, jw): (&SMatrix<T, 3, 18>, &SMatrix<T, 3, 18>),
     (acc_p, acc_w): (&Vector3<T>, &Vector3<T>),
-    mass: &mut SMatrix<T, 18, 18>,
     coriolis: &mut SVector<T, 18>,
     gravity: &mut SVector<T, 18>,
 ) {
@@ -269,9 +274,6 @@ fn add_loads<T: Real, const MASS: bool>(
         let w = pl.omega;
         // J̇_c q̇ = J̇_p q̇ − r × J̇_ω q̇ + ω × (ω × r).
         let acc_c = acc_p - r.cross(acc_w) + w.cross(&w.cross(&r));
-        if MASS {
-            *mass += jc.transpose() * mc * jc + jw.transpose() * i_c * jw;
-        }
         *coriolis +=
             jc.transpose() * mc * acc_c + jw.transpose() * (i_c * acc_w + w.cross(&(i_c * w)));
         *gravity += jc.row(2).transpose() * (mc * m.mass.gravity);
@@ -318,7 +320,7 @@ fn nan6() -> Vector6<f64> {
     Vector6::from_element(f64::NAN)
 }
 
-impl Terms {
+impl Equations {
     /// M_N⁻¹ b: M_N is positive definite unless the mass data make it singular (then LU, or NaN).
     fn solve_m_n(&self, b: &Vector6<f64>) -> Vector6<f64> {
         match &self.m_n_factor {
@@ -343,14 +345,14 @@ impl Terms {
 
 /// Forward dynamics, eqs 15-16: q̈ for a generalized force F. Solved as q̈ = q̈_0 + N a with
 /// M_N a = Nᵀ (f − M q̈_0), f = F − C q̇ − G: the same q̈ as eq 16 when M is invertible.
-pub fn forward_dynamics(t: &Terms, f: &Vector18) -> Vector18 {
+pub fn forward_dynamics(t: &Equations, f: &Vector18) -> Vector18 {
     let rhs = t.null.transpose() * f - t.n_bias - t.n_m_q0;
     t.q0 + t.null * t.solve_m_n(&rhs)
 }
 
 /// B of eq 17: M N M_N⁻¹ Nᵀ. Eq 17's B = I − J_ηᵀ A⁻¹ J_η M⁻¹ is Pᵀ, P = N M_N⁻¹ Nᵀ M being the
 /// M-orthogonal projector onto null(J_η).
-pub fn b_matrix(t: &Terms) -> Matrix18 {
+pub fn b_matrix(t: &Equations) -> Matrix18 {
     let inv = t
         .m_n
         .try_inverse()
@@ -360,33 +362,33 @@ pub fn b_matrix(t: &Terms) -> Matrix18 {
 
 /// B^# y = N (B N)⁺ y: the row space of B is null(J_η) = range(N); B N = M N K with K = M_N⁻¹ NᵀN
 /// invertible and M N of full column rank, so (B N)⁺ = K⁻¹ (M N)⁺ = (NᵀN)⁻¹ M_N (M N)⁺.
-pub fn b_pinv(t: &Terms, y: &Vector18) -> Vector18 {
+pub fn b_pinv(t: &Equations, y: &Vector18) -> Vector18 {
     t.from_null(&t.fit(y))
 }
 
 /// M_N (M N)⁺ of the right-hand side of eq 18, M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G): with
 /// J_ηᵀ A⁻¹ J̇_η q̇ = −(I − B) M q̈_0 (any q̈_0 with J_η q̈_0 = −J̇_η q̇) and (M N)⁺ B = M_N⁻¹ Nᵀ, it is
 /// M_N (M N)⁺ M (q̈_cmd − q̈_0) + Nᵀ (M q̈_0 + C q̇ + G).
-fn eq18_fit(t: &Terms, q_ddot_cmd: &Vector18) -> Vector6<f64> {
-    t.fit(&(t.mass * (q_ddot_cmd - t.q0))) + t.n_m_q0 + t.n_bias
+fn eq18_fit(t: &Equations, q_ddot_cmd: &Vector18) -> Vector6<f64> {
+    t.fit(&t.mass.times(&(q_ddot_cmd - t.q0))) + t.n_m_q0 + t.n_bias
 }
 
 /// Minimum-norm mode, eqs 18-19: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G)), argmin |F| over
 /// all 18 generalized forces subject to eq 18.
-pub fn control_min_norm(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
+pub fn control_min_norm(t: &Equations, q_ddot_cmd: &Vector18) -> Vector18 {
     t.from_null(&eq18_fit(t, q_ddot_cmd))
 }
 
 /// Eq 17 as printed: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇) + C q̇ + G. It satisfies eq 18 as the
 /// minimum-norm F does, since B B^# projects onto range(B), which holds B (C q̇ + G); of all such F it
 /// is the one with the least |F − C q̇ − G|. (M N)⁺ B (C q̇ + G) = M_N⁻¹ Nᵀ (C q̇ + G) leaves the fit.
-pub fn control_eq17(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
+pub fn control_eq17(t: &Equations, q_ddot_cmd: &Vector18) -> Vector18 {
     t.from_null(&(eq18_fit(t, q_ddot_cmd) - t.n_bias)) + t.coriolis + t.gravity
 }
 
 /// Actuated mode: leg forces τ solving B S τ = rhs (eq 18) in least squares, S selecting the leg lengths:
 /// B S = M N M_N⁻¹ Nᵀ S, so τ = (Nᵀ S)⁻¹ M_N (M N)⁺ rhs (NaN where Nᵀ S, the platform's Jᵀ, is singular).
-pub fn control_actuated(t: &Terms, q_ddot_cmd: &Vector18) -> Vector6<f64> {
+pub fn control_actuated(t: &Equations, q_ddot_cmd: &Vector18) -> Vector6<f64> {
     let ns = SMatrix::<f64, 6, 6>::from_fn(|r, c| t.null[(l_index(c), r)]);
     solve6(&ns, &eq18_fit(t, q_ddot_cmd)).unwrap_or_else(nan6)
 }

@@ -147,16 +147,16 @@ impl Plant<12> for ReducedPlant {
 pub struct PaperPlant;
 
 impl Plant<36> for PaperPlant {
-    type Equations = paper::Terms;
+    type Equations = paper::Equations;
 
     fn start(m: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> SVector<f64, 36> {
         let (q, q_dot) = paper::state_of_pose(m, x, x_dot);
         join(&q, &q_dot)
     }
 
-    fn equations(m: &Mechanism, y: &SVector<f64, 36>) -> paper::Terms {
+    fn equations(m: &Mechanism, y: &SVector<f64, 36>) -> paper::Equations {
         let (q, q_dot) = halves(y);
-        paper::terms(m, &q, &q_dot)
+        paper::equations(m, &q, &q_dot)
     }
 
     fn control(
@@ -165,7 +165,7 @@ impl Plant<36> for PaperPlant {
         control: &Control,
         t: f64,
         y: &SVector<f64, 36>,
-        terms: &paper::Terms,
+        terms: &paper::Equations,
     ) -> Option<Vector18> {
         let (q, q_dot) = halves(y);
         control.joint_law(m, path, t, &q, &q_dot, terms)
@@ -173,7 +173,7 @@ impl Plant<36> for PaperPlant {
 
     fn derivative(
         y: &SVector<f64, 36>,
-        terms: &paper::Terms,
+        terms: &paper::Equations,
         f: &Vector18,
         _: bool,
     ) -> SVector<f64, 36> {
