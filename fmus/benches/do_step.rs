@@ -94,9 +94,11 @@ fn instantiate<S: Slave>(cb: &fmi2CallbackFunctions) -> fmi2Component {
     c
 }
 
-/// The callgrind target of `scripts/bench` (`do_step none|setup|steps`): StewartPlatform's default case
-/// through the exported C API, fmi2Instantiate through the first fmi2DoStep at h = 1 ms (`setup`), then
-/// 1000 more (`steps`); `none` only starts the process. The counts' differences are the figures.
+/// The callgrind target of `scripts/bench` (`do_step none|setup|steps|setup-paper|steps-paper`):
+/// StewartPlatform's default case (the half-way path, actuated) through the exported C API,
+/// fmi2Instantiate through the first fmi2DoStep at h = 1 ms (`setup`), then 1000 more (`steps`); the
+/// `-paper` modes set `model.formulation` = 2 (the paper's 18 coordinates) by fmi2SetInteger before
+/// initialization. `none` only starts the process. The counts' differences are the figures.
 fn c_api(mode: &str) {
     if mode == "none" {
         return;
@@ -104,13 +106,26 @@ fn c_api(mode: &str) {
     let cb = callbacks();
     let c = instantiate::<StewartPlatform>(&cb);
     let h = 1e-3;
-    let steps = if mode == "setup" { 1 } else { 1001 };
-    // SAFETY: a live instance driven through the state machine, freed once.
+    let steps = if mode.starts_with("setup") { 1 } else { 1001 };
+    // SAFETY: a live instance driven through the state machine, freed once; `vr` and `paper` outlive
+    // the calls that read them.
     unsafe {
         assert_eq!(
             api::setup_experiment::<StewartPlatform>(c, 0, 0.0, 0.0, 0, 0.0),
             fmi2OK
         );
+        if mode.ends_with("-paper") {
+            let vr = StewartPlatform::variables()
+                .iter()
+                .position(|v| v.name == "model.formulation")
+                .and_then(|i| fmi2ValueReference::try_from(i).ok())
+                .expect("model.formulation in the table");
+            let paper: fmi2Integer = 2;
+            assert_eq!(
+                api::set_integer::<StewartPlatform>(c, &vr, 1, &paper),
+                fmi2OK
+            );
+        }
         assert_eq!(api::enter_initialization_mode::<StewartPlatform>(c), fmi2OK);
         assert!(api::exit_initialization_mode::<StewartPlatform>(c) <= fmi2Warning);
         for k in 0..steps {
@@ -123,7 +138,7 @@ fn c_api(mode: &str) {
 
 fn main() {
     let mode = std::env::args().nth(1).unwrap_or_default();
-    if ["none", "setup", "steps"].contains(&mode.as_str()) {
+    if ["none", "setup", "steps", "setup-paper", "steps-paper"].contains(&mode.as_str()) {
         return c_api(&mode);
     }
     let outputs: Vec<_> = StewartPlatform::variables()
