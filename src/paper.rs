@@ -28,11 +28,11 @@ use crate::params::Mechanism;
 use crate::rotation::skew;
 use crate::scalar::{lift, Real};
 use bodies::{legs_of, Leg, Platform};
-use closure::{closure, null_basis, particular, Closure, J_ETA_ROWS};
+use closure::{closure, eta, min_norm_step, null_basis, particular, Closure, NullSpace};
 use mass::Mass;
 use nalgebra::Matrix6;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
-use solve::{gram_lower, least_squares, Cholesky};
+use solve::{least_squares, Cholesky};
 
 pub type Matrix18 = SMatrix<f64, 18, 18>;
 pub type Vector12 = SVector<f64, 12>;
@@ -336,10 +336,10 @@ impl Equations {
 
     /// N (NᵀN)⁻¹ z: the F in range(N) = null(J_η) with Nᵀ F = z.
     fn from_null(&self, z: &Vector6<f64>) -> Vector18 {
-        match Cholesky::new(&self.null.tr_mul(&self.null)) {
-            Some(factor) => self.null * factor.solve(z),
-            None => Vector18::from_element(f64::NAN),
-        }
+        NullSpace::new(&self.null).map_or_else(
+            || Vector18::from_element(f64::NAN),
+            |n| n.with_coordinates(z),
+        )
     }
 }
 
@@ -402,24 +402,25 @@ pub fn leg_forces<T: crate::scalar::Real>(tau: &Vector6<T>) -> SVector<T, 18> {
     f
 }
 
-/// Drift control: project (q, q̇) back onto η = 0, J_η q̇ = 0 (Gauss-Newton minimum-norm steps
-/// J_ηᵀ (J_η J_ηᵀ)⁻¹ r, none where J_η J_ηᵀ is not positive definite).
+/// Drift control: project (q, q̇) back onto η = 0, J_η q̇ = 0: Gauss-Newton minimum-norm steps J_η⁺ η
+/// (none where N is not of full rank), then q̇'s part in null(J_η), q̇ − J_η⁺ J_η q̇ = N (NᵀN)⁻¹ Nᵀ q̇.
 pub fn project(m: &Mechanism, q: &mut Vector18, q_dot: &mut Vector18) {
     let cl = Closure::new(m);
-    let factor = |j: &Matrix12x18| Cholesky::new(&gram_lower(j, &J_ETA_ROWS));
+    let zero = Vector18::zeros();
     for _ in 0..8 {
-        let (eta, j, _) = closure(&cl, &legs_of(m, q, &Vector18::zeros()));
-        if let Some(f) = factor(&j) {
-            *q -= j.transpose() * f.solve(&eta);
+        let legs = legs_of(m, q, &zero);
+        let eta = eta(&cl, &legs);
+        if let Some(dq) = min_norm_step(&cl, &legs, &eta) {
+            *q -= dq;
         }
         if eta.amax() < 1e-15 {
             break;
         }
     }
-    let j = closure(&cl, &legs_of(m, q, &Vector18::zeros())).1;
-    if let Some(f) = factor(&j) {
+    let null = null_basis(&cl, &legs_of(m, q, &zero));
+    if let Some(n) = NullSpace::new(&null) {
         for _ in 0..2 {
-            *q_dot -= j.transpose() * f.solve(&(j * *q_dot));
+            *q_dot = n.project(q_dot);
         }
     }
 }

@@ -2,11 +2,12 @@
 //! J̇_η q̇ from the top joints, N, a basis of null(J_η), and a particular q̈ with J_η q̈ = −J̇_η q̇.
 
 use super::bodies::Leg;
+use super::solve::Cholesky;
 use super::{cols, Matrix12x18, Matrix18x6, Vector12};
 use crate::kinematics::Vector18;
 use crate::params::Mechanism;
 use crate::rotation::skew;
-use nalgebra::{Matrix3, SMatrix, Vector3};
+use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 
 /// Constant data of η: the side lengths |a_j − a_i| of triangle 1-2-3 and (α, β, γ)_k of points 4-6.
 pub(super) struct Closure {
@@ -31,9 +32,24 @@ impl Closure {
     }
 }
 
+/// η(q) from the top joints.
+pub(super) fn eta(cl: &Closure, legs: &[Leg; 6]) -> Vector12 {
+    let mut eta = Vector12::zeros();
+    for (r, ((i, j), len)) in PAIRS.iter().zip(cl.len).enumerate() {
+        eta[r] = ((legs[*j].top - legs[*i].top).norm_squared() - len * len) / (2.0 * len);
+    }
+    let p1 = legs[0].top;
+    let (d2, d3) = (legs[1].top - p1, legs[2].top - p1);
+    let n = d2.cross(&d3);
+    for (k, c) in cl.coef.iter().enumerate() {
+        eta.fixed_rows_mut::<3>(3 + 3 * k)
+            .copy_from(&(legs[k + 3].top - p1 - c.x * d2 - c.y * d3 - c.z * n));
+    }
+    eta
+}
+
 /// η, J_η and J̇_η q̇ from the top joints.
 pub(super) fn closure(cl: &Closure, legs: &[Leg; 6]) -> (Vector12, Matrix12x18, Vector12) {
-    let mut eta = Vector12::zeros();
     let mut j = Matrix12x18::zeros();
     let mut jdq = Vector12::zeros();
     // Row blocks ∂η/∂p_i (1×3 or 3×3) times J_top of leg i.
@@ -46,7 +62,6 @@ pub(super) fn closure(cl: &Closure, legs: &[Leg; 6]) -> (Vector12, Matrix12x18, 
     for (r, ((i, jj), len)) in PAIRS.iter().zip(cl.len).enumerate() {
         let d = legs[*jj].top - legs[*i].top;
         let dd = legs[*jj].v - legs[*i].v;
-        eta[r] = (d.norm_squared() - len * len) / (2.0 * len);
         let g = d.transpose() / len;
         put(r, *jj, &g);
         put(r, *i, &-g);
@@ -56,13 +71,10 @@ pub(super) fn closure(cl: &Closure, legs: &[Leg; 6]) -> (Vector12, Matrix12x18, 
     let (d2, d3) = (legs[1].top - p1, legs[2].top - p1);
     let (dd2, dd3) = (legs[1].v - v1, legs[2].v - v1);
     let (ad2, ad3) = (legs[1].acc() - a1, legs[2].acc() - a1);
-    let n = d2.cross(&d3);
     for (k, c) in cl.coef.iter().enumerate() {
         let (al, be, ga) = (c.x, c.y, c.z);
         let row = 3 + 3 * k;
         let leg = &legs[k + 3];
-        eta.fixed_rows_mut::<3>(row)
-            .copy_from(&(leg.top - p1 - al * d2 - be * d3 - ga * n));
         let e2 = -al * Matrix3::identity() + ga * skew(&d3);
         let e3 = -be * Matrix3::identity() - ga * skew(&d2);
         let e1 = -Matrix3::identity() - e2 - e3;
@@ -79,7 +91,7 @@ pub(super) fn closure(cl: &Closure, legs: &[Leg; 6]) -> (Vector12, Matrix12x18, 
             - ga * (ad2.cross(&d3) + 2.0 * dd2.cross(&dd3) + d2.cross(&ad3));
         jdq.fixed_rows_mut::<3>(row).copy_from(&acc);
     }
-    (eta, j, jdq)
+    (eta(cl, legs), j, jdq)
 }
 
 /// N: 18×6 basis of null(J_η), columns the translations and rotations of the top joints, exact off the manifold
@@ -109,68 +121,96 @@ pub(super) fn null_basis(cl: &Closure, legs: &[Leg; 6]) -> Matrix18x6 {
     out
 }
 
-/// A particular q̈_0 with J_η q̈_0 = −J̇_η q̇ (eq 14's second derivative of η = 0), without a solve with J_η:
-/// J_η q̈ + J̇_η q̇ is η̈ at the top-joint accelerations p̈_i = J_top q̈_i + J̇_top q̇_i, so choose p̈ with η̈ = 0
-/// (p̈_1 = 0, p̈_2 along d_2, p̈_3 in the plane of p_3 − p_1 and p_3 − p_2, p̈_4..6 from η's rows) and take
-/// q̈_i = J_top⁻¹ (p̈_i − J̇_top q̇_i). Eqs 16 and 18 hold for any particular: they differ by N a.
-pub(super) fn particular(cl: &Closure, legs: &[Leg; 6]) -> Vector18 {
-    let (p1, v1) = (legs[0].top, legs[0].v);
+/// Top-joint displacements (or accelerations) δp with δp_1 = 0 that give η's linearization the values
+/// `pairs` (d·(δp_j − δp_i), rows 1-3, pairs 1-2, 1-3, 2-3) and `points` (δp_k − α δp_2 − β δp_3
+/// − γ (δp_2 × d_3 + d_2 × δp_3), rows 4-12): δp_2 along d_2, δp_3 in the plane of p_3 − p_1 and p_3 − p_2.
+fn top_solve(
+    cl: &Closure,
+    legs: &[Leg; 6],
+    pairs: [f64; 3],
+    points: [Vector3<f64>; 3],
+) -> [Vector3<f64>; 6] {
+    let p1 = legs[0].top;
     let (d2, d3, d23) = (
         legs[1].top - p1,
         legs[2].top - p1,
         legs[2].top - legs[1].top,
     );
-    let (dd2, dd3, dd23) = (legs[1].v - v1, legs[2].v - v1, legs[2].v - legs[1].v);
-    // Rows 1-3: d·(p̈_j − p̈_i) + |ḋ|² = 0 for the pairs 1-2, 1-3, 2-3.
-    let a2 = d2 * (-dd2.norm_squared() / d2.norm_squared());
-    let (r2, r3) = (-dd3.norm_squared(), d23.dot(&a2) - dd23.norm_squared());
+    let a2 = d2 * (pairs[0] / d2.norm_squared());
+    let (r2, r3) = (pairs[1], pairs[2] + d23.dot(&a2));
     let (g11, g12, g22) = (d3.norm_squared(), d3.dot(&d23), d23.norm_squared());
     let det = g11 * g22 - g12 * g12;
     let a3 = d3 * ((r2 * g22 - r3 * g12) / det) + d23 * ((g11 * r3 - g12 * r2) / det);
-    let mut p_ddot = [Vector3::zeros(), a2, a3, a2, a2, a2];
-    // Rows 4-12: p̈_k = α p̈_2 + β p̈_3 + γ (p̈_2 × d_3 + 2 ḋ_2 × ḋ_3 + d_2 × p̈_3), relative to p̈_1 = 0.
-    let twist = 2.0 * dd2.cross(&dd3);
-    for (c, a) in cl.coef.iter().zip(&mut p_ddot[3..]) {
-        *a = a2 * c.x + a3 * c.y + (a2.cross(&d3) + twist + d2.cross(&a3)) * c.z;
+    let mut dp = [Vector3::zeros(), a2, a3, a2, a2, a2];
+    for ((c, b), a) in cl.coef.iter().zip(points).zip(&mut dp[3..]) {
+        *a = b + a2 * c.x + a3 * c.y + (a2.cross(&d3) + d2.cross(&a3)) * c.z;
     }
-    let mut q0 = Vector18::zeros();
-    for (i, (leg, a)) in legs.iter().zip(&p_ddot).enumerate() {
-        let qi = leg.jt_inv(&(a - leg.acc()));
+    dp
+}
+
+/// q-space vector of per-leg J_top⁻¹ (v_i − w_i).
+fn joints(legs: &[Leg; 6], v: &[Vector3<f64>; 6], w: impl Fn(&Leg) -> Vector3<f64>) -> Vector18 {
+    let mut out = Vector18::zeros();
+    for (i, (leg, vi)) in legs.iter().zip(v).enumerate() {
+        let qi = leg.jt_inv(&(vi - w(leg)));
         for (k, c) in cols(i).into_iter().enumerate() {
-            q0[c] = qi[k];
+            out[c] = qi[k];
         }
     }
-    q0
+    out
 }
 
-const fn pair_cols(i: usize, j: usize) -> [usize; 6] {
-    let (a, b) = (cols(i), cols(j));
-    [a[0], a[1], a[2], b[0], b[1], b[2]]
+/// A particular q̈_0 with J_η q̈_0 = −J̇_η q̇ (η̈ = 0, eq 14 differentiated), without a solve with J_η:
+/// J_η q̈ + J̇_η q̇ is η̈ at the top-joint accelerations p̈_i = J_top q̈_i + J̇_top q̇_i, so take p̈ from
+/// `top_solve` with η̈ = 0 (the terms in ḋ moved to the right) and q̈_i = J_top⁻¹ (p̈_i − J̇_top q̇_i).
+/// Eqs 16 and 18 hold for any particular: they differ by N a.
+pub(super) fn particular(cl: &Closure, legs: &[Leg; 6]) -> Vector18 {
+    let v1 = legs[0].v;
+    let (dd2, dd3, dd23) = (legs[1].v - v1, legs[2].v - v1, legs[2].v - legs[1].v);
+    let pairs = [
+        -dd2.norm_squared(),
+        -dd3.norm_squared(),
+        -dd23.norm_squared(),
+    ];
+    let twist = 2.0 * dd2.cross(&dd3);
+    let points = cl.coef.map(|c| twist * c.z);
+    joints(legs, &top_solve(cl, legs, pairs, points), |leg| leg.acc())
 }
 
-const fn point_cols(k: usize) -> [usize; 12] {
-    let (a, b, c, d) = (cols(0), cols(1), cols(2), cols(k));
-    [
-        a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], d[0], d[1], d[2],
-    ]
+/// N (NᵀN)⁻¹ Nᵀ, the orthogonal projector onto range(N) = null(J_η), by a Cholesky factor of NᵀN.
+pub(super) struct NullSpace<'a> {
+    null: &'a Matrix18x6,
+    factor: Cholesky<6>,
 }
 
-const PAIR_COLS: [[usize; 6]; 3] = [pair_cols(0, 1), pair_cols(0, 2), pair_cols(1, 2)];
-const POINT_COLS: [[usize; 12]; 3] = [point_cols(3), point_cols(4), point_cols(5)];
+impl<'a> NullSpace<'a> {
+    /// `None` if NᵀN is not positive definite (N not of full rank, or not finite).
+    pub(super) fn new(null: &'a Matrix18x6) -> Option<Self> {
+        Some(Self {
+            null,
+            factor: Cholesky::new(&null.tr_mul(null))?,
+        })
+    }
 
-/// The columns of q where each row of J_η may be non-zero (`closure`): the coordinates of the legs whose
-/// top joints the row involves.
-pub(super) const J_ETA_ROWS: [&[usize]; 12] = [
-    &PAIR_COLS[0],
-    &PAIR_COLS[1],
-    &PAIR_COLS[2],
-    &POINT_COLS[0],
-    &POINT_COLS[0],
-    &POINT_COLS[0],
-    &POINT_COLS[1],
-    &POINT_COLS[1],
-    &POINT_COLS[1],
-    &POINT_COLS[2],
-    &POINT_COLS[2],
-    &POINT_COLS[2],
-];
+    /// N (NᵀN)⁻¹ z: the x in range(N) with Nᵀ x = z.
+    pub(super) fn with_coordinates(&self, z: &Vector6<f64>) -> Vector18 {
+        self.null * self.factor.solve(z)
+    }
+
+    /// x's part in null(J_η).
+    pub(super) fn project(&self, x: &Vector18) -> Vector18 {
+        self.with_coordinates(&self.null.tr_mul(x))
+    }
+}
+
+/// J_η⁺ η, the Gauss-Newton minimum-norm step: a particular Δq with J_η Δq = η (η's linearization from
+/// `top_solve`) less its part in null(J_η); `None` where N is not of full rank.
+pub(super) fn min_norm_step(cl: &Closure, legs: &[Leg; 6], eta: &Vector12) -> Option<Vector18> {
+    let pairs = std::array::from_fn(|r| cl.len[r] * eta[r]);
+    let points = std::array::from_fn(|k| eta.fixed_rows::<3>(3 + 3 * k).into());
+    let dq = joints(legs, &top_solve(cl, legs, pairs, points), |_| {
+        Vector3::zeros()
+    });
+    let null = null_basis(cl, legs);
+    Some(dq - NullSpace::new(&null)?.project(&dq))
+}

@@ -1,7 +1,5 @@
 //! The small dense solves of the paper plant's hot path that `crate::linalg` does not offer: a Cholesky
-//! factor kept for several right-hand sides, the lower triangle of a Gram matrix A Aᵀ, and a Householder
-//! least-squares solve that never forms Q. Plain arrays and loops over all of 0..N with the triangle as a
-//! condition, so that they unroll at these sizes.
+//! factor kept for several right-hand sides, and a Householder least-squares solve that never forms Q.
 
 use nalgebra::{SMatrix, SVector};
 
@@ -75,22 +73,6 @@ impl<const N: usize> Cholesky<N> {
     }
 }
 
-/// A Aᵀ, its lower triangle only (what `Cholesky::new` reads); `rows[r]` holds the column indices where
-/// row r of A may be non-zero, so that a sparse A costs only its non-zeros.
-pub(super) fn gram_lower<const R: usize, const C: usize>(
-    a: &SMatrix<f64, R, C>,
-    rows: &[&[usize]; R],
-) -> SMatrix<f64, R, R> {
-    let mut g = SMatrix::<f64, R, R>::zeros();
-    for r in 0..R {
-        for s in 0..=r {
-            // Row s's non-zeros suffice: a column outside them contributes zero.
-            g[(r, s)] = rows[s].iter().map(|&c| a[(r, c)] * a[(s, c)]).sum();
-        }
-    }
-    g
-}
-
 /// The least-squares x of A x = y for an A of full column rank, by Householder QR applied to y on the
 /// way (Q is never formed); `None` if a column is exactly dependent on the previous ones, or not finite.
 pub(super) fn least_squares<const R: usize, const C: usize>(
@@ -146,20 +128,6 @@ mod tests {
         assert!((m * x - b).norm() < 1e-13 * b.norm());
         assert!(Cholesky::new(&(-m)).is_none());
         assert!(Cholesky::new(&Matrix3::from_element(f64::NAN)).is_none());
-    }
-
-    #[test]
-    fn gram_lower_matches_the_dense_product_on_the_declared_non_zeros() {
-        let mut m = a().transpose();
-        m[(0, 4)] = 0.0;
-        let rows: [&[usize]; 3] = [&[0, 1, 2, 3], &[0, 1, 2, 3, 4], &[0, 1, 2, 3, 4]];
-        let g = gram_lower(&m, &rows);
-        let full = m * m.transpose();
-        for r in 0..3 {
-            for s in 0..=r {
-                assert!((g[(r, s)] - full[(r, s)]).abs() < 1e-13);
-            }
-        }
     }
 
     #[test]
