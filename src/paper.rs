@@ -49,6 +49,16 @@ pub fn platform_rotation(m: &Mechanism, q: &Vector18) -> Matrix3<f64> {
     Platform::new(m, &legs_of(m, q, &Vector18::zeros())).rot
 }
 
+/// ṗ and the platform's ω (base frame) at (q, q̇): J_pq q̇ and J_ωq q̇ (eqs 4, 10) without the Jacobians.
+pub fn platform_velocity(
+    m: &Mechanism,
+    q: &Vector18,
+    q_dot: &Vector18,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let pl = Platform::new(m, &legs_of(m, q, q_dot));
+    (pl.p_dot, pl.omega)
+}
+
 /// The analytic Jacobians of eqs 4-10 at q (3×18 each) and their time derivatives at (q, q̇).
 /// `j_paq` is the lower leg part (eq 5), `j_pbq` the upper (eq 6); `j_omega_lq` is body-fixed (eq 9),
 /// `j_omega_q` in the base frame (eq 10).

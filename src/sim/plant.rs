@@ -190,10 +190,9 @@ impl Plant<36> for PaperPlant {
     fn pose(m: &Mechanism, y: &SVector<f64, 36>) -> Option<(Vector6<f64>, Vector6<f64>)> {
         let (q, q_dot) = halves::<f64, 18, 36>(y);
         let x = forward(m, &q)?;
-        let j = paper::jacobians(m, &q, &q_dot);
+        let (p_dot, omega) = paper::platform_velocity(m, &q, &q_dot);
         let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
-        let c_dot = omega_map_inverse(&c) * (j.j_omega_q * q_dot);
-        Some((x, join(&(j.j_pq * q_dot), &c_dot)))
+        Some((x, join(&p_dot, &(omega_map_inverse(&c) * omega))))
     }
 
     fn project(m: &Mechanism, y: &mut SVector<f64, 36>) -> bool {
