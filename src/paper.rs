@@ -15,6 +15,11 @@
 //!
 //! M may be singular (massless legs), so eqs 15-17 are evaluated through N, a basis of null(J_η) (the twists
 //! of the top joints): with M_N = Nᵀ M N, B = M N M_N⁻¹ Nᵀ, which is eq 17's B whenever M is invertible.
+//!
+//! Cost. `equations` computes, once per state, what eq 16 and the three control modes share: M by its
+//! structure (`mass`), M N, the factor of M_N and a particular q̈_0 found from the top joints (`closure`), so
+//! that no 18×18 matrix, no solve with J_η and no pseudo-inverse by SVD is in the hot path. `terms` adds M
+//! and J_η as matrices for the literal eqs 16-17 that the tests compare against.
 
 mod bodies;
 mod closure;
@@ -30,8 +35,7 @@ use crate::scalar::{lift, Real};
 use bodies::{legs_of, Leg, Platform};
 use closure::{closure, eta, min_norm_step, null_basis, particular, Closure, NullSpace};
 use mass::Mass;
-use nalgebra::Matrix6;
-use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3, Vector6};
 use solve::{least_squares, Cholesky};
 
 pub type Matrix18 = SMatrix<f64, 18, 18>;
@@ -137,6 +141,7 @@ pub struct Equations {
     n_bias: Vector6<f64>,
 }
 
+/// The equations at (q, q̇).
 pub fn equations(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Equations {
     let legs = legs_of(m, q, q_dot);
     let pl = Platform::new(m, &legs);
@@ -178,6 +183,7 @@ impl std::ops::Deref for Terms {
     }
 }
 
+/// The equations at (q, q̇) with M, J_η and J̇_η q̇.
 pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
     let equations = equations(m, q, q_dot);
     let (_, j_eta, j_eta_dot_q_dot) = closure(&Closure::new(m), &legs_of(m, q, q_dot));
@@ -345,7 +351,7 @@ impl Equations {
     }
 
     /// N (NᵀN)⁻¹ z: the F in range(N) = null(J_η) with Nᵀ F = z.
-    fn from_null(&self, z: &Vector6<f64>) -> Vector18 {
+    fn in_null_space(&self, z: &Vector6<f64>) -> Vector18 {
         NullSpace::new(&self.null).map_or_else(
             || Vector18::from_element(f64::NAN),
             |n| n.with_coordinates(z),
@@ -373,7 +379,7 @@ pub fn b_matrix(t: &Equations) -> Matrix18 {
 /// B^# y = N (B N)⁺ y: the row space of B is null(J_η) = range(N); B N = M N K with K = M_N⁻¹ NᵀN
 /// invertible and M N of full column rank, so (B N)⁺ = K⁻¹ (M N)⁺ = (NᵀN)⁻¹ M_N (M N)⁺.
 pub fn b_pinv(t: &Equations, y: &Vector18) -> Vector18 {
-    t.from_null(&t.fit(y))
+    t.in_null_space(&t.fit(y))
 }
 
 /// M_N (M N)⁺ of the right-hand side of eq 18, M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G): with
@@ -386,14 +392,14 @@ fn eq18_fit(t: &Equations, q_ddot_cmd: &Vector18) -> Vector6<f64> {
 /// Minimum-norm mode, eqs 18-19: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G)), argmin |F| over
 /// all 18 generalized forces subject to eq 18.
 pub fn control_min_norm(t: &Equations, q_ddot_cmd: &Vector18) -> Vector18 {
-    t.from_null(&eq18_fit(t, q_ddot_cmd))
+    t.in_null_space(&eq18_fit(t, q_ddot_cmd))
 }
 
 /// Eq 17 as printed: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇) + C q̇ + G. It satisfies eq 18 as the
 /// minimum-norm F does, since B B^# projects onto range(B), which holds B (C q̇ + G); of all such F it
 /// is the one with the least |F − C q̇ − G|. (M N)⁺ B (C q̇ + G) = M_N⁻¹ Nᵀ (C q̇ + G) leaves the fit.
 pub fn control_eq17(t: &Equations, q_ddot_cmd: &Vector18) -> Vector18 {
-    t.from_null(&(eq18_fit(t, q_ddot_cmd) - t.n_bias)) + t.coriolis + t.gravity
+    t.in_null_space(&(eq18_fit(t, q_ddot_cmd) - t.n_bias)) + t.coriolis + t.gravity
 }
 
 /// Actuated mode: leg forces τ solving B S τ = rhs (eq 18) in least squares, S selecting the leg lengths:

@@ -174,7 +174,7 @@ pub(super) fn particular(cl: &Closure, legs: &[Leg; 6]) -> Vector18 {
     ];
     let twist = 2.0 * dd2.cross(&dd3);
     let points = cl.coef.map(|c| twist * c.z);
-    joints(legs, &top_solve(cl, legs, pairs, points), |leg| leg.acc())
+    joints(legs, &top_solve(cl, legs, pairs, points), Leg::acc)
 }
 
 /// N (NᵀN)⁻¹ Nᵀ, the orthogonal projector onto range(N) = null(J_η), by a Cholesky factor of NᵀN.
