@@ -40,7 +40,7 @@ fn main() {
     });
     println!("  forward dynamics, reduced            {:8.3} µs", t * 1e6);
     let t = median(51, 2_000, || {
-        let terms = paper::terms(&m, black_box(&q), black_box(&q_dot));
+        let terms = paper::equations(&m, black_box(&q), black_box(&q_dot));
         black_box(paper::forward_dynamics(&terms, &paper::leg_forces(&f)));
     });
     println!("  forward dynamics, paper (18 coords)  {:8.3} µs", t * 1e6);
