@@ -100,7 +100,7 @@ pub fn jacobians(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Jacobians {
         j_pbq: std::array::from_fn(|i| scatter(i, &legs[i].upper(db).0)),
         j_omega_lq: std::array::from_fn(|i| scatter(i, &legs[i].omega().0)),
         j_pq_dot: sum(&|i| scatter(i, &(legs[i].jt_dot / 6.0))),
-        j_omega_q_dot: sum(&|i| scatter(i, &pl.jw_dot[i])),
+        j_omega_q_dot: sum(&|i| scatter(i, &pl.jw_dot(i, &legs[i]))),
         j_paq_dot: std::array::from_fn(|i| scatter(i, &legs[i].lower(da).1)),
         j_pbq_dot: std::array::from_fn(|i| scatter(i, &legs[i].upper(db).1)),
         j_omega_lq_dot: std::array::from_fn(|i| scatter(i, &legs[i].omega().1)),
@@ -245,7 +245,7 @@ fn inertial<T: Real>(
     let mut jp = SMatrix::<T, 3, 18>::zeros();
     let mut jw = SMatrix::<T, 3, 18>::zeros();
     let mut acc_p = Vector3::zeros();
-    let mut acc_w = Vector3::zeros();
+    let acc_w = pl.jw_dot_qd;
     let six = T::from(6.0);
     for (i, leg) in legs.iter().enumerate() {
         for (k, c) in cols(i).into_iter().enumerate() {
@@ -253,7 +253,6 @@ fn inertial<T: Real>(
             jw.set_column(c, &pl.jw[i].column(k));
         }
         acc_p += leg.acc() / six;
-        acc_w += pl.jw_dot[i] * leg.qd;
     }
     let mp = T::from(md.platform.mass);
     let i_p = pl.rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * pl.rot.transpose();

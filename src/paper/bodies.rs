@@ -136,9 +136,14 @@ pub(super) struct Platform<T = f64> {
     pub(super) rot: Matrix3<T>,
     pub(super) p_dot: Vector3<T>,
     pub(super) omega: Vector3<T>,
-    /// J_ωq block of leg i, and its time derivative (J_pq's is J_top/6).
+    /// J_ωq block of leg i (J_pq's is J_top/6).
     pub(super) jw: [Matrix3<T>; 6],
-    pub(super) jw_dot: [Matrix3<T>; 6],
+    /// J̇_ωq q̇, what C q̇ needs of J̇_ωq (its blocks: `jw_dot`).
+    pub(super) jw_dot_qd: Vector3<T>,
+    /// (tr S I − S)⁻¹, its rate, and σ_i = R (a_i − ā), for `jw_dot`.
+    a_inv: Matrix3<T>,
+    a_dot: Matrix3<T>,
+    sigma: [Vector3<T>; 6],
 }
 
 impl Platform {
@@ -187,19 +192,30 @@ impl<T: Real> Platform<T> {
         }
         let s_dot = (s_dot + s_dot.transpose()) * half;
         let a_dot = Matrix3::identity() * s_dot.trace() - s_dot;
-        let jw_dot = std::array::from_fn(|i| {
-            let leg = &legs[i];
-            a_inv
-                * (skew(&omega.cross(&sigma[i])) * leg.jt + skew(&sigma[i]) * leg.jt_dot
-                    - a_dot * jw[i])
-        });
+        // J̇_ωq q̇ = Σ_i (J̇_ωq block i) q̇_i with the blocks of `jw_dot`, and Σ_i J_ωq,i q̇_i = ω.
+        let mut sum = Vector3::zeros();
+        for (leg, si) in legs.iter().zip(&sigma) {
+            sum += omega.cross(si).cross(&leg.v) + si.cross(&leg.acc());
+        }
         Self {
             p,
             rot,
             p_dot,
             omega,
             jw,
-            jw_dot,
+            jw_dot_qd: a_inv * (sum - a_dot * omega),
+            a_inv,
+            a_dot,
+            sigma,
         }
+    }
+
+    /// The time derivative of leg i's J_ωq block: differentiating (tr S I − S) J_ωq,i = [σ_i]× J_top,i,
+    /// with σ̇_i = ω × σ_i.
+    pub(super) fn jw_dot(&self, i: usize, leg: &Leg<T>) -> Matrix3<T> {
+        let sigma = &self.sigma[i];
+        self.a_inv
+            * (skew(&self.omega.cross(sigma)) * leg.jt + skew(sigma) * leg.jt_dot
+                - self.a_dot * self.jw[i])
     }
 }
