@@ -425,11 +425,12 @@ pub fn project(m: &Mechanism, q: &mut Vector18, q_dot: &mut Vector18) {
     for _ in 0..8 {
         let legs = legs_of(m, q, &zero);
         let eta = eta(&cl, &legs);
-        if let Some(dq) = min_norm_step(&cl, &legs, &eta) {
-            *q -= dq;
-        }
+        // Converged: the step would be of the order of η, below round-off in q.
         if eta.amax() < 1e-15 {
             break;
+        }
+        if let Some(dq) = min_norm_step(&cl, &legs, &eta) {
+            *q -= dq;
         }
     }
     let null = null_basis(&cl, &legs_of(m, q, &zero));
