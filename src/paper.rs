@@ -17,7 +17,7 @@
 //! of the top joints): with M_N = Nᵀ M N, B = M N M_N⁻¹ Nᵀ, which is eq 17's B whenever M is invertible.
 //!
 //! Cost. `equations` computes, once per state, what eq 16 and the three control modes share: M by its
-//! structure (`mass`), M N, the factor of M_N and a particular q̈_0 found from the top joints (`closure`), so
+//! structure (`mass`), M N, M_N and a particular q̈_0 found from the top joints (`closure`), so
 //! that no 18×18 matrix, no solve with J_η and no pseudo-inverse by SVD is in the hot path. `terms` adds M
 //! and J_η as matrices for the literal eqs 16-17 that the tests compare against.
 
@@ -27,16 +27,18 @@ mod mass;
 mod solve;
 
 use crate::kinematics::{self, l_index, phi_index, psi_index, Vector18};
-use crate::linalg::solve6;
 pub use crate::linalg::Matrix18x6;
+use crate::linalg::{solve6, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::skew;
 use crate::scalar::{lift, Real};
 use bodies::{legs_of, Leg, Platform};
-use closure::{closure, eta, min_norm_step, null_basis, particular, Closure, NullSpace};
+use closure::{
+    closure, eta, min_norm_step, null_basis, null_part, particular, with_null_coordinates, Closure,
+};
 use mass::Mass;
 use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3, Vector6};
-use solve::{least_squares, Cholesky};
+use solve::least_squares;
 
 pub type Matrix18 = SMatrix<f64, 18, 18>;
 pub type Vector12 = SVector<f64, 12>;
@@ -118,7 +120,7 @@ pub fn constraint_jacobian(m: &Mechanism, q: &Vector18) -> Matrix12x18 {
 }
 
 /// What eqs 15-19 need at one state, computed once and shared by the forward dynamics (eq 16) and all three
-/// control modes: C q̇, G, N, M by its structure, M N, the factor of M_N and a particular q̈_0.
+/// control modes: C q̇, G, N, M by its structure, M N, M_N and a particular q̈_0.
 #[derive(Clone, Debug)]
 pub struct Equations {
     /// C q̇.
@@ -131,9 +133,8 @@ pub struct Equations {
     mass: Mass,
     /// M N.
     m_null: Matrix18x6,
-    /// M_N = Nᵀ M N, and its Cholesky factor where it is positive definite.
+    /// M_N = Nᵀ M N.
     m_n: Matrix6<f64>,
-    m_n_factor: Option<Cholesky<6>>,
     /// q̈_0: J_η q̈_0 = −J̇_η q̇.
     q0: Vector18,
     /// Nᵀ M q̈_0 and Nᵀ (C q̇ + G).
@@ -161,7 +162,6 @@ pub fn equations(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Equations {
         mass,
         m_null,
         m_n,
-        m_n_factor: Cholesky::new(&m_n),
         q0,
     }
 }
@@ -338,10 +338,9 @@ fn nan6() -> Vector6<f64> {
 impl Equations {
     /// M_N⁻¹ b: M_N is positive definite unless the mass data make it singular (then LU, or NaN).
     fn solve_m_n(&self, b: &Vector6<f64>) -> Vector6<f64> {
-        match &self.m_n_factor {
-            Some(factor) => factor.solve(b),
-            None => self.m_n.lu().solve(b).unwrap_or_else(nan6),
-        }
+        spd_solve(&self.m_n, b)
+            .or_else(|| self.m_n.lu().solve(b))
+            .unwrap_or_else(nan6)
     }
 
     /// M_N (M N)⁺ y, with (M N)⁺ y the least-squares fit of y by the columns of M N (full column rank).
@@ -351,10 +350,7 @@ impl Equations {
 
     /// N (NᵀN)⁻¹ z: the F in range(N) = null(J_η) with Nᵀ F = z.
     fn in_null_space(&self, z: &Vector6<f64>) -> Vector18 {
-        NullSpace::new(&self.null).map_or_else(
-            || Vector18::from_element(f64::NAN),
-            |n| n.with_coordinates(z),
-        )
+        with_null_coordinates(&self.null, z).unwrap_or_else(|| Vector18::from_element(f64::NAN))
     }
 }
 
@@ -434,9 +430,9 @@ pub fn project(m: &Mechanism, q: &mut Vector18, q_dot: &mut Vector18) {
         }
     }
     let null = null_basis(&cl, &legs_of(m, q, &zero));
-    if let Some(n) = NullSpace::new(&null) {
-        for _ in 0..2 {
-            *q_dot = n.project(q_dot);
+    for _ in 0..2 {
+        if let Some(v) = null_part(&null, q_dot) {
+            *q_dot = v;
         }
     }
 }

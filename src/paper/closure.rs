@@ -2,9 +2,9 @@
 //! J̇_η q̇ from the top joints, N, a basis of null(J_η), and a particular q̈ with J_η q̈ = −J̇_η q̇.
 
 use super::bodies::Leg;
-use super::solve::Cholesky;
 use super::{cols, Matrix12x18, Matrix18x6, Vector12};
 use crate::kinematics::Vector18;
+use crate::linalg::spd_solve;
 use crate::params::Mechanism;
 use crate::rotation::skew;
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
@@ -177,30 +177,15 @@ pub(super) fn particular(cl: &Closure, legs: &[Leg; 6]) -> Vector18 {
     joints(legs, &top_solve(cl, legs, pairs, points), Leg::acc)
 }
 
-/// N (NᵀN)⁻¹ Nᵀ, the orthogonal projector onto range(N) = null(J_η), by a Cholesky factor of NᵀN.
-pub(super) struct NullSpace<'a> {
-    null: &'a Matrix18x6,
-    factor: Cholesky<6>,
+/// N (NᵀN)⁻¹ z: the x in range(N) = null(J_η) with Nᵀ x = z; `None` if NᵀN is not positive definite
+/// (N not of full rank, or not finite).
+pub(super) fn with_null_coordinates(null: &Matrix18x6, z: &Vector6<f64>) -> Option<Vector18> {
+    spd_solve(&null.tr_mul(null), z).map(|c| null * c)
 }
 
-impl<'a> NullSpace<'a> {
-    /// `None` if NᵀN is not positive definite (N not of full rank, or not finite).
-    pub(super) fn new(null: &'a Matrix18x6) -> Option<Self> {
-        Some(Self {
-            null,
-            factor: Cholesky::new(&null.tr_mul(null))?,
-        })
-    }
-
-    /// N (NᵀN)⁻¹ z: the x in range(N) with Nᵀ x = z.
-    pub(super) fn with_coordinates(&self, z: &Vector6<f64>) -> Vector18 {
-        self.null * self.factor.solve(z)
-    }
-
-    /// x's part in null(J_η).
-    pub(super) fn project(&self, x: &Vector18) -> Vector18 {
-        self.with_coordinates(&self.null.tr_mul(x))
-    }
+/// x's part in null(J_η): N (NᵀN)⁻¹ Nᵀ x, the orthogonal projector onto range(N).
+pub(super) fn null_part(null: &Matrix18x6, x: &Vector18) -> Option<Vector18> {
+    with_null_coordinates(null, &null.tr_mul(x))
 }
 
 /// J_η⁺ η, the Gauss-Newton minimum-norm step: a particular Δq with J_η Δq = η (η's linearization from
@@ -212,5 +197,5 @@ pub(super) fn min_norm_step(cl: &Closure, legs: &[Leg; 6], eta: &Vector12) -> Op
         Vector3::zeros()
     });
     let null = null_basis(cl, legs);
-    Some(dq - NullSpace::new(&null)?.project(&dq))
+    Some(dq - null_part(&null, &dq)?)
 }
