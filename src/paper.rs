@@ -27,8 +27,8 @@ mod mass;
 mod solve;
 
 use crate::kinematics::{self, l_index, phi_index, psi_index, Vector18};
+use crate::linalg::spd_solve;
 pub use crate::linalg::Matrix18x6;
-use crate::linalg::{solve6, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::skew;
 use crate::scalar::{lift, Real};
@@ -401,7 +401,8 @@ pub fn control_eq17(t: &Equations, q_ddot_cmd: &Vector18) -> Vector18 {
 /// B S = M N M_N⁻¹ Nᵀ S, so τ = (Nᵀ S)⁻¹ M_N (M N)⁺ rhs (NaN where Nᵀ S, the platform's Jᵀ, is singular).
 pub fn control_actuated(t: &Equations, q_ddot_cmd: &Vector18) -> Vector6<f64> {
     let ns = SMatrix::<f64, 6, 6>::from_fn(|r, c| t.null[(l_index(c), r)]);
-    solve6(&ns, &eq18_fit(t, q_ddot_cmd)).unwrap_or_else(nan6)
+    // nalgebra's LU: a second caller of linalg::solve6 makes LTO outline it from the reduced controller.
+    ns.lu().solve(&eq18_fit(t, q_ddot_cmd)).unwrap_or_else(nan6)
 }
 
 /// S τ: the leg forces as a generalized force.
