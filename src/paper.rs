@@ -15,17 +15,30 @@
 //!
 //! M may be singular (massless legs), so eqs 15-17 are evaluated through N, a basis of null(J_η) (the twists
 //! of the top joints): with M_N = Nᵀ M N, B = M N M_N⁻¹ Nᵀ, which is eq 17's B whenever M is invertible.
+//!
+//! Cost. `equations` computes, once per state, what eq 16 and the three control modes share: M by its
+//! structure (`mass`), M N, M_N and a particular q̈_0 found from the top joints (`closure`), so
+//! that no 18×18 matrix, no solve with J_η and no pseudo-inverse by SVD is in the hot path. `terms` adds M
+//! and J_η as matrices for the literal eqs 16-17 that the tests compare against.
 
 mod bodies;
+mod closure;
+mod mass;
+mod solve;
 
 use crate::kinematics::{self, l_index, phi_index, psi_index, Vector18};
+use crate::linalg::spd_solve;
 pub use crate::linalg::Matrix18x6;
-use crate::linalg::{least_squares, min_norm_solve, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::skew;
 use crate::scalar::{lift, Real};
 use bodies::{legs_of, Leg, Platform};
-use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
+use closure::{
+    closure, eta, min_norm_step, null_basis, null_part, particular, with_null_coordinates, Closure,
+};
+use mass::Mass;
+use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3, Vector6};
+use solve::least_squares;
 
 pub type Matrix18 = SMatrix<f64, 18, 18>;
 pub type Vector12 = SVector<f64, 12>;
@@ -40,6 +53,16 @@ const fn cols(i: usize) -> [usize; 3] {
 /// The platform orientation R(q) (Procrustes fit; exact on the constraint manifold).
 pub fn platform_rotation(m: &Mechanism, q: &Vector18) -> Matrix3<f64> {
     Platform::new(m, &legs_of(m, q, &Vector18::zeros())).rot
+}
+
+/// ṗ and the platform's ω (base frame) at (q, q̇): J_pq q̇ and J_ωq q̇ (eqs 4, 10) without the Jacobians.
+pub fn platform_velocity(
+    m: &Mechanism,
+    q: &Vector18,
+    q_dot: &Vector18,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let pl = Platform::new(m, &legs_of(m, q, q_dot));
+    (pl.p_dot, pl.omega)
 }
 
 /// The analytic Jacobians of eqs 4-10 at q (3×18 each) and their time derivatives at (q, q̇).
@@ -79,167 +102,102 @@ pub fn jacobians(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Jacobians {
         j_pbq: std::array::from_fn(|i| scatter(i, &legs[i].upper(db).0)),
         j_omega_lq: std::array::from_fn(|i| scatter(i, &legs[i].omega().0)),
         j_pq_dot: sum(&|i| scatter(i, &(legs[i].jt_dot / 6.0))),
-        j_omega_q_dot: sum(&|i| scatter(i, &pl.jw_dot[i])),
+        j_omega_q_dot: sum(&|i| scatter(i, &pl.jw_dot(i, &legs[i]))),
         j_paq_dot: std::array::from_fn(|i| scatter(i, &legs[i].lower(da).1)),
         j_pbq_dot: std::array::from_fn(|i| scatter(i, &legs[i].upper(db).1)),
         j_omega_lq_dot: std::array::from_fn(|i| scatter(i, &legs[i].omega().1)),
     }
 }
 
-/// Constant data of η: the side lengths |a_j − a_i| of triangle 1-2-3 and (α, β, γ)_k of points 4-6.
-struct Closure {
-    len: [f64; 3],
-    coef: [Vector3<f64>; 3],
-}
-
-const PAIRS: [(usize, usize); 3] = [(0, 1), (0, 2), (1, 2)];
-
-impl Closure {
-    fn new(m: &Mechanism) -> Self {
-        let a = &m.a();
-        let (e2, e3) = (a[1] - a[0], a[2] - a[0]);
-        let basis = Matrix3::from_columns(&[e2, e3, e2.cross(&e3)]);
-        let inv = basis
-            .try_inverse()
-            .unwrap_or_else(|| Matrix3::from_element(f64::NAN));
-        Self {
-            len: PAIRS.map(|(i, j)| (a[j] - a[i]).norm()),
-            coef: std::array::from_fn(|k| inv * (a[k + 3] - a[0])),
-        }
-    }
-}
-
-/// η, J_η and J̇_η q̇ from the top joints.
-fn closure(m: &Mechanism, legs: &[Leg; 6]) -> (Vector12, Matrix12x18, Vector12) {
-    let cl = Closure::new(m);
-    let mut eta = Vector12::zeros();
-    let mut j = Matrix12x18::zeros();
-    let mut jdq = Vector12::zeros();
-    // Row blocks ∂η/∂p_i (1×3 or 3×3) times J_top of leg i.
-    let mut put = |row: usize, i: usize, e: &SMatrix<f64, 1, 3>| {
-        let jr = e * legs[i].jt;
-        for (k, c) in cols(i).into_iter().enumerate() {
-            j[(row, c)] += jr[k];
-        }
-    };
-    for (r, ((i, jj), len)) in PAIRS.iter().zip(cl.len).enumerate() {
-        let d = legs[*jj].top - legs[*i].top;
-        let dd = legs[*jj].v - legs[*i].v;
-        eta[r] = (d.norm_squared() - len * len) / (2.0 * len);
-        let g = d.transpose() / len;
-        put(r, *jj, &g);
-        put(r, *i, &-g);
-        jdq[r] = (dd.norm_squared() + d.dot(&(legs[*jj].acc() - legs[*i].acc()))) / len;
-    }
-    let (p1, v1, a1) = (legs[0].top, legs[0].v, legs[0].acc());
-    let (d2, d3) = (legs[1].top - p1, legs[2].top - p1);
-    let (dd2, dd3) = (legs[1].v - v1, legs[2].v - v1);
-    let (ad2, ad3) = (legs[1].acc() - a1, legs[2].acc() - a1);
-    let n = d2.cross(&d3);
-    for (k, c) in cl.coef.iter().enumerate() {
-        let (al, be, ga) = (c.x, c.y, c.z);
-        let row = 3 + 3 * k;
-        let leg = &legs[k + 3];
-        eta.fixed_rows_mut::<3>(row)
-            .copy_from(&(leg.top - p1 - al * d2 - be * d3 - ga * n));
-        let e2 = -al * Matrix3::identity() + ga * skew(&d3);
-        let e3 = -be * Matrix3::identity() - ga * skew(&d2);
-        let e1 = -Matrix3::identity() - e2 - e3;
-        for (i, e) in [(k + 3, Matrix3::identity()), (0, e1), (1, e2), (2, e3)] {
-            let jb = e * legs[i].jt;
-            for (kk, cc) in cols(i).into_iter().enumerate() {
-                j.fixed_view_mut::<3, 1>(row, cc).copy_from(&jb.column(kk));
-            }
-        }
-        let acc = leg.acc()
-            - a1
-            - al * ad2
-            - be * ad3
-            - ga * (ad2.cross(&d3) + 2.0 * dd2.cross(&dd3) + d2.cross(&ad3));
-        jdq.fixed_rows_mut::<3>(row).copy_from(&acc);
-    }
-    (eta, j, jdq)
-}
-
-/// N: 18×6 basis of null(J_η), columns the translations and rotations of the top joints, exact off the manifold
-/// too (η is equivariant under rigid motions).
-fn null_basis(m: &Mechanism, legs: &[Leg; 6]) -> Matrix18x6 {
-    let cl = Closure::new(m);
-    let p1 = legs[0].top;
-    let (d2, d3) = (legs[1].top - p1, legs[2].top - p1);
-    let n = d2.cross(&d3);
-    let s: [Vector3<f64>; 6] = std::array::from_fn(|i| match i {
-        0 => Vector3::zeros(),
-        1 => d2,
-        2 => d3,
-        k => cl.coef[k - 3].x * d2 + cl.coef[k - 3].y * d3 + cl.coef[k - 3].z * n,
-    });
-    let mut out = Matrix18x6::zeros();
-    for (i, (leg, si)) in legs.iter().zip(&s).enumerate() {
-        for k in 0..3 {
-            let e = Vector3::ith(k, 1.0);
-            let qt = leg.jt_inv(&e);
-            let qr = leg.jt_inv(&e.cross(si));
-            for (r, c) in cols(i).into_iter().enumerate() {
-                out[(c, k)] = qt[r];
-                out[(c, 3 + k)] = qr[r];
-            }
-        }
-    }
-    out
-}
-
 /// η(q): 12 independent loop-closure constraints, zero on the manifold.
 pub fn constraints(m: &Mechanism, q: &Vector18) -> Vector12 {
-    closure(m, &legs_of(m, q, &Vector18::zeros())).0
+    closure(&Closure::new(m), &legs_of(m, q, &Vector18::zeros())).0
 }
 
 /// J_η(q).
 pub fn constraint_jacobian(m: &Mechanism, q: &Vector18) -> Matrix12x18 {
-    closure(m, &legs_of(m, q, &Vector18::zeros())).1
+    closure(&Closure::new(m), &legs_of(m, q, &Vector18::zeros())).1
 }
 
-/// Everything eqs 14-19 need at one state.
+/// What eqs 15-19 need at one state, computed once and shared by the forward dynamics (eq 16) and all three
+/// control modes: C q̇, G, N, M by its structure, M N, M_N and a particular q̈_0.
 #[derive(Clone, Debug)]
-pub struct Terms {
-    /// M, eqs 11-12.
-    pub mass: Matrix18,
+pub struct Equations {
     /// C q̇.
     pub coriolis: Vector18,
     /// G = ∂V/∂q.
     pub gravity: Vector18,
-    pub j_eta: Matrix12x18,
-    pub j_eta_dot_q_dot: Vector12,
     /// N, a basis of null(J_η) (not in the paper: it replaces M⁻¹ in eqs 15-17).
     pub null: Matrix18x6,
+    /// M, eqs 11-12.
+    mass: Mass,
+    /// M N.
+    m_null: Matrix18x6,
+    /// M_N = Nᵀ M N.
+    m_n: Matrix6<f64>,
+    /// q̈_0: J_η q̈_0 = −J̇_η q̇.
+    q0: Vector18,
+    /// Nᵀ M q̈_0 and Nᵀ (C q̇ + G).
+    n_m_q0: Vector6<f64>,
+    n_bias: Vector6<f64>,
 }
 
-fn add_block<T: Real>(mass: &mut SMatrix<T, 18, 18>, i: usize, block: &Matrix3<T>) {
-    for (r, ri) in cols(i).into_iter().enumerate() {
-        for (c, ci) in cols(i).into_iter().enumerate() {
-            mass[(ri, ci)] += block[(r, c)];
-        }
+/// The equations at (q, q̇).
+pub fn equations(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Equations {
+    let legs = legs_of(m, q, q_dot);
+    let pl = Platform::new(m, &legs);
+    let (coriolis, gravity) = inertial(m, &legs, &pl);
+    let mass = Mass::new(m, &legs, &pl);
+    let cl = Closure::new(m);
+    let null = null_basis(&cl, &legs);
+    let q0 = particular(&cl, &legs);
+    let m_null = mass.times(&null);
+    let m_n = null.tr_mul(&m_null); // M_N = Nᵀ M N
+    Equations {
+        coriolis,
+        gravity,
+        n_m_q0: m_null.tr_mul(&q0),
+        n_bias: null.tr_mul(&(coriolis + gravity)),
+        null,
+        mass,
+        m_null,
+        m_n,
+        q0,
+    }
+}
+
+/// `Equations` with M and J_η as matrices, and J̇_η q̇: for the literal eqs 16-17, which need M⁻¹ and A⁻¹.
+#[derive(Clone, Debug)]
+pub struct Terms {
+    /// M, eqs 11-12.
+    pub mass: Matrix18,
+    pub j_eta: Matrix12x18,
+    pub j_eta_dot_q_dot: Vector12,
+    pub equations: Equations,
+}
+
+impl std::ops::Deref for Terms {
+    type Target = Equations;
+    fn deref(&self) -> &Equations {
+        &self.equations
+    }
+}
+
+/// The equations at (q, q̇) with M, J_η and J̇_η q̇.
+pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
+    let equations = equations(m, q, q_dot);
+    let (_, j_eta, j_eta_dot_q_dot) = closure(&Closure::new(m), &legs_of(m, q, q_dot));
+    Terms {
+        mass: equations.mass.dense(),
+        j_eta,
+        j_eta_dot_q_dot,
+        equations,
     }
 }
 
 fn add_vec<T: Real>(v: &mut SVector<T, 18>, i: usize, block: &Vector3<T>) {
     for (r, ri) in cols(i).into_iter().enumerate() {
         v[ri] += block[r];
-    }
-}
-
-pub fn terms(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> Terms {
-    let legs = legs_of(m, q, q_dot);
-    let pl = Platform::new(m, &legs);
-    let (mass, coriolis, gravity) = inertial::<f64, true>(m, &legs, &pl);
-    let (_, j_eta, j_eta_dot_q_dot) = closure(m, &legs);
-    Terms {
-        mass,
-        coriolis,
-        gravity,
-        j_eta,
-        j_eta_dot_q_dot,
-        null: null_basis(m, &legs),
     }
 }
 
@@ -253,23 +211,20 @@ pub fn bias<T: Real>(
 ) -> SVector<T, 18> {
     let legs = legs_of(m, q, q_dot);
     let pl = Platform::with_rotation(m, &legs, rot);
-    let (_, coriolis, gravity) = inertial::<T, false>(m, &legs, &pl);
+    let (coriolis, gravity) = inertial(m, &legs, &pl);
     coriolis + gravity
 }
 
-/// M (if `MASS`; else zero), C q̇ and G (eqs 11-13) of the legs and the platform, and the payload's
-/// and the wrench's.
-#[allow(clippy::type_complexity)]
-fn inertial<T: Real, const MASS: bool>(
+/// C q̇ and G (eqs 11-13) of the legs and the platform, and the payload's and the wrench's (M: `Mass`).
+fn inertial<T: Real>(
     m: &Mechanism,
     legs: &[Leg<T>; 6],
     pl: &Platform<T>,
-) -> (SMatrix<T, 18, 18>, SVector<T, 18>, SVector<T, 18>) {
+) -> (SVector<T, 18>, SVector<T, 18>) {
     let md = &m.mass;
     let g = T::from(md.gravity);
     let (ma, mb) = (T::from(md.lower.body.mass), T::from(md.upper.body.mass));
     let i_leg = Matrix3::from_diagonal(&lift(&(md.lower.body.inertia + md.upper.body.inertia)));
-    let mut mass = SMatrix::<T, 18, 18>::zeros();
     let mut coriolis = SVector::<T, 18>::zeros();
     let mut gravity = SVector::<T, 18>::zeros();
     // C q̇ in Newton-Euler form, Σ J_vᵀ m J̇_v q̇ + J_ωᵀ (I J̇_ω q̇ + ω × I ω): the same as Ṁ q̇ − ½ ∂(q̇ᵀMq̇)/∂q,
@@ -280,11 +235,6 @@ fn inertial<T: Real, const MASS: bool>(
         let (jw, jw_d) = leg.omega();
         let w = jw * leg.qd;
         let iw = i_leg * w;
-        if MASS {
-            let block =
-                ja.transpose() * ma * ja + jb.transpose() * mb * jb + jw.transpose() * i_leg * jw; // eq 12
-            add_block(&mut mass, i, &block);
-        }
         let c = ja.transpose() * ma * (ja_d * leg.qd)
             + jb.transpose() * mb * (jb_d * leg.qd)
             + jw.transpose() * (i_leg * (jw_d * leg.qd) + w.cross(&iw));
@@ -295,7 +245,7 @@ fn inertial<T: Real, const MASS: bool>(
     let mut jp = SMatrix::<T, 3, 18>::zeros();
     let mut jw = SMatrix::<T, 3, 18>::zeros();
     let mut acc_p = Vector3::zeros();
-    let mut acc_w = Vector3::zeros();
+    let acc_w = pl.jw_dot_qd;
     let six = T::from(6.0);
     for (i, leg) in legs.iter().enumerate() {
         for (k, c) in cols(i).into_iter().enumerate() {
@@ -303,37 +253,31 @@ fn inertial<T: Real, const MASS: bool>(
             jw.set_column(c, &pl.jw[i].column(k));
         }
         acc_p += leg.acc() / six;
-        acc_w += pl.jw_dot[i] * leg.qd;
     }
     let mp = T::from(md.platform.mass);
     let i_p = pl.rot * Matrix3::from_diagonal(&lift(&md.platform.inertia)) * pl.rot.transpose();
-    if MASS {
-        mass += jp.transpose() * mp * jp + jw.transpose() * i_p * jw; // eq 11
-    }
     let iw = i_p * pl.omega;
     coriolis += jp.transpose() * mp * acc_p + jw.transpose() * (i_p * acc_w + pl.omega.cross(&iw));
     gravity += jp.row(2).transpose() * (g * mp);
-    add_loads::<T, MASS>(
+    add_loads(
         m,
         pl,
         (&jp, &jw),
         (&acc_p, &acc_w),
-        &mut mass,
         &mut coriolis,
         &mut gravity,
     );
-    (mass, coriolis, gravity)
+    (coriolis, gravity)
 }
 
 /// The payload and the external wrench (docs/model.md, "Payload and wrench"): the payload as one more
 /// body on the platform, its centre of mass at r = R c with J_c = J_pq − [r]× J_ωq; the wrench as
 /// the generalized force J_pqᵀ F + J_ωqᵀ M, taken off G (the legs need not supply it).
-fn add_loads<T: Real, const MASS: bool>(
+fn add_loads<T: Real>(
     m: &Mechanism,
     pl: &Platform<T>,
     (jp, jw): (&SMatrix<T, 3, 18>, &SMatrix<T, 3, 18>),
     (acc_p, acc_w): (&Vector3<T>, &Vector3<T>),
-    mass: &mut SMatrix<T, 18, 18>,
     coriolis: &mut SVector<T, 18>,
     gravity: &mut SVector<T, 18>,
 ) {
@@ -345,9 +289,6 @@ fn add_loads<T: Real, const MASS: bool>(
         let w = pl.omega;
         // J̇_c q̇ = J̇_p q̇ − r × J̇_ω q̇ + ω × (ω × r).
         let acc_c = acc_p - r.cross(acc_w) + w.cross(&w.cross(&r));
-        if MASS {
-            *mass += jc.transpose() * mc * jc + jw.transpose() * i_c * jw;
-        }
         *coriolis +=
             jc.transpose() * mc * acc_c + jw.transpose() * (i_c * acc_w + w.cross(&(i_c * w)));
         *gravity += jc.row(2).transpose() * (mc * m.mass.gravity);
@@ -390,95 +331,78 @@ pub fn energy(m: &Mechanism, q: &Vector18, q_dot: &Vector18) -> (f64, f64) {
     (t, v)
 }
 
-/// M_N = Nᵀ M N and M N.
-fn reduced(t: &Terms) -> (SMatrix<f64, 6, 6>, Matrix18x6) {
-    let mn = t.mass * t.null;
-    (t.null.transpose() * mn, mn)
+fn nan6() -> Vector6<f64> {
+    Vector6::from_element(f64::NAN)
 }
 
-/// M_N⁻¹ b: M_N is positive definite unless the mass data make it singular (then LU, or NaN).
-fn solve6(a: &SMatrix<f64, 6, 6>, b: &Vector6<f64>) -> Vector6<f64> {
-    spd_solve(a, b)
-        .or_else(|| a.lu().solve(b))
-        .unwrap_or_else(|| Vector6::from_element(f64::NAN))
-}
+impl Equations {
+    /// M_N⁻¹ b: M_N is positive definite unless the mass data make it singular (then LU, or NaN).
+    fn solve_m_n(&self, b: &Vector6<f64>) -> Vector6<f64> {
+        spd_solve(&self.m_n, b)
+            .or_else(|| self.m_n.lu().solve(b))
+            .unwrap_or_else(nan6)
+    }
 
-/// A particular q̈ with J_η q̈ = −J̇_η q̇ (minimum norm).
-fn particular(t: &Terms) -> Vector18 {
-    -min_norm_solve(&t.j_eta, &t.j_eta_dot_q_dot)
-        .unwrap_or_else(|| Vector18::from_element(f64::NAN))
+    /// M_N (M N)⁺ y, with (M N)⁺ y the least-squares fit of y by the columns of M N (full column rank).
+    fn fit(&self, y: &Vector18) -> Vector6<f64> {
+        self.m_n * least_squares(&self.m_null, y).unwrap_or_else(nan6)
+    }
+
+    /// N (NᵀN)⁻¹ z: the F in range(N) = null(J_η) with Nᵀ F = z.
+    fn in_null_space(&self, z: &Vector6<f64>) -> Vector18 {
+        with_null_coordinates(&self.null, z).unwrap_or_else(|| Vector18::from_element(f64::NAN))
+    }
 }
 
 /// Forward dynamics, eqs 15-16: q̈ for a generalized force F. Solved as q̈ = q̈_0 + N a with
 /// M_N a = Nᵀ (f − M q̈_0), f = F − C q̇ − G: the same q̈ as eq 16 when M is invertible.
-pub fn forward_dynamics(t: &Terms, f: &Vector18) -> Vector18 {
-    let q0 = particular(t);
-    let (m_n, _) = reduced(t);
-    let rhs = t.null.transpose() * (f - t.coriolis - t.gravity - t.mass * q0);
-    q0 + t.null * solve6(&m_n, &rhs)
+pub fn forward_dynamics(t: &Equations, f: &Vector18) -> Vector18 {
+    let rhs = t.null.transpose() * f - t.n_bias - t.n_m_q0;
+    t.q0 + t.null * t.solve_m_n(&rhs)
 }
 
-/// B y = M N M_N⁻¹ Nᵀ y. Eq 17's B = I − J_ηᵀ A⁻¹ J_η M⁻¹ is Pᵀ, P = N M_N⁻¹ Nᵀ M being the M-orthogonal
-/// projector onto null(J_η).
-fn b_apply(t: &Terms, y: &Vector18) -> Vector18 {
-    let (m_n, mn) = reduced(t);
-    mn * solve6(&m_n, &(t.null.transpose() * y))
-}
-
-/// B of eq 17.
-pub fn b_matrix(t: &Terms) -> Matrix18 {
-    let (m_n, mn) = reduced(t);
-    let inv = m_n
+/// B of eq 17: M N M_N⁻¹ Nᵀ. Eq 17's B = I − J_ηᵀ A⁻¹ J_η M⁻¹ is Pᵀ, P = N M_N⁻¹ Nᵀ M being the
+/// M-orthogonal projector onto null(J_η).
+pub fn b_matrix(t: &Equations) -> Matrix18 {
+    let inv = t
+        .m_n
         .try_inverse()
         .unwrap_or_else(|| SMatrix::from_element(f64::NAN));
-    mn * inv * t.null.transpose()
+    t.m_null * inv * t.null.transpose()
 }
 
-/// Least-squares solution of the full-column-rank system A x = y (NaN if it is not).
-fn lstsq(a: &Matrix18x6, y: &Vector18) -> Vector6<f64> {
-    least_squares(a, y).unwrap_or_else(|| Vector6::from_element(f64::NAN))
+/// B^# y = N (B N)⁺ y: the row space of B is null(J_η) = range(N); B N = M N K with K = M_N⁻¹ NᵀN
+/// invertible and M N of full column rank, so (B N)⁺ = K⁻¹ (M N)⁺ = (NᵀN)⁻¹ M_N (M N)⁺.
+pub fn b_pinv(t: &Equations, y: &Vector18) -> Vector18 {
+    t.in_null_space(&t.fit(y))
 }
 
-/// B^# y = N (B N)^+ y: the row space of B is null(J_η) = range(N).
-pub fn b_pinv(t: &Terms, y: &Vector18) -> Vector18 {
-    let (m_n, mn) = reduced(t);
-    let ntn = t.null.transpose() * t.null;
-    let Some(k) = spd_solve(&m_n, &ntn) else {
-        return Vector18::from_element(f64::NAN);
-    };
-    t.null * lstsq(&(mn * k), y)
-}
-
-/// The right-hand side of eq 18: M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G),
-/// with J_ηᵀ A⁻¹ J̇_η q̇ = −(I − B) M q̈_0 for any q̈_0 with J_η q̈_0 = −J̇_η q̇.
-fn eq18_rhs(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
-    let m_q0 = t.mass * particular(t);
-    t.mass * q_ddot_cmd - m_q0 + b_apply(t, &(m_q0 + t.coriolis + t.gravity))
+/// M_N (M N)⁺ of the right-hand side of eq 18, M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G): with
+/// J_ηᵀ A⁻¹ J̇_η q̇ = −(I − B) M q̈_0 (any q̈_0 with J_η q̈_0 = −J̇_η q̇) and (M N)⁺ B = M_N⁻¹ Nᵀ, it is
+/// M_N (M N)⁺ M (q̈_cmd − q̈_0) + Nᵀ (M q̈_0 + C q̇ + G).
+fn eq18_fit(t: &Equations, q_ddot_cmd: &Vector18) -> Vector6<f64> {
+    t.fit(&t.mass.times(&(q_ddot_cmd - t.q0))) + t.n_m_q0 + t.n_bias
 }
 
 /// Minimum-norm mode, eqs 18-19: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇ + B (C q̇ + G)), argmin |F| over
 /// all 18 generalized forces subject to eq 18.
-pub fn control_min_norm(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
-    b_pinv(t, &eq18_rhs(t, q_ddot_cmd))
+pub fn control_min_norm(t: &Equations, q_ddot_cmd: &Vector18) -> Vector18 {
+    t.in_null_space(&eq18_fit(t, q_ddot_cmd))
 }
 
 /// Eq 17 as printed: F = B^# (M q̈_cmd + J_ηᵀ A⁻¹ J̇_η q̇) + C q̇ + G. It satisfies eq 18 as the
 /// minimum-norm F does, since B B^# projects onto range(B), which holds B (C q̇ + G); of all such F it
-/// is the one with the least |F − C q̇ − G|.
-pub fn control_eq17(t: &Terms, q_ddot_cmd: &Vector18) -> Vector18 {
-    let m_q0 = t.mass * particular(t);
-    let y = t.mass * q_ddot_cmd - m_q0 + b_apply(t, &m_q0);
-    b_pinv(t, &y) + t.coriolis + t.gravity
+/// is the one with the least |F − C q̇ − G|. (M N)⁺ B (C q̇ + G) = M_N⁻¹ Nᵀ (C q̇ + G) leaves the fit.
+pub fn control_eq17(t: &Equations, q_ddot_cmd: &Vector18) -> Vector18 {
+    t.in_null_space(&(eq18_fit(t, q_ddot_cmd) - t.n_bias)) + t.coriolis + t.gravity
 }
 
-/// Actuated mode: leg forces τ solving B S τ = rhs (eq 18) in least squares, S selecting the leg lengths.
-pub fn control_actuated(t: &Terms, q_ddot_cmd: &Vector18) -> Vector6<f64> {
-    let (m_n, mn) = reduced(t);
+/// Actuated mode: leg forces τ solving B S τ = rhs (eq 18) in least squares, S selecting the leg lengths:
+/// B S = M N M_N⁻¹ Nᵀ S, so τ = (Nᵀ S)⁻¹ M_N (M N)⁺ rhs (NaN where Nᵀ S, the platform's Jᵀ, is singular).
+pub fn control_actuated(t: &Equations, q_ddot_cmd: &Vector18) -> Vector6<f64> {
     let ns = SMatrix::<f64, 6, 6>::from_fn(|r, c| t.null[(l_index(c), r)]);
-    let Some(k) = spd_solve(&m_n, &ns) else {
-        return Vector6::from_element(f64::NAN);
-    };
-    lstsq(&(mn * k), &eq18_rhs(t, q_ddot_cmd))
+    // nalgebra's LU: a second caller of linalg::solve6 makes LTO outline it from the reduced controller.
+    ns.lu().solve(&eq18_fit(t, q_ddot_cmd)).unwrap_or_else(nan6)
 }
 
 /// S τ: the leg forces as a generalized force.
@@ -490,21 +414,27 @@ pub fn leg_forces<T: crate::scalar::Real>(tau: &Vector6<T>) -> SVector<T, 18> {
     f
 }
 
-/// Drift control: project (q, q̇) back onto η = 0, J_η q̇ = 0 (Gauss-Newton minimum-norm steps).
+/// Drift control: project (q, q̇) back onto η = 0, J_η q̇ = 0: Gauss-Newton minimum-norm steps J_η⁺ η
+/// (none where N is not of full rank), then q̇'s part in null(J_η), q̇ − J_η⁺ J_η q̇ = N (NᵀN)⁻¹ Nᵀ q̇.
 pub fn project(m: &Mechanism, q: &mut Vector18, q_dot: &mut Vector18) {
-    let min_norm =
-        |j: &Matrix12x18, r: &Vector12| min_norm_solve(j, r).unwrap_or_else(Vector18::zeros);
+    let cl = Closure::new(m);
+    let zero = Vector18::zeros();
     for _ in 0..8 {
-        let (eta, j, _) = closure(m, &legs_of(m, q, &Vector18::zeros()));
-        *q -= min_norm(&j, &eta);
+        let legs = legs_of(m, q, &zero);
+        let eta = eta(&cl, &legs);
+        // Converged: the step would be of the order of η, below round-off in q.
         if eta.amax() < 1e-15 {
             break;
         }
+        if let Some(dq) = min_norm_step(&cl, &legs, &eta) {
+            *q -= dq;
+        }
     }
-    let j = constraint_jacobian(m, q);
+    let null = null_basis(&cl, &legs_of(m, q, &zero));
     for _ in 0..2 {
-        let r = j * *q_dot;
-        *q_dot -= min_norm(&j, &r);
+        if let Some(v) = null_part(&null, q_dot) {
+            *q_dot = v;
+        }
     }
 }
 

@@ -147,16 +147,16 @@ impl Plant<12> for ReducedPlant {
 pub struct PaperPlant;
 
 impl Plant<36> for PaperPlant {
-    type Equations = paper::Terms;
+    type Equations = paper::Equations;
 
     fn start(m: &Mechanism, x: &Vector6<f64>, x_dot: &Vector6<f64>) -> SVector<f64, 36> {
         let (q, q_dot) = paper::state_of_pose(m, x, x_dot);
         join(&q, &q_dot)
     }
 
-    fn equations(m: &Mechanism, y: &SVector<f64, 36>) -> paper::Terms {
+    fn equations(m: &Mechanism, y: &SVector<f64, 36>) -> paper::Equations {
         let (q, q_dot) = halves(y);
-        paper::terms(m, &q, &q_dot)
+        paper::equations(m, &q, &q_dot)
     }
 
     fn control(
@@ -165,7 +165,7 @@ impl Plant<36> for PaperPlant {
         control: &Control,
         t: f64,
         y: &SVector<f64, 36>,
-        terms: &paper::Terms,
+        terms: &paper::Equations,
     ) -> Option<Vector18> {
         let (q, q_dot) = halves(y);
         control.joint_law(m, path, t, &q, &q_dot, terms)
@@ -173,7 +173,7 @@ impl Plant<36> for PaperPlant {
 
     fn derivative(
         y: &SVector<f64, 36>,
-        terms: &paper::Terms,
+        terms: &paper::Equations,
         f: &Vector18,
         _: bool,
     ) -> SVector<f64, 36> {
@@ -190,10 +190,9 @@ impl Plant<36> for PaperPlant {
     fn pose(m: &Mechanism, y: &SVector<f64, 36>) -> Option<(Vector6<f64>, Vector6<f64>)> {
         let (q, q_dot) = halves::<f64, 18, 36>(y);
         let x = forward(m, &q)?;
-        let j = paper::jacobians(m, &q, &q_dot);
+        let (p_dot, omega) = paper::platform_velocity(m, &q, &q_dot);
         let c: Vector3<f64> = x.fixed_rows::<3>(3).into();
-        let c_dot = omega_map_inverse(&c) * (j.j_omega_q * q_dot);
-        Some((x, join(&(j.j_pq * q_dot), &c_dot)))
+        Some((x, join(&p_dot, &(omega_map_inverse(&c) * omega))))
     }
 
     fn project(m: &Mechanism, y: &mut SVector<f64, 36>) -> bool {
