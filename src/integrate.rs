@@ -215,38 +215,45 @@ impl Dopri5 {
         h: f64,
     ) -> Result<(SVector<f64, N>, SVector<f64, N>, f64), Err> {
         let mut k = [*k1; 7];
-        for s in 0..6 {
-            let mut y_s = *y;
-            for (j, kj) in k.iter().enumerate().take(s + 1) {
-                if A[s][j] != 0.0 {
-                    y_s += (h * A[s][j]) * kj;
+        // Stage s at y + h Σ_j A[s][j] k_j, summed in the order of j; each stage unrolled, so that
+        // the zeros of A drop out when compiled.
+        macro_rules! stage {
+            ($s:literal) => {{
+                let mut y_s = *y;
+                for j in 0..=$s {
+                    if A[$s][j] != 0.0 {
+                        y_s += (h * A[$s][j]) * k[j];
+                    }
                 }
-            }
-            self.stats.evaluations += 1;
-            k[s + 1] = f(t + C[s] * h, &y_s)?;
-            if s == 5 {
-                let mut err = SVector::<f64, N>::zeros();
-                for (e, kj) in E.iter().zip(&k) {
-                    err += (h * e) * kj;
-                }
-                let tol = self.tolerance;
-                let norm = (0..N)
-                    .map(|i| {
-                        let scale = tol.abs + tol.rel * y[i].abs().max(y_s[i].abs());
-                        (err[i] / scale).powi(2)
-                    })
-                    .sum::<f64>()
-                    / N as f64;
-                let norm = norm.sqrt();
-                let norm = if y_s.iter().all(|v| v.is_finite()) {
-                    norm
-                } else {
-                    f64::INFINITY
-                };
-                return Ok((y_s, k[6], norm));
-            }
+                self.stats.evaluations += 1;
+                k[$s + 1] = f(t + C[$s] * h, &y_s)?;
+                y_s
+            }};
         }
-        unreachable!("the sixth stage returns")
+        stage!(0);
+        stage!(1);
+        stage!(2);
+        stage!(3);
+        stage!(4);
+        let y_new = stage!(5);
+        let mut err = SVector::<f64, N>::zeros();
+        for j in 0..7 {
+            err += (h * E[j]) * k[j];
+        }
+        let tol = self.tolerance;
+        let mut sum = 0.0;
+        let mut finite = true;
+        for i in 0..N {
+            let scale = tol.abs + tol.rel * y[i].abs().max(y_new[i].abs());
+            sum += (err[i] / scale).powi(2);
+            finite &= y_new[i].is_finite();
+        }
+        let norm = if finite {
+            (sum / N as f64).sqrt()
+        } else {
+            f64::INFINITY
+        };
+        Ok((y_new, k[6], norm))
     }
 }
 

@@ -3,7 +3,7 @@
 use crate::kinematics::{leg_jacobian, Unreachable};
 use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};
 use crate::params::{Mechanism, Points};
-use crate::rotation::rotation;
+use crate::rotation::{omega_map, rotation};
 use crate::trajectory::Trajectory;
 use nalgebra::{Matrix6, Vector3, Vector6};
 
@@ -82,6 +82,36 @@ impl std::fmt::Display for Report {
 /// the legs' rates and angles: what each sample of the path check and each step's guard need. Fails as
 /// `check_legs` does.
 pub fn pose_jacobian(points: &Points, x: &Vector6<f64>) -> Result<Matrix6<f64>, Unreachable> {
+    rows(points, x, |_, _, _, _| ())
+}
+
+/// `pose_jacobian` and, in the same pass, the legs' lengths and rates at the pose x moving with ẋ
+/// (as `kinematics::lengths_and_rates` gives them, to the bit): what each accepted step checks.
+#[allow(clippy::type_complexity)]
+pub fn jacobian_and_legs(
+    points: &Points,
+    x: &Vector6<f64>,
+    x_dot: &Vector6<f64>,
+) -> Result<(Matrix6<f64>, Vector6<f64>, Vector6<f64>), Unreachable> {
+    let (c, c_dot): (Vector3<f64>, Vector3<f64>) =
+        (x.fixed_rows::<3>(3).into(), x_dot.fixed_rows::<3>(3).into());
+    let p_dot: Vector3<f64> = x_dot.fixed_rows::<3>(0).into();
+    let omega = omega_map(&c) * c_dot;
+    let (mut l, mut l_dot) = (Vector6::zeros(), Vector6::zeros());
+    let j = rows(points, x, |i, r, u, length| {
+        l[i] = length;
+        l_dot[i] = u.dot(&(p_dot + omega.cross(r)));
+    })?;
+    Ok((j, l, l_dot))
+}
+
+/// The Jacobian's rows at x; `leg(i, R a_i, u_i, l_i)` sees each leg on the way.
+#[inline(always)]
+fn rows(
+    points: &Points,
+    x: &Vector6<f64>,
+    mut leg: impl FnMut(usize, &Vector3<f64>, &Vector3<f64>, f64),
+) -> Result<Matrix6<f64>, Unreachable> {
     let p: Vector3<f64> = x.fixed_rows::<3>(0).into();
     let rot = rotation(&x.fixed_rows::<3>(3).into());
     let mut j = Matrix6::zeros();
@@ -97,6 +127,7 @@ pub fn pose_jacobian(points: &Points, x: &Vector6<f64>) -> Result<Matrix6<f64>, 
                 u_z: u.z,
             });
         }
+        leg(i, &r, &u, l);
         let w = r.cross(&u);
         for k in 0..3 {
             j[(i, k)] = u[k];
@@ -106,41 +137,85 @@ pub fn pose_jacobian(points: &Points, x: &Vector6<f64>) -> Result<Matrix6<f64>, 
     Ok(j)
 }
 
-/// det J by the LU below (the guard's sign test on every accepted step).
+/// det J by the LU below (the guard's sign test on every accepted step), without keeping the factors:
+/// the same eliminations in the same order, each applied down a column of J's own storage, unrolled.
 pub fn determinant(j: &Matrix6<f64>) -> f64 {
-    Lu::new(*j).det
+    let mut col: [[f64; 6]; 6] = (*j).into();
+    let mut det = 1.0;
+    macro_rules! eliminate {
+        ($($c:literal)*) => {$({
+            const C: usize = $c;
+            let pivot = pivot_row(C, |r| col[C][r]);
+            if pivot != C {
+                for k in &mut col[C..] {
+                    k.swap(pivot, C);
+                }
+                det = -det;
+            }
+            let d = col[C][C];
+            det *= d;
+            if d != 0.0 {
+                let mut f = [0.0; 6];
+                for r in C + 1..6 {
+                    f[r] = col[C][r] / d;
+                }
+                for k in &mut col[C + 1..] {
+                    let top = k[C];
+                    for r in C + 1..6 {
+                        k[r] -= f[r] * top;
+                    }
+                }
+            }
+        })*};
+    }
+    eliminate!(0 1 2 3 4 5);
+    det
+}
+
+/// The row of the pivot in column `c` (`value(r)` at row r ≥ c): the last of the largest in
+/// magnitude, as `Iterator::max_by` picks under `total_cmp`.
+fn pivot_row(c: usize, value: impl Fn(usize) -> f64) -> usize {
+    let mut pivot = c;
+    for r in c + 1..6 {
+        if value(r).abs().total_cmp(&value(pivot).abs()).is_ge() {
+            pivot = r;
+        }
+    }
+    pivot
 }
 
 /// P J = L U with partial pivoting, for det J and the solves with J and Jᵀ of the condition estimate.
+/// On plain rows: the swaps and the eliminations touch contiguous numbers.
 struct Lu {
-    lu: Matrix6<f64>,
+    lu: [[f64; 6]; 6],
     perm: [usize; 6],
     det: f64,
 }
 
 impl Lu {
-    fn new(mut lu: Matrix6<f64>) -> Self {
+    fn new(j: Matrix6<f64>) -> Self {
+        // The columns of Jᵀ are the rows of J.
+        let mut lu: [[f64; 6]; 6] = j.transpose().into();
         let mut perm = [0, 1, 2, 3, 4, 5];
         let mut det = 1.0;
         for c in 0..6 {
-            let pivot = (c..6)
-                .max_by(|&a, &b| lu[(a, c)].abs().total_cmp(&lu[(b, c)].abs()))
-                .unwrap_or(c);
+            let pivot = pivot_row(c, |r| lu[r][c]);
             if pivot != c {
-                lu.swap_rows(pivot, c);
+                lu.swap(pivot, c);
                 perm.swap(pivot, c);
                 det = -det;
             }
-            let d = lu[(c, c)];
+            let row = lu[c];
+            let d = row[c];
             det *= d;
             if d == 0.0 {
                 continue;
             }
-            for r in c + 1..6 {
-                let f = lu[(r, c)] / d;
-                lu[(r, c)] = f;
+            for lower in &mut lu[c + 1..] {
+                let f = lower[c] / d;
+                lower[c] = f;
                 for k in c + 1..6 {
-                    lu[(r, k)] -= f * lu[(c, k)];
+                    lower[k] -= f * row[k];
                 }
             }
         }
@@ -153,14 +228,14 @@ impl Lu {
         let mut y = Vector6::from_fn(|i, _| b[self.perm[i]]);
         for r in 0..6 {
             for k in 0..r {
-                y[r] -= a[(r, k)] * y[k];
+                y[r] -= a[r][k] * y[k];
             }
         }
         for r in (0..6).rev() {
             for k in r + 1..6 {
-                y[r] -= a[(r, k)] * y[k];
+                y[r] -= a[r][k] * y[k];
             }
-            y[r] /= a[(r, r)];
+            y[r] /= a[r][r];
         }
         y
     }
@@ -171,13 +246,13 @@ impl Lu {
         let mut z = *b;
         for r in 0..6 {
             for k in 0..r {
-                z[r] -= a[(k, r)] * z[k];
+                z[r] -= a[k][r] * z[k];
             }
-            z[r] /= a[(r, r)];
+            z[r] /= a[r][r];
         }
         for r in (0..6).rev() {
             for k in r + 1..6 {
-                z[r] -= a[(k, r)] * z[k];
+                z[r] -= a[k][r] * z[k];
             }
         }
         let mut y = Vector6::zeros();
@@ -317,6 +392,59 @@ pub fn check(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// One pass gives the Jacobian and the legs as their own functions do, to the bit.
+    #[test]
+    fn jacobian_and_legs_match_their_functions() {
+        let m = Mechanism::default();
+        let path = Trajectory::cubic(paper_start(), halfway_end(), 1.0);
+        for t in [0.0, 0.2, 0.5, 0.9] {
+            let r = path.at(t);
+            let x_dot = r.x_dot + Vector6::new(0.1, -0.2, 0.05, 0.3, -0.1, 0.2);
+            let (j, l, l_dot) = jacobian_and_legs(&m.points(), &r.x, &x_dot).unwrap();
+            assert_eq!(j, pose_jacobian(&m.points(), &r.x).unwrap());
+            let (l_ref, l_dot_ref) = crate::kinematics::lengths_and_rates(&m, &r.x, &x_dot);
+            assert_eq!((l, l_dot), (l_ref, l_dot_ref));
+            // l̇ = J (ṗ, ω): the rows are the legs' directions and moment arms.
+            let c: Vector3<f64> = r.x.fixed_rows::<3>(3).into();
+            let omega = omega_map(&c) * x_dot.fixed_rows::<3>(3);
+            let twist = Vector6::new(x_dot[0], x_dot[1], x_dot[2], omega[0], omega[1], omega[2]);
+            assert!((j * twist - l_dot).amax() < 1e-14);
+        }
+        let far = Vector6::new(0.0, 0.0, -5.0, 0.0, 0.0, 0.0);
+        assert!(jacobian_and_legs(&m.points(), &far, &Vector6::zeros()).is_err());
+    }
+
+    /// The guard's determinant is the LU's, bit for bit, and nalgebra's to rounding, also with
+    /// equal pivots and a zero one.
+    #[test]
+    fn determinant_is_the_lus() {
+        let m = Mechanism::default();
+        let mut js = vec![Matrix6::from_fn(|r, c| if r == c { 1.0 } else { 0.0 })];
+        js.push(Matrix6::from_fn(
+            |r, c| if (r + c) % 2 == 0 { 1.0 } else { -1.0 },
+        ));
+        js.push(Matrix6::from_fn(|r, c| ((r * 7 + c * 3) % 5) as f64 - 2.0));
+        for t in [0.0, 0.3, 0.7, 1.0] {
+            let x = Trajectory::cubic(
+                crate::kinematics::paper_start(),
+                crate::kinematics::halfway_end(),
+                1.0,
+            )
+            .at(t)
+            .x;
+            js.push(leg_jacobian(&m, &x));
+        }
+        for j in &js {
+            let (det, lu) = (determinant(j), Lu::new(*j).det);
+            assert_eq!(det.to_bits(), lu.to_bits(), "{j}");
+            assert!(
+                (det - j.determinant()).abs() <= 1e-12 * j.norm().powi(6),
+                "{det} {}",
+                j.determinant()
+            );
+        }
+    }
     use crate::kinematics::{halfway_end, paper_end, paper_start};
 
     fn path(end: Vector6<f64>, duration: f64) -> Trajectory {

@@ -123,16 +123,20 @@ impl Trajectory {
         if let Some(u) = &self.target {
             return target_at(u, t);
         }
-        let tf = self.duration;
         // Right-continuous: at t = 0 the path already accelerates, at t_f it already holds.
-        let inside = (0.0..tf).contains(&t.value());
-        let tau = if inside {
+        self.cubic_at(t, (0.0..self.duration).contains(&t.value()))
+    }
+
+    /// The cubic's pose and derivatives at t, on its moving piece or on a hold.
+    fn cubic_at<T: Real>(&self, t: T, moving: bool) -> Reference<T> {
+        let tf = self.duration;
+        let tau = if moving {
             t / tf
         } else {
             T::from((t.value() / tf).clamp(0.0, 1.0))
         };
         let s = tau * tau * (T::from(3.0) - tau * 2.0);
-        let (s_dot, s_ddot) = if inside {
+        let (s_dot, s_ddot) = if moving {
             (
                 tau * 6.0 * (T::one() - tau) / tf,
                 (T::one() - tau * 2.0) * 6.0 / (tf * tf),
@@ -146,6 +150,33 @@ impl Trajectory {
             x: start + d * s,
             x_dot: d * s_dot,
             x_ddot: d * s_ddot,
+        }
+    }
+
+    /// The first instant after t at which the path's acceleration jumps: 0 or t_f for the cubic;
+    /// none for a target, whose polynomial changes only where it is set.
+    pub fn next_breakpoint(&self, t: f64) -> Option<f64> {
+        if self.target.is_some() {
+            return None;
+        }
+        [0.0, self.duration].into_iter().find(|&b| b > t)
+    }
+
+    /// The path as the stages of a step that ends on the breakpoint `b` see it at b: the left limit
+    /// there (pose, rate and acceleration of the piece that ends at b; `at` gives the right one), as
+    /// a target polynomial anchored at b, continuing that piece beyond b to second order. Only at
+    /// and just past b is it this path's piece.
+    pub fn left_limit(&self, b: f64) -> Trajectory {
+        if self.target.is_some() {
+            return *self;
+        }
+        let r = self.cubic_at(b, 0.0 < b && b <= self.duration);
+        Trajectory {
+            target: Some(Input {
+                value: r.x,
+                derivatives: Some((b, r.x_dot, r.x_ddot)),
+            }),
+            ..*self
         }
     }
 }
@@ -183,5 +214,38 @@ mod tests {
             assert!(((c.x - a.x) / (2.0 * h) - b.x_dot).amax() < 1e-9);
             assert!(((c.x_dot - a.x_dot) / (2.0 * h) - b.x_ddot).amax() < 1e-7);
         }
+    }
+
+    /// At each breakpoint `at` gives the right limit and `left_limit` the left one: both the
+    /// limits of `at` from their side (within the cubic's third-order term).
+    #[test]
+    fn breakpoints_have_both_limits() {
+        let tr = path();
+        assert_eq!(tr.next_breakpoint(-1.0), Some(0.0));
+        assert_eq!(tr.next_breakpoint(0.0), Some(1.3));
+        assert_eq!(tr.next_breakpoint(1.3), None);
+        let h = 1e-6;
+        for b in [0.0, 1.3] {
+            let (before, after) = (tr.at(b - h), tr.at(b + h));
+            let (left, right) = (tr.left_limit(b).at(b), tr.at(b));
+            for (one_side, limit) in [(before, left), (after, right)] {
+                assert!((one_side.x - limit.x).amax() < 1e-11);
+                assert!((one_side.x_dot - limit.x_dot).amax() < 1e-5);
+                assert!((one_side.x_ddot - limit.x_ddot).amax() < 1e-4);
+            }
+            // The acceleration jumps by 6 d / t_f² at both ends.
+            let jump = (right.x_ddot - left.x_ddot).amax();
+            let expected = 6.0 * (tr.end - tr.start).amax() / (1.3 * 1.3);
+            assert!(
+                (jump - expected).abs() < 1e-12 * expected,
+                "{jump} {expected}"
+            );
+        }
+        let target = Trajectory {
+            target: Some(Input::held(tr.end)),
+            ..tr
+        };
+        assert_eq!(target.next_breakpoint(0.5), None);
+        assert_eq!(target.left_limit(1.3), target);
     }
 }

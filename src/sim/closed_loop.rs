@@ -35,7 +35,9 @@ impl Sampler {
     }
 }
 
-fn drive<'a>(p: &'a Params, sampler: &'a Sampler) -> Drive<'a> {
+/// What drives the motion over a segment; `breakpoint`: the path's breakpoint the segment ends on
+/// (see `Drive::Law`; the held forces of the sampled law do not see the path between samples).
+fn drive<'a>(p: &'a Params, sampler: &'a Sampler, breakpoint: Option<f64>) -> Drive<'a> {
     if sampler.period > 0.0 {
         Drive::Forces {
             input: &sampler.held,
@@ -45,6 +47,7 @@ fn drive<'a>(p: &'a Params, sampler: &'a Sampler) -> Drive<'a> {
         Drive::Law {
             path: &p.trajectory,
             control: &p.control,
+            breakpoint,
         }
     }
 }
@@ -150,7 +153,7 @@ impl ClosedLoop {
 
     /// What drives the motion now: the held sample, or the continuous law.
     pub fn drive(&self) -> Drive<'_> {
-        drive(&self.params, &self.sampler)
+        drive(&self.params, &self.sampler, None)
     }
 
     /// sign(det J) at the start while the actuated forces are unbounded: the singularity guard.
@@ -162,7 +165,7 @@ impl ClosedLoop {
     fn forces(&self) -> Vector18 {
         match self.drive() {
             Drive::Forces { input, .. } => input.at(self.time()),
-            Drive::Law { path, control } => self
+            Drive::Law { path, control, .. } => self
                 .motion
                 .control(&self.params.mechanism, path, control)
                 // Every kept state had finite forces: the integrator evaluated the law there.
@@ -242,7 +245,7 @@ impl ClosedLoop {
         let mut samples = 0u64;
         while self.time() < t_end {
             let time = self.time();
-            let segment_end = match self.sampler.next() {
+            let (segment_end, breakpoint) = match self.sampler.next() {
                 Some(next) if next <= time + 1e-12 * next.max(1.0) => {
                     samples += 1;
                     if samples > MAX_SAMPLES {
@@ -254,15 +257,33 @@ impl ClosedLoop {
                     self.sample()?;
                     continue;
                 }
-                Some(next) => next.min(t_end),
-                None => t_end,
+                Some(next) => (next.min(t_end), None),
+                None => self.to_breakpoint(t_end),
             };
             let guard = self.guard();
-            let drive = drive(&self.params, &self.sampler);
+            let drive = drive(&self.params, &self.sampler, breakpoint);
             self.motion
                 .advance(&self.params.mechanism, &drive, segment_end, guard)?;
+            if breakpoint.is_some() {
+                // The last derivative saw the path's left limit: the next segment starts from the right.
+                self.motion.inputs_changed();
+            }
         }
         Ok(())
+    }
+
+    /// The continuous law's next segment towards `t_end`: to the path's next breakpoint if that
+    /// comes first, where the path's acceleration jumps, so that no step straddles it (the
+    /// integrator would creep up to it with rejected steps). A breakpoint within rounding before
+    /// `t_end` ends the segment at `t_end`, the left piece continued over the rounding.
+    fn to_breakpoint(&self, t_end: f64) -> (f64, Option<f64>) {
+        match self.params.trajectory.next_breakpoint(self.time()) {
+            Some(b) if b <= t_end => {
+                let on_end = b >= t_end - 1e-12 * b.abs().max(1.0);
+                (if on_end { t_end } else { b }, Some(b))
+            }
+            _ => (t_end, None),
+        }
     }
 
     /// The pose x and its rate ẋ.
@@ -360,7 +381,7 @@ impl ClosedLoop {
         lp.sampler.held = held;
         let m = &self.params.mechanism;
         lp.motion
-            .load(m, &drive(&lp.params, &lp.sampler), &saved[HEAD..])?;
+            .load(m, &drive(&lp.params, &lp.sampler, None), &saved[HEAD..])?;
         let period = lp.sampler.period;
         if period > 0.0 {
             // Sample k is taken at k·T_s once the loop reaches it: 1 + ⌊t / T_s⌋ of them, or one fewer

@@ -1,20 +1,21 @@
 //! One motion of the platform: the state of either formulation, its time, the integrator and the cached
 //! derivative (first same as last), advanced under held or polynomial inputs, or under the control law.
 
-use super::plant::{PaperPlant, Plant, ReducedPlant};
+use super::plant::{halves, PaperPlant, Plant, ReducedPlant};
 use super::{count, Formulation, SimError};
 use crate::control::Control;
 use crate::integrate::{Dopri5, Failure, Stats, Tolerance};
-use crate::kinematics::{leg_jacobian, Unreachable, Vector18};
+use crate::kinematics::{leg_jacobian, lengths_and_rates, Unreachable, Vector18};
 use crate::linalg::finite;
 use crate::numbers::Num;
-use crate::params::Mechanism;
+use crate::params::{Mechanism, Points};
 use crate::scalar::{lift, Real};
-use crate::singularity::{condition, determinant, pose_jacobian};
+use crate::singularity::{condition, determinant, jacobian_and_legs, pose_jacobian};
 use crate::stroke::Limit;
 use crate::trajectory::Trajectory;
-use nalgebra::{SVector, Vector6};
+use nalgebra::{Matrix6, SVector, Vector6};
 use std::borrow::Cow;
+use std::cell::OnceCell;
 
 /// An input over a step: u(t) = u + u̇ (t − t_c) + ü (t − t_c)² / 2. A zero-order hold is the case
 /// with no derivatives, and then u(t) = u exactly.
@@ -79,10 +80,12 @@ pub enum Drive<'a> {
         input: &'a Input<18>,
         legs_only: bool,
     },
-    /// The continuous control law on the path.
+    /// The continuous control law on the path. With `breakpoint`, the segment ends on that
+    /// breakpoint of the path, and from it on the law sees the path's left limit there.
     Law {
         path: &'a Trajectory,
         control: &'a Control,
+        breakpoint: Option<f64>,
     },
 }
 
@@ -91,6 +94,18 @@ pub enum Drive<'a> {
 enum State {
     Reduced(SVector<f64, 12>),
     Paper(SVector<f64, 36>),
+}
+
+impl From<SVector<f64, 12>> for State {
+    fn from(y: SVector<f64, 12>) -> Self {
+        State::Reduced(y)
+    }
+}
+
+impl From<SVector<f64, 36>> for State {
+    fn from(y: SVector<f64, 36>) -> Self {
+        State::Paper(y)
+    }
 }
 
 impl State {
@@ -151,7 +166,19 @@ pub(crate) fn drive_forces<T: Real>(
 ) -> Result<(SVector<T, 18>, bool), SimError> {
     Ok(match drive {
         Drive::Forces { input, legs_only } => (lift(&input.at(t)), *legs_only),
-        Drive::Law { path, control } => {
+        Drive::Law {
+            path,
+            control,
+            breakpoint,
+        } => {
+            let left;
+            let path = match breakpoint {
+                Some(b) if t >= *b => {
+                    left = path.left_limit(*b);
+                    &left
+                }
+                _ => *path,
+            };
             let f = law(path, control).ok_or_else(|| SimError::NotFinite {
                 time: t,
                 what: "control law's forces",
@@ -182,14 +209,74 @@ fn law<P: Plant<N>, const N: usize>(
     }
 }
 
+/// What the checks of each accepted step need of a state, in one pass of the kinematics in the
+/// reduced formulation (where the pose and its rate are the state, and the legs' lengths do not
+/// depend on the rates).
+trait Legs<const N: usize>: Plant<N> {
+    /// The legs' lengths and rates.
+    fn legs(m: &Mechanism, y: &SVector<f64, N>) -> (Vector6<f64>, Vector6<f64>) {
+        (Self::leg_lengths(m, y), Self::leg_rates(m, y))
+    }
+
+    /// The leg Jacobian at the pose (refused outside the workspace), and `legs`.
+    #[allow(clippy::type_complexity)]
+    fn checked(
+        m: &Mechanism,
+        points: &Points,
+        t: f64,
+        y: &SVector<f64, N>,
+    ) -> Result<(Matrix6<f64>, Vector6<f64>, Vector6<f64>), SimError> {
+        let j = workspace(points, t, Self::position(m, y))?;
+        let (lengths, rates) = Self::legs(m, y);
+        Ok((j, lengths, rates))
+    }
+}
+
+impl Legs<12> for ReducedPlant {
+    fn legs(m: &Mechanism, y: &SVector<f64, 12>) -> (Vector6<f64>, Vector6<f64>) {
+        let (x, x_dot) = halves(y);
+        lengths_and_rates(m, &x, &x_dot)
+    }
+
+    fn checked(
+        _: &Mechanism,
+        points: &Points,
+        t: f64,
+        y: &SVector<f64, 12>,
+    ) -> Result<(Matrix6<f64>, Vector6<f64>, Vector6<f64>), SimError> {
+        let (x, x_dot) = halves(y);
+        let x = pose(t, Some(x))?;
+        jacobian_and_legs(points, &x, &x_dot).map_err(|why| SimError::Unreachable { time: t, why })
+    }
+}
+
+impl Legs<36> for PaperPlant {}
+
 /// The platform's state, time, integrator and cached derivative.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Motion {
     state: State,
     time: f64,
     ode: Dopri5,
     /// ẏ at the current state, kept from the last step (first same as last); none after a change.
     fsal: Option<State>,
+    /// The legs' lengths and rates at the current state: kept from the last step's stroke check,
+    /// else computed when first asked for.
+    legs: OnceCell<(Vector6<f64>, Vector6<f64>)>,
+    /// det J at the current state: kept from the last step's singularity guard, else computed
+    /// when first asked for.
+    det: OnceCell<f64>,
+}
+
+/// The caches are functions of the state (and of the mechanism the motion is advanced with): two
+/// motions are equal if their state, time, integrator and derivative are.
+impl PartialEq for Motion {
+    fn eq(&self, other: &Self) -> bool {
+        (self.state == other.state)
+            && (self.time == other.time)
+            && (self.ode == other.ode)
+            && (self.fsal == other.fsal)
+    }
 }
 
 /// Numbers `Motion::save` writes before the state vector.
@@ -216,7 +303,24 @@ impl Motion {
                 abs: tolerance,
             }),
             fsal: None,
+            legs: OnceCell::new(),
+            det: OnceCell::new(),
         }
+    }
+
+    /// A new state: what was cached of the old one no longer holds.
+    fn replace_state(&mut self, state: State, time: f64) {
+        self.state = state;
+        self.time = time;
+        self.fsal = None;
+        self.legs = OnceCell::new();
+        self.det = OnceCell::new();
+    }
+
+    /// The legs' lengths and rates.
+    fn lengths_and_rates(&self, m: &Mechanism) -> &(Vector6<f64>, Vector6<f64>) {
+        self.legs
+            .get_or_init(|| with_plant!(&self.state, |y, P| P::legs(m, y)))
     }
 
     pub fn time(&self) -> f64 {
@@ -246,10 +350,8 @@ impl Motion {
         }
         let state = self.state.like(y);
         let x = with_plant!(&state, |y, P| P::position(m, y));
-        check(m, time, x, None, &mut (time, 0.0))?;
-        self.state = state;
-        self.time = time;
-        self.fsal = None;
+        workspace(&m.points(), time, x)?;
+        self.replace_state(state, time);
         Ok(())
     }
 
@@ -292,11 +394,11 @@ impl Motion {
     }
 
     pub fn leg_lengths(&self, m: &Mechanism) -> Vector6<f64> {
-        with_plant!(&self.state, |y, P| P::leg_lengths(m, y))
+        self.lengths_and_rates(m).0
     }
 
     pub fn leg_rates(&self, m: &Mechanism) -> Vector6<f64> {
-        with_plant!(&self.state, |y, P| P::leg_rates(m, y))
+        self.lengths_and_rates(m).1
     }
 
     pub fn residual(&self, m: &Mechanism) -> f64 {
@@ -312,9 +414,11 @@ impl Motion {
 
     /// det J at the current pose: the event indicator of a platform singularity.
     pub fn det_j(&self, m: &Mechanism) -> f64 {
-        self.position(m).map_or(f64::NAN, |x| {
-            let j = pose_jacobian(&m.points(), &x);
-            j.map_or_else(|_| leg_jacobian(m, &x).determinant(), |j| determinant(&j))
+        *self.det.get_or_init(|| {
+            self.position(m).map_or(f64::NAN, |x| {
+                let j = pose_jacobian(&m.points(), &x);
+                j.map_or_else(|_| leg_jacobian(m, &x).determinant(), |j| determinant(&j))
+            })
         })
     }
 
@@ -364,26 +468,32 @@ impl Motion {
         t_end: f64,
         guard: Option<f64>,
     ) -> Result<(), SimError> {
-        let mut state = self.state.clone();
         let mut ode = self.ode;
-        let mut fsal = self.fsal.clone();
-        with_plant!(&mut state, |y, P| {
-            let mut k = fsal
+        let (state, fsal, checked) = with_plant!(&self.state, |y, P| {
+            let mut y = *y;
+            let mut k = self
+                .fsal
                 .as_ref()
                 .map(|f| SVector::from_column_slice(f.as_slice()));
-            self.integrate::<P, _>(m, drive, guard, y, &mut ode, t_end, &mut k)?;
-            fsal = k.map(|k| self.state.like(k.as_slice()));
-            Ok::<_, SimError>(())
-        })?;
+            let checked =
+                self.integrate::<P, _>(m, drive, guard, &mut y, &mut ode, t_end, &mut k)?;
+            (State::from(y), k.map(State::from), checked)
+        });
         self.state = state;
         self.ode = ode;
         self.fsal = fsal;
         self.time = t_end;
+        if let Some((legs, det)) = checked {
+            self.legs = OnceCell::from(legs);
+            self.det = det.map_or_else(OnceCell::new, OnceCell::from);
+        }
         Ok(())
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn integrate<P: Plant<N>, const N: usize>(
+    /// Integrates y from the motion's time to `t_end`, checking each accepted step; what the checks
+    /// found at the last one (the legs' lengths and rates, det J if guarded), if one was taken.
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    fn integrate<P: Legs<N>, const N: usize>(
         &self,
         m: &Mechanism,
         drive: &Drive,
@@ -392,22 +502,27 @@ impl Motion {
         ode: &mut Dopri5,
         t_end: f64,
         fsal: &mut Option<SVector<f64, N>>,
-    ) -> Result<(), SimError> {
+    ) -> Result<Option<((Vector6<f64>, Vector6<f64>), Option<f64>)>, SimError> {
         let mut previous = (self.time, 0.0);
         if guard.is_some() {
             previous.1 = self.det_j(m);
         }
-        let mut inside = (self.time, self.leg_lengths(m), self.leg_rates(m));
+        let &(lengths, rates) = self.lengths_and_rates(m);
+        let mut inside = (self.time, lengths, rates);
+        let mut stepped = false;
+        let points = m.points();
         let result = ode.integrate_fsal(
             |t, y| rhs::<P, N>(m, drive, t, y),
             |t, y| {
                 let corrected = P::project(m, y);
-                check(m, t, P::position(m, y), guard, &mut previous)?;
-                let now = (t, P::leg_lengths(m, y), P::leg_rates(m, y));
+                let (j, lengths, rates) = P::checked(m, &points, t, y)?;
+                singular(&j, t, guard, &mut previous)?;
+                let now = (t, lengths, rates);
                 if let Some(c) = m.stroke.locate(&inside, &now) {
                     return Err(SimError::Stroke(c));
                 }
                 inside = now;
+                stepped = true;
                 Ok(corrected)
             },
             self.time,
@@ -416,7 +531,7 @@ impl Motion {
             fsal,
         );
         match result {
-            Ok(()) => Ok(()),
+            Ok(()) => Ok(stepped.then_some(((inside.1, inside.2), guard.map(|_| previous.1)))),
             Err(Failure::Model { error, .. }) => Err(error),
             Err(Failure::StepSize { time, h }) => Err(SimError::StepSize { time, h }),
             Err(Failure::TooManySteps { time, steps }) => Err(SimError::TooLong { time, steps }),
@@ -474,7 +589,7 @@ impl Motion {
         };
         let state = self.state.like(&saved[HEAD..HEAD + n]);
         let x = with_plant!(&state, |y, P| P::position(m, y));
-        check(m, time, x, None, &mut (time, 0.0)).map_err(|e| format!("the saved state: {e}"))?;
+        workspace(&m.points(), time, x).map_err(|e| format!("the saved state: {e}"))?;
         let residual = with_plant!(&state, |y, P| P::residual(m, y));
         if residual > MAX_RESIDUAL {
             return Err(format!(
@@ -498,11 +613,11 @@ impl Motion {
                 "the saved derivative is not the right-hand side at the saved state".into(),
             );
         }
-        self.time = time;
+        let fsal = fsal.map(|k| state.like(k));
+        self.replace_state(state, time);
+        self.fsal = fsal;
         self.ode.h = h;
         self.ode.stats = stats;
-        self.fsal = fsal.map(|k| state.like(k));
-        self.state = state;
         Ok(())
     }
 }
@@ -518,26 +633,35 @@ const MAX_RESIDUAL: f64 = 1e-6;
 
 /// Refuses a pose outside the workspace, or past a singularity while `guard` holds sign(det J) at the
 /// start; `previous` is (t, det J) at the last accepted state, and becomes this one's.
-fn check(
-    m: &Mechanism,
+/// The pose x, refused if there is none (or it is not finite).
+fn pose(t: f64, x: Option<Vector6<f64>>) -> Result<Vector6<f64>, SimError> {
+    x.filter(finite).ok_or(SimError::Unreachable {
+        time: t,
+        why: Unreachable::Orientation,
+    })
+}
+
+/// The leg Jacobian at the pose x, refused if there is none or it is outside the workspace.
+fn workspace(points: &Points, t: f64, x: Option<Vector6<f64>>) -> Result<Matrix6<f64>, SimError> {
+    pose_jacobian(points, &pose(t, x)?).map_err(|why| SimError::Unreachable { time: t, why })
+}
+
+/// Refuses a pose past a singularity while `guard` holds sign(det J) at the start; `previous` is
+/// (t, det J) at the last accepted state, and becomes this one's (J: the leg Jacobian at t).
+fn singular(
+    j: &Matrix6<f64>,
     t: f64,
-    x: Option<Vector6<f64>>,
     guard: Option<f64>,
     previous: &mut (f64, f64),
 ) -> Result<(), SimError> {
-    let x = x.filter(finite).ok_or(SimError::Unreachable {
-        time: t,
-        why: Unreachable::Orientation,
-    })?;
-    let j = pose_jacobian(&m.points(), &x).map_err(|why| SimError::Unreachable { time: t, why })?;
     if let Some(sign) = guard {
-        let det = determinant(&j);
+        let det = determinant(j);
         if det.signum() != sign {
             let (t0, det0) = *previous;
             return Err(SimError::Singular {
                 time: t0 + (t - t0) * det0 / (det0 - det),
                 step_end: t,
-                cond: condition(&j),
+                cond: condition(j),
             });
         }
         *previous = (t, det);
