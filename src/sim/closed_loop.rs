@@ -473,3 +473,82 @@ impl ClosedLoop {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The default case (the half-way path, t_f = 1 s) advanced to each of `times`; the largest
+    /// top-joint error after a step.
+    fn stepped(times: impl IntoIterator<Item = f64>) -> (ClosedLoop, f64) {
+        let mut lp = ClosedLoop::new(Params::default()).unwrap();
+        let mut worst = 0.0f64;
+        for t in times {
+            lp.advance(t).unwrap();
+            worst = worst.max(lp.top_joint_error());
+        }
+        (lp, worst)
+    }
+
+    /// 1 ms steps through t_f, at k·h and at a master's running sum (which ends a step just past
+    /// t_f): no step is rejected, each 1 ms step is one integrator step of Dormand-Prince's six
+    /// evaluations, plus the first one and one restart on t_f's right, and the tracking holds.
+    #[test]
+    fn the_path_end_costs_no_rejected_step() {
+        let by_count: Vec<f64> = (1..=1500).map(|k| f64::from(k) * 1e-3).collect();
+        let by_sum: Vec<f64> = by_count
+            .iter()
+            .scan(0.0, |t, _| {
+                *t += 1e-3;
+                Some(*t)
+            })
+            .collect();
+        assert!(by_sum[999] > 1.0, "{}", by_sum[999]);
+        for times in [by_count, by_sum] {
+            let (lp, worst) = stepped(times);
+            let s = lp.stats();
+            assert_eq!((s.rejected, s.accepted), (0, 1500), "{s:?}");
+            assert_eq!(s.evaluations, 1 + 6 * s.accepted + 1, "{s:?}");
+            assert!(worst <= 1e-10, "top-joint error {worst:e} m");
+        }
+    }
+
+    /// At t_f the loop has followed the cubic to its end at rest, as a run integrated to t_f in
+    /// one call; past t_f it holds there (the path's right side).
+    #[test]
+    fn the_path_end_is_reached_at_rest_and_held() {
+        let p = Params::default();
+        let (end, tf) = (p.trajectory.end, p.trajectory.duration);
+        let (mut by_steps, _) = stepped((1..=1000).map(|k| f64::from(k) * 1e-3));
+        let mut at_once = ClosedLoop::new(p).unwrap();
+        at_once.advance(tf).unwrap();
+        assert_eq!((by_steps.time(), at_once.time()), (tf, tf));
+        let gap = (by_steps.pose().0 - at_once.pose().0).amax();
+        assert!(gap <= 1e-10, "{gap:e}");
+        // Past t_f in one call: a few long steps, each within the tolerance of 1e-10.
+        for lp in [&mut by_steps, &mut at_once] {
+            for (t, bound) in [(tf, 1e-10), (1.5 * tf, 1e-9)] {
+                lp.advance(t).unwrap();
+                let (x, x_dot) = lp.pose();
+                assert!((x - end).amax() <= bound, "t = {t}: {x}");
+                assert!(x_dot.amax() <= bound, "t = {t}: {x_dot}");
+            }
+        }
+    }
+
+    /// A communication step over t_f is the step to t_f and the step from it, to the bit; a run
+    /// stored on t_f continues bit-identically.
+    #[test]
+    fn a_step_over_the_path_end_stops_on_it() {
+        let (mut over, _) = stepped([0.9, 1.15]);
+        let (mut split, _) = stepped([0.9, 1.0]);
+        let mut restored = ClosedLoop::restore(Params::default(), &split.save()).unwrap();
+        split.advance(1.15).unwrap();
+        restored.advance(1.15).unwrap();
+        assert_eq!(over.save(), split.save());
+        assert_eq!(restored.save(), split.save());
+        over.advance(1.2).unwrap();
+        split.advance(1.2).unwrap();
+        assert_eq!(over.outputs(), split.outputs());
+    }
+}
