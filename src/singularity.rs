@@ -168,8 +168,9 @@ pub fn determinant(j: &Matrix6<f64>) -> f64 {
             }
         })*};
     }
-    eliminate!(0 1 2 3 4 5);
-    det
+    eliminate!(0 1 2 3 4);
+    // The last column has no row below to pivot with or eliminate.
+    det * col[5][5]
 }
 
 /// The row of the pivot in column `c` (`value(r)` at row r ≥ c): the last of the largest in

@@ -73,6 +73,49 @@ pub fn nominals(x: &mut [f64]) {
     x.fill(0.1);
 }
 
+/// The run-state methods both FMUs share, for a type with `run: Option<$run>`, `out` and
+/// `derivative` (the caches) and `$params()` (the parameters the loop starts from): `out()` (the
+/// outputs at the current state, computed when first asked for; before initialization those of the
+/// default parameters, once per process: a `OnceLock` of plain numbers holds no heap memory),
+/// `changed()` (the state changed: the caches no longer hold), `running()` (the loop, or in
+/// initialization mode the one the parameters would start) and `run_mut()` (the loop after
+/// initialization, the caches dropped).
+#[macro_export]
+macro_rules! run_state {
+    ($run:ty, $outputs:ty, $params:ident) => {
+        fn out(&self) -> &$outputs {
+            static DEFAULT: std::sync::OnceLock<$outputs> = std::sync::OnceLock::new();
+            match &self.run {
+                Some(run) => self.out.get_or_init(|| run.outputs()),
+                None => DEFAULT.get_or_init(|| {
+                    <$run>::new(Default::default())
+                        .expect("the default parameters are valid")
+                        .outputs()
+                }),
+            }
+        }
+
+        fn changed(&mut self) {
+            self.out = std::cell::OnceCell::new();
+            self.derivative = std::cell::OnceCell::new();
+        }
+
+        fn running(&self) -> Result<std::borrow::Cow<'_, $run>, String> {
+            match &self.run {
+                Some(run) => Ok(std::borrow::Cow::Borrowed(run)),
+                None => <$run>::new(self.$params())
+                    .map(std::borrow::Cow::Owned)
+                    .map_err(|e| e.to_string()),
+            }
+        }
+
+        fn run_mut(&mut self) -> Result<&mut $run, String> {
+            self.changed();
+            self.run.as_mut().ok_or_else(|| "not initialized".into())
+        }
+    };
+}
+
 /// The `ModelExchange` methods both FMUs share, for a type with `params`, `start_time`, `running()`
 /// (the loop, or the one the parameters would start), `run_mut()` (the loop, caches dropped) and
 /// `derivative()` (the cached ẏ): the formulation check, the states, the time, the derivatives, the

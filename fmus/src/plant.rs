@@ -16,7 +16,6 @@ use fmi2::{
 };
 use nalgebra::Vector6;
 use srspm::sim::{Input, InputChange, OpenLoop, Params, PlantOutputs, PlantParams};
-use std::borrow::Cow;
 use std::cell::OnceCell;
 use std::sync::OnceLock;
 
@@ -58,7 +57,7 @@ fn force(s: &S, i: usize) -> f64 {
 fn set_force(s: &mut S, i: usize, v: f64) {
     s.set_forces(i, 0, v);
 }
-/// Before initialization: that of the default parameters, as every output (`default_outputs`).
+/// Before initialization: that of the default parameters, as every output (`out`).
 fn pose_acc(s: &S, i: usize) -> f64 {
     // Plain numbers: a static holds no heap memory.
     static DEFAULT: OnceLock<[f64; 12]> = OnceLock::new();
@@ -180,17 +179,9 @@ const PARTS: &[&[Variable<S>]] = &[
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
 static VARIABLES: [Variable<S>; TABLE.len()] = TABLE;
 
-/// The outputs before initialization: those of the default parameters, once per process.
-fn default_outputs() -> &'static PlantOutputs {
-    static OUT: OnceLock<PlantOutputs> = OnceLock::new();
-    OUT.get_or_init(|| {
-        OpenLoop::new(PlantParams::default())
-            .expect("the default parameters are valid")
-            .outputs()
-    })
-}
-
 impl StewartPlatformPlant {
+    crate::run_state!(OpenLoop, PlantOutputs, plant_params);
+
     /// The plant's parameters: its initial pose is kept in `params.trajectory.start`.
     pub fn plant_params(&self) -> PlantParams {
         let p = self.prepared_params();
@@ -223,34 +214,6 @@ impl StewartPlatformPlant {
         if let Some(run) = &mut self.run {
             // The layer has checked `v` finite, so this cannot fail; a failure keeps the old forces.
             let _ = run.set_input(&self.forces);
-        }
-    }
-
-    /// The state or the forces changed: the cached outputs no longer hold.
-    fn changed(&mut self) {
-        self.out = OnceCell::new();
-        self.derivative = OnceCell::new();
-    }
-
-    /// The running loop, or in initialization mode the one the parameters would start.
-    fn running(&self) -> Result<Cow<'_, OpenLoop>, String> {
-        match &self.run {
-            Some(run) => Ok(Cow::Borrowed(run)),
-            None => OpenLoop::new(self.plant_params())
-                .map(Cow::Owned)
-                .map_err(|e| e.to_string()),
-        }
-    }
-
-    fn run_mut(&mut self) -> Result<&mut OpenLoop, String> {
-        self.changed();
-        self.run.as_mut().ok_or_else(|| "not initialized".into())
-    }
-
-    fn out(&self) -> &PlantOutputs {
-        match &self.run {
-            Some(run) => self.out.get_or_init(|| run.outputs()),
-            None => default_outputs(),
         }
     }
 }

@@ -12,7 +12,6 @@ use fmi2::{
 };
 use nalgebra::Vector6;
 use srspm::sim::{ClosedLoop, InputChange, Outputs, Params};
-use std::borrow::Cow;
 use std::cell::OnceCell;
 use std::sync::OnceLock;
 
@@ -83,7 +82,7 @@ fn pose_rate(s: &S, i: usize) -> f64 {
         .as_ref()
         .map_or(s.params.initial_rate[i], |run| run.pose().1[i])
 }
-/// Before initialization: that of the default parameters, as every output (`default_outputs`).
+/// Before initialization: that of the default parameters, as every output (`out`).
 fn pose_acc(s: &S, i: usize) -> f64 {
     // Plain numbers: a static holds no heap memory.
     static DEFAULT: OnceLock<[f64; 12]> = OnceLock::new();
@@ -181,24 +180,8 @@ const PARTS: &[&[Variable<S>]] = &[
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
 static VARIABLES: [Variable<S>; TABLE.len()] = TABLE;
 
-/// The outputs before initialization: those of the default parameters, computed once per
-/// process when first read (a `OnceLock` of plain numbers: no heap memory).
-fn default_outputs() -> &'static Outputs {
-    static OUT: OnceLock<Outputs> = OnceLock::new();
-    OUT.get_or_init(|| {
-        ClosedLoop::new(Params::default())
-            .expect("the default parameters are valid")
-            .outputs()
-    })
-}
-
 impl StewartPlatform {
-    fn out(&self) -> &Outputs {
-        match &self.run {
-            Some(run) => self.out.get_or_init(|| run.outputs()),
-            None => default_outputs(),
-        }
-    }
+    crate::run_state!(ClosedLoop, Outputs, model_params);
 
     fn derivative(&self) -> &Result<[f64; 12], String> {
         if let Some(e) = &self.input_error {
@@ -220,27 +203,6 @@ impl StewartPlatform {
             .set_wrench(&self.params.mechanism.wrench)
             .and_then(|()| run.set_target(&x, &x_dot, &x_ddot));
         result.map_err(|e| loads::target_message(Self::variables(), self, &e))
-    }
-
-    /// The state changed: the cached outputs no longer hold.
-    fn changed(&mut self) {
-        self.out = OnceCell::new();
-        self.derivative = OnceCell::new();
-    }
-
-    /// The running loop, or in initialization mode the one the parameters would start.
-    fn running(&self) -> Result<Cow<'_, ClosedLoop>, String> {
-        match &self.run {
-            Some(run) => Ok(Cow::Borrowed(run)),
-            None => ClosedLoop::new(self.model_params())
-                .map(Cow::Owned)
-                .map_err(|e| e.to_string()),
-        }
-    }
-
-    fn run_mut(&mut self) -> Result<&mut ClosedLoop, String> {
-        self.changed();
-        self.run.as_mut().ok_or_else(|| "not initialized".into())
     }
 
     /// The running loop (after initialization).
@@ -391,15 +353,16 @@ impl Slave for StewartPlatform {
 }
 
 /// Model Exchange: the importer integrates the 12 states (x, ẋ) of the reduced formulation; the
-/// sampled controller updates at time events; det J changing sign, and a leg reaching a limit
-/// (the stroke margin, the velocity margin), are state events.
+/// sampled controller updates at time events, and the continuous law's forces jump at one (the
+/// path's end); det J changing sign, and a leg reaching a limit (the stroke margin, the velocity
+/// margin), are state events.
 impl ModelExchange for StewartPlatform {
     const EVENT_INDICATORS: usize = 3;
 
     crate::model_exchange_states!();
 
     fn next_time_event(&self) -> Option<f64> {
-        Some(self.run.as_ref()?.next_sample()? + self.start_time)
+        Some(self.run.as_ref()?.next_event()? + self.start_time)
     }
 
     /// A due sample is taken; past a singularity of the unbounded actuated law, or with a leg

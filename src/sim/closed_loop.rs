@@ -146,9 +146,12 @@ impl ClosedLoop {
         &self.motion
     }
 
-    /// The next sample instant of the controller (a time event), if it is sampled.
-    pub fn next_sample(&self) -> Option<f64> {
-        self.sampler.next()
+    /// The next time event: the controller's next sample if it is sampled, else the path's next
+    /// breakpoint, where the continuous law's forces jump (an importer's integrator restarts there).
+    pub fn next_event(&self) -> Option<f64> {
+        self.sampler
+            .next()
+            .or_else(|| self.params.trajectory.next_breakpoint(self.time()))
     }
 
     /// What drives the motion now: the held sample, or the continuous law.

@@ -345,8 +345,9 @@ fn set_wrench(
     w: &Vector6<f64>,
     time: f64,
 ) -> Result<(), SimError> {
-    crate::payload::validate_wrench(w).map_err(|why| SimError::Input { time, why })?;
+    // The wrench held was checked where it was set (with the parameters, or here).
     if m.wrench != *w {
+        crate::payload::validate_wrench(w).map_err(|why| SimError::Input { time, why })?;
         m.wrench = *w;
         motion.inputs_changed();
     }
