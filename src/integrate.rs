@@ -215,9 +215,9 @@ impl Dopri5 {
         h: f64,
     ) -> Result<(SVector<f64, N>, SVector<f64, N>, f64), Err> {
         let mut k = [*k1; 7];
-        // Stage s at y + h Σ_j A[s][j] k_j, summed in the order of j; each stage unrolled, so that
-        // the zeros of A drop out when compiled.
-        macro_rules! stage {
+        // Stage s at y + h Σ_j A[s][j] k_j, summed in the order of j; each sum unrolled, so that the
+        // zeros of A drop out when compiled (one call of f, which may be inlined, for all stages).
+        macro_rules! state {
             ($s:literal) => {{
                 let mut y_s = *y;
                 for j in 0..=$s {
@@ -225,17 +225,22 @@ impl Dopri5 {
                         y_s += (h * A[$s][j]) * k[j];
                     }
                 }
-                self.stats.evaluations += 1;
-                k[$s + 1] = f(t + C[$s] * h, &y_s)?;
                 y_s
             }};
         }
-        stage!(0);
-        stage!(1);
-        stage!(2);
-        stage!(3);
-        stage!(4);
-        let y_new = stage!(5);
+        let mut y_new = *y;
+        for s in 0..6 {
+            y_new = match s {
+                0 => state!(0),
+                1 => state!(1),
+                2 => state!(2),
+                3 => state!(3),
+                4 => state!(4),
+                _ => state!(5),
+            };
+            self.stats.evaluations += 1;
+            k[s + 1] = f(t + C[s] * h, &y_new)?;
+        }
         let mut err = SVector::<f64, N>::zeros();
         for j in 0..7 {
             err += (h * E[j]) * k[j];
