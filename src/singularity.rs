@@ -174,7 +174,7 @@ pub fn determinant(j: &Matrix6<f64>) -> f64 {
 }
 
 /// The row of the pivot in column `c` (`value(r)` at row r ≥ c): the last of the largest in
-/// magnitude, as `Iterator::max_by` picks under `total_cmp`.
+/// magnitude, as `Iterator::max_by` picks under `total_cmp` (as `Lu::new` does).
 fn pivot_row(c: usize, value: impl Fn(usize) -> f64) -> usize {
     let mut pivot = c;
     for r in c + 1..6 {
@@ -186,37 +186,35 @@ fn pivot_row(c: usize, value: impl Fn(usize) -> f64) -> usize {
 }
 
 /// P J = L U with partial pivoting, for det J and the solves with J and Jᵀ of the condition estimate.
-/// On plain rows: the swaps and the eliminations touch contiguous numbers.
 struct Lu {
-    lu: [[f64; 6]; 6],
+    lu: Matrix6<f64>,
     perm: [usize; 6],
     det: f64,
 }
 
 impl Lu {
-    fn new(j: Matrix6<f64>) -> Self {
-        // The columns of Jᵀ are the rows of J.
-        let mut lu: [[f64; 6]; 6] = j.transpose().into();
+    fn new(mut lu: Matrix6<f64>) -> Self {
         let mut perm = [0, 1, 2, 3, 4, 5];
         let mut det = 1.0;
         for c in 0..6 {
-            let pivot = pivot_row(c, |r| lu[r][c]);
+            let pivot = (c..6)
+                .max_by(|&a, &b| lu[(a, c)].abs().total_cmp(&lu[(b, c)].abs()))
+                .unwrap_or(c);
             if pivot != c {
-                lu.swap(pivot, c);
+                lu.swap_rows(pivot, c);
                 perm.swap(pivot, c);
                 det = -det;
             }
-            let row = lu[c];
-            let d = row[c];
+            let d = lu[(c, c)];
             det *= d;
             if d == 0.0 {
                 continue;
             }
-            for lower in &mut lu[c + 1..] {
-                let f = lower[c] / d;
-                lower[c] = f;
+            for r in c + 1..6 {
+                let f = lu[(r, c)] / d;
+                lu[(r, c)] = f;
                 for k in c + 1..6 {
-                    lower[k] -= f * row[k];
+                    lu[(r, k)] -= f * lu[(c, k)];
                 }
             }
         }
@@ -229,14 +227,14 @@ impl Lu {
         let mut y = Vector6::from_fn(|i, _| b[self.perm[i]]);
         for r in 0..6 {
             for k in 0..r {
-                y[r] -= a[r][k] * y[k];
+                y[r] -= a[(r, k)] * y[k];
             }
         }
         for r in (0..6).rev() {
             for k in r + 1..6 {
-                y[r] -= a[r][k] * y[k];
+                y[r] -= a[(r, k)] * y[k];
             }
-            y[r] /= a[r][r];
+            y[r] /= a[(r, r)];
         }
         y
     }
@@ -247,13 +245,13 @@ impl Lu {
         let mut z = *b;
         for r in 0..6 {
             for k in 0..r {
-                z[r] -= a[k][r] * z[k];
+                z[r] -= a[(k, r)] * z[k];
             }
-            z[r] /= a[r][r];
+            z[r] /= a[(r, r)];
         }
         for r in (0..6).rev() {
             for k in r + 1..6 {
-                z[r] -= a[k][r] * z[k];
+                z[r] -= a[(k, r)] * z[k];
             }
         }
         let mut y = Vector6::zeros();
