@@ -4,8 +4,10 @@
 //!
 //! - `plant`: the two formulations behind one trait (state, equations, the pose the state implies);
 //! - `motion`: the state, its time and cached derivative, advanced under held or polynomial inputs;
+//! - `checks`: what each accepted step checks (workspace, singularity guard, the legs for the stroke);
 //! - `closed_loop`: Motion + the sampler + the path; `open_loop`: Motion + the held forces.
 
+mod checks;
 mod closed_loop;
 mod exchange;
 mod motion;
