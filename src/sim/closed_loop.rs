@@ -35,7 +35,9 @@ impl Sampler {
     }
 }
 
-fn drive<'a>(p: &'a Params, sampler: &'a Sampler) -> Drive<'a> {
+/// What drives the motion over a segment; `breakpoint`: the path's breakpoint the segment ends on
+/// (see `Drive::Law`; the held forces of the sampled law do not see the path between samples).
+fn drive<'a>(p: &'a Params, sampler: &'a Sampler, breakpoint: Option<f64>) -> Drive<'a> {
     if sampler.period > 0.0 {
         Drive::Forces {
             input: &sampler.held,
@@ -45,6 +47,7 @@ fn drive<'a>(p: &'a Params, sampler: &'a Sampler) -> Drive<'a> {
         Drive::Law {
             path: &p.trajectory,
             control: &p.control,
+            breakpoint,
         }
     }
 }
@@ -143,14 +146,17 @@ impl ClosedLoop {
         &self.motion
     }
 
-    /// The next sample instant of the controller (a time event), if it is sampled.
-    pub fn next_sample(&self) -> Option<f64> {
-        self.sampler.next()
+    /// The next time event: the controller's next sample if it is sampled, else the path's next
+    /// breakpoint, where the continuous law's forces jump (an importer's integrator restarts there).
+    pub fn next_event(&self) -> Option<f64> {
+        self.sampler
+            .next()
+            .or_else(|| self.params.trajectory.next_breakpoint(self.time()))
     }
 
     /// What drives the motion now: the held sample, or the continuous law.
     pub fn drive(&self) -> Drive<'_> {
-        drive(&self.params, &self.sampler)
+        drive(&self.params, &self.sampler, None)
     }
 
     /// sign(det J) at the start while the actuated forces are unbounded: the singularity guard.
@@ -162,7 +168,7 @@ impl ClosedLoop {
     fn forces(&self) -> Vector18 {
         match self.drive() {
             Drive::Forces { input, .. } => input.at(self.time()),
-            Drive::Law { path, control } => self
+            Drive::Law { path, control, .. } => self
                 .motion
                 .control(&self.params.mechanism, path, control)
                 // Every kept state had finite forces: the integrator evaluated the law there.
@@ -242,7 +248,7 @@ impl ClosedLoop {
         let mut samples = 0u64;
         while self.time() < t_end {
             let time = self.time();
-            let segment_end = match self.sampler.next() {
+            let (segment_end, breakpoint) = match self.sampler.next() {
                 Some(next) if next <= time + 1e-12 * next.max(1.0) => {
                     samples += 1;
                     if samples > MAX_SAMPLES {
@@ -254,15 +260,33 @@ impl ClosedLoop {
                     self.sample()?;
                     continue;
                 }
-                Some(next) => next.min(t_end),
-                None => t_end,
+                Some(next) => (next.min(t_end), None),
+                None => self.to_breakpoint(t_end),
             };
             let guard = self.guard();
-            let drive = drive(&self.params, &self.sampler);
+            let drive = drive(&self.params, &self.sampler, breakpoint);
             self.motion
                 .advance(&self.params.mechanism, &drive, segment_end, guard)?;
+            if breakpoint.is_some() {
+                // The last derivative saw the path's left limit: the next segment starts from the right.
+                self.motion.inputs_changed();
+            }
         }
         Ok(())
+    }
+
+    /// The continuous law's next segment towards `t_end`: to the path's next breakpoint if that
+    /// comes first, where the path's acceleration jumps, so that no step straddles it (the
+    /// integrator would creep up to it with rejected steps). A breakpoint within rounding before
+    /// `t_end` ends the segment at `t_end`, the left piece continued over the rounding.
+    fn to_breakpoint(&self, t_end: f64) -> (f64, Option<f64>) {
+        match self.params.trajectory.next_breakpoint(self.time()) {
+            Some(b) if b <= t_end => {
+                let on_end = b >= t_end - 1e-12 * b.abs().max(1.0);
+                (if on_end { t_end } else { b }, Some(b))
+            }
+            _ => (t_end, None),
+        }
     }
 
     /// The pose x and its rate ẋ.
@@ -360,7 +384,7 @@ impl ClosedLoop {
         lp.sampler.held = held;
         let m = &self.params.mechanism;
         lp.motion
-            .load(m, &drive(&lp.params, &lp.sampler), &saved[HEAD..])?;
+            .load(m, &drive(&lp.params, &lp.sampler, None), &saved[HEAD..])?;
         let period = lp.sampler.period;
         if period > 0.0 {
             // Sample k is taken at k·T_s once the loop reaches it: 1 + ⌊t / T_s⌋ of them, or one fewer
@@ -450,5 +474,84 @@ impl ClosedLoop {
                 cond: condition(&leg_jacobian(&self.params.mechanism, &x)),
             }
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The default case (the half-way path, t_f = 1 s) advanced to each of `times`; the largest
+    /// top-joint error after a step.
+    fn stepped(times: impl IntoIterator<Item = f64>) -> (ClosedLoop, f64) {
+        let mut lp = ClosedLoop::new(Params::default()).unwrap();
+        let mut worst = 0.0f64;
+        for t in times {
+            lp.advance(t).unwrap();
+            worst = worst.max(lp.top_joint_error());
+        }
+        (lp, worst)
+    }
+
+    /// 1 ms steps through t_f, at k·h and at a master's running sum (which ends a step just past
+    /// t_f): no step is rejected, each 1 ms step is one integrator step of Dormand-Prince's six
+    /// evaluations, plus the first one and one restart on t_f's right, and the tracking holds.
+    #[test]
+    fn the_path_end_costs_no_rejected_step() {
+        let by_count: Vec<f64> = (1..=1500).map(|k| f64::from(k) * 1e-3).collect();
+        let by_sum: Vec<f64> = by_count
+            .iter()
+            .scan(0.0, |t, _| {
+                *t += 1e-3;
+                Some(*t)
+            })
+            .collect();
+        assert!(by_sum[999] > 1.0, "{}", by_sum[999]);
+        for times in [by_count, by_sum] {
+            let (lp, worst) = stepped(times);
+            let s = lp.stats();
+            assert_eq!((s.rejected, s.accepted), (0, 1500), "{s:?}");
+            assert_eq!(s.evaluations, 1 + 6 * s.accepted + 1, "{s:?}");
+            assert!(worst <= 1e-10, "top-joint error {worst:e} m");
+        }
+    }
+
+    /// At t_f the loop has followed the cubic to its end at rest, as a run integrated to t_f in
+    /// one call; past t_f it holds there (the path's right side).
+    #[test]
+    fn the_path_end_is_reached_at_rest_and_held() {
+        let p = Params::default();
+        let (end, tf) = (p.trajectory.end, p.trajectory.duration);
+        let (mut by_steps, _) = stepped((1..=1000).map(|k| f64::from(k) * 1e-3));
+        let mut at_once = ClosedLoop::new(p).unwrap();
+        at_once.advance(tf).unwrap();
+        assert_eq!((by_steps.time(), at_once.time()), (tf, tf));
+        let gap = (by_steps.pose().0 - at_once.pose().0).amax();
+        assert!(gap <= 1e-10, "{gap:e}");
+        // Past t_f in one call: a few long steps, each within the tolerance of 1e-10.
+        for lp in [&mut by_steps, &mut at_once] {
+            for (t, bound) in [(tf, 1e-10), (1.5 * tf, 1e-9)] {
+                lp.advance(t).unwrap();
+                let (x, x_dot) = lp.pose();
+                assert!((x - end).amax() <= bound, "t = {t}: {x}");
+                assert!(x_dot.amax() <= bound, "t = {t}: {x_dot}");
+            }
+        }
+    }
+
+    /// A communication step over t_f is the step to t_f and the step from it, to the bit; a run
+    /// stored on t_f continues bit-identically.
+    #[test]
+    fn a_step_over_the_path_end_stops_on_it() {
+        let (mut over, _) = stepped([0.9, 1.15]);
+        let (mut split, _) = stepped([0.9, 1.0]);
+        let mut restored = ClosedLoop::restore(Params::default(), &split.save()).unwrap();
+        split.advance(1.15).unwrap();
+        restored.advance(1.15).unwrap();
+        assert_eq!(over.save(), split.save());
+        assert_eq!(restored.save(), split.save());
+        over.advance(1.2).unwrap();
+        split.advance(1.2).unwrap();
+        assert_eq!(over.outputs(), split.outputs());
     }
 }

@@ -4,8 +4,10 @@
 //!
 //! - `plant`: the two formulations behind one trait (state, equations, the pose the state implies);
 //! - `motion`: the state, its time and cached derivative, advanced under held or polynomial inputs;
+//! - `checks`: what each accepted step checks (workspace, singularity guard, the legs for the stroke);
 //! - `closed_loop`: Motion + the sampler + the path; `open_loop`: Motion + the held forces.
 
+mod checks;
 mod closed_loop;
 mod exchange;
 mod motion;
@@ -345,8 +347,9 @@ fn set_wrench(
     w: &Vector6<f64>,
     time: f64,
 ) -> Result<(), SimError> {
-    crate::payload::validate_wrench(w).map_err(|why| SimError::Input { time, why })?;
+    // The wrench held was checked where it was set (with the parameters, or here).
     if m.wrench != *w {
+        crate::payload::validate_wrench(w).map_err(|why| SimError::Input { time, why })?;
         m.wrench = *w;
         motion.inputs_changed();
     }
