@@ -215,29 +215,16 @@ impl Dopri5 {
         h: f64,
     ) -> Result<(SVector<f64, N>, SVector<f64, N>, f64), Err> {
         let mut k = [*k1; 7];
-        // Stage s at y + h Σ_j A[s][j] k_j, summed in the order of j; each sum unrolled, so that the
-        // zeros of A drop out when compiled (one call of f, which may be inlined, for all stages).
-        macro_rules! state {
-            ($s:literal) => {{
-                let mut y_s = *y;
-                for j in 0..=$s {
-                    if A[$s][j] != 0.0 {
-                        y_s += (h * A[$s][j]) * k[j];
-                    }
-                }
-                y_s
-            }};
-        }
+        // Stage s at y + h Σ_j A[s][j] k_j. A loop, not unrolled: unrolled stage sums for both
+        // formulations' states cost 4.8 kB of the FMUs' 1 MiB budget for 0.1 % of a step's work.
         let mut y_new = *y;
         for s in 0..6 {
-            y_new = match s {
-                0 => state!(0),
-                1 => state!(1),
-                2 => state!(2),
-                3 => state!(3),
-                4 => state!(4),
-                _ => state!(5),
-            };
+            y_new = *y;
+            for (j, kj) in k.iter().enumerate().take(s + 1) {
+                if A[s][j] != 0.0 {
+                    y_new += (h * A[s][j]) * kj;
+                }
+            }
             self.stats.evaluations += 1;
             k[s + 1] = f(t + C[s] * h, &y_new)?;
         }

@@ -87,8 +87,9 @@ pub struct LegMotion<T = f64> {
 
 impl<T: Real> LegMotion<T> {
     /// The leg from b to the top joint p + r moving with velocity v and acceleration acc. Inlined,
-    /// so that a loop over the legs keeps only the fields it reads (`reduced`).
-    #[inline(always)]
+    /// so that a loop over the legs keeps only the fields it reads (`reduced`); a hint, not forced:
+    /// forced into every caller it cost 4.7 kB of the FMUs' 1 MiB budget and no instructions.
+    #[inline]
     pub fn new(
         b: &Vector3<T>,
         top: &Vector3<T>,

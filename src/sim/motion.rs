@@ -192,7 +192,7 @@ pub(crate) fn drive_forces<T: Real>(
 
 /// The control law's forces at (t, y), from the controller's model of the plant `m`
 /// (`Control::model`): the plant's equations `e` when it is the same.
-#[inline(always)]
+#[inline]
 fn law<P: Plant<N>, const N: usize>(
     m: &Mechanism,
     path: &Trajectory,
