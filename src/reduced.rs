@@ -99,6 +99,9 @@ impl<T: Real> Dynamics<T> {
         let (com_lower, com_upper) = (T::from(lower.com), T::from(upper.com));
         let gravity = Vector3::new(T::zero(), T::zero(), T::from(md.gravity));
         let i: Vector3<T> = lift(&(lower.body.inertia + upper.body.inertia));
+        let g_z = T::from(md.gravity);
+        let (d_i, ml_sa) = (i.z - i.y, m_lower * com_lower);
+        let (d_i2, ml_sa2) = (d_i * 2.0, ml_sa * com_lower);
 
         // M_t = platform + Σ Tᵀ A_i T with T = [I, S], S = −[r]×, and the leg's effective mass at its
         // top joint A = m_u uuᵀ + k (I − uuᵀ) + i_yy g_φ g_φᵀ + i_x g_ψ g_ψᵀ (V_lower = s_a P / l,
@@ -128,34 +131,47 @@ impl<T: Real> Dynamics<T> {
             let r = rot * Vector3::new(T::from(a[0][n]), T::from(a[1][n]), T::from(a[2][n]));
             let w_r = omega.cross(&r);
             let b_n = Vector3::new(T::from(b[0][n]), T::from(b[1][n]), T::from(b[2][n]));
-            let leg = LegMotion::new(&b_n, &(p + r), r, p_dot + w_r, omega.cross(&w_r));
-            let (u, l) = (leg.u, leg.l);
+            let acc = omega.cross(&w_r);
+            let leg = LegMotion::new(&b_n, &(p + r), r, p_dot + w_r, acc);
+            let (u, l, l_dot, u_dot) = (leg.u, leg.l, leg.l_dot, leg.u_dot);
             let inv_l = T::one() / l;
-            let (g_phi, g_psi, cos_psi) = joint_gradients(&u, inv_l);
-            let sin_psi = -u.y;
+            // The leg's angles through w = e_y × u = (u_z, 0, −u_x) = l cos²ψ g_φ, without cos ψ itself:
+            // cos²ψ φ̇ = w·u̇, cos ψ ψ̇ = −u̇_y, and its rotation's generalized forces by Lagrange,
+            // Q_φ = i_yy φ̈ + 2 (i_z − i_y) sin ψ cos ψ ψ̇ φ̇, Q_ψ = i_x ψ̈ − (i_z − i_y) sin ψ cos ψ φ̇².
+            let (rho2, sin_psi) = (u.x * u.x + u.z * u.z, -u.y); // cos²ψ
+            let inv_rho2 = T::one() / rho2;
+            let w_u_dot = u.z * u_dot.x - u.x * u_dot.z;
+            let phi_dot = w_u_dot * inv_rho2;
+            let sigma = -u_dot.y;
+            let sps = sin_psi * sigma * phi_dot;
+            // w·ü = (w·acc − 2 l̇ w·u̇) / l, as w·u = 0; d/dt cos²ψ = −2 sin ψ cos ψ ψ̇.
+            let w_u_ddot = (u.z * acc.x - u.x * acc.z - w_u_dot * (l_dot * 2.0)) * inv_l;
+            let phi_ddot = (w_u_ddot + sps * 2.0) * inv_rho2;
+            let psi_ddot_c = (sin_psi * sigma * sigma * inv_rho2 - leg.u_ddot.y) * inv_rho2; // ψ̈ / cos ψ
+            let q_phi = (i.y * rho2 + i.z * sin_psi * sin_psi) * phi_ddot + sps * d_i2;
+            let q_psi_c = i.x * psi_ddot_c - d_i * sin_psi * phi_dot * phi_dot; // Q_ψ / cos ψ
+                                                                                // g_φ Q_φ + g_ψ Q_ψ, g_φ = w / (l cos²ψ), g_ψ = −(e_y − u_y u) / (l cos ψ).
+            let (a_r, b_r) = (q_phi * inv_rho2 * inv_l, q_psi_c * inv_l);
 
-            // The leg's inertial and gravity forces reduced to its top joint. Angular velocity and
-            // acceleration in the leg frame (e_ψ, e_2, u) (eq 8), ω_l = φ̇ e_y + ψ̇ e_ψ:
-            let (pd, sd) = (leg.phi_dot, leg.psi_dot);
-            let w_b = Vector3::new(sd, pd * cos_psi, -pd * sin_psi);
-            let pdsd = pd * sd;
-            let a_b = Vector3::new(
-                leg.psi_ddot,
-                leg.phi_ddot * cos_psi - pdsd * sin_psi,
-                -leg.phi_ddot * sin_psi - pdsd * cos_psi,
-            );
-            // h = I α + ω × I ω in the leg frame; only e_ψ·h and e_y·h = cos ψ h_2 − sin ψ h_3 act.
-            let h_x = i.x * a_b.x + (i.z - i.y) * w_b.y * w_b.z;
-            let h_y = i.y * a_b.y + (i.x - i.z) * w_b.z * w_b.x;
-            let h_z = i.z * a_b.z + (i.y - i.x) * w_b.x * w_b.y;
-            let h_ey = cos_psi * h_y - sin_psi * h_z;
+            // The legs' parts reduced to the top joint: V_lower = s_a P / l, V_upper = uuᵀ + s_b P / l,
+            // P = I − uuᵀ, with P ü = (P acc − 2 l̇ u̇) / l and u·ü = −|u̇|²:
+            // f = κ acc + α u̇ + β g + γ u, κ = K / l², β = (m_l s_a + m_u s_b) / l, K = m_l s_a² + m_u s_b².
             let s_b = l - com_upper;
-            let f_lower = (leg.u_ddot * com_lower + gravity) * m_lower;
-            let f_upper =
-                (u * leg.l_ddot + leg.u_dot * (leg.l_dot * 2.0) + leg.u_ddot * s_b + gravity)
-                    * m_upper;
-            let y = f_lower * com_lower + f_upper * s_b;
-            let f = (y - u * u.dot(&y)) * inv_l + u * u.dot(&f_upper) + g_phi * h_ey + g_psi * h_x;
+            let mu_sb = m_upper * s_b;
+            let kk = mu_sb * s_b + ml_sa2;
+            let inv_l2 = inv_l * inv_l;
+            let kappa = kk * inv_l2;
+            let beta = (mu_sb + ml_sa) * inv_l;
+            let alpha = (mu_sb - kk * inv_l) * (l_dot * inv_l * 2.0);
+            let u_acc = u.dot(&acc);
+            let gamma = (leg.l_ddot - s_b * u_dot.norm_squared()) * m_upper - kappa * u_acc
+                + (m_upper - beta) * (g_z * u.z)
+                + b_r * u.y;
+            let f = Vector3::new(
+                kappa * acc.x + alpha * u_dot.x + gamma * u.x + a_r * u.z,
+                kappa * acc.y + alpha * u_dot.y + gamma * u.y - b_r,
+                kappa * acc.z + alpha * u_dot.z + gamma * u.z - a_r * u.x + beta * g_z,
+            );
             set_leg(&mut force, n, &f);
             set_leg(&mut moment, n, &r.cross(&f));
 
@@ -165,10 +181,12 @@ impl<T: Real> Dynamics<T> {
                 (jacobian[j][n], jacobian[3 + j][n]) = (u[j], ru[j]);
             }
             set_leg(&mut d.r, n, &r);
-            (d.l[n], d.l_dot[n]) = (l, leg.l_dot);
-            let k = (m_lower * com_lower * com_lower + m_upper * s_b * s_b + i.x) * (inv_l * inv_l);
-            let b = (i.y - i.x) * cos_psi * cos_psi + i.z * sin_psi * sin_psi;
-            let t = frame_mass(k, m_upper - k, &u, b, &g_phi, &r);
+            (d.l[n], d.l_dot[n]) = (l, l_dot);
+            let k = (kk + i.x) * inv_l2;
+            // b g_φ g_φᵀ = b' w wᵀ, b = i_yy − i_x cos²ψ, b' = b / (l cos²ψ)².
+            let g2 = inv_rho2 * inv_l;
+            let b_w = ((i.y - i.x) * rho2 + i.z * sin_psi * sin_psi) * (g2 * g2);
+            let t = frame_mass(k, m_upper - k, &u, b_w, &r);
             for (e, v) in each.iter_mut().zip(t) {
                 e[n] = v;
             }
@@ -185,7 +203,7 @@ impl<T: Real> Dynamics<T> {
         // A payload is a point mass at r and I_c in the platform's inertia; the wrench is taken
         // off the bias (docs/model.md, "Payload and wrench").
         if let Some(l) = &loads {
-            mass += symmetric(&frame_mass(l.mass, zero, &l.r, zero, &l.r, &l.r));
+            mass += symmetric(&frame_mass(l.mass, zero, &l.r, zero, &l.r));
             platform_inertia += l.inertia;
             bias_f += l.force;
             bias_m += l.moment;
@@ -306,12 +324,13 @@ impl<T: Real> Dynamics<T> {
         });
         let coef_u = k.map(|k| T::one() - k);
         let j = &self.jacobian.data.0;
-        let coef_phi = from_fn(|n| j[1][n] * j[1][n]);
-        let mut g_phi = [[T::zero(); 6]; 3];
-        for n in 0..6 {
-            set_leg(&mut g_phi, n, &self.joint_rows(n)[1]);
-        }
-        let gram = legs_mass(&k, &coef_u, &[j[0], j[1], j[2]], &coef_phi, &g_phi, &self.r);
+        // sin²ψ g_φ g_φᵀ = b w wᵀ, b = sin²ψ / (l cos²ψ)² (`legs::frame_mass`).
+        let coef_w = from_fn(|n| {
+            let (u_x, u_y, u_z) = (j[0][n], j[1][n], j[2][n]);
+            let inv_rho2 = T::one() / (u_x * u_x + u_z * u_z);
+            u_y * u_y * k[n] * inv_rho2 * inv_rho2
+        });
+        let gram = legs_mass(&k, &coef_u, &[j[0], j[1], j[2]], &coef_w, &self.r);
         let Some(z) = spd_solve(&gram, wrench) else {
             return SVector::repeat(T::from(f64::NAN));
         };

@@ -32,27 +32,21 @@ pub(super) const fn tri(i: usize, j: usize) -> usize {
     i * (i + 1) / 2 + j
 }
 
-/// Tᵀ A T, T = [I, S], S = −[r]×, of the 3×3 mass A = k I + a u uᵀ + b g gᵀ at the point r (from
-/// p): [A, ·; Sᵀ A, Sᵀ A S], its lower triangle (`tri`). Sᵀ A = [r]× A column by column, and
-/// Sᵀ A S = (Sᵀ A) [r]×ᵀ row by row.
+/// Tᵀ A T, T = [I, S], S = −[r]×, of the 3×3 mass A = k I + a u uᵀ + b w wᵀ, w = e_y × u =
+/// (u_z, 0, −u_x), at the point r (from p): [A, ·; Sᵀ A, Sᵀ A S], its lower triangle (`tri`).
+/// Sᵀ A = [r]× A column by column, and Sᵀ A S = (Sᵀ A) [r]×ᵀ row by row.
 #[inline(always)]
-pub(super) fn frame_mass<T: Real>(
-    k: T,
-    a: T,
-    u: &Vector3<T>,
-    b: T,
-    g: &Vector3<T>,
-    r: &Vector3<T>,
-) -> [T; 21] {
-    let (au, bg) = (u * a, g * b);
-    let e = |i: usize, j: usize| au[i] * u[j] + bg[i] * g[j];
+pub(super) fn frame_mass<T: Real>(k: T, a: T, u: &Vector3<T>, b: T, r: &Vector3<T>) -> [T; 21] {
+    let au = u * a;
+    // b w = (b_z, 0, −b_x)
+    let (b_x, b_z) = (u.x * b, u.z * b);
     let (xx, yx, yy, zx, zy, zz) = (
-        e(0, 0) + k,
-        e(1, 0),
-        e(1, 1) + k,
-        e(2, 0),
-        e(2, 1),
-        e(2, 2) + k,
+        au.x * u.x + b_z * u.z + k,
+        au.y * u.x,
+        au.y * u.y + k,
+        au.z * u.x - b_x * u.z,
+        au.z * u.y,
+        au.z * u.z + b_x * u.x + k,
     );
     let sa = [
         r.cross(&Vector3::new(xx, yx, zx)),
@@ -78,25 +72,17 @@ pub(super) fn symmetric<T: Real>(t: &[T; 21]) -> Matrix6<T> {
     Matrix6::from_fn(|i, j| t[if j <= i { tri(i, j) } else { tri(j, i) }])
 }
 
-/// Σ_n Tᵀ A_n T over the legs (`frame_mass` with the legs' k, a, u, b, g, r).
+/// Σ_n Tᵀ A_n T over the legs (`frame_mass` with the legs' k, a, u, b, r).
 pub(super) fn legs_mass<T: Real>(
     k: &Six<T>,
     a: &Six<T>,
     u: &Legs3<T>,
     b: &Six<T>,
-    g: &Legs3<T>,
     r: &Legs3<T>,
 ) -> Matrix6<T> {
     let mut each = [[T::zero(); 6]; 21];
     for n in 0..6 {
-        let t = frame_mass(
-            k[n],
-            a[n],
-            &leg_of(u, n),
-            b[n],
-            &leg_of(g, n),
-            &leg_of(r, n),
-        );
+        let t = frame_mass(k[n], a[n], &leg_of(u, n), b[n], &leg_of(r, n));
         for (e, v) in each.iter_mut().zip(t) {
             e[n] = v;
         }
@@ -119,9 +105,8 @@ mod tests {
     #[test]
     fn legs_mass_is_the_sum_of_the_frames_tt_a_t() {
         let v = |n: usize, s: f64| Vector3::new(s * n as f64 - 0.3, 0.7 - s, 0.2 * n as f64 + s);
-        let (u, g, r): (Legs3<f64>, Legs3<f64>, Legs3<f64>) = (
+        let (u, r): (Legs3<f64>, Legs3<f64>) = (
             from_fn(|k| from_fn(|n| v(n, 0.4)[k])),
-            from_fn(|k| from_fn(|n| v(n, -1.1)[k])),
             from_fn(|k| from_fn(|n| v(n, 0.9)[k])),
         );
         let (k, a, b) = (
@@ -131,17 +116,18 @@ mod tests {
         );
         let mut expected = Matrix6::zeros();
         for n in 0..6 {
-            let (un, gn, rn) = (leg_of(&u, n), leg_of(&g, n), leg_of(&r, n));
+            let (un, rn) = (leg_of(&u, n), leg_of(&r, n));
+            let wn = Vector3::y().cross(&un);
             let mass = Matrix3::identity() * k[n]
                 + un * un.transpose() * a[n]
-                + gn * gn.transpose() * b[n];
+                + wn * wn.transpose() * b[n];
             let mut t = SMatrix::<f64, 3, 6>::zeros();
             t.fixed_view_mut::<3, 3>(0, 0)
                 .copy_from(&Matrix3::identity());
             t.fixed_view_mut::<3, 3>(0, 3).copy_from(&-skew(&rn));
             expected += t.transpose() * mass * t;
         }
-        let got = legs_mass(&k, &a, &u, &b, &g, &r);
+        let got = legs_mass(&k, &a, &u, &b, &r);
         assert!(
             (got - expected).amax() < 1e-13 * expected.amax(),
             "{got} {expected}"
