@@ -16,10 +16,9 @@ use crate::linalg::{solve_rows, spd_solve};
 use crate::params::Mechanism;
 use crate::rotation::rotation;
 use crate::scalar::{lift, Real};
-use legs::{frame_mass, leg_of, legs_mass, set_leg, sum_legs, symmetric, total, Legs3, Six};
+use legs::{frame_mass, leg_of, legs_mass, set_leg, sum_legs, symmetric, total, tri, Legs3, Six};
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use std::array::from_fn;
-use std::ops::AddAssign;
 
 mod legs;
 
@@ -199,24 +198,31 @@ impl<T: Real> Dynamics<T> {
         }
         let mut bias_f = gravity * T::from(md.platform.mass);
         let mut bias_m = Vector3::zeros();
+        // M_t's lower triangle: the legs', the platform's mass and inertia, a payload's.
         let mut mass = sum_legs(&each);
         // A payload is a point mass at r and I_c in the platform's inertia; the wrench is taken
         // off the bias (docs/model.md, "Payload and wrench").
         if let Some(l) = &loads {
-            mass += symmetric(&frame_mass(l.mass, zero, &l.r, zero, &l.r));
+            for (e, v) in mass
+                .iter_mut()
+                .zip(frame_mass(l.mass, zero, &l.r, zero, &l.r))
+            {
+                *e += v;
+            }
             platform_inertia += l.inertia;
             bias_f += l.force;
             bias_m += l.moment;
         }
+        for i in 0..3 {
+            mass[tri(i, i)] += T::from(md.platform.mass);
+            for j in 0..=i {
+                mass[tri(3 + i, 3 + j)] += platform_inertia[(i, j)];
+            }
+        }
         bias_f += Vector3::from_fn(|j, _| total(&force[j]));
         bias_m +=
             Vector3::from_fn(|j, _| total(&moment[j])) + omega.cross(&(platform_inertia * omega));
-        for j in 0..3 {
-            mass[(j, j)] = mass[(j, j)] + md.platform.mass;
-        }
-        mass.fixed_view_mut::<3, 3>(3, 3)
-            .add_assign(&platform_inertia);
-        (d.mass, d.bias) = (mass, stack(&bias_f, &bias_m));
+        (d.mass, d.bias) = (symmetric(&mass), stack(&bias_f, &bias_m));
         d
     }
 

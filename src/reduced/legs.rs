@@ -87,12 +87,12 @@ pub(super) fn legs_mass<T: Real>(
             e[n] = v;
         }
     }
-    sum_legs(&each)
+    symmetric(&sum_legs(&each))
 }
 
 /// Σ over the legs of lower triangles kept leg by leg (`each[e][n]`: element e of leg n's).
-pub(super) fn sum_legs<T: Real>(each: &[[T; 6]; 21]) -> Matrix6<T> {
-    symmetric(&each.map(|e| total(&e)))
+pub(super) fn sum_legs<T: Real>(each: &[[T; 6]; 21]) -> [T; 21] {
+    each.map(|e| total(&e))
 }
 
 #[cfg(test)]
