@@ -137,18 +137,23 @@ impl<T: Real> Dynamics<T> {
             // The leg's angles through w = e_y × u = (u_z, 0, −u_x) = l cos²ψ g_φ, without cos ψ itself:
             // cos²ψ φ̇ = w·u̇, cos ψ ψ̇ = −u̇_y, and its rotation's generalized forces by Lagrange,
             // Q_φ = i_yy φ̈ + 2 (i_z − i_y) sin ψ cos ψ ψ̇ φ̇, Q_ψ = i_x ψ̈ − (i_z − i_y) sin ψ cos ψ φ̇².
-            let (rho2, sin_psi) = (u.x * u.x + u.z * u.z, -u.y); // cos²ψ
+            let rho2 = u.x * u.x + u.z * u.z; // cos²ψ, and sin ψ = −u_y
+            let sin2_psi = u.y * u.y;
             let inv_rho2 = T::one() / rho2;
             let w_u_dot = u.z * u_dot.x - u.x * u_dot.z;
             let phi_dot = w_u_dot * inv_rho2;
-            let sigma = -u_dot.y;
-            let sps = sin_psi * sigma * phi_dot;
+            let sps = u.y * u_dot.y * phi_dot; // sin ψ cos ψ ψ̇ φ̇
             // w·ü = (w·acc − 2 l̇ w·u̇) / l, as w·u = 0; d/dt cos²ψ = −2 sin ψ cos ψ ψ̇.
-            let w_u_ddot = (u.z * acc.x - u.x * acc.z - w_u_dot * (l_dot * 2.0)) * inv_l;
+            let l_dot2 = l_dot * 2.0;
+            let w_u_ddot = (u.z * acc.x - u.x * acc.z - w_u_dot * l_dot2) * inv_l;
             let phi_ddot = (w_u_ddot + sps * 2.0) * inv_rho2;
-            let psi_ddot_c = (sin_psi * sigma * sigma * inv_rho2 - leg.u_ddot.y) * inv_rho2; // ψ̈ / cos ψ
-            let q_phi = (i.y * rho2 + i.z * sin_psi * sin_psi) * phi_ddot + sps * d_i2;
-            let q_psi_c = i.x * psi_ddot_c - d_i * sin_psi * phi_dot * phi_dot; // Q_ψ / cos ψ
+            // l̈ = u·acc + l |u̇|², ü_y = (acc_y − u_y l̈ − 2 l̇ u̇_y) / l.
+            let (u_acc, q) = (u.dot(&acc), u_dot.norm_squared());
+            let l_ddot = u_acc + l * q;
+            let u_ddot_y = (acc.y - u.y * l_ddot - u_dot.y * l_dot2) * inv_l;
+            let psi_ddot_c = -(u.y * u_dot.y * u_dot.y * inv_rho2 + u_ddot_y) * inv_rho2; // ψ̈ / cos ψ
+            let q_phi = (i.y * rho2 + i.z * sin2_psi) * phi_ddot + sps * d_i2;
+            let q_psi_c = i.x * psi_ddot_c + d_i * u.y * phi_dot * phi_dot; // Q_ψ / cos ψ
                                                                                 // g_φ Q_φ + g_ψ Q_ψ, g_φ = w / (l cos²ψ), g_ψ = −(e_y − u_y u) / (l cos ψ).
             let (a_r, b_r) = (q_phi * inv_rho2 * inv_l, q_psi_c * inv_l);
 
@@ -162,8 +167,7 @@ impl<T: Real> Dynamics<T> {
             let kappa = kk * inv_l2;
             let beta = (mu_sb + ml_sa) * inv_l;
             let alpha = (mu_sb - kk * inv_l) * (l_dot * inv_l * 2.0);
-            let u_acc = u.dot(&acc);
-            let gamma = (leg.l_ddot - s_b * u_dot.norm_squared()) * m_upper - kappa * u_acc
+            let gamma = (l_ddot - s_b * q) * m_upper - kappa * u_acc
                 + (m_upper - beta) * (g_z * u.z)
                 + b_r * u.y;
             let f = Vector3::new(
@@ -184,7 +188,7 @@ impl<T: Real> Dynamics<T> {
             let k = (kk + i.x) * inv_l2;
             // b g_φ g_φᵀ = b' w wᵀ, b = i_yy − i_x cos²ψ, b' = b / (l cos²ψ)².
             let g2 = inv_rho2 * inv_l;
-            let b_w = ((i.y - i.x) * rho2 + i.z * sin_psi * sin_psi) * (g2 * g2);
+            let b_w = ((i.y - i.x) * rho2 + i.z * sin2_psi) * (g2 * g2);
             let t = frame_mass(k, m_upper - k, &u, b_w, &r);
             for (e, v) in each.iter_mut().zip(t) {
                 e[n] = v;
