@@ -107,7 +107,7 @@ impl<T: Real> Dynamics<T> {
         // V_upper = uuᵀ + s_b P / l, P = I − uuᵀ, k = (m_l s_a² + m_u s_b²)/l², i_yy = i_y cos²ψ + i_z sin²ψ).
         // With u, e_ψ, e_2 orthonormal, g_ψ g_ψᵀ = (I − uuᵀ)/l² − cos²ψ g_φ g_φᵀ, so
         // A = k' I + (m_u − k') uuᵀ + (i_yy − i_x cos²ψ) g_φ g_φᵀ, k' = k + i_x/l², and
-        // Tᵀ A T leg by leg (`legs::frame_mass`), in the same loop as the rest.
+        // Tᵀ A T leg by leg (`legs::frame_mass`, g_φ ∥ w), in the same loop as the rest.
         let zero = T::zero();
         let [mut force, mut moment] = [[[zero; 6]; 3]; 2];
         let mut each = [[zero; 6]; 21];
@@ -137,12 +137,12 @@ impl<T: Real> Dynamics<T> {
             // The leg's angles through w = e_y × u = (u_z, 0, −u_x) = l cos²ψ g_φ, without cos ψ itself:
             // cos²ψ φ̇ = w·u̇, cos ψ ψ̇ = −u̇_y, and its rotation's generalized forces by Lagrange,
             // Q_φ = i_yy φ̈ + 2 (i_z − i_y) sin ψ cos ψ ψ̇ φ̇, Q_ψ = i_x ψ̈ − (i_z − i_y) sin ψ cos ψ φ̇².
-            let rho2 = u.x * u.x + u.z * u.z; // cos²ψ, and sin ψ = −u_y
-            let sin2_psi = u.y * u.y;
+            // rho2 = cos²ψ, sin ψ = −u_y, sps = sin ψ cos ψ ψ̇ φ̇.
+            let (rho2, sin2_psi) = (u.x * u.x + u.z * u.z, u.y * u.y);
             let inv_rho2 = T::one() / rho2;
             let w_u_dot = u.z * u_dot.x - u.x * u_dot.z;
             let phi_dot = w_u_dot * inv_rho2;
-            let sps = u.y * u_dot.y * phi_dot; // sin ψ cos ψ ψ̇ φ̇
+            let sps = u.y * u_dot.y * phi_dot;
             // w·ü = (w·acc − 2 l̇ w·u̇) / l, as w·u = 0; d/dt cos²ψ = −2 sin ψ cos ψ ψ̇.
             let l_dot2 = l_dot * 2.0;
             let w_u_ddot = (u.z * acc.x - u.x * acc.z - w_u_dot * l_dot2) * inv_l;
@@ -151,10 +151,11 @@ impl<T: Real> Dynamics<T> {
             let (u_acc, q) = (u.dot(&acc), u_dot.norm_squared());
             let l_ddot = u_acc + l * q;
             let u_ddot_y = (acc.y - u.y * l_ddot - u_dot.y * l_dot2) * inv_l;
-            let psi_ddot_c = -(u.y * u_dot.y * u_dot.y * inv_rho2 + u_ddot_y) * inv_rho2; // ψ̈ / cos ψ
+            // ψ̈ / cos ψ and Q_ψ / cos ψ; then g_φ Q_φ + g_ψ Q_ψ with g_φ = w / (l cos²ψ),
+            // g_ψ = −(e_y − u_y u) / (l cos ψ).
+            let psi_ddot_c = -(u.y * u_dot.y * u_dot.y * inv_rho2 + u_ddot_y) * inv_rho2;
             let q_phi = (i.y * rho2 + i.z * sin2_psi) * phi_ddot + sps * d_i2;
-            let q_psi_c = i.x * psi_ddot_c + d_i * u.y * phi_dot * phi_dot; // Q_ψ / cos ψ
-                                                                                // g_φ Q_φ + g_ψ Q_ψ, g_φ = w / (l cos²ψ), g_ψ = −(e_y − u_y u) / (l cos ψ).
+            let q_psi_c = i.x * psi_ddot_c + d_i * u.y * phi_dot * phi_dot;
             let (a_r, b_r) = (q_phi * inv_rho2 * inv_l, q_psi_c * inv_l);
 
             // The legs' parts reduced to the top joint: V_lower = s_a P / l, V_upper = uuᵀ + s_b P / l,
@@ -166,7 +167,7 @@ impl<T: Real> Dynamics<T> {
             let inv_l2 = inv_l * inv_l;
             let kappa = kk * inv_l2;
             let beta = (mu_sb + ml_sa) * inv_l;
-            let alpha = (mu_sb - kk * inv_l) * (l_dot * inv_l * 2.0);
+            let alpha = (mu_sb - kk * inv_l) * (l_dot2 * inv_l);
             let gamma = (l_ddot - s_b * q) * m_upper - kappa * u_acc
                 + (m_upper - beta) * (g_z * u.z)
                 + b_r * u.y;
