@@ -92,7 +92,7 @@ pub(super) fn legs_mass<T: Real>(
 
 /// Σ over the legs of lower triangles kept leg by leg (`each[e][n]`: element e of leg n's).
 pub(super) fn sum_legs<T: Real>(each: &[[T; 6]; 21]) -> [T; 21] {
-    each.map(|e| total(&e))
+    from_fn(|e| total(&each[e]))
 }
 
 #[cfg(test)]
