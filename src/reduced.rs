@@ -195,12 +195,10 @@ impl<T: Real> Dynamics<T> {
                 e[n] = v;
             }
         }
-        // R diag(I_p) Rᵀ = Σ_k I_k R_k R_kᵀ over R's columns.
-        let mut platform_inertia = Matrix3::zeros();
-        for (k, i_k) in md.platform.inertia.iter().enumerate() {
-            let col = rot.column(k);
-            platform_inertia += col * (col.transpose() * T::from(*i_k));
-        }
+        // R diag(I_p) Rᵀ, its lower triangle mirrored.
+        let ri = Matrix3::from_fn(|i, k| rot[(i, k)] * T::from(md.platform.inertia[k]));
+        let mut platform_inertia =
+            Matrix3::from_fn(|i, j| ri.row(i.max(j)).dot(&rot.row(i.min(j))));
         let mut bias_f = gravity * T::from(md.platform.mass);
         let mut bias_m = Vector3::zeros();
         // M_t's lower triangle: the legs', the platform's mass and inertia, a payload's.
