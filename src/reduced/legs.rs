@@ -91,6 +91,7 @@ pub(super) fn legs_mass<T: Real>(
 }
 
 /// Σ over the legs of lower triangles kept leg by leg (`each[e][n]`: element e of leg n's).
+#[inline(never)]
 pub(super) fn sum_legs<T: Real>(each: &[[T; 6]; 21]) -> [T; 21] {
     from_fn(|e| total(&each[e]))
 }
