@@ -100,7 +100,7 @@ impl<T: Real> Dynamics<T> {
         let i: Vector3<T> = lift(&(lower.body.inertia + upper.body.inertia));
         let g_z = T::from(md.gravity);
         let (d_i, ml_sa) = (i.z - i.y, m_lower * com_lower);
-        let (d_i2, ml_sa2) = (d_i * 2.0, ml_sa * com_lower);
+        let (d_i2, ml_sa2, mu_su) = (d_i * 2.0, ml_sa * com_lower, m_upper * com_upper);
 
         // M_t = platform + Σ Tᵀ A_i T with T = [I, S], S = −[r]×, and the leg's effective mass at its
         // top joint A = m_u uuᵀ + k (I − uuᵀ) + i_yy g_φ g_φᵀ + i_x g_ψ g_ψᵀ (V_lower = s_a P / l,
@@ -156,11 +156,14 @@ impl<T: Real> Dynamics<T> {
             let psi_ddot_c = -(u.y * u_dot.y * u_dot.y * inv_rho2 + u_ddot_y) * inv_rho2;
             let q_phi = (i.y * rho2 + i.z * sin2_psi) * phi_ddot + sps * d_i2;
             let q_psi_c = i.x * psi_ddot_c + d_i * u.y * phi_dot * phi_dot;
-            let (a_r, b_r) = (q_phi * inv_rho2 * inv_l, q_psi_c * inv_l);
+            let g2 = inv_rho2 * inv_l;
+            let (a_r, b_r) = (q_phi * g2, q_psi_c * inv_l);
 
             // The legs' parts reduced to the top joint: V_lower = s_a P / l, V_upper = uuᵀ + s_b P / l,
             // P = I − uuᵀ, with P ü = (P acc − 2 l̇ u̇) / l and u·ü = −|u̇|²:
-            // f = κ acc + α u̇ + β g + γ u, κ = K / l², β = (m_l s_a + m_u s_b) / l, K = m_l s_a² + m_u s_b².
+            // f = κ acc + α u̇ + β g + γ u, κ = K / l², β = (m_l s_a + m_u s_b) / l, K = m_l s_a² + m_u s_b²,
+            // α = 2 l̇ (m_u s_b − K / l) / l, γ = (m_u − κ) u·acc + m_u s_u |u̇|² + (m_u − β) g u_z,
+            // s_b = l − s_u; the rotation's a_r w − b_r (e_y − u_y u) added in.
             let s_b = l - com_upper;
             let mu_sb = m_upper * s_b;
             let kk = mu_sb * s_b + ml_sa2;
@@ -168,9 +171,8 @@ impl<T: Real> Dynamics<T> {
             let kappa = kk * inv_l2;
             let beta = (mu_sb + ml_sa) * inv_l;
             let alpha = (mu_sb - kk * inv_l) * (l_dot2 * inv_l);
-            let gamma = (l_ddot - s_b * q) * m_upper - kappa * u_acc
-                + (m_upper - beta) * (g_z * u.z)
-                + b_r * u.y;
+            let gamma =
+                (m_upper - kappa) * u_acc + mu_su * q + (m_upper - beta) * (g_z * u.z) + b_r * u.y;
             let f = Vector3::new(
                 kappa * acc.x + alpha * u_dot.x + gamma * u.x + a_r * u.z,
                 kappa * acc.y + alpha * u_dot.y + gamma * u.y - b_r,
@@ -188,7 +190,6 @@ impl<T: Real> Dynamics<T> {
             (d.l[n], d.l_dot[n]) = (l, l_dot);
             let k = (kk + i.x) * inv_l2;
             // b g_φ g_φᵀ = b' w wᵀ, b = i_yy − i_x cos²ψ, b' = b / (l cos²ψ)².
-            let g2 = inv_rho2 * inv_l;
             let b_w = ((i.y - i.x) * rho2 + i.z * sin2_psi) * (g2 * g2);
             let t = frame_mass(k, m_upper - k, &u, b_w, &r);
             for (e, v) in each.iter_mut().zip(t) {
