@@ -134,6 +134,13 @@ impl<T: Real> Dynamics<T> {
             let leg = LegMotion::new(&b_n, &(p + r), r, p_dot + w_r, acc);
             let (u, l, l_dot, u_dot) = (leg.u, leg.l, leg.l_dot, leg.u_dot);
             let inv_l = T::one() / l;
+            let ru = r.cross(&u);
+            let jacobian = &mut d.jacobian.data.0;
+            for j in 0..3 {
+                (jacobian[j][n], jacobian[3 + j][n]) = (u[j], ru[j]);
+            }
+            set_leg(&mut d.r, n, &r);
+            (d.l[n], d.l_dot[n]) = (l, l_dot);
             // The leg's angles through w = e_y × u = (u_z, 0, −u_x) = l cos²ψ g_φ, without cos ψ itself:
             // cos²ψ φ̇ = w·u̇, cos ψ ψ̇ = −u̇_y, and its rotation's generalized forces by Lagrange,
             // Q_φ = i_yy φ̈ + 2 (i_z − i_y) sin ψ cos ψ ψ̇ φ̇, Q_ψ = i_x ψ̈ − (i_z − i_y) sin ψ cos ψ φ̇².
@@ -181,13 +188,6 @@ impl<T: Real> Dynamics<T> {
             set_leg(&mut force, n, &f);
             set_leg(&mut moment, n, &r.cross(&f));
 
-            let ru = r.cross(&u);
-            let jacobian = &mut d.jacobian.data.0;
-            for j in 0..3 {
-                (jacobian[j][n], jacobian[3 + j][n]) = (u[j], ru[j]);
-            }
-            set_leg(&mut d.r, n, &r);
-            (d.l[n], d.l_dot[n]) = (l, l_dot);
             let k = (kk + i.x) * inv_l2;
             // b g_φ g_φᵀ = b' w wᵀ, b = i_yy − i_x cos²ψ, b' = b / (l cos²ψ)².
             let b_w = ((i.y - i.x) * rho2 + i.z * sin2_psi) * (g2 * g2);
