@@ -141,6 +141,11 @@ impl<T: Real> Dynamics<T> {
             }
             set_leg(&mut d.r, n, &r);
             (d.l[n], d.l_dot[n]) = (l, l_dot);
+            let l_dot2 = l_dot * 2.0;
+            // l̈ = u·acc + l |u̇|², ü_y = (acc_y − u_y l̈ − 2 l̇ u̇_y) / l.
+            let (u_acc, q) = (u.dot(&acc), u_dot.norm_squared());
+            let l_ddot = u_acc + l * q;
+            let u_ddot_y = (acc.y - u.y * l_ddot - u_dot.y * l_dot2) * inv_l;
             // The leg's angles through w = e_y × u = (u_z, 0, −u_x) = l cos²ψ g_φ, without cos ψ itself:
             // cos²ψ φ̇ = w·u̇, cos ψ ψ̇ = −u̇_y, and its rotation's generalized forces by Lagrange,
             // Q_φ = i_yy φ̈ + 2 (i_z − i_y) sin ψ cos ψ ψ̇ φ̇, Q_ψ = i_x ψ̈ − (i_z − i_y) sin ψ cos ψ φ̇².
@@ -151,13 +156,8 @@ impl<T: Real> Dynamics<T> {
             let phi_dot = w_u_dot * inv_rho2;
             let sps = u.y * u_dot.y * phi_dot;
             // w·ü = (w·acc − 2 l̇ w·u̇) / l, as w·u = 0; d/dt cos²ψ = −2 sin ψ cos ψ ψ̇.
-            let l_dot2 = l_dot * 2.0;
             let w_u_ddot = (u.z * acc.x - u.x * acc.z - w_u_dot * l_dot2) * inv_l;
             let phi_ddot = (w_u_ddot + sps * 2.0) * inv_rho2;
-            // l̈ = u·acc + l |u̇|², ü_y = (acc_y − u_y l̈ − 2 l̇ u̇_y) / l.
-            let (u_acc, q) = (u.dot(&acc), u_dot.norm_squared());
-            let l_ddot = u_acc + l * q;
-            let u_ddot_y = (acc.y - u.y * l_ddot - u_dot.y * l_dot2) * inv_l;
             // ψ̈ / cos ψ and Q_ψ / cos ψ; then g_φ Q_φ + g_ψ Q_ψ with g_φ = w / (l cos²ψ),
             // g_ψ = −(e_y − u_y u) / (l cos ψ).
             let psi_ddot_c = -(u.y * u_dot.y * u_dot.y * inv_rho2 + u_ddot_y) * inv_rho2;
