@@ -134,6 +134,7 @@ impl<T: Real> Dynamics<T> {
             let leg = LegMotion::new(&b_n, &(p + r), r, p_dot + w_r, acc);
             let (u, l, l_dot, u_dot) = (leg.u, leg.l, leg.l_dot, leg.u_dot);
             let inv_l = T::one() / l;
+            // Stored as soon as known: fewer values live across the loop's body (it spills).
             let ru = r.cross(&u);
             let jacobian = &mut d.jacobian.data.0;
             for j in 0..3 {
