@@ -134,6 +134,11 @@ impl<T: Real> Dynamics<T> {
             let leg = LegMotion::new(&b_n, &(p + r), r, p_dot + w_r, acc);
             let (u, l, l_dot, u_dot) = (leg.u, leg.l, leg.l_dot, leg.u_dot);
             let inv_l = T::one() / l;
+            let l_dot2 = l_dot * 2.0;
+            // l̈ = u·acc + l |u̇|², ü_y = (acc_y − u_y l̈ − 2 l̇ u̇_y) / l.
+            let (u_acc, q) = (u.dot(&acc), u_dot.norm_squared());
+            let l_ddot = u_acc + l * q;
+            let u_ddot_y = (acc.y - u.y * l_ddot - u_dot.y * l_dot2) * inv_l;
             // Stored as soon as known: fewer values live across the loop's body (it spills).
             let ru = r.cross(&u);
             let jacobian = &mut d.jacobian.data.0;
@@ -142,11 +147,6 @@ impl<T: Real> Dynamics<T> {
             }
             set_leg(&mut d.r, n, &r);
             (d.l[n], d.l_dot[n]) = (l, l_dot);
-            let l_dot2 = l_dot * 2.0;
-            // l̈ = u·acc + l |u̇|², ü_y = (acc_y − u_y l̈ − 2 l̇ u̇_y) / l.
-            let (u_acc, q) = (u.dot(&acc), u_dot.norm_squared());
-            let l_ddot = u_acc + l * q;
-            let u_ddot_y = (acc.y - u.y * l_ddot - u_dot.y * l_dot2) * inv_l;
             // The leg's angles through w = e_y × u = (u_z, 0, −u_x) = l cos²ψ g_φ, without cos ψ itself:
             // cos²ψ φ̇ = w·u̇, cos ψ ψ̇ = −u̇_y, and its rotation's generalized forces by Lagrange,
             // Q_φ = i_yy φ̈ + 2 (i_z − i_y) sin ψ cos ψ ψ̇ φ̇, Q_ψ = i_x ψ̈ − (i_z − i_y) sin ψ cos ψ φ̇².
