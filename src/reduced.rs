@@ -134,12 +134,18 @@ impl<T: Real> Dynamics<T> {
             let leg = LegMotion::new(&b_n, &(p + r), r, p_dot + w_r, acc);
             let (u, l, l_dot, u_dot) = (leg.u, leg.l, leg.l_dot, leg.u_dot);
             let inv_l = T::one() / l;
+            // The leg's angles through w = e_y × u = (u_z, 0, −u_x) = l cos²ψ g_φ, without cos ψ itself:
+            // cos²ψ φ̇ = w·u̇, cos ψ ψ̇ = −u̇_y, and its rotation's generalized forces by Lagrange,
+            // Q_φ = i_yy φ̈ + 2 (i_z − i_y) sin ψ cos ψ ψ̇ φ̇, Q_ψ = i_x ψ̈ − (i_z − i_y) sin ψ cos ψ φ̇².
+            // l̈ = u·acc + l |u̇|², ü_y = (acc_y − u_y l̈ − 2 l̇ u̇_y) / l, w·ü = (w·acc − 2 l̇ w·u̇) / l.
             let l_dot2 = l_dot * 2.0;
-            // l̈ = u·acc + l |u̇|², ü_y = (acc_y − u_y l̈ − 2 l̇ u̇_y) / l.
             let (u_acc, q) = (u.dot(&acc), u_dot.norm_squared());
             let l_ddot = u_acc + l * q;
             let u_ddot_y = (acc.y - u.y * l_ddot - u_dot.y * l_dot2) * inv_l;
-            // Stored as soon as known: fewer values live across the loop's body (it spills).
+            let w_u_dot = u.z * u_dot.x - u.x * u_dot.z;
+            let w_u_ddot = (u.z * acc.x - u.x * acc.z - w_u_dot * l_dot2) * inv_l;
+            // J, r, l, l̇ stored here, after acc's uses but the force's: fewer values live across
+            // the loop's body, which spills.
             let ru = r.cross(&u);
             let jacobian = &mut d.jacobian.data.0;
             for j in 0..3 {
@@ -147,17 +153,11 @@ impl<T: Real> Dynamics<T> {
             }
             set_leg(&mut d.r, n, &r);
             (d.l[n], d.l_dot[n]) = (l, l_dot);
-            // The leg's angles through w = e_y × u = (u_z, 0, −u_x) = l cos²ψ g_φ, without cos ψ itself:
-            // cos²ψ φ̇ = w·u̇, cos ψ ψ̇ = −u̇_y, and its rotation's generalized forces by Lagrange,
-            // Q_φ = i_yy φ̈ + 2 (i_z − i_y) sin ψ cos ψ ψ̇ φ̇, Q_ψ = i_x ψ̈ − (i_z − i_y) sin ψ cos ψ φ̇².
-            // rho2 = cos²ψ, sin ψ = −u_y, sps = sin ψ cos ψ ψ̇ φ̇.
+            // rho2 = cos²ψ, sin ψ = −u_y, sps = sin ψ cos ψ ψ̇ φ̇; d/dt cos²ψ = −2 sin ψ cos ψ ψ̇.
             let (rho2, sin2_psi) = (u.x * u.x + u.z * u.z, u.y * u.y);
             let inv_rho2 = T::one() / rho2;
-            let w_u_dot = u.z * u_dot.x - u.x * u_dot.z;
             let phi_dot = w_u_dot * inv_rho2;
             let sps = u.y * u_dot.y * phi_dot;
-            // w·ü = (w·acc − 2 l̇ w·u̇) / l, as w·u = 0; d/dt cos²ψ = −2 sin ψ cos ψ ψ̇.
-            let w_u_ddot = (u.z * acc.x - u.x * acc.z - w_u_dot * l_dot2) * inv_l;
             let phi_ddot = (w_u_ddot + sps * 2.0) * inv_rho2;
             // ψ̈ / cos ψ and Q_ψ / cos ψ; then g_φ Q_φ + g_ψ Q_ψ with g_φ = w / (l cos²ψ),
             // g_ψ = −(e_y − u_y u) / (l cos ψ).
