@@ -35,6 +35,41 @@ impl Mode {
     }
 }
 
+/// A law's (or an input's) generalized forces: the six leg forces alone (F zero off the leg
+/// lengths, the actuated mode), or all 18.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Forces<T = f64> {
+    Legs(Vector6<T>),
+    All(SVector<T, 18>),
+}
+
+impl<T: Real> Forces<T> {
+    /// The 18-vector F (out of line: off the hot path).
+    #[inline(never)]
+    pub fn full(&self) -> SVector<T, 18> {
+        match self {
+            Forces::Legs(f) => paper::leg_forces(f),
+            Forces::All(f) => *f,
+        }
+    }
+
+    /// The leg forces, F[0..6].
+    pub fn legs(&self) -> Vector6<T> {
+        match self {
+            Forces::Legs(f) => *f,
+            Forces::All(f) => f.fixed_rows::<6>(0).into(),
+        }
+    }
+
+    /// The forces held: the six, or the 18.
+    pub fn as_mut_slice(&mut self) -> &mut [T] {
+        match self {
+            Forces::Legs(f) => f.as_mut_slice(),
+            Forces::All(f) => f.as_mut_slice(),
+        }
+    }
+}
+
 /// The controller's settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Control {
@@ -135,7 +170,7 @@ impl Control {
     }
 
     /// Clamps the leg forces F[0..6] to ±force_limit, if there is one (a clamped force is constant).
-    pub fn saturate<T: Real>(&self, f: &mut SVector<T, 18>) {
+    pub fn saturate<T: Real, const N: usize>(&self, f: &mut SVector<T, N>) {
         let limit = self.force_limit;
         if limit > 0.0 {
             for v in f.fixed_rows_mut::<6>(0).iter_mut() {
@@ -155,8 +190,18 @@ impl Control {
         d: &Dynamics<T>,
         x_ddot_cmd: &Vector6<T>,
     ) -> Option<SVector<T, 18>> {
+        self.forces_of(m, d, x_ddot_cmd).map(|f| f.full())
+    }
+
+    /// `forces`, the actuated mode's as the six leg forces alone.
+    pub fn forces_of<T: Real>(
+        &self,
+        m: &Mechanism,
+        d: &Dynamics<T>,
+        x_ddot_cmd: &Vector6<T>,
+    ) -> Option<Forces<T>> {
         let w = d.required_wrench(x_ddot_cmd);
-        let mut f = match self.mode {
+        let f = match self.mode {
             Mode::Actuated => {
                 let legs = match d.leg_forces(&w) {
                     Some(legs) => legs,
@@ -172,11 +217,17 @@ impl Control {
                     ),
                     None => return None,
                 };
-                paper::leg_forces(&legs)
+                return self.checked(legs).map(Forces::Legs);
             }
             Mode::Eq17 => eq17_forces(m, d, &w),
             Mode::MinNorm => d.min_norm_forces(&w),
         };
+        self.checked(f).map(Forces::All)
+    }
+
+    /// F saturated, if finite.
+    #[inline]
+    fn checked<T: Real, const N: usize>(&self, mut f: SVector<T, N>) -> Option<SVector<T, N>> {
         self.saturate(&mut f);
         finite(&f).then_some(f)
     }
@@ -190,7 +241,7 @@ impl Control {
         d: &Dynamics<T>,
         x: &Vector6<T>,
         x_dot: &Vector6<T>,
-    ) -> Option<SVector<T, 18>> {
+    ) -> Option<Forces<T>> {
         self.law_on(m, &path.at(t), d, x, x_dot)
     }
 
@@ -202,8 +253,8 @@ impl Control {
         d: &Dynamics<T>,
         x: &Vector6<T>,
         x_dot: &Vector6<T>,
-    ) -> Option<SVector<T, 18>> {
-        self.forces(m, d, &self.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot))
+    ) -> Option<Forces<T>> {
+        self.forces_of(m, d, &self.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot))
     }
 
     /// The paper plant's law at time t on the path: PD on q (eqs 20-21), then eqs 17-19 in the 18
@@ -220,13 +271,11 @@ impl Control {
         let r = path.at(t);
         let (q_d, q_d_dot, q_d_ddot) = joint_coordinates(&legs(m, &r.x, &r.x_dot, &r.x_ddot));
         let f_prime = self.pd((&q_d, &q_d_dot, &q_d_ddot), q, q_dot); // eqs 20-21
-        let mut f = match self.mode {
+        self.checked(match self.mode {
             Mode::Actuated => paper::leg_forces(&paper::control_actuated(terms, &f_prime)),
             Mode::Eq17 => paper::control_eq17(terms, &f_prime),
             Mode::MinNorm => paper::control_min_norm(terms, &f_prime),
-        };
-        self.saturate(&mut f);
-        finite(&f).then_some(f)
+        })
     }
 }
 
@@ -299,7 +348,7 @@ impl Controller {
         x_dot: &Vector6<f64>,
     ) -> Result<Vector18, SimError> {
         self.check(t, x, x_dot)?;
-        self.law(t, x, x_dot)
+        self.law(t, x, x_dot).map(|f| f.full())
     }
 
     /// The leg forces F (the first six generalized forces) at (t, x, ẋ) and their exact time
@@ -316,8 +365,8 @@ impl Controller {
     ) -> Result<(Vector6<f64>, Vector6<f64>), SimError> {
         self.check(t, x, x_dot)?;
         let f = self.law(Dual64::new(t, 1.0), &duals(x, d_x), &duals(x_dot, d_x_dot))?;
-        let legs = f.fixed_rows::<6>(0);
-        Ok((values(&legs.into()), derivatives(&legs.into())))
+        let legs = f.legs();
+        Ok((values(&legs), derivatives(&legs)))
     }
 
     /// The closed loop's checks on a measured state (see the struct's text).
@@ -357,7 +406,7 @@ impl Controller {
         t: T,
         x: &Vector6<T>,
         x_dot: &Vector6<T>,
-    ) -> Result<SVector<T, 18>, SimError> {
+    ) -> Result<Forces<T>, SimError> {
         let m = &self.mechanism;
         let d = Dynamics::new(m, x, x_dot);
         self.control

@@ -62,7 +62,7 @@ pub fn reduced_directional(
     };
     let mut d = Dynamics::new(m, &x, &x_dot);
     seed_wrench(&mut d);
-    let (mut f, legs_only) = drive_forces(drive, t, y.as_slice(), |path, control| {
+    let mut f = drive_forces(drive, t, y.as_slice(), |path, control| {
         let mut r = path.at(Dual64::from(t));
         if let Some(u) = &path.target {
             // The polynomial is linear in its coefficients: their change is its own polynomial.
@@ -93,11 +93,11 @@ pub fn reduced_directional(
         }
     })?;
     if let Drive::Forces { .. } = drive {
-        for (v, dv) in f.iter_mut().zip(du.forces.iter()) {
+        for (v, dv) in f.as_mut_slice().iter_mut().zip(du.forces.iter()) {
             v.eps += dv;
         }
     }
-    let out = derivatives(&reduced_derivative(&yd, &d, &f, legs_only));
+    let out = derivatives(&reduced_derivative(&yd, &d, &f));
     if !finite(&out) {
         return Err(SimError::NotFinite {
             time: t,

@@ -4,7 +4,7 @@
 use super::checks::{singular, workspace, Legs};
 use super::plant::{PaperPlant, Plant, ReducedPlant};
 use super::{count, Formulation, SimError};
-use crate::control::Control;
+use crate::control::{Control, Forces};
 use crate::integrate::{Dopri5, Failure, Stats, Tolerance};
 use crate::kinematics::{leg_jacobian, Vector18};
 use crate::linalg::finite;
@@ -150,23 +150,28 @@ fn rhs<P: Plant<N>, const N: usize>(
     y: &SVector<f64, N>,
 ) -> Result<SVector<f64, N>, SimError> {
     let e = P::equations(m, y);
-    let (f, legs_only) = drive_forces(drive, t, y.as_slice(), |path, control| {
+    let f = drive_forces(drive, t, y.as_slice(), |path, control| {
         law::<P, N>(m, path, control, t, y, &e)
     })?;
-    Ok(P::derivative(y, &e, &f, legs_only))
+    Ok(P::derivative(y, &e, &f))
 }
 
 /// The generalized forces of `drive` at t (`law` evaluates the control law), in the scalar of
-/// `law`, and whether they act on the legs only; an error naming the state `y` if the law's are
-/// not finite.
+/// `law`; an error naming the state `y` if the law's are not finite.
 pub(crate) fn drive_forces<T: Real>(
     drive: &Drive,
     t: f64,
     y: &[f64],
-    law: impl FnOnce(&Trajectory, &Control) -> Option<SVector<T, 18>>,
-) -> Result<(SVector<T, 18>, bool), SimError> {
+    law: impl FnOnce(&Trajectory, &Control) -> Option<Forces<T>>,
+) -> Result<Forces<T>, SimError> {
     Ok(match drive {
-        Drive::Forces { input, legs_only } => (lift(&input.at(t)), *legs_only),
+        Drive::Forces { input, legs_only } => {
+            let f = lift(&input.at(t));
+            match legs_only {
+                true => Forces::Legs(f.fixed_rows::<6>(0).into()),
+                false => Forces::All(f),
+            }
+        }
         Drive::Law {
             path,
             control,
@@ -180,12 +185,11 @@ pub(crate) fn drive_forces<T: Real>(
                 }
                 _ => *path,
             };
-            let f = law(path, control).ok_or_else(|| SimError::NotFinite {
+            law(path, control).ok_or_else(|| SimError::NotFinite {
                 time: t,
                 what: "control law's forces",
                 values: y.to_vec(),
-            })?;
-            (f, control.mode == crate::control::Mode::Actuated)
+            })?
         }
     })
 }
@@ -200,7 +204,7 @@ fn law<P: Plant<N>, const N: usize>(
     t: f64,
     y: &SVector<f64, N>,
     e: &P::Equations,
-) -> Option<Vector18> {
+) -> Option<Forces> {
     if control.payload_known && control.wrench_feedforward {
         return P::control(m, path, control, t, y, e);
     }
@@ -336,7 +340,7 @@ impl Motion {
     pub fn control(&self, m: &Mechanism, path: &Trajectory, control: &Control) -> Option<Vector18> {
         with_plant!(&self.state, |y, P| {
             let e = P::equations(m, y);
-            law::<P, _>(m, path, control, self.time, y, &e)
+            law::<P, _>(m, path, control, self.time, y, &e).map(|f| f.full())
         })
     }
 

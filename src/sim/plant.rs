@@ -1,8 +1,8 @@
 //! The two formulations behind one trait: the state vector, the equations at a state, ẏ under given
 //! generalized forces, and what the state implies (pose, legs, residual).
 
-use crate::control::Control;
-use crate::kinematics::{forward, lengths_and_rates, Vector18};
+use crate::control::{Control, Forces};
+use crate::kinematics::{forward, lengths_and_rates};
 use crate::paper;
 use crate::params::Mechanism;
 use crate::reduced::Dynamics;
@@ -27,14 +27,9 @@ pub trait Plant<const N: usize> {
         t: f64,
         y: &SVector<f64, N>,
         e: &Self::Equations,
-    ) -> Option<Vector18>;
-    /// ẏ under the generalized forces F; `legs_only`: F is zero off the six leg lengths.
-    fn derivative(
-        y: &SVector<f64, N>,
-        e: &Self::Equations,
-        f: &Vector18,
-        legs_only: bool,
-    ) -> SVector<f64, N>;
+    ) -> Option<Forces>;
+    /// ẏ under the generalized forces F.
+    fn derivative(y: &SVector<f64, N>, e: &Self::Equations, f: &Forces) -> SVector<f64, N>;
     /// The pose x the state implies (all the step checks need); `None` if there is none.
     fn position(m: &Mechanism, y: &SVector<f64, N>) -> Option<Vector6<f64>>;
     /// The pose x and its rate ẋ.
@@ -68,14 +63,12 @@ fn join<T: Real, const H: usize, const N: usize>(
 pub(crate) fn reduced_derivative<T: Real>(
     y: &SVector<T, 12>,
     d: &Dynamics<T>,
-    f: &SVector<T, 18>,
-    legs_only: bool,
+    f: &Forces<T>,
 ) -> SVector<T, 12> {
     // The plant moves under the forces the controller computed, not under the wrench it wanted.
-    let wrench = if legs_only {
-        d.wrench_of_leg_forces(&f.fixed_rows::<6>(0).into())
-    } else {
-        d.wrench_of(f)
+    let wrench = match f {
+        Forces::Legs(f) => d.wrench_of_leg_forces(f),
+        Forces::All(f) => d.wrench_of(f),
     };
     join(&y.fixed_rows::<6>(6).into(), &d.acceleration(&wrench))
 }
@@ -102,18 +95,13 @@ impl Plant<12> for ReducedPlant {
         t: f64,
         y: &SVector<f64, 12>,
         d: &Dynamics,
-    ) -> Option<Vector18> {
+    ) -> Option<Forces> {
         let (x, x_dot) = halves(y);
         control.pose_law(m, path, t, d, &x, &x_dot)
     }
 
-    fn derivative(
-        y: &SVector<f64, 12>,
-        d: &Dynamics,
-        f: &Vector18,
-        legs_only: bool,
-    ) -> SVector<f64, 12> {
-        reduced_derivative(y, d, f, legs_only)
+    fn derivative(y: &SVector<f64, 12>, d: &Dynamics, f: &Forces) -> SVector<f64, 12> {
+        reduced_derivative(y, d, f)
     }
 
     fn position(_: &Mechanism, y: &SVector<f64, 12>) -> Option<Vector6<f64>> {
@@ -166,20 +154,17 @@ impl Plant<36> for PaperPlant {
         t: f64,
         y: &SVector<f64, 36>,
         terms: &paper::Equations,
-    ) -> Option<Vector18> {
+    ) -> Option<Forces> {
         let (q, q_dot) = halves(y);
-        control.joint_law(m, path, t, &q, &q_dot, terms)
+        control
+            .joint_law(m, path, t, &q, &q_dot, terms)
+            .map(Forces::All)
     }
 
-    fn derivative(
-        y: &SVector<f64, 36>,
-        terms: &paper::Equations,
-        f: &Vector18,
-        _: bool,
-    ) -> SVector<f64, 36> {
+    fn derivative(y: &SVector<f64, 36>, terms: &paper::Equations, f: &Forces) -> SVector<f64, 36> {
         join(
             &y.fixed_rows::<18>(18).into(),
-            &paper::forward_dynamics(terms, f),
+            &paper::forward_dynamics(terms, &f.full()),
         ) // eq 16
     }
 
