@@ -35,18 +35,23 @@ pub fn procrustes(h: &Matrix3<f64>) -> Option<Matrix3<f64>> {
 }
 
 /// X with A X = B for a symmetric positive definite A (its lower triangle is read), by Cholesky;
-/// `None` if A is not positive definite (or holds a NaN). The loops run over all of 0..N with the
-/// triangle as a condition, so that they unroll completely at N = 6.
+/// `None` if A is not positive definite (or holds a NaN). In `f64` the loops run over all of 0..N
+/// with the triangle as a condition, so that they unroll completely at N = 6; in dual numbers (exact
+/// derivatives, off the hot path) over the triangle only, at a fraction of the code.
 #[allow(clippy::needless_range_loop)]
 pub fn spd_solve<T: Real, const N: usize, const K: usize>(
     a: &SMatrix<T, N, N>,
     b: &SMatrix<T, N, K>,
 ) -> Option<SMatrix<T, N, K>> {
+    let unroll = size_of::<T>() == size_of::<f64>();
+    // The loop bounds: k < `below(j)` and i ≥ `from(j)` hold the triangle's.
+    let below = |j: usize| if unroll { N } else { j };
+    let from = |j: usize| if unroll { 0 } else { j };
     let mut l = [[T::zero(); N]; N];
     let mut inv = [T::zero(); N];
     for j in 0..N {
         let mut d = a[(j, j)];
-        for k in 0..N {
+        for k in 0..below(j) {
             if k < j {
                 d -= l[j][k] * l[j][k];
             }
@@ -57,10 +62,10 @@ pub fn spd_solve<T: Real, const N: usize, const K: usize>(
         }
         let s = T::one() / d.sqrt();
         inv[j] = s;
-        for i in 0..N {
+        for i in from(j + 1)..N {
             if i > j {
                 let mut v = a[(i, j)];
-                for k in 0..N {
+                for k in 0..below(j) {
                     if k < j {
                         v -= l[i][k] * l[j][k];
                     }
@@ -73,7 +78,7 @@ pub fn spd_solve<T: Real, const N: usize, const K: usize>(
     for c in 0..K {
         for i in 0..N {
             let mut v = x[(i, c)];
-            for k in 0..N {
+            for k in 0..below(i) {
                 if k < i {
                     v -= l[i][k] * x[(k, c)];
                 }
@@ -83,7 +88,7 @@ pub fn spd_solve<T: Real, const N: usize, const K: usize>(
         for n in 0..N {
             let i = N - 1 - n;
             let mut v = x[(i, c)];
-            for k in 0..N {
+            for k in from(i + 1)..N {
                 if k > i {
                     v -= l[k][i] * x[(k, c)];
                 }
@@ -95,18 +100,40 @@ pub fn spd_solve<T: Real, const N: usize, const K: usize>(
 }
 
 /// x with A x = b for a general 6×6 A given by its rows, by LU with partial pivoting; `None` at an
-/// exactly zero pivot. One `eliminate` per column, each at a constant column, so that the whole
-/// solve unrolls; the back substitution's loops run over all of 0..6 as in `spd_solve`.
+/// exactly zero pivot. Column 0 is eliminated from A into the working copy (A is not copied first),
+/// then the others by `eliminate`; the back substitution's loops run over all of 0..6 as in
+/// `spd_solve`.
 #[allow(clippy::needless_range_loop)]
 #[inline]
 pub fn solve_rows<T: Real>(a: &[[T; 6]; 6], b: &Vector6<T>) -> Option<Vector6<T>> {
-    let (mut a, mut x): (_, [T; 6]) = (*a, (*b).into());
-    eliminate::<T, 0>(&mut a, &mut x)?;
-    eliminate::<T, 1>(&mut a, &mut x)?;
-    eliminate::<T, 2>(&mut a, &mut x)?;
-    eliminate::<T, 3>(&mut a, &mut x)?;
-    eliminate::<T, 4>(&mut a, &mut x)?;
-    eliminate::<T, 5>(&mut a, &mut x)?;
+    let mut x: [T; 6] = (*b).into();
+    let p = pivot(a, 0)?;
+    x.swap(p, 0);
+    let inv = T::one() / a[p][0];
+    // Rows 0 and p swapped, then column 0 cleared below row 0 (and no longer read).
+    let mut a: [[T; 6]; 6] = std::array::from_fn(|i| {
+        let row = match i {
+            0 => return a[p],
+            _ if i == p => &a[0],
+            _ => &a[i],
+        };
+        let f = row[0] * inv;
+        x[i] -= f * x[0];
+        std::array::from_fn(|j| if j == 0 { f } else { row[j] - f * a[p][j] })
+    });
+    if size_of::<T>() == size_of::<f64>() {
+        // One call per column, each at a constant column: the whole elimination unrolls.
+        eliminate(&mut a, &mut x, 1)?;
+        eliminate(&mut a, &mut x, 2)?;
+        eliminate(&mut a, &mut x, 3)?;
+        eliminate(&mut a, &mut x, 4)?;
+        eliminate(&mut a, &mut x, 5)?;
+    } else {
+        // Dual numbers (exact derivatives, off the hot path): a loop, at a fraction of the code.
+        for k in 1..6 {
+            eliminate(&mut a, &mut x, k)?;
+        }
+    }
     for n in 0..6 {
         let i = 5 - n;
         let mut v = x[i];
@@ -120,33 +147,37 @@ pub fn solve_rows<T: Real>(a: &[[T; 6]; 6], b: &Vector6<T>) -> Option<Vector6<T>
     Some(Vector6::from(x))
 }
 
-/// Column K of `solve_rows`' elimination: the pivot (the largest |a_iK|, i ≥ K) to row K, then
-/// column K cleared below it (columns before K are done and no longer read); `None` at a zero (or NaN) pivot.
+/// The pivot row of column k: the largest |a_ik|, i ≥ k; `None` if it is zero (or NaN).
 #[inline(always)]
-#[allow(clippy::needless_range_loop)]
-fn eliminate<T: Real, const K: usize>(a: &mut [[T; 6]; 6], x: &mut [T; 6]) -> Option<()> {
-    let mut p = K;
-    let mut best = a[K][K].value().abs();
-    for (i, row) in a.iter().enumerate().skip(K + 1) {
-        if row[K].value().abs() > best {
-            best = row[K].value().abs();
+fn pivot<T: Real>(a: &[[T; 6]; 6], k: usize) -> Option<usize> {
+    let mut p = k;
+    let mut best = a[k][k].value().abs();
+    for (i, row) in a.iter().enumerate().skip(k + 1) {
+        if row[k].value().abs() > best {
+            best = row[k].value().abs();
             p = i;
         }
     }
-    if best == 0.0 || best.is_nan() {
-        return None;
+    (best != 0.0 && !best.is_nan()).then_some(p)
+}
+
+/// Column k of `solve_rows`' elimination: the pivot to row k, then column k cleared below it
+/// (columns before k are done and no longer read); `None` at a zero (or NaN) pivot.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn eliminate<T: Real>(a: &mut [[T; 6]; 6], x: &mut [T; 6], k: usize) -> Option<()> {
+    let p = pivot(a, k)?;
+    for j in k..6 {
+        (a[k][j], a[p][j]) = (a[p][j], a[k][j]);
     }
-    for j in K..6 {
-        (a[K][j], a[p][j]) = (a[p][j], a[K][j]);
-    }
-    x.swap(p, K);
-    let inv = T::one() / a[K][K];
-    for i in K + 1..6 {
-        let f = a[i][K] * inv;
-        for j in K + 1..6 {
-            a[i][j] -= f * a[K][j];
+    x.swap(p, k);
+    let inv = T::one() / a[k][k];
+    for i in k + 1..6 {
+        let f = a[i][k] * inv;
+        for j in k + 1..6 {
+            a[i][j] -= f * a[k][j];
         }
-        x[i] -= f * x[K];
+        x[i] -= f * x[k];
     }
     Some(())
 }
