@@ -208,6 +208,20 @@ fn law<P: Plant<N>, const N: usize>(
     if control.payload_known && control.wrench_feedforward {
         return P::control(m, path, control, t, y, e);
     }
+    law_on_model::<P, N>(m, path, control, t, y, e)
+}
+
+/// `law` when the controller's model may differ from the plant's (out of line, so that the common
+/// case inlines).
+#[inline(never)]
+fn law_on_model<P: Plant<N>, const N: usize>(
+    m: &Mechanism,
+    path: &Trajectory,
+    control: &Control,
+    t: f64,
+    y: &SVector<f64, N>,
+    e: &P::Equations,
+) -> Option<Forces> {
     match control.model(m) {
         Cow::Borrowed(_) => P::control(m, path, control, t, y, e),
         Cow::Owned(model) => P::control(&model, path, control, t, y, &P::equations(&model, y)),
