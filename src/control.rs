@@ -220,7 +220,7 @@ impl Control {
                 return self.checked(legs).map(Forces::Legs);
             }
             Mode::Eq17 => eq17_forces(m, d, &w),
-            Mode::MinNorm => d.min_norm_forces(&w),
+            Mode::MinNorm => min_norm_forces(d, &w),
         };
         self.checked(f).map(Forces::All)
     }
@@ -284,10 +284,17 @@ impl Control {
 /// to it with Q_tᵀ F = w. The set of F with B F = eq 18's right-hand side is that of Q_tᵀ F = w, and
 /// B^# picks in it the F − C q̇ − G of least norm: F = C q̇ + G + Q_t (Q_tᵀ Q_t)⁻¹ (w − Q_tᵀ (C q̇ + G)).
 /// The joint state is on the constraint manifold, where the paper's R(q) is the pose's R(c).
+#[inline(never)]
 fn eq17_forces<T: Real>(m: &Mechanism, d: &Dynamics<T>, w: &Vector6<T>) -> SVector<T, 18> {
     let (q, q_dot, _) = joint_coordinates(&d.legs(m));
     let b = paper::bias(m, &q, &q_dot, rotation(&d.rodrigues()));
     b + d.min_norm_forces(&(w - d.wrench_of(&b)))
+}
+
+/// `Dynamics::min_norm_forces`, out of line: the actuated mode's law stays small.
+#[inline(never)]
+fn min_norm_forces<T: Real>(d: &Dynamics<T>, w: &Vector6<T>) -> SVector<T, 18> {
+    d.min_norm_forces(w)
 }
 
 /// |F| over the twelve passive coordinates (φ, ψ), in either mode that drives them (2 and 3).
