@@ -102,20 +102,21 @@ impl Dopri5 {
     /// answering `Ok(true)`) or refuse the step's end state; a refusal ends the integration there.
     pub fn integrate<const N: usize, Err>(
         &mut self,
-        f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, Err>,
+        mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, Err>,
         accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
         t0: f64,
         y: &mut SVector<f64, N>,
         t1: f64,
     ) -> Result<(), Failure<Err>> {
-        self.integrate_fsal(f, accept, t0, y, t1, &mut None)
+        self.integrate_fsal(|t, y, _| f(t, y), accept, t0, y, t1, &mut None)
     }
 
     /// `integrate`, taking ẏ(t0) from `fsal` if it holds it, and leaving ẏ(t1) there (first same as
-    /// last across calls) unless `accept` corrected the end state.
+    /// last across calls) unless `accept` corrected the end state. `f(t, y, end)` is told whether y
+    /// is a trial step's end state (the last stage), which `accept` then sees if the step is taken.
     pub fn integrate_fsal<const N: usize, Err>(
         &mut self,
-        mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, Err>,
+        mut f: impl FnMut(f64, &SVector<f64, N>, bool) -> Result<SVector<f64, N>, Err>,
         mut accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
         t0: f64,
         y: &mut SVector<f64, N>,
@@ -136,7 +137,7 @@ impl Dopri5 {
             Some(k) => k,
             None => {
                 self.stats.evaluations += 1;
-                match f(t, y) {
+                match f(t, y, false) {
                     Ok(k) => k,
                     Err(error) => return Err(Failure::Model { time: t, error }),
                 }
@@ -164,16 +165,16 @@ impl Dopri5 {
                     self.stats.accepted += 1;
                     *y = y_new;
                     t = t_new;
-                    let grow = (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0);
+                    // A last step cut short of `h` keeps it: no powf then (a 1 ms master step).
                     if !last || h >= self.h {
-                        self.h = h * grow;
+                        self.h = h * (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0);
                     }
                     if last {
                         *fsal = (!corrected).then_some(k7);
                         return Ok(());
                     }
                     k1 = if corrected {
-                        match f(t, y) {
+                        match f(t, y, false) {
                             Ok(k) => k,
                             Err(error) => return Err(Failure::Model { time: t, error }),
                         }
@@ -208,7 +209,7 @@ impl Dopri5 {
     #[allow(clippy::type_complexity)]
     fn step<const N: usize, Err>(
         &mut self,
-        f: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, Err>,
+        f: &mut impl FnMut(f64, &SVector<f64, N>, bool) -> Result<SVector<f64, N>, Err>,
         t: f64,
         y: &SVector<f64, N>,
         k1: &SVector<f64, N>,
@@ -226,7 +227,7 @@ impl Dopri5 {
                 }
             }
             self.stats.evaluations += 1;
-            k[s + 1] = f(t + C[s] * h, &y_new)?;
+            k[s + 1] = f(t + C[s] * h, &y_new, s == 5)?;
         }
         let mut err = SVector::<f64, N>::zeros();
         for j in 0..7 {

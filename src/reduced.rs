@@ -335,6 +335,11 @@ impl<T: Real> Dynamics<T> {
     pub fn leg_rates(&self) -> Vector6<T> {
         Vector6::from(self.l_dot)
     }
+
+    /// l and the top joints r_i = R a_i (`r[k][i]`: component k of leg i's), as `new` computed them.
+    pub fn lengths_and_top_joints(&self) -> (&[T; 6], &[[T; 6]; 3]) {
+        (&self.l, &self.r)
+    }
 }
 
 impl Dynamics {

@@ -93,16 +93,58 @@ pub fn jacobian_and_legs(
     x: &Vector6<f64>,
     x_dot: &Vector6<f64>,
 ) -> Result<(Matrix6<f64>, Vector6<f64>, Vector6<f64>), Unreachable> {
+    let rate = leg_rate(x, x_dot);
+    let (mut l, mut l_dot) = (Vector6::zeros(), Vector6::zeros());
+    let j = rows(points, x, |i, r, u, length| {
+        l[i] = length;
+        l_dot[i] = rate(r, u);
+    })?;
+    Ok((j, l, l_dot))
+}
+
+/// The legs' rates of `jacobian_and_legs` at the pose x moving with ẋ, from the Jacobian J, the legs'
+/// lengths l and their top joints r (`r[k][i]`) that the reduced dynamics computed at x
+/// (`reduced::Dynamics::new`, the same numbers to the bit): refused as `rows` refuses.
+pub fn leg_rates_at(
+    j: &Matrix6<f64>,
+    l: &Vector6<f64>,
+    r: &[[f64; 6]; 3],
+    x: &Vector6<f64>,
+    x_dot: &Vector6<f64>,
+) -> Result<Vector6<f64>, Unreachable> {
+    let rate = leg_rate(x, x_dot);
+    let mut l_dot = Vector6::zeros();
+    for i in 0..6 {
+        let u = Vector3::new(j[(i, 0)], j[(i, 1)], j[(i, 2)]);
+        reachable(i, l[i], &u)?;
+        l_dot[i] = rate(&Vector3::new(r[0][i], r[1][i], r[2][i]), &u);
+    }
+    Ok(l_dot)
+}
+
+/// l̇_i = u_i · (ṗ + ω × r_i) at the pose x moving with ẋ, from leg i's top joint r_i and direction u_i.
+fn leg_rate(
+    x: &Vector6<f64>,
+    x_dot: &Vector6<f64>,
+) -> impl Fn(&Vector3<f64>, &Vector3<f64>) -> f64 {
     let (c, c_dot): (Vector3<f64>, Vector3<f64>) =
         (x.fixed_rows::<3>(3).into(), x_dot.fixed_rows::<3>(3).into());
     let p_dot: Vector3<f64> = x_dot.fixed_rows::<3>(0).into();
     let omega = omega_map(&c) * c_dot;
-    let (mut l, mut l_dot) = (Vector6::zeros(), Vector6::zeros());
-    let j = rows(points, x, |i, r, u, length| {
-        l[i] = length;
-        l_dot[i] = u.dot(&(p_dot + omega.cross(r)));
-    })?;
-    Ok((j, l, l_dot))
+    move |r, u| u.dot(&(p_dot + omega.cross(r)))
+}
+
+/// Leg i (of length l along u) is in the workspace: not degenerate, and its top above its base.
+fn reachable(i: usize, l: f64, u: &Vector3<f64>) -> Result<(), Unreachable> {
+    if l > 1e-9 && u.z > 1e-9 {
+        Ok(())
+    } else {
+        Err(Unreachable::Leg {
+            leg: i + 1,
+            length: l,
+            u_z: u.z,
+        })
+    }
 }
 
 /// The Jacobian's rows at x; `leg(i, R a_i, u_i, l_i)` sees each leg on the way.
@@ -120,13 +162,7 @@ fn rows(
         let d = (p + r) - points.b[i];
         let l = d.norm();
         let u = d / l;
-        if !(l > 1e-9 && u.z > 1e-9) {
-            return Err(Unreachable::Leg {
-                leg: i + 1,
-                length: l,
-                u_z: u.z,
-            });
-        }
+        reachable(i, l, &u)?;
         leg(i, &r, &u, l);
         let w = r.cross(&u);
         for k in 0..3 {

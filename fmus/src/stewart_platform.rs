@@ -283,7 +283,7 @@ impl Slave for StewartPlatform {
         let run = self
             .run
             .as_mut()
-            .ok_or(StepError::Error("not initialized".into()))?;
+            .ok_or_else(|| StepError::Error("not initialized".into()))?;
         let result = run.advance(t + h - start).map_err(|e| match e {
             e @ srspm::sim::SimError::Target { .. } => {
                 loads::target_message(Self::variables(), self, &e)

@@ -1,7 +1,7 @@
 //! One motion of the platform: the state of either formulation, its time, the integrator and the cached
 //! derivative (first same as last), advanced under held or polynomial inputs, or under the control law.
 
-use super::checks::{singular, workspace, Legs};
+use super::checks::{singular, workspace, Kept, Legs};
 use super::plant::{PaperPlant, Plant, ReducedPlant};
 use super::{count, Formulation, SimError};
 use crate::control::Control;
@@ -16,7 +16,7 @@ use crate::stroke::Limit;
 use crate::trajectory::Trajectory;
 use nalgebra::{SVector, Vector6};
 use std::borrow::Cow;
-use std::cell::OnceCell;
+use std::cell::{OnceCell, RefCell};
 
 /// An input over a step: u(t) = u + u̇ (t − t_c) + ü (t − t_c)² / 2. A zero-order hold is the case
 /// with no derivatives, and then u(t) = u exactly.
@@ -142,14 +142,19 @@ macro_rules! with_plant {
     };
 }
 
-/// ẏ = f(t, y, inputs): the one right-hand side both integrators call.
-fn rhs<P: Plant<N>, const N: usize>(
+/// ẏ = f(t, y, inputs): the one right-hand side both integrators call; into `kept`, what the step
+/// checks reuse of its equations.
+fn rhs<P: Legs<N>, const N: usize>(
     m: &Mechanism,
     drive: &Drive,
     t: f64,
     y: &SVector<f64, N>,
+    kept: Option<&mut Kept<N>>,
 ) -> Result<SVector<f64, N>, SimError> {
     let e = P::equations(m, y);
+    if let Some(kept) = kept {
+        P::keep(&e, y, kept);
+    }
     let (f, legs_only) = drive_forces(drive, t, y.as_slice(), |path, control| {
         law::<P, N>(m, path, control, t, y, &e)
     })?;
@@ -328,8 +333,10 @@ impl Motion {
 
     /// ẏ = f(t, y, inputs) at the current state.
     pub fn derivative(&self, m: &Mechanism, drive: &Drive) -> Result<Vec<f64>, SimError> {
-        with_plant!(&self.state, |y, P| rhs::<P, _>(m, drive, self.time, y)
-            .map(|k| k.as_slice().to_vec()))
+        with_plant!(&self.state, |y, P| rhs::<P, _>(
+            m, drive, self.time, y, None
+        )
+        .map(|k| k.as_slice().to_vec()))
     }
 
     /// The control law's forces at the current state (a sample); `None` if not finite.
@@ -469,13 +476,18 @@ impl Motion {
         let mut inside = (self.time, lengths, rates);
         let mut stepped = false;
         let points = m.points();
+        let kept = RefCell::new(Kept::default());
         let result = ode.integrate_fsal(
-            |t, y| rhs::<P, N>(m, drive, t, y),
+            |t, y, end| {
+                let mut kept = kept.borrow_mut();
+                rhs::<P, N>(m, drive, t, y, end.then_some(&mut *kept))
+            },
             |t, y| {
                 let corrected = P::project(m, y);
-                let (j, lengths, rates) = P::checked(m, &points, t, y)?;
-                singular(&j, t, guard, &mut previous)?;
-                let now = (t, lengths, rates);
+                let kept = &mut *kept.borrow_mut();
+                P::check(m, &points, t, y, kept)?;
+                singular(&kept.j, t, guard, &mut previous)?;
+                let now = (t, kept.l, kept.l_dot);
                 if let Some(c) = m.stroke.locate(&inside, &now) {
                     return Err(SimError::Stroke(c));
                 }
@@ -556,7 +568,7 @@ impl Motion {
                 Num(MAX_RESIDUAL)
             ));
         }
-        let derivative = with_plant!(&state, |y, P| rhs::<P, _>(m, drive, time, y)
+        let derivative = with_plant!(&state, |y, P| rhs::<P, _>(m, drive, time, y, None)
             .map(|k| k.as_slice().to_vec()))
         .map_err(|e| format!("the saved state: {e}"))?;
         let fsal = (saved.len() > HEAD + n).then(|| &saved[HEAD + n..]);
