@@ -140,6 +140,10 @@ impl Stroke {
     pub fn locate(&self, start: &LegState, end: &LegState) -> Option<Crossing> {
         let (t0, l0, v0) = start;
         let (t1, l1, v1) = end;
+        // Every leg inside at the end, as on nearly every step: nothing to locate.
+        if (0..6).all(|i| self.violation(l1, v1, i).is_none()) {
+            return None;
+        }
         let h = t1 - t0;
         let hermite = |i: usize, s: f64| {
             let (s2, s3) = (s * s, s * s * s);

@@ -76,7 +76,10 @@ impl Legs<12> for ReducedPlant {
 
     fn keep(d: &Dynamics, y: &SVector<f64, 12>, kept: &mut Kept<12>) {
         let (l, r) = d.lengths_and_top_joints();
-        (kept.y, kept.j, kept.l, kept.r) = (Some(*y), d.jacobian, Vector6::from(*l), *r);
+        kept.y = Some(*y);
+        kept.j = d.jacobian;
+        kept.l = Vector6::from(*l);
+        kept.r = *r;
     }
 
     /// From what was kept at y if it was.
