@@ -212,10 +212,13 @@ pub fn determinant(j: &Matrix6<f64>) -> f64 {
 /// The row of the pivot in column `c` (`value(r)` at row r ≥ c): the last of the largest in
 /// magnitude, as `Iterator::max_by` picks under `total_cmp` (as `Lu::new` does).
 fn pivot_row(c: usize, value: impl Fn(usize) -> f64) -> usize {
-    let mut pivot = c;
+    // |v|'s bits as integers: `total_cmp`'s order on values without a sign (NaN above ∞).
+    let magnitude = |r| value(r).abs().to_bits();
+    let (mut pivot, mut largest) = (c, magnitude(c));
     for r in c + 1..6 {
-        if value(r).abs().total_cmp(&value(pivot).abs()).is_ge() {
-            pivot = r;
+        let m = magnitude(r);
+        if m >= largest {
+            (pivot, largest) = (r, m);
         }
     }
     pivot
