@@ -8,7 +8,7 @@ use crate::linalg::finite;
 use crate::params::{Mechanism, Points};
 use crate::reduced::Dynamics;
 use crate::singularity::{condition, determinant, jacobian_and_legs, leg_rates_at, pose_jacobian};
-use nalgebra::{Matrix6, SVector, Vector6};
+use nalgebra::{ArrayStorage, Matrix6, SVector, Vector6};
 
 /// What the checks of an accepted step find, in place: the leg Jacobian J, the legs' lengths l and
 /// rates l̇; and what they reuse of the right-hand side's evaluation at the step's end state
@@ -22,16 +22,15 @@ pub(super) struct Kept<const N: usize> {
     r: [[f64; 6]; 3],
 }
 
-impl<const N: usize> Default for Kept<N> {
-    fn default() -> Self {
-        Self {
-            y: None,
-            j: Matrix6::zeros(),
-            l: Vector6::zeros(),
-            l_dot: Vector6::zeros(),
-            r: [[0.0; 6]; 3],
-        }
-    }
+impl<const N: usize> Kept<N> {
+    /// Nothing kept (a constant: built where it is stored).
+    pub const NONE: Self = Self {
+        y: None,
+        j: Matrix6::from_array_storage(ArrayStorage([[0.0; 6]; 6])),
+        l: Vector6::from_array_storage(ArrayStorage([[0.0; 6]; 1])),
+        l_dot: Vector6::from_array_storage(ArrayStorage([[0.0; 6]; 1])),
+        r: [[0.0; 6]; 3],
+    };
 }
 
 impl<const N: usize> Kept<N> {
@@ -170,7 +169,7 @@ mod tests {
                         y[i] += 0.1 * (i as f64 - 8.5);
                     }
                 }
-                let (mut kept, mut fresh) = (Kept::default(), Kept::default());
+                let (mut kept, mut fresh) = (Kept::NONE, Kept::NONE);
                 ReducedPlant::keep(&ReducedPlant::equations(m, &y), &y, &mut kept);
                 ReducedPlant::check(m, &points, 0.0, &y, &mut kept).unwrap();
                 ReducedPlant::check(m, &points, 0.0, &y, &mut fresh).unwrap();
@@ -191,7 +190,7 @@ mod tests {
                     (crate::kinematics::lengths_and_rates(m, &x, &x_dot).0 - kept.l).amax() == 0.0
                 );
                 // Kept at another state: recomputed at this one.
-                let mut stale = Kept::default();
+                let mut stale = Kept::NONE;
                 ReducedPlant::keep(&ReducedPlant::equations(m, &other), &other, &mut stale);
                 ReducedPlant::check(m, &points, 0.0, &y, &mut stale).unwrap();
                 assert_eq!(bits(stale.l_dot.as_slice()), bits(fresh.l_dot.as_slice()));
