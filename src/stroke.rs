@@ -140,10 +140,6 @@ impl Stroke {
     pub fn locate(&self, start: &LegState, end: &LegState) -> Option<Crossing> {
         let (t0, l0, v0) = start;
         let (t1, l1, v1) = end;
-        // Every leg inside at the end, as on nearly every step: nothing to locate.
-        if (0..6).all(|i| self.violation(l1, v1, i).is_none()) {
-            return None;
-        }
         let h = t1 - t0;
         let hermite = |i: usize, s: f64| {
             let (s2, s3) = (s * s, s * s * s);
@@ -152,30 +148,37 @@ impl Stroke {
                 + (-2.0 * s3 + 3.0 * s2) * l1[i]
                 + (s3 - s2) * h * v1[i]
         };
-        (0..6)
-            .filter_map(|i| {
-                let limit = self.violation(l1, v1, i)?;
-                let bound = self.bound(limit);
-                let (value, s) = match limit {
-                    Limit::Velocity => {
-                        let (a, b) = (v0[i].abs(), v1[i].abs());
-                        (b, if b > a { (bound - a) / (b - a) } else { 1.0 })
-                    }
-                    _ => {
-                        let outside = |s: f64| (hermite(i, s) - bound) * (l1[i] - bound) > 0.0;
-                        (l1[i], bisect(0.0, 1.0, 1e-15, outside))
-                    }
-                };
-                Some(Crossing {
+        // A plain loop: on nearly every step no leg is outside, and nothing more is done.
+        let mut first: Option<Crossing> = None;
+        for i in 0..6 {
+            let Some(limit) = self.violation(l1, v1, i) else {
+                continue;
+            };
+            let bound = self.bound(limit);
+            let (value, s) = match limit {
+                Limit::Velocity => {
+                    let (a, b) = (v0[i].abs(), v1[i].abs());
+                    (b, if b > a { (bound - a) / (b - a) } else { 1.0 })
+                }
+                _ => {
+                    let outside = |s: f64| (hermite(i, s) - bound) * (l1[i] - bound) > 0.0;
+                    (l1[i], bisect(0.0, 1.0, 1e-15, outside))
+                }
+            };
+            let time = t0 + s.clamp(0.0, 1.0) * h;
+            // The earliest, the first of equals (as `min_by` picks under `total_cmp`).
+            if first.is_none_or(|f| time.total_cmp(&f.time).is_lt()) {
+                first = Some(Crossing {
                     leg: i,
                     limit,
                     bound,
-                    time: t0 + s.clamp(0.0, 1.0) * h,
+                    time,
                     value,
                     step_end: *t1,
-                })
-            })
-            .min_by(|a, b| a.time.total_cmp(&b.time))
+                });
+            }
+        }
+        first
     }
 
     /// The first place where the planned path leaves the limits: sampled at `samples` + 1 equal

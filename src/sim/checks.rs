@@ -7,7 +7,7 @@ use crate::kinematics::{lengths_and_rates, Unreachable};
 use crate::linalg::finite;
 use crate::params::{Mechanism, Points};
 use crate::reduced::Dynamics;
-use crate::singularity::{condition, determinant, jacobian_and_legs, leg_rates_at, pose_jacobian};
+use crate::singularity::{condition, determinant, leg_rates_at, pose_jacobian};
 use nalgebra::{ArrayStorage, Matrix6, SVector, Vector6};
 
 /// What the checks of an accepted step find, in place: the leg Jacobian J, the legs' lengths l and
@@ -81,24 +81,21 @@ impl Legs<12> for ReducedPlant {
         kept.r = *r;
     }
 
-    /// From what was kept at y if it was.
+    /// From what was kept at y, else (not met after a Dormand-Prince step) from the equations there.
     fn check(
-        _: &Mechanism,
-        points: &Points,
+        m: &Mechanism,
+        _: &Points,
         t: f64,
         y: &SVector<f64, 12>,
         kept: &mut Kept<12>,
     ) -> Result<(), SimError> {
         let (x, x_dot) = halves(y);
         let x = pose(t, Some(x))?;
-        let unreachable = |why| SimError::Unreachable { time: t, why };
-        if kept.at(y) {
-            kept.l_dot =
-                leg_rates_at(&kept.j, &kept.l, &kept.r, &x, &x_dot).map_err(unreachable)?;
-        } else {
-            (kept.j, kept.l, kept.l_dot) =
-                jacobian_and_legs(points, &x, &x_dot).map_err(unreachable)?;
+        if !kept.at(y) {
+            Self::keep(&Dynamics::new(m, &x, &x_dot), y, kept);
         }
+        kept.l_dot = leg_rates_at(&kept.j, &kept.l, &kept.r, &x, &x_dot)
+            .map_err(|why| SimError::Unreachable { time: t, why })?;
         Ok(())
     }
 }
@@ -169,10 +166,14 @@ mod tests {
                         y[i] += 0.1 * (i as f64 - 8.5);
                     }
                 }
-                let (mut kept, mut fresh) = (Kept::NONE, Kept::NONE);
+                let mut kept = Kept::NONE;
                 ReducedPlant::keep(&ReducedPlant::equations(m, &y), &y, &mut kept);
                 ReducedPlant::check(m, &points, 0.0, &y, &mut kept).unwrap();
-                ReducedPlant::check(m, &points, 0.0, &y, &mut fresh).unwrap();
+                // The one pass of the kinematics the checks made before.
+                let (x, x_dot) = halves::<f64, 6, 12>(&y);
+                let mut fresh = Kept::<12>::NONE;
+                (fresh.j, fresh.l, fresh.l_dot) =
+                    crate::singularity::jacobian_and_legs(&points, &x, &x_dot).unwrap();
                 let bits = |v: &[f64]| v.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
                 assert_eq!(bits(kept.j.as_slice()), bits(fresh.j.as_slice()), "t = {k}");
                 assert_eq!(bits(kept.l.as_slice()), bits(fresh.l.as_slice()));
@@ -180,7 +181,6 @@ mod tests {
                 let (det, det_fresh) = (determinant(&kept.j), determinant(&fresh.j));
                 assert_eq!(det.to_bits(), det_fresh.to_bits());
                 // Independently: the rates are J (ṗ, ω), the lengths |p + R a_i − b_i|.
-                let (x, x_dot) = halves::<f64, 6, 12>(&y);
                 let omega = crate::rotation::omega_map(&x.fixed_rows::<3>(3).into())
                     * x_dot.fixed_rows::<3>(3);
                 let twist =
@@ -193,6 +193,8 @@ mod tests {
                 let mut stale = Kept::NONE;
                 ReducedPlant::keep(&ReducedPlant::equations(m, &other), &other, &mut stale);
                 ReducedPlant::check(m, &points, 0.0, &y, &mut stale).unwrap();
+                assert_eq!(bits(stale.j.as_slice()), bits(fresh.j.as_slice()));
+                assert_eq!(bits(stale.l.as_slice()), bits(fresh.l.as_slice()));
                 assert_eq!(bits(stale.l_dot.as_slice()), bits(fresh.l_dot.as_slice()));
                 other = y;
             }
