@@ -117,14 +117,6 @@ impl State {
         }
     }
 
-    /// Sets the values (of a state vector of this formulation).
-    fn set(&mut self, values: &[f64]) {
-        match self {
-            State::Reduced(y) => y.copy_from_slice(values),
-            State::Paper(y) => y.copy_from_slice(values),
-        }
-    }
-
     /// A state vector of the same formulation holding `values`.
     fn like(&self, values: &[f64]) -> State {
         match self {
@@ -442,7 +434,7 @@ impl Motion {
         guard: Option<f64>,
     ) -> Result<(), SimError> {
         let mut ode = self.ode;
-        let checked = with_plant!(&self.state, |y, P| {
+        let (state, fsal, checked) = with_plant!(&self.state, |y, P| {
             let mut y = *y;
             let mut k = self
                 .fsal
@@ -450,15 +442,11 @@ impl Motion {
                 .map(|f| SVector::from_column_slice(f.as_slice()));
             let checked =
                 self.integrate::<P, _>(m, drive, guard, &mut y, &mut ode, t_end, &mut k)?;
-            // In place: a state moved whole is the paper's size.
-            self.state.set(y.as_slice());
-            match (&mut self.fsal, k) {
-                (Some(f), Some(k)) => f.set(k.as_slice()),
-                (f, k) => *f = k.map(State::from),
-            }
-            checked
+            (State::from(y), k.map(State::from), checked)
         });
+        self.state = state;
         self.ode = ode;
+        self.fsal = fsal;
         self.time = t_end;
         if let Some((legs, det)) = checked {
             self.legs = OnceCell::from(legs);
