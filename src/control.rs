@@ -242,7 +242,22 @@ impl Control {
         x: &Vector6<T>,
         x_dot: &Vector6<T>,
     ) -> Option<Forces<T>> {
-        self.law_on(m, &path.at(t), d, x, x_dot)
+        let x_ddot_cmd = match path.profile(t) {
+            // eq 21 on the cubic's x_d = a + d s, ẋ_d = d ṡ, ẍ_d = d s̈, entry by entry, without the
+            // path's three 6-vectors (to the same rounding as `pd`).
+            Some((s, s_dot, s_ddot)) => Vector6::from_fn(|i, _| {
+                let (a, d) = (path.start[i], path.end[i] - path.start[i]);
+                let (a, d) = (T::from(a), T::from(d));
+                d * s_ddot
+                    + (d * s_dot - x_dot[i]) * T::from(self.kv)
+                    + (a + d * s - x[i]) * T::from(self.kp)
+            }),
+            None => {
+                let r = path.at(t);
+                self.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot)
+            }
+        };
+        self.forces_of(m, d, &x_ddot_cmd)
     }
 
     /// The same law on the reference r (the path's pose and its derivatives now).

@@ -127,8 +127,17 @@ impl Trajectory {
         self.cubic_at(t, (0.0..self.duration).contains(&t.value()))
     }
 
-    /// The cubic's pose and derivatives at t, on its moving piece or on a hold.
-    fn cubic_at<T: Real>(&self, t: T, moving: bool) -> Reference<T> {
+    /// (s, ṡ, s̈) of the cubic at t (`at`'s right-continuous piece), so that x_d = start + d s,
+    /// ẋ_d = d ṡ, ẍ_d = d s̈ with d = end − start; `None` for a target.
+    #[inline]
+    pub fn profile<T: Real>(&self, t: T) -> Option<(T, T, T)> {
+        let moving = (0.0..self.duration).contains(&t.value());
+        self.target.is_none().then(|| self.profile_at(t, moving))
+    }
+
+    /// (s, ṡ, s̈) at t, on the moving piece or on a hold.
+    #[inline]
+    fn profile_at<T: Real>(&self, t: T, moving: bool) -> (T, T, T) {
         let tf = self.duration;
         let tau = if moving {
             t / tf
@@ -136,14 +145,20 @@ impl Trajectory {
             T::from((t.value() / tf).clamp(0.0, 1.0))
         };
         let s = tau * tau * (T::from(3.0) - tau * 2.0);
-        let (s_dot, s_ddot) = if moving {
+        if moving {
             (
+                s,
                 tau * 6.0 * (T::one() - tau) / tf,
                 (T::one() - tau * 2.0) * 6.0 / (tf * tf),
             )
         } else {
-            (T::zero(), T::zero())
-        };
+            (s, T::zero(), T::zero())
+        }
+    }
+
+    /// The cubic's pose and derivatives at t, on its moving piece or on a hold.
+    fn cubic_at<T: Real>(&self, t: T, moving: bool) -> Reference<T> {
+        let (s, s_dot, s_ddot) = self.profile_at(t, moving);
         let (start, d): (Vector6<T>, Vector6<T>) =
             (lift(&self.start), lift(&(self.end - self.start)));
         Reference {
