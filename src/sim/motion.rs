@@ -155,10 +155,13 @@ fn rhs<P: Legs<N>, const N: usize>(
     if let Some(kept) = kept {
         P::keep(&e, y, kept);
     }
-    let f = drive_forces(drive, t, y.as_slice(), |path, control| {
-        law::<P, N>(m, path, control, t, y, &e)
-    })?;
-    Ok(P::derivative(y, &e, &f))
+    with_forces(
+        drive,
+        t,
+        y.as_slice(),
+        |path, control| law::<P, N>(m, path, control, t, y, &e),
+        |f| P::derivative(y, &e, f),
+    )
 }
 
 /// The generalized forces of `drive` at t (`law` evaluates the control law), in the scalar of
@@ -169,13 +172,25 @@ pub(crate) fn drive_forces<T: Real>(
     y: &[f64],
     law: impl FnOnce(&Trajectory, &Control) -> Option<Forces<T>>,
 ) -> Result<Forces<T>, SimError> {
-    Ok(match drive {
+    with_forces(drive, t, y, law, |f| *f)
+}
+
+/// `then` of `drive_forces`' forces, in one place for both drives (the forces are not moved first).
+#[inline]
+fn with_forces<T: Real, R>(
+    drive: &Drive,
+    t: f64,
+    y: &[f64],
+    law: impl FnOnce(&Trajectory, &Control) -> Option<Forces<T>>,
+    then: impl FnOnce(&Forces<T>) -> R,
+) -> Result<R, SimError> {
+    let f = match drive {
         Drive::Forces { input, legs_only } => {
             let f = lift(&input.at(t));
-            match legs_only {
+            Some(match legs_only {
                 true => Forces::Legs(f.fixed_rows::<6>(0).into()),
                 false => Forces::All(f),
-            }
+            })
         }
         Drive::Law {
             path,
@@ -190,12 +205,14 @@ pub(crate) fn drive_forces<T: Real>(
                 }
                 _ => *path,
             };
-            law(path, control).ok_or_else(|| SimError::NotFinite {
-                time: t,
-                what: "control law's forces",
-                values: y.to_vec(),
-            })?
+            law(path, control)
         }
+    };
+    // Only the law's forces can be missing.
+    f.as_ref().map(then).ok_or_else(|| SimError::NotFinite {
+        time: t,
+        what: "control law's forces",
+        values: y.to_vec(),
     })
 }
 
