@@ -232,29 +232,32 @@ impl Control {
         finite(&f).then_some(f)
     }
 
-    /// The reduced plant's law at time t on the path: PD on the pose (eq 21), then `forces`.
+    /// The reduced plant's law at time t on the path: PD on the pose (eq 21), then `forces`. The
+    /// pose x and rate ẋ are read where they are (in a state vector, say), not copied.
     pub fn pose_law<T: Real>(
         &self,
         m: &Mechanism,
         path: &Trajectory,
         t: T,
         d: &Dynamics<T>,
-        x: &Vector6<T>,
-        x_dot: &Vector6<T>,
+        x: &[T; 6],
+        x_dot: &[T; 6],
     ) -> Option<Forces<T>> {
+        // eq 21 entry by entry, to the same rounding as `pd`.
+        let (kp, kv) = (T::from(self.kp), T::from(self.kv));
+        let pd = |i: usize, x_d: T, x_d_dot: T, x_d_ddot: T| {
+            x_d_ddot + (x_d_dot - x_dot[i]) * kv + (x_d - x[i]) * kp
+        };
         let x_ddot_cmd = match path.profile(t) {
-            // eq 21 on the cubic's x_d = a + d s, ẋ_d = d ṡ, ẍ_d = d s̈, entry by entry, without the
-            // path's three 6-vectors (to the same rounding as `pd`).
+            // The cubic's x_d = a + d s, ẋ_d = d ṡ, ẍ_d = d s̈, without its three 6-vectors.
             Some((s, s_dot, s_ddot)) => Vector6::from_fn(|i, _| {
                 let (a, d) = (path.start[i], path.end[i] - path.start[i]);
                 let (a, d) = (T::from(a), T::from(d));
-                d * s_ddot
-                    + (d * s_dot - x_dot[i]) * T::from(self.kv)
-                    + (a + d * s - x[i]) * T::from(self.kp)
+                pd(i, a + d * s, d * s_dot, d * s_ddot)
             }),
             None => {
                 let r = path.at(t);
-                self.pd((&r.x, &r.x_dot, &r.x_ddot), x, x_dot)
+                Vector6::from_fn(|i, _| pd(i, r.x[i], r.x_dot[i], r.x_ddot[i]))
             }
         };
         self.forces_of(m, d, &x_ddot_cmd)
@@ -432,7 +435,8 @@ impl Controller {
         let m = &self.mechanism;
         let d = Dynamics::new(m, x, x_dot);
         self.control
-            .pose_law(m, &self.trajectory, t, &d, x, x_dot)
+            // The vectors' own [T; 6].
+            .pose_law(m, &self.trajectory, t, &d, &x.data.0[0], &x_dot.data.0[0])
             .ok_or_else(|| SimError::NotFinite {
                 time: t.value(),
                 what: "control law's forces",

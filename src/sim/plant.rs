@@ -96,8 +96,8 @@ impl Plant<12> for ReducedPlant {
         y: &SVector<f64, 12>,
         d: &Dynamics,
     ) -> Option<Forces> {
-        let (x, x_dot) = halves(y);
-        control.pose_law(m, path, t, d, &x, &x_dot)
+        let (x, x_dot) = y.as_slice().split_at(6);
+        control.pose_law(m, path, t, d, x.try_into().ok()?, x_dot.try_into().ok()?)
     }
 
     fn derivative(y: &SVector<f64, 12>, d: &Dynamics, f: &Forces) -> SVector<f64, 12> {
