@@ -215,23 +215,23 @@ impl Dopri5 {
         k1: &SVector<f64, N>,
         h: f64,
     ) -> Result<(SVector<f64, N>, SVector<f64, N>, f64), Err> {
-        let mut k = [*k1; 7];
-        // Stage s at y + h Σ_j A[s][j] k_j. A loop, not unrolled: unrolled stage sums for both
-        // formulations' states cost 4.8 kB of the FMUs' 1 MiB budget for 0.1 % of a step's work.
+        // On plain arrays (nalgebra's `y += c * k` built a temporary per term). k: k_2 … k_7, k_1
+        // being k1; filled with copies of it, cheaper than a memset of zeros.
+        let (y, k1) = (&y.data.0[0], &k1.data.0[0]);
+        let mut k = [*k1; 6];
         let mut y_new = *y;
         for s in 0..6 {
-            y_new = *y;
-            for (j, kj) in k.iter().enumerate().take(s + 1) {
-                if A[s][j] != 0.0 {
-                    y_new += (h * A[s][j]) * kj;
-                }
-            }
+            y_new = stage(y, k1, &k, s, h);
             self.stats.evaluations += 1;
-            k[s + 1] = f(t + C[s] * h, &y_new, s == 5)?;
+            k[s] = f(t + C[s] * h, &SVector::from(y_new), s == 5)?.data.0[0];
         }
-        let mut err = SVector::<f64, N>::zeros();
+        // The error estimate h Σ_j E[j] k_j, summed in place.
+        let mut err = [0.0; N];
         for j in 0..7 {
-            err += (h * E[j]) * k[j];
+            let (c, kj) = (h * E[j], if j == 0 { k1 } else { &k[j - 1] });
+            for (e, kj) in err.iter_mut().zip(kj) {
+                *e += c * kj;
+            }
         }
         let tol = self.tolerance;
         let mut sum = 0.0;
@@ -246,8 +246,31 @@ impl Dopri5 {
         } else {
             f64::INFINITY
         };
-        Ok((y_new, k[6], norm))
+        Ok((SVector::from(y_new), SVector::from(k[5]), norm))
     }
+}
+
+/// Stage s's state y + h Σ_j A[s][j] k_j (k_1, then `k`), summed in place in j's order. A loop
+/// over s, not unrolled: unrolled stage sums for both formulations' states cost 4.8 kB of the
+/// FMUs' 1 MiB budget. The loop over all six j (zeros skipped), not j ≤ s, is unrolled: with s's
+/// bound it stayed a scalar loop, dearer than nalgebra's sums.
+fn stage<const N: usize>(
+    y: &[f64; N],
+    k1: &[f64; N],
+    k: &[[f64; N]; 6],
+    s: usize,
+    h: f64,
+) -> [f64; N] {
+    let mut y_new = *y;
+    for j in 0..6 {
+        if A[s][j] != 0.0 {
+            let (c, kj) = (h * A[s][j], if j == 0 { k1 } else { &k[j - 1] });
+            for (v, kj) in y_new.iter_mut().zip(kj) {
+                *v += c * kj;
+            }
+        }
+    }
+    y_new
 }
 
 #[cfg(test)]
