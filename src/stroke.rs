@@ -140,6 +140,19 @@ impl Stroke {
     pub fn locate(&self, start: &LegState, end: &LegState) -> Option<Crossing> {
         let (t0, l0, v0) = start;
         let (t1, l1, v1) = end;
+        // Nearly every step: every leg inside, `violation`'s tests made branch-free over the six
+        // (negated as there, so that a NaN passes as it does there).
+        let v_max = if self.velocity_max > 0.0 {
+            self.velocity_max
+        } else {
+            f64::INFINITY
+        };
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        let inside =
+            |ok, (&l, v): (&f64, &f64)| ok & !(l < self.min) & !(l > self.max) & !(v.abs() > v_max);
+        if l1.iter().zip(v1.iter()).fold(true, inside) {
+            return None;
+        }
         let h = t1 - t0;
         let hermite = |i: usize, s: f64| {
             let (s2, s3) = (s * s, s * s * s);
