@@ -103,21 +103,32 @@ impl Dopri5 {
     pub fn integrate<const N: usize, Err>(
         &mut self,
         mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, Err>,
-        accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
+        mut accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
         t0: f64,
         y: &mut SVector<f64, N>,
         t1: f64,
     ) -> Result<(), Failure<Err>> {
-        self.integrate_fsal(|t, y, _| f(t, y), accept, t0, y, t1, &mut None)
+        self.integrate_fsal(
+            &mut (),
+            |_, t, y, _| f(t, y),
+            |_, t, y| accept(t, y),
+            t0,
+            y,
+            t1,
+            &mut None,
+        )
     }
 
     /// `integrate`, taking ẏ(t0) from `fsal` if it holds it, and leaving ẏ(t1) there (first same as
     /// last across calls) unless `accept` corrected the end state. `f(t, y, end)` is told whether y
     /// is a trial step's end state (the last stage), which `accept` then sees if the step is taken.
-    pub fn integrate_fsal<const N: usize, Err>(
+    /// Both are lent `context`, state they share (cheaper than a `RefCell` both closures borrow).
+    #[allow(clippy::too_many_arguments)]
+    pub fn integrate_fsal<const N: usize, Err, Ctx>(
         &mut self,
-        mut f: impl FnMut(f64, &SVector<f64, N>, bool) -> Result<SVector<f64, N>, Err>,
-        mut accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
+        context: &mut Ctx,
+        mut f: impl FnMut(&mut Ctx, f64, &SVector<f64, N>, bool) -> Result<SVector<f64, N>, Err>,
+        mut accept: impl FnMut(&mut Ctx, f64, &mut SVector<f64, N>) -> Result<bool, Err>,
         t0: f64,
         y: &mut SVector<f64, N>,
         t1: f64,
@@ -137,7 +148,7 @@ impl Dopri5 {
             Some(k) => k,
             None => {
                 self.stats.evaluations += 1;
-                match f(t, y, false) {
+                match f(context, t, y, false) {
                     Ok(k) => k,
                     Err(error) => return Err(Failure::Model { time: t, error }),
                 }
@@ -155,10 +166,10 @@ impl Dopri5 {
             }
             let last = t + self.h >= t1 - end_slack;
             let h = if last { t1 - t } else { self.h };
-            match self.step(&mut f, t, y, &k1, h) {
+            match self.step(&mut |t, y, end| f(context, t, y, end), t, y, &k1, h) {
                 Ok((mut y_new, k7, err)) if err <= 1.0 => {
                     let t_new = if last { t1 } else { t + h };
-                    let corrected = match accept(t_new, &mut y_new) {
+                    let corrected = match accept(context, t_new, &mut y_new) {
                         Ok(corrected) => corrected,
                         Err(error) => return Err(Failure::Model { time: t_new, error }),
                     };
@@ -174,7 +185,7 @@ impl Dopri5 {
                         return Ok(());
                     }
                     k1 = if corrected {
-                        match f(t, y, false) {
+                        match f(context, t, y, false) {
                             Ok(k) => k,
                             Err(error) => return Err(Failure::Model { time: t, error }),
                         }

@@ -16,7 +16,7 @@ use crate::stroke::Limit;
 use crate::trajectory::Trajectory;
 use nalgebra::{SVector, Vector6};
 use std::borrow::Cow;
-use std::cell::{OnceCell, RefCell};
+use std::cell::OnceCell;
 
 /// An input over a step: u(t) = u + u̇ (t − t_c) + ü (t − t_c)² / 2. A zero-order hold is the case
 /// with no derivatives, and then u(t) = u exactly.
@@ -494,15 +494,12 @@ impl Motion {
         let mut inside = (self.time, lengths, rates);
         let mut stepped = false;
         let points = m.points();
-        let kept = RefCell::new(Kept::NONE);
+        let mut kept = Kept::NONE;
         let result = ode.integrate_fsal(
-            |t, y, end| {
-                let mut kept = kept.borrow_mut();
-                rhs::<P, N>(m, drive, t, y, end.then_some(&mut *kept))
-            },
-            |t, y| {
+            &mut kept,
+            |kept, t, y, end| rhs::<P, N>(m, drive, t, y, end.then_some(kept)),
+            |kept, t, y| {
                 let corrected = P::project(m, y);
-                let kept = &mut *kept.borrow_mut();
                 P::check(m, &points, t, y, kept)?;
                 singular(&kept.j, t, guard, &mut previous)?;
                 let now = (t, kept.l, kept.l_dot);
