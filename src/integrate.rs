@@ -103,21 +103,32 @@ impl Dopri5 {
     pub fn integrate<const N: usize, Err>(
         &mut self,
         mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, Err>,
-        accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
+        mut accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
         t0: f64,
         y: &mut SVector<f64, N>,
         t1: f64,
     ) -> Result<(), Failure<Err>> {
-        self.integrate_fsal(|t, y, _| f(t, y), accept, t0, y, t1, &mut None)
+        self.integrate_fsal(
+            &mut (),
+            |_, t, y, _| f(t, y),
+            |_, t, y| accept(t, y),
+            t0,
+            y,
+            t1,
+            &mut None,
+        )
     }
 
     /// `integrate`, taking ẏ(t0) from `fsal` if it holds it, and leaving ẏ(t1) there (first same as
     /// last across calls) unless `accept` corrected the end state. `f(t, y, end)` is told whether y
     /// is a trial step's end state (the last stage), which `accept` then sees if the step is taken.
-    pub fn integrate_fsal<const N: usize, Err>(
+    /// Both are lent `context`, state they share (cheaper than a `RefCell` both closures borrow).
+    #[allow(clippy::too_many_arguments)]
+    pub fn integrate_fsal<const N: usize, Err, Ctx>(
         &mut self,
-        mut f: impl FnMut(f64, &SVector<f64, N>, bool) -> Result<SVector<f64, N>, Err>,
-        mut accept: impl FnMut(f64, &mut SVector<f64, N>) -> Result<bool, Err>,
+        context: &mut Ctx,
+        mut f: impl FnMut(&mut Ctx, f64, &SVector<f64, N>, bool) -> Result<SVector<f64, N>, Err>,
+        mut accept: impl FnMut(&mut Ctx, f64, &mut SVector<f64, N>) -> Result<bool, Err>,
         t0: f64,
         y: &mut SVector<f64, N>,
         t1: f64,
@@ -137,7 +148,7 @@ impl Dopri5 {
             Some(k) => k,
             None => {
                 self.stats.evaluations += 1;
-                match f(t, y, false) {
+                match f(context, t, y, false) {
                     Ok(k) => k,
                     Err(error) => return Err(Failure::Model { time: t, error }),
                 }
@@ -155,10 +166,10 @@ impl Dopri5 {
             }
             let last = t + self.h >= t1 - end_slack;
             let h = if last { t1 - t } else { self.h };
-            match self.step(&mut f, t, y, &k1, h) {
+            match self.step(&mut |t, y, end| f(context, t, y, end), t, y, &k1, h) {
                 Ok((mut y_new, k7, err)) if err <= 1.0 => {
                     let t_new = if last { t1 } else { t + h };
-                    let corrected = match accept(t_new, &mut y_new) {
+                    let corrected = match accept(context, t_new, &mut y_new) {
                         Ok(corrected) => corrected,
                         Err(error) => return Err(Failure::Model { time: t_new, error }),
                     };
@@ -174,7 +185,7 @@ impl Dopri5 {
                         return Ok(());
                     }
                     k1 = if corrected {
-                        match f(t, y, false) {
+                        match f(context, t, y, false) {
                             Ok(k) => k,
                             Err(error) => return Err(Failure::Model { time: t, error }),
                         }
@@ -215,23 +226,23 @@ impl Dopri5 {
         k1: &SVector<f64, N>,
         h: f64,
     ) -> Result<(SVector<f64, N>, SVector<f64, N>, f64), Err> {
-        let mut k = [*k1; 7];
-        // Stage s at y + h Σ_j A[s][j] k_j. A loop, not unrolled: unrolled stage sums for both
-        // formulations' states cost 4.8 kB of the FMUs' 1 MiB budget for 0.1 % of a step's work.
+        // On plain arrays (nalgebra's `y += c * k` built a temporary per term). k: k_2 … k_7, k_1
+        // being k1; filled with copies of it, cheaper than a memset of zeros.
+        let (y, k1) = (&y.data.0[0], &k1.data.0[0]);
+        let mut k = [*k1; 6];
         let mut y_new = *y;
         for s in 0..6 {
-            y_new = *y;
-            for (j, kj) in k.iter().enumerate().take(s + 1) {
-                if A[s][j] != 0.0 {
-                    y_new += (h * A[s][j]) * kj;
-                }
-            }
+            y_new = stage(y, k1, &k, s, h);
             self.stats.evaluations += 1;
-            k[s + 1] = f(t + C[s] * h, &y_new, s == 5)?;
+            k[s] = f(t + C[s] * h, &SVector::from(y_new), s == 5)?.data.0[0];
         }
-        let mut err = SVector::<f64, N>::zeros();
+        // The error estimate h Σ_j E[j] k_j, summed in place.
+        let mut err = [0.0; N];
         for j in 0..7 {
-            err += (h * E[j]) * k[j];
+            let (c, kj) = (h * E[j], if j == 0 { k1 } else { &k[j - 1] });
+            for (e, kj) in err.iter_mut().zip(kj) {
+                *e += c * kj;
+            }
         }
         let tol = self.tolerance;
         let mut sum = 0.0;
@@ -246,8 +257,31 @@ impl Dopri5 {
         } else {
             f64::INFINITY
         };
-        Ok((y_new, k[6], norm))
+        Ok((SVector::from(y_new), SVector::from(k[5]), norm))
     }
+}
+
+/// Stage s's state y + h Σ_j A[s][j] k_j (k_1, then `k`), summed in place in j's order. A loop
+/// over s, not unrolled: unrolled stage sums for both formulations' states cost 4.8 kB of the
+/// FMUs' 1 MiB budget. The loop over all six j (zeros skipped), not j ≤ s, is unrolled: with s's
+/// bound it stayed a scalar loop, dearer than nalgebra's sums.
+fn stage<const N: usize>(
+    y: &[f64; N],
+    k1: &[f64; N],
+    k: &[[f64; N]; 6],
+    s: usize,
+    h: f64,
+) -> [f64; N] {
+    let mut y_new = *y;
+    for j in 0..6 {
+        if A[s][j] != 0.0 {
+            let (c, kj) = (h * A[s][j], if j == 0 { k1 } else { &k[j - 1] });
+            for (v, kj) in y_new.iter_mut().zip(kj) {
+                *v += c * kj;
+            }
+        }
+    }
+    y_new
 }
 
 #[cfg(test)]
