@@ -166,6 +166,13 @@ impl Control {
         x_dot: &SVector<T, N>,
     ) -> SVector<T, N> {
         let (x_d, x_d_dot, x_d_ddot) = desired;
+        SVector::from_fn(|i, _| self.pd_entry((x_d[i], x_d_dot[i], x_d_ddot[i]), x[i], x_dot[i]))
+    }
+
+    /// eq 21 for one coordinate: ẍ_d + k_v (ẋ_d − ẋ) + k_p (x_d − x).
+    #[inline(always)]
+    fn pd_entry<T: Real>(&self, desired: (T, T, T), x: T, x_dot: T) -> T {
+        let (x_d, x_d_dot, x_d_ddot) = desired;
         x_d_ddot + (x_d_dot - x_dot) * T::from(self.kv) + (x_d - x) * T::from(self.kp)
     }
 
@@ -243,10 +250,8 @@ impl Control {
         x: &[T; 6],
         x_dot: &[T; 6],
     ) -> Option<Forces<T>> {
-        // eq 21 entry by entry, to the same rounding as `pd`.
-        let (kp, kv) = (T::from(self.kp), T::from(self.kv));
         let pd = |i: usize, x_d: T, x_d_dot: T, x_d_ddot: T| {
-            x_d_ddot + (x_d_dot - x_dot[i]) * kv + (x_d - x[i]) * kp
+            self.pd_entry((x_d, x_d_dot, x_d_ddot), x[i], x_dot[i])
         };
         let x_ddot_cmd = match path.profile(t) {
             // The cubic's x_d = a + d s, ẋ_d = d ṡ, ẍ_d = d s̈, without its three 6-vectors.
