@@ -115,15 +115,28 @@ impl Stroke {
 
     /// The first limit leg i violates at (l, l̇), if any: the stroke before the velocity.
     fn violation(&self, l: &Vector6<f64>, l_dot: &Vector6<f64>, i: usize) -> Option<Limit> {
-        if l[i] < self.min {
+        let [below, above, fast] = self.outside(l[i], l_dot[i]);
+        if below {
             Some(Limit::Min)
-        } else if l[i] > self.max {
+        } else if above {
             Some(Limit::Max)
-        } else if self.velocity_max > 0.0 && l_dot[i].abs() > self.velocity_max {
+        } else if fast {
             Some(Limit::Velocity)
         } else {
             None
         }
+    }
+
+    /// The three limit tests at (l, l̇): below the stroke, above it, faster than allowed (no
+    /// velocity limit at 0). A NaN fails none of them.
+    #[inline(always)]
+    fn outside(&self, l: f64, l_dot: f64) -> [bool; 3] {
+        let v_max = if self.velocity_max > 0.0 {
+            self.velocity_max
+        } else {
+            f64::INFINITY
+        };
+        [l < self.min, l > self.max, l_dot.abs() > v_max]
     }
 
     fn bound(&self, limit: Limit) -> f64 {
@@ -140,16 +153,11 @@ impl Stroke {
     pub fn locate(&self, start: &LegState, end: &LegState) -> Option<Crossing> {
         let (t0, l0, v0) = start;
         let (t1, l1, v1) = end;
-        // Nearly every step: every leg inside, `violation`'s tests made branch-free over the six
-        // (negated as there, so that a NaN passes as it does there).
-        let v_max = if self.velocity_max > 0.0 {
-            self.velocity_max
-        } else {
-            f64::INFINITY
+        // Nearly every step: every leg inside, `outside`'s tests over the six without a branch.
+        let inside = |ok, (&l, &v): (&f64, &f64)| {
+            let [below, above, fast] = self.outside(l, v);
+            ok & !below & !above & !fast
         };
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        let inside =
-            |ok, (&l, v): (&f64, &f64)| ok & !(l < self.min) & !(l > self.max) & !(v.abs() > v_max);
         if l1.iter().zip(v1.iter()).fold(true, inside) {
             return None;
         }
