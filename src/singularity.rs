@@ -86,7 +86,9 @@ pub fn pose_jacobian(points: &Points, x: &Vector6<f64>) -> Result<Matrix6<f64>, 
 }
 
 /// `pose_jacobian` and, in the same pass, the legs' lengths and rates at the pose x moving with ẋ
-/// (as `kinematics::lengths_and_rates` gives them, to the bit): what each accepted step checks.
+/// (as `kinematics::lengths_and_rates` gives them, to the bit). The step checks take these from the
+/// right-hand side's last evaluation (`sim::checks`); this one pass is what the tests hold them to.
+#[cfg(test)]
 #[allow(clippy::type_complexity)]
 pub fn jacobian_and_legs(
     points: &Points,
