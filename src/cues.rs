@@ -10,7 +10,7 @@ pub struct Cues {
     pub specific_force: Vector3<f64>,
     /// Rᵀ ω (rad/s).
     pub omega: Vector3<f64>,
-    /// Rᵀ ω̇ (rad/s²): d/dt (Rᵀ ω) = Rᵀ ω̇, since Ṙᵀ ω = −Rᵀ [ω]× ω = 0.
+    /// Rᵀ ω̇ (rad/s²): d/dt (Rᵀ ω) = Rᵀ ω̇, since Ṙᵀ ω = −Rᵀ \[ω\]× ω = 0.
     pub alpha: Vector3<f64>,
 }
 

@@ -3,7 +3,7 @@
 //!
 //! The payload's centre of mass is at r = R c from p; with t = (ṗ, ω) its velocity is ṗ + ω × r, so in
 //! twist coordinates it adds to M_t the spatial inertia about p,
-//!   [m I, −m [r]×; m [r]×, I_c + m (|r|² I − r rᵀ)],   I_c = R I_b Rᵀ,
+//!   \[m I, −m \[r\]×; m \[r\]×, I_c + m (|r|² I − r rᵀ)\],   I_c = R I_b Rᵀ,
 //! and to h_t the force m (ω × (ω × r) + g e_z) at r and the gyroscopic moment ω × I_c ω. The wrench
 //! (F at p, M about p, base frame) is a generalized force that the legs need not supply: it is taken
 //! off h_t (reduced) or off G through J_pqᵀ F + J_ωqᵀ M (the paper's 18 coordinates).

@@ -3,13 +3,13 @@
 use crate::scalar::Real;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 
-/// [v]×, so that skew(v) w = v × w.
+/// \[v\]×, so that skew(v) w = v × w.
 pub fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
     let z = T::zero();
     Matrix3::new(z, -v.z, v.y, v.z, z, -v.x, -v.y, v.x, z)
 }
 
-/// R(c) = ((1 − cᵀc) I + 2ccᵀ + 2[c]×) / (1 + cᵀc).
+/// R(c) = ((1 − cᵀc) I + 2ccᵀ + 2\[c\]×) / (1 + cᵀc).
 pub fn rotation<T: Real>(c: &Vector3<T>) -> Matrix3<T> {
     let cc = c.norm_squared();
     let two = T::from(2.0);
@@ -28,7 +28,7 @@ pub fn omega_map(c: &Vector3<f64>) -> Matrix3<f64> {
     2.0 / (1.0 + c.norm_squared()) * (Matrix3::identity() + skew(c))
 }
 
-/// H⁻¹ = ½ (I − [c]× + c cᵀ), so that ċ = H⁻¹ ω.
+/// H⁻¹ = ½ (I − \[c\]× + c cᵀ), so that ċ = H⁻¹ ω.
 pub fn omega_map_inverse(c: &Vector3<f64>) -> Matrix3<f64> {
     0.5 * (Matrix3::identity() - skew(c) + c * c.transpose())
 }

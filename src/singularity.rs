@@ -1,4 +1,4 @@
-//! Singularity verification of a planned path (the paper's ref [5]): det J and cond J along it.
+//! Singularity verification of a planned path (the paper's ref \[5\]): det J and cond J along it.
 
 use crate::kinematics::{leg_jacobian, Unreachable};
 use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};

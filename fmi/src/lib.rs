@@ -9,7 +9,7 @@
 //! - [`types`]: the C types of `fmi2TypesPlatform.h`/`fmi2FunctionTypes.h`, by hand.
 //! - [`variables`]: what a model provides: [`Slave`], [`Variable`] (plain const data: one
 //!   accessor `fn(&S, usize)` and an element index per row), [`Access`], [`Unit`],
-//!   [`Experiment`], [`StepError`], [`Log`]; [`table`] to build a static table from shared
+//!   [`Experiment`], [`StepError`], [`Log`]; [`table()`] to build a static table from shared
 //!   parts at compile time, [`guid!`] for a GUID that fingerprints it, and [`validate`].
 //! - [`state`]: the per-instance data: the §4.2.4 state machine and its allowed-state masks,
 //!   the time, the logger (categories, `%` escaping), the registry of live FMU states and

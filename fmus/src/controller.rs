@@ -364,7 +364,7 @@ impl Slave for StewartPlatformController {
         }
     }
 
-    /// dF/dt of force[i] along the inputs' derivatives as set ([`force_rate`]); the other outputs
+    /// dF/dt of `force[i]` along the inputs' derivatives as set ([`force_rate`]); the other outputs
     /// give none.
     fn output_derivative(&self, vr: usize, _order: i32) -> Result<f64, String> {
         let v = &Self::variables()[vr];

@@ -62,7 +62,7 @@ pub fn name<S: Clone, P: Parameters>(
     }
 }
 
-/// The error as the user of the FMU reads it: "<variable>: <why>".
+/// The error as the user of the FMU reads it: `"<variable>: <why>"`.
 pub fn message<S: Clone, P: Parameters>(
     table: &[Variable<S>],
     s: &S,

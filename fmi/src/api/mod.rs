@@ -1,7 +1,7 @@
 //! The 44 functions of the FMI 2.0 common, Co-Simulation and Model Exchange API as generic Rust functions,
 //! one per C function, with the C argument list. `export_fmu!` forwards each exported
 //! symbol to the function here of the same name (snake case); the list of signatures lives
-//! once, in [`crate::for_each_function`].
+//! once, in [`crate::export_fmu!`].
 //!
 //! Every body runs inside [`crate::boundary::with_instance`] and returns
 //! `Result<fmi2Status, Error>`: an `Err` is logged and answered with fmi2Error.

@@ -182,7 +182,7 @@ pub unsafe fn instantiate_co_simulation<S: Slave>(
     }
 }
 
-/// Scheduled Execution is not offered (no <ScheduledExecution> in modelDescription.xml): the
+/// Scheduled Execution is not offered (no `<ScheduledExecution>` in modelDescription.xml): the
 /// refusal is logged and the answer is NULL.
 pub unsafe fn instantiate_scheduled_execution<S: Slave>(
     _instance_name: fmi3String,

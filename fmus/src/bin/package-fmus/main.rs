@@ -136,7 +136,7 @@ fn refresh(dir: &Path, id: &str, xml: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// Writes `<id>.fmu` from the crate's libraries, and refreshes modelDescription/<id>.xml if
+/// Writes `<id>.fmu` from the crate's libraries, and refreshes `modelDescription/<id>.xml` if
 /// asked; with FMI 3.0 folders, also `fmi3/<id>.fmu` from the `<crate_name>`'s `-fmi3` twin.
 fn package<S: Slave>(a: &Args, crate_name: &str, intro: &str) -> Result<PathBuf, String> {
     let id = S::MODEL_IDENTIFIER;
