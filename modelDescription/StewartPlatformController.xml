@@ -5,9 +5,9 @@
   guid="{73b8ce69-c4bb-8e1b-87aa-47ca904e4e67}"
   description="Computed-torque trajectory-tracking controller for the semi-regular Stewart platform (Anwar &amp; Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces"
   author="SRSPM contributors"
-  version="0.1.0"
+  version="0.2.0"
   license="MIT OR Apache-2.0"
-  generationTool="srspm fmi2 0.1.0"
+  generationTool="srspm fmi2 0.2.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation

@@ -8,7 +8,17 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-/// The page: `intro` (HTML), then every variable with its causality, unit, default and description.
+/// The interfaces the FMU offers, as its modelDescription.xml declares them.
+fn interfaces<S: Slave>() -> &'static str {
+    if S::MODEL_EXCHANGE.is_some() {
+        "Co-Simulation and Model Exchange"
+    } else {
+        "Co-Simulation only (its Model Exchange functions exist and answer with an error)"
+    }
+}
+
+/// The page: the interfaces, `intro` (HTML), then every variable with its causality, unit,
+/// default and description.
 pub fn index_html<S: Slave>(intro: &str) -> String {
     let defaults = S::new();
     let mut rows = String::new();
@@ -31,10 +41,51 @@ pub fn index_html<S: Slave>(intro: &str) -> String {
     format!(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{id}</title>\
          <style>body{{font-family:sans-serif;max-width:60em;margin:auto}}td,th{{padding:2px 8px;text-align:left}}\
-         tr:nth-child(even){{background:#f4f4f4}}</style></head><body>\n<h1>{id}</h1>\n<p>{desc}</p>\n{intro}\n\
+         tr:nth-child(even){{background:#f4f4f4}}</style></head><body>\n<h1>{id}</h1>\n<p>{desc}</p>\n<p><b>Interfaces:</b> {interfaces}.</p>\n{intro}\n\
          <h2>Variables</h2>\n<table>\n<tr><th>VR</th><th>name</th><th>causality</th><th>unit</th><th>default</th><th>description</th></tr>\n\
          {rows}</table>\n</body></html>\n",
         id = S::MODEL_IDENTIFIER,
         desc = escape(S::DESCRIPTION),
+        interfaces = interfaces::<S>(),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{StewartPlatform, StewartPlatformController, StewartPlatformPlant};
+
+    /// The page says what modelDescription.xml declares: ME beside CS for the closed loop and the
+    /// plant, CS alone for the controller; and no intro contradicts it.
+    #[test]
+    fn the_page_names_the_interfaces_the_model_description_declares() {
+        for (page, xml, intro) in [
+            (
+                index_html::<StewartPlatform>(include_str!("stewart_platform.html")),
+                fmi2::model_description::<StewartPlatform>(),
+                include_str!("stewart_platform.html"),
+            ),
+            (
+                index_html::<StewartPlatformPlant>(include_str!("plant.html")),
+                fmi2::model_description::<StewartPlatformPlant>(),
+                include_str!("plant.html"),
+            ),
+            (
+                index_html::<StewartPlatformController>(include_str!("controller.html")),
+                fmi2::model_description::<StewartPlatformController>(),
+                include_str!("controller.html"),
+            ),
+        ] {
+            let me = xml.contains("<ModelExchange");
+            assert!(xml.contains("<CoSimulation"));
+            let line = if me {
+                "<b>Interfaces:</b> Co-Simulation and Model Exchange."
+            } else {
+                "<b>Interfaces:</b> Co-Simulation only"
+            };
+            assert!(page.contains(line), "{line} missing");
+            assert!(!intro.contains("Co-Simulation only") && !intro.contains("only Co-Simulation"));
+            assert_eq!(intro.contains("Model Exchange"), me);
+        }
+    }
 }

@@ -5,9 +5,9 @@
   instantiationToken="b4b54af6-3a2b-841b-b3f3-cc8a4208a497"
   description="Semi-regular Stewart platform under computed-torque trajectory tracking (Anwar &amp; Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics"
   author="SRSPM contributors"
-  version="0.1.0"
+  version="0.2.0"
   license="MIT OR Apache-2.0"
-  generationTool="srspm fmi3 0.1.0"
+  generationTool="srspm fmi3 0.2.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="StewartPlatform"

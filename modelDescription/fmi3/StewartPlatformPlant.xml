@@ -5,9 +5,9 @@
   instantiationToken="4128d55d-bd6d-809a-8bf2-03825d9783dc"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
-  version="0.1.0"
+  version="0.2.0"
   license="MIT OR Apache-2.0"
-  generationTool="srspm fmi3 0.1.0"
+  generationTool="srspm fmi3 0.2.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="StewartPlatformPlant"
