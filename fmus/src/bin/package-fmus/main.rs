@@ -1,9 +1,6 @@
-//! Packages every FMU of the project and the SSP that wires the plant and the controller:
+//! Packages every FMU of the project and the SSP that wires the plant and the controller
+//! (`package-fmus --help` prints the usage). `scripts/build-fmu` runs it.
 //!
-//! `package-fmus --out <dir> --linux64 <dir> [--win64 <dir>] [--update <modelDescription dir>]
-//! [--c-header <file>] [--x86_64-linux <dir>] [--x86_64-windows <dir>] [--aarch64-linux <dir>]`
-//!
-//! `--linux64` / `--win64` name the folders holding the built `lib<crate>.so` / `<crate>.dll`.
 //! The FMI 3.0 folders (`--x86_64-linux` …) hold the `*-fmi3` crates' libraries: with any of
 //! them, the same FMUs are also written as FMI 3.0 to `<out>/fmi3/` (and `--update` refreshes
 //! `<modelDescription dir>/fmi3/<id>.xml`).
@@ -24,6 +21,25 @@ use std::process::ExitCode;
 
 const LS_REF: &str = "extra/org.fmi-standard.fmi-ls-ref";
 
+const USAGE: &str = "\
+usage: package-fmus --out DIR (--linux64 DIR | --win64 DIR)... [OPTIONS]
+
+Writes StewartPlatform.fmu, StewartPlatformPlant.fmu, StewartPlatformController.fmu and
+StewartPlatformLoop.ssp to --out from the libraries already built (scripts/build-fmu builds
+them and runs this).
+
+  --out DIR             where the .fmu and .ssp files go (FMI 3.0's in DIR/fmi3/)
+  --linux64 DIR         the folder of the FMI 2.0 crates' lib<crate>.so (x86_64-unknown-linux-gnu)
+  --win64 DIR           the folder of their <crate>.dll (x86_64-pc-windows-gnu)
+  --x86_64-linux DIR    the FMI 3.0 crates' libraries, per platform; with any of these the
+  --x86_64-windows DIR  FMUs are also written as FMI 3.0
+  --aarch64-linux DIR
+  --update DIR          refresh DIR/<id>.xml (and DIR/fmi3/<id>.xml) from the tables
+  --c-header FILE       write the C harness's header of StewartPlatform's names and GUID
+  -h, --help            print this and exit
+
+Exit status: 0 written, 1 packaging failed, 2 bad arguments.";
+
 struct Args {
     out: PathBuf,
     /// `(platform, folder of the built libraries, Rust target triple)`
@@ -34,7 +50,39 @@ struct Args {
     c_header: Option<PathBuf>,
 }
 
-fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
+/// Every option (each takes a value) and what it sets.
+const OPTIONS: [(&str, fn(&mut Args, PathBuf)); 8] = [
+    ("--out", |a, v| a.out = v),
+    ("--linux64", |a, v| {
+        a.binaries
+            .push((Platform::Linux64, v, "x86_64-unknown-linux-gnu"));
+    }),
+    ("--win64", |a, v| {
+        a.binaries
+            .push((Platform::Win64, v, "x86_64-pc-windows-gnu"));
+    }),
+    ("--x86_64-linux", |a, v| {
+        a.binaries3
+            .push((Platform3::X86_64Linux, v, "x86_64-unknown-linux-gnu"));
+    }),
+    ("--x86_64-windows", |a, v| {
+        a.binaries3
+            .push((Platform3::X86_64Windows, v, "x86_64-pc-windows-gnu"));
+    }),
+    ("--aarch64-linux", |a, v| {
+        a.binaries3
+            .push((Platform3::Aarch64Linux, v, "aarch64-unknown-linux-gnu"));
+    }),
+    ("--update", |a, v| a.update = Some(v)),
+    ("--c-header", |a, v| a.c_header = Some(v)),
+];
+
+/// `Ok(None)` for `--help`; `Err` names the argument that is wrong.
+fn parse(args: &[String]) -> Result<Option<Args>, String> {
+    if args.iter().any(|a| a == "--help" || a == "-h") {
+        return Ok(None);
+    }
+    let mut args = args.iter();
     let mut a = Args {
         out: PathBuf::new(),
         binaries: Vec::new(),
@@ -43,39 +91,22 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
         c_header: None,
     };
     while let Some(flag) = args.next() {
-        let value = args
-            .next()
-            .map(PathBuf::from)
+        let Some((_, set)) = OPTIONS.iter().find(|(name, _)| name == flag) else {
+            let names: Vec<&str> = OPTIONS.iter().map(|(name, _)| *name).collect();
+            return Err(format!(
+                "unknown argument {flag}: {}, --help",
+                names.join(", ")
+            ));
+        };
+        let value = (args.next())
+            .filter(|v| !v.starts_with("--"))
             .ok_or_else(|| format!("{flag} needs a value"))?;
-        match flag.as_str() {
-            "--out" => a.out = value,
-            "--linux64" => a
-                .binaries
-                .push((Platform::Linux64, value, "x86_64-unknown-linux-gnu")),
-            "--win64" => a
-                .binaries
-                .push((Platform::Win64, value, "x86_64-pc-windows-gnu")),
-            "--x86_64-linux" => {
-                a.binaries3
-                    .push((Platform3::X86_64Linux, value, "x86_64-unknown-linux-gnu"));
-            }
-            "--x86_64-windows" => {
-                a.binaries3
-                    .push((Platform3::X86_64Windows, value, "x86_64-pc-windows-gnu"));
-            }
-            "--aarch64-linux" => {
-                a.binaries3
-                    .push((Platform3::Aarch64Linux, value, "aarch64-unknown-linux-gnu"));
-            }
-            "--update" => a.update = Some(value),
-            "--c-header" => a.c_header = Some(value),
-            _ => return Err(format!("unknown argument {flag:?}")),
-        }
+        set(&mut a, PathBuf::from(value));
     }
     if a.out.as_os_str().is_empty() || a.binaries.is_empty() {
         return Err("--out and at least one of --linux64, --win64 are required".into());
     }
-    Ok(a)
+    Ok(Some(a))
 }
 
 /// The file of crate `stem`'s library in `dir` on a platform with this extension.
@@ -200,8 +231,19 @@ fn run(a: &Args) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    let result = parse(std::env::args().skip(1)).and_then(|a| run(&a));
-    match result {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let a = match parse(&args) {
+        Ok(Some(a)) => a,
+        Ok(None) => {
+            println!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("package-fmus: {e}\n\n{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    match run(&a) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("package-fmus: {e}");
