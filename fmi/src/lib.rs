@@ -5,6 +5,55 @@
 //! the FMI 2.0 common, Co-Simulation and Model Exchange API. The same table generates modelDescription.xml,
 //! so value references, start values, units and causalities cannot disagree.
 //!
+//! ```
+//! use fmi2::{Access, Causality, Experiment, Log, Slave, StepError, Variability, Variable};
+//!
+//! /// A store that integrates its inflow: x' = u.
+//! #[derive(Clone)]
+//! struct Store { u: f64, x: f64 }
+//!
+//! static VARIABLES: [Variable<Store>; 2] = [
+//!     Variable::new("u", "Inflow", Causality::Input, Variability::Continuous,
+//!         Access::Real { get: |s, _| s.u, set: Some(|s, _, v| s.u = v) }),
+//!     Variable::new("x", "Content", Causality::Output, Variability::Continuous,
+//!         Access::Real { get: |s, _| s.x, set: None }),
+//! ];
+//!
+//! impl Slave for Store {
+//!     const MODEL_IDENTIFIER: &'static str = "store";
+//!     const GUID: &'static str = fmi2::guid!("store", VARIABLES);
+//!     const DESCRIPTION: &'static str = "x' = u";
+//!     const DEFAULT_EXPERIMENT: Experiment =
+//!         Experiment { start: 0.0, stop: 1.0, step: 0.1, tolerance: None };
+//!     const UNITS: &'static [fmi2::Unit] = &[];
+//!     fn variables() -> &'static [Variable<Self>] { &VARIABLES }
+//!     fn new() -> Self { Store { u: 0.0, x: 0.0 } }
+//!     fn exit_initialization(&mut self, _: f64, _: Option<f64>, _: &mut dyn Log) -> Result<(), String> {
+//!         Ok(())
+//!     }
+//!     fn do_step(&mut self, _t: f64, h: f64, _: &mut dyn Log) -> Result<(), StepError> {
+//!         self.x += self.u * h;
+//!         Ok(())
+//!     }
+//!     fn serialize(&self, out: &mut Vec<u8>) {
+//!         for v in [self.u, self.x] { out.extend_from_slice(&v.to_le_bytes()) }
+//!     }
+//!     fn deserialize(b: &[u8]) -> Result<Self, String> {
+//!         let f = |i: usize| b.get(8 * i..8 * i + 8).map(|c| f64::from_le_bytes(c.try_into().unwrap()));
+//!         match (f(0), f(1), b.len()) {
+//!             (Some(u), Some(x), 16) => Ok(Store { u, x }),
+//!             _ => Err(format!("{} bytes, expected 16", b.len())),
+//!         }
+//!     }
+//! }
+//!
+//! fmi2::validate::<Store>()?; // what fmi2Instantiate checks of the table
+//! let xml = fmi2::model_description::<Store>();
+//! assert!(xml.contains(r#"name="u""#) && xml.contains(r#"modelIdentifier="store""#));
+//! // In the cdylib crate: fmi2::export_fmu!(Store);
+//! # Ok::<(), String>(())
+//! ```
+//!
 //! Module layout:
 //! - [`types`]: the C types of `fmi2TypesPlatform.h`/`fmi2FunctionTypes.h`, by hand.
 //! - [`variables`]: what a model provides: [`Slave`], [`Variable`] (plain const data: one
@@ -29,7 +78,9 @@
 //! instance behind `fmi2Component`, so many instances, in one thread or many, are
 //! independent, and no static holds heap memory, so unloading the library leaks nothing.
 //!
-//! `examples/oscillator.rs` is a complete model crate and cdylib in one file.
+//! `examples/oscillator.rs` (`fmi/examples/`) is a complete model crate and cdylib in one file:
+//! `cargo build -p fmi2 --example oscillator` builds its FMU library, and `fmi/tests/oscillator.rs`
+//! loads it through the C ABI and packages it.
 //!
 //! The FMI 3.0 layer (crate `fmi3`) serves the same [`Slave`] tables through this crate's
 //! instance data, state machine states, boundary, checks, FMU-state format and zip: where a

@@ -20,6 +20,54 @@
 //!   wants the independent variable and the event indicators to be variables;
 //! - the instantiation token is the table's fingerprint GUID without braces.
 //!
+//! ```
+//! // Any fmi2::Slave, e.g. the store of the fmi2 crate's documentation (x' = u):
+//! # use fmi2::{Access, Causality, Experiment, Log, Slave, StepError, Variability, Variable};
+//! #
+//! # /// A store that integrates its inflow: x' = u.
+//! # #[derive(Clone)]
+//! # struct Store { u: f64, x: f64 }
+//! #
+//! # static VARIABLES: [Variable<Store>; 2] = [
+//! #     Variable::new("u", "Inflow", Causality::Input, Variability::Continuous,
+//! #         Access::Real { get: |s, _| s.u, set: Some(|s, _, v| s.u = v) }),
+//! #     Variable::new("x", "Content", Causality::Output, Variability::Continuous,
+//! #         Access::Real { get: |s, _| s.x, set: None }),
+//! # ];
+//! #
+//! # impl Slave for Store {
+//! #     const MODEL_IDENTIFIER: &'static str = "store";
+//! #     const GUID: &'static str = fmi2::guid!("store", VARIABLES);
+//! #     const DESCRIPTION: &'static str = "x' = u";
+//! #     const DEFAULT_EXPERIMENT: Experiment =
+//! #         Experiment { start: 0.0, stop: 1.0, step: 0.1, tolerance: None };
+//! #     const UNITS: &'static [fmi2::Unit] = &[];
+//! #     fn variables() -> &'static [Variable<Self>] { &VARIABLES }
+//! #     fn new() -> Self { Store { u: 0.0, x: 0.0 } }
+//! #     fn exit_initialization(&mut self, _: f64, _: Option<f64>, _: &mut dyn Log) -> Result<(), String> {
+//! #         Ok(())
+//! #     }
+//! #     fn do_step(&mut self, _t: f64, h: f64, _: &mut dyn Log) -> Result<(), StepError> {
+//! #         self.x += self.u * h;
+//! #         Ok(())
+//! #     }
+//! #     fn serialize(&self, out: &mut Vec<u8>) {
+//! #         for v in [self.u, self.x] { out.extend_from_slice(&v.to_le_bytes()) }
+//! #     }
+//! #     fn deserialize(b: &[u8]) -> Result<Self, String> {
+//! #         let f = |i: usize| b.get(8 * i..8 * i + 8).map(|c| f64::from_le_bytes(c.try_into().unwrap()));
+//! #         match (f(0), f(1), b.len()) {
+//! #             (Some(u), Some(x), 16) => Ok(Store { u, x }),
+//! #             _ => Err(format!("{} bytes, expected 16", b.len())),
+//! #         }
+//! #     }
+//! # }
+//! let xml = fmi3::model_description::<Store>();
+//! assert!(xml.contains(r#"fmiVersion="3.0""#) && xml.contains(r#"name="u""#));
+//! assert!(xml.contains(r#"name="time""#) && xml.contains(r#"causality="independent""#));
+//! // In the cdylib crate: fmi3::export_fmu3!(Store);
+//! ```
+//!
 //! Choices where FMI 3.0 leaves room (the FMI 2.0 layer's choices hold too: refused calls keep
 //! the state, errors always reach the logger, the importer's time is the truth in fmi3DoStep):
 //! - Co-Simulation has no Event Mode (hasEventMode="false"): `eventModeUsed` = true is refused

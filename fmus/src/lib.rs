@@ -2,6 +2,16 @@
 //!
 //! Each FMU is one type implementing `fmi2::Slave` with one variable table: that table is the single
 //! source of value references, start values (read back from the defaults), units and modelDescription.xml.
+//!
+//! ```
+//! use srspm_fmus::{StewartPlatform, StewartPlatformController};
+//!
+//! let xml = fmi2::model_description::<StewartPlatform>(); // modelDescription/StewartPlatform.xml
+//! assert!(xml.contains("<ModelExchange") && xml.contains("<CoSimulation"));
+//! assert!(xml.contains(r#"name="control.kp""#));
+//! let page = srspm_fmus::documentation::index_html::<StewartPlatformController>("");
+//! assert!(page.contains("Co-Simulation only"));
+//! ```
 
 pub mod controller;
 pub mod coupling;
