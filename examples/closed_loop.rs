@@ -12,7 +12,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     lp.check_path()?; // the planned path's singularity check, as the FMU does at initialization
     let (mut error, mut peak) = (0.0_f64, (0.0_f64, 0, 0.0));
     for k in 0..=1000 {
-        let t = k as f64 * 1e-3 * t_f;
+        let t = f64::from(k) * 1e-3 * t_f;
         lp.advance(t)?;
         error = error.max(lp.top_joint_error());
         let out = lp.outputs();

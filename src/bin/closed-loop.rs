@@ -71,7 +71,7 @@ fn parse(args: &[String]) -> Result<Option<Args>, String> {
     };
     let step = number(3, "step")?.unwrap_or(0.0);
     let tolerance = match number(4, "tolerance")? {
-        Some(t) if t == 0.0 => return Err("tolerance 0: a tolerance > 0 expected".into()),
+        Some(0.0) => return Err("tolerance 0: a tolerance > 0 expected".into()),
         t => t,
     };
     Ok(Some(Args {

@@ -50,8 +50,11 @@ struct Args {
     c_header: Option<PathBuf>,
 }
 
+/// What an option does with its value.
+type Set = fn(&mut Args, PathBuf);
+
 /// Every option (each takes a value) and what it sets.
-const OPTIONS: [(&str, fn(&mut Args, PathBuf)); 8] = [
+const OPTIONS: [(&str, Set); 8] = [
     ("--out", |a, v| a.out = v),
     ("--linux64", |a, v| {
         a.binaries
