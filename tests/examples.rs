@@ -57,7 +57,7 @@ fn closed_loop_prints_the_tracking_error_and_the_peak_leg_force() {
         "docs/development.md",
         "cargo run --release --example closed_loop",
     );
-    let quoted: Vec<&str> = quoted.lines().collect();
+    let quoted: Vec<&str> = quoted.lines().map(str::trim).collect();
     assert_eq!(lines[1], quoted[1]);
     assert!(quoted[0].starts_with("max tracking error (top joints): "));
 }
