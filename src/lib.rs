@@ -20,6 +20,7 @@
 //! `examples/closed_loop.rs` runs the whole path and prints the tracking error and the peak leg
 //! force (`cargo run --release --example closed_loop`).
 
+pub mod cli;
 pub mod control;
 pub mod cues;
 pub mod geometry;

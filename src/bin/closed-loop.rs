@@ -37,11 +37,8 @@ struct Args {
     tolerance: Option<f64>,
 }
 
-/// `Ok(None)` for `--help`; `Err` names the argument that is wrong and what is allowed.
-fn parse(args: &[String]) -> Result<Option<Args>, String> {
-    if args.iter().any(|a| a == "--help" || a == "-h") {
-        return Ok(None);
-    }
+/// `Err` names the argument that is wrong and what is allowed.
+fn parse(args: &[String]) -> Result<Args, String> {
     if let Some(flag) = args
         .iter()
         .find(|a| a.starts_with('-') && a.parse::<f64>().is_err())
@@ -74,27 +71,19 @@ fn parse(args: &[String]) -> Result<Option<Args>, String> {
         Some(0.0) => return Err("tolerance 0: a tolerance > 0 expected".into()),
         t => t,
     };
-    Ok(Some(Args {
+    Ok(Args {
         case: CHOICES[0].1[picked[0]],
         formulation: [Formulation::Reduced, Formulation::Paper][picked[1]],
         mode: [Mode::Actuated, Mode::Eq17, Mode::MinNorm][picked[2]],
         step,
         tolerance,
-    }))
+    })
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let a = match parse(&args) {
-        Ok(Some(a)) => a,
-        Ok(None) => {
-            println!("{USAGE}");
-            return ExitCode::SUCCESS;
-        }
-        Err(e) => {
-            eprintln!("closed-loop: {e}\n\n{USAGE}");
-            return ExitCode::from(2);
-        }
+    let a = match srspm::cli::arguments("closed-loop", USAGE, parse) {
+        Ok(a) => a,
+        Err(exit) => return exit,
     };
     let mut params = Params::default();
     if a.case != "halfway" {

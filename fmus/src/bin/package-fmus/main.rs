@@ -80,11 +80,8 @@ const OPTIONS: [(&str, Set); 8] = [
     ("--c-header", |a, v| a.c_header = Some(v)),
 ];
 
-/// `Ok(None)` for `--help`; `Err` names the argument that is wrong.
-fn parse(args: &[String]) -> Result<Option<Args>, String> {
-    if args.iter().any(|a| a == "--help" || a == "-h") {
-        return Ok(None);
-    }
+/// `Err` names the argument that is wrong.
+fn parse(args: &[String]) -> Result<Args, String> {
     let mut args = args.iter();
     let mut a = Args {
         out: PathBuf::new(),
@@ -109,7 +106,7 @@ fn parse(args: &[String]) -> Result<Option<Args>, String> {
     if a.out.as_os_str().is_empty() || a.binaries.is_empty() {
         return Err("--out and at least one of --linux64, --win64 are required".into());
     }
-    Ok(Some(a))
+    Ok(a)
 }
 
 /// The file of crate `stem`'s library in `dir` on a platform with this extension.
@@ -234,17 +231,9 @@ fn run(a: &Args) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let a = match parse(&args) {
-        Ok(Some(a)) => a,
-        Ok(None) => {
-            println!("{USAGE}");
-            return ExitCode::SUCCESS;
-        }
-        Err(e) => {
-            eprintln!("package-fmus: {e}\n\n{USAGE}");
-            return ExitCode::from(2);
-        }
+    let a = match srspm::cli::arguments("package-fmus", USAGE, parse) {
+        Ok(a) => a,
+        Err(exit) => return exit,
     };
     match run(&a) {
         Ok(()) => ExitCode::SUCCESS,
