@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatform"
-  guid="{b4b54af6-3a2b-841b-b3f3-cc8a4208a497}"
+  guid="{9f836143-6f89-8303-b226-9bd85f3d8dab}"
   description="Semi-regular Stewart platform under computed-torque trajectory tracking (Anwar &amp; Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics"
   author="SRSPM contributors"
   version="0.1.0"
@@ -71,6 +71,27 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ControlMode" description="Which generalized forces the controller may use (docs/model.md, &quot;Control modes&quot;)">
+      <Enumeration>
+        <Item name="actuated" value="1" description="Only the six prismatic joints are driven"/>
+        <Item name="eq17" value="2" description="Eq 17 as printed: B^# of the inertial part, C q&apos; + G added in full"/>
+        <Item name="min_norm" value="3" description="The minimum-norm F over all 18 coordinates (argmin |F| subject to eq 18)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Formulation" description="Which equations of motion the plant integrates">
+      <Enumeration>
+        <Item name="reduced" value="1" description="6 platform coordinates"/>
+        <Item name="paper" value="2" description="The paper&apos;s 18 coordinates with 12 loop closures"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="TrajectorySource" description="What the controller tracks">
+      <Enumeration>
+        <Item name="cubic" value="1" description="The built-in cubic path (trajectory.*)"/>
+        <Item name="target" value="2" description="The target inputs (target.*, target_rate.*, target_acc.*)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always sent)"/>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
@@ -87,7 +108,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.0" unit="m"/>
+      <Real start="1.0" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable
@@ -97,7 +118,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.5803" unit="m"/>
+      <Real start="0.5803" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable
@@ -107,7 +128,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.2985" unit="rad"/>
+      <Real start="0.2985" unit="rad" min="5e-7" max="1.0471970511965978"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable
@@ -117,7 +138,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.6573" unit="rad"/>
+      <Real start="0.6573" unit="rad" min="5e-7" max="1.0471970511965978"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable
@@ -127,7 +148,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="24.5846" unit="kg"/>
+      <Real start="24.5846" unit="kg" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable
@@ -137,7 +158,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.7249" unit="kg.m2"/>
+      <Real start="1.7249" unit="kg.m2" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable
@@ -147,7 +168,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.7249" unit="kg.m2"/>
+      <Real start="1.7249" unit="kg.m2" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable
@@ -157,7 +178,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="3.4494" unit="kg.m2"/>
+      <Real start="3.4494" unit="kg.m2" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable
@@ -167,7 +188,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.31437" unit="kg"/>
+      <Real start="2.31437" unit="kg" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable
@@ -177,7 +198,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.5" unit="m"/>
+      <Real start="0.5" unit="m" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable
@@ -187,7 +208,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.193273" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable
@@ -197,7 +218,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.193273" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable
@@ -207,7 +228,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.000817263" unit="kg.m2"/>
+      <Real start="0.000817263" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable
@@ -217,7 +238,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="11.3404" unit="kg"/>
+      <Real start="11.3404" unit="kg" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable
@@ -227,7 +248,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.75" unit="m"/>
+      <Real start="0.75" unit="m" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable
@@ -237,7 +258,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.12719" unit="kg.m2"/>
+      <Real start="2.12719" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable
@@ -247,7 +268,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.12719" unit="kg.m2"/>
+      <Real start="2.12719" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable
@@ -257,7 +278,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0017365" unit="kg.m2"/>
+      <Real start="0.0017365" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable
@@ -267,7 +288,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="9.81" unit="m/s2"/>
+      <Real start="9.81" unit="m/s2" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable
@@ -277,7 +298,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.55" unit="m"/>
+      <Real start="1.55" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable
@@ -287,7 +308,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.4" unit="m"/>
+      <Real start="2.4" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable
@@ -297,7 +318,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m/s"/>
+      <Real start="0.0" unit="m/s" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable
@@ -307,7 +328,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable
@@ -317,7 +338,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable
@@ -327,7 +348,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable
@@ -337,7 +358,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.352" unit="m"/>
+      <Real start="0.352" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable
@@ -347,7 +368,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.704" unit="m"/>
+      <Real start="0.704" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable
@@ -357,7 +378,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.704" unit="m"/>
+      <Real start="1.704" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable
@@ -367,7 +388,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.2056"/>
+      <Real start="0.2056" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable
@@ -377,7 +398,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.3408"/>
+      <Real start="0.3408" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable
@@ -387,7 +408,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.576"/>
+      <Real start="0.576" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable
@@ -397,7 +418,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.352" unit="m"/>
+      <Real start="0.352" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable
@@ -407,7 +428,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.704" unit="m"/>
+      <Real start="0.704" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable
@@ -417,7 +438,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.704" unit="m"/>
+      <Real start="1.704" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable
@@ -427,7 +448,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.3028"/>
+      <Real start="0.3028" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable
@@ -437,7 +458,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.4704"/>
+      <Real start="0.4704" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable
@@ -447,7 +468,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.738"/>
+      <Real start="0.738" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable
@@ -457,7 +478,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.0" unit="s"/>
+      <Real start="1.0" unit="s" min="1e-6" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable
@@ -467,7 +488,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable
@@ -477,7 +498,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable
@@ -487,7 +508,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable
@@ -497,7 +518,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0"/>
+      <Real start="0.0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable
@@ -507,7 +528,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0"/>
+      <Real start="0.0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable
@@ -517,7 +538,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0"/>
+      <Real start="0.0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable
@@ -527,7 +548,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2000.0" unit="1/s2"/>
+      <Real start="2000.0" unit="1/s2" min="1e-12" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable
@@ -537,7 +558,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="89.44271909999159" unit="1/s"/>
+      <Real start="89.44271909999159" unit="1/s" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable
@@ -547,7 +568,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Integer start="1" min="1" max="3"/>
+      <Enumeration declaredType="ControlMode" start="1" min="1" max="3"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable
@@ -557,7 +578,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Integer start="1" min="1" max="2"/>
+      <Enumeration declaredType="Formulation" start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable
@@ -567,17 +588,17 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="N" min="0.0"/>
+      <Real start="0.0" unit="N" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable
       name="control.sample_period"
       valueReference="49"
-      description="Control sample period (zero-order hold); 0 = continuous"
+      description="Control sample period (zero-order hold); 0 = continuous, else at least 1e-6 s"
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="s" min="0.0"/>
+      <Real start="0.0" unit="s" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable
@@ -1107,7 +1128,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg" min="0.0"/>
+      <Real start="0.0" unit="kg" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable
@@ -1117,7 +1138,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable
@@ -1127,7 +1148,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 106 -->
     <ScalarVariable
@@ -1137,7 +1158,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 107 -->
     <ScalarVariable
@@ -1147,7 +1168,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 108 -->
     <ScalarVariable
@@ -1157,7 +1178,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 109 -->
     <ScalarVariable
@@ -1167,7 +1188,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable
@@ -1177,7 +1198,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 111 -->
     <ScalarVariable
@@ -1187,7 +1208,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 112 -->
     <ScalarVariable
@@ -1197,7 +1218,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 113 -->
     <ScalarVariable
@@ -1207,7 +1228,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Integer start="1" min="1" max="2"/>
+      <Enumeration declaredType="TrajectorySource" start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformController"
-  guid="{73b8ce69-c4bb-8e1b-87aa-47ca904e4e67}"
+  guid="{dbd70fa3-75aa-8c9b-8207-8009918c95e2}"
   description="Computed-torque trajectory-tracking controller for the semi-regular Stewart platform (Anwar &amp; Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces"
   author="SRSPM contributors"
   version="0.1.0"
@@ -62,6 +62,14 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="TrajectorySource" description="What the controller tracks">
+      <Enumeration>
+        <Item name="cubic" value="1" description="The built-in cubic path (trajectory.*)"/>
+        <Item name="target" value="2" description="The target inputs (target.*, target_rate.*, target_acc.*)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always sent)"/>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
@@ -78,7 +86,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.0" unit="m"/>
+      <Real start="1.0" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable
@@ -88,7 +96,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.5803" unit="m"/>
+      <Real start="0.5803" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable
@@ -98,7 +106,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.2985" unit="rad"/>
+      <Real start="0.2985" unit="rad" min="5e-7" max="1.0471970511965978"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable
@@ -108,7 +116,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.6573" unit="rad"/>
+      <Real start="0.6573" unit="rad" min="5e-7" max="1.0471970511965978"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable
@@ -118,7 +126,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="24.5846" unit="kg"/>
+      <Real start="24.5846" unit="kg" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable
@@ -128,7 +136,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.7249" unit="kg.m2"/>
+      <Real start="1.7249" unit="kg.m2" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable
@@ -138,7 +146,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.7249" unit="kg.m2"/>
+      <Real start="1.7249" unit="kg.m2" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable
@@ -148,7 +156,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="3.4494" unit="kg.m2"/>
+      <Real start="3.4494" unit="kg.m2" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable
@@ -158,7 +166,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.31437" unit="kg"/>
+      <Real start="2.31437" unit="kg" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable
@@ -168,7 +176,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.5" unit="m"/>
+      <Real start="0.5" unit="m" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable
@@ -178,7 +186,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.193273" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable
@@ -188,7 +196,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.193273" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable
@@ -198,7 +206,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.000817263" unit="kg.m2"/>
+      <Real start="0.000817263" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable
@@ -208,7 +216,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="11.3404" unit="kg"/>
+      <Real start="11.3404" unit="kg" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable
@@ -218,7 +226,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.75" unit="m"/>
+      <Real start="0.75" unit="m" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable
@@ -228,7 +236,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.12719" unit="kg.m2"/>
+      <Real start="2.12719" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable
@@ -238,7 +246,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.12719" unit="kg.m2"/>
+      <Real start="2.12719" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable
@@ -248,7 +256,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0017365" unit="kg.m2"/>
+      <Real start="0.0017365" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable
@@ -258,7 +266,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="9.81" unit="m/s2"/>
+      <Real start="9.81" unit="m/s2" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable
@@ -268,7 +276,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.55" unit="m"/>
+      <Real start="1.55" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable
@@ -278,7 +286,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.4" unit="m"/>
+      <Real start="2.4" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable
@@ -288,7 +296,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m/s"/>
+      <Real start="0.0" unit="m/s" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable
@@ -298,7 +306,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.352" unit="m"/>
+      <Real start="0.352" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable
@@ -308,7 +316,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.704" unit="m"/>
+      <Real start="0.704" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable
@@ -318,7 +326,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.704" unit="m"/>
+      <Real start="1.704" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable
@@ -328,7 +336,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.2056"/>
+      <Real start="0.2056" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable
@@ -338,7 +346,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.3408"/>
+      <Real start="0.3408" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable
@@ -348,7 +356,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.576"/>
+      <Real start="0.576" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable
@@ -358,7 +366,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.352" unit="m"/>
+      <Real start="0.352" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable
@@ -368,7 +376,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.704" unit="m"/>
+      <Real start="0.704" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable
@@ -378,7 +386,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.704" unit="m"/>
+      <Real start="1.704" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable
@@ -388,7 +396,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.3028"/>
+      <Real start="0.3028" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable
@@ -398,7 +406,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.4704"/>
+      <Real start="0.4704" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable
@@ -408,7 +416,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.738"/>
+      <Real start="0.738" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable
@@ -418,7 +426,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.0" unit="s"/>
+      <Real start="1.0" unit="s" min="1e-6" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable
@@ -428,7 +436,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2000.0" unit="1/s2"/>
+      <Real start="2000.0" unit="1/s2" min="1e-12" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable
@@ -438,7 +446,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="89.44271909999159" unit="1/s"/>
+      <Real start="89.44271909999159" unit="1/s" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable
@@ -448,7 +456,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="N" min="0.0"/>
+      <Real start="0.0" unit="N" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable
@@ -706,7 +714,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg" min="0.0"/>
+      <Real start="0.0" unit="kg" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable
@@ -716,7 +724,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable
@@ -726,7 +734,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable
@@ -736,7 +744,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable
@@ -746,7 +754,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable
@@ -756,7 +764,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable
@@ -766,7 +774,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable
@@ -776,7 +784,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable
@@ -786,7 +794,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable
@@ -796,7 +804,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable
@@ -806,7 +814,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Integer start="1" min="1" max="2"/>
+      <Enumeration declaredType="TrajectorySource" start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 76 -->
     <ScalarVariable

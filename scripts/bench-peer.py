@@ -123,7 +123,7 @@ def parameters(fmu_path):
     """The FMU's start values by name, checked against docs/model.md as the reference module has them."""
     md = read_model_description(str(fmu_path))
     par = {v.name: float(v.start) for v in md.modelVariables
-           if v.causality == "parameter" and v.start is not None and v.type in ("Real", "Integer")}
+           if v.causality == "parameter" and v.start is not None and v.type in ("Real", "Integer", "Enumeration")}
     docs = {"geometry.r_b": Geometry.r_b, "geometry.r_t": Geometry.r_t, "geometry.gamma_b": Geometry.gamma_b,
             "geometry.gamma_t": Geometry.gamma_t, "gravity": 9.81, "control.kp": KP, "control.kv": KV}
     for k, name in enumerate(("x", "y", "z", "c1", "c2", "c3")):

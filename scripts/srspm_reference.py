@@ -420,7 +420,7 @@ class Slave:
     def set(self, start_values):
         for name, value in start_values.items():
             v = self.vars[name]
-            if v.type == "Integer":
+            if v.type in ("Integer", "Enumeration"):
                 self.fmu.setInteger([v.valueReference], [int(value)])
             elif v.type == "Boolean":
                 self.fmu.setBoolean([v.valueReference], [bool(value)])

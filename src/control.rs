@@ -5,7 +5,7 @@
 use crate::kinematics::{check_legs, jacobian_of, joint_coordinates, legs, Vector18};
 use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};
 use crate::paper;
-use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
+use crate::params::{check, limits, within, Mechanism, Param, ParamError};
 use crate::reduced::Dynamics;
 use crate::rotation::rotation;
 use crate::scalar::{derivatives, duals, lift, values, Dual64, Real};
@@ -132,14 +132,13 @@ impl Control {
     /// Gains and limits in their ranges; a sample period is 0 (continuous) or at least
     /// `limits::MIN_TIME`.
     pub fn validate(&self) -> Result<(), ParamError> {
-        positive(Param::Kp, self.kp, limits::GAIN, " 1/s2")?;
-        within(Param::Kv, self.kv, 0.0, limits::GAIN, " 1/s")?;
-        within(
-            Param::ForceLimit,
-            self.force_limit,
-            0.0,
-            limits::FORCE,
-            " N",
+        check(Param::Kp, self.kp, " 1/s2")?;
+        check(Param::Kv, self.kv, " 1/s")?;
+        check(Param::ForceLimit, self.force_limit, " N")?;
+        check(
+            Param::SamplePeriod,
+            self.sample_period,
+            " s (or 0 = continuous)",
         )?;
         if self.sample_period != 0.0 {
             within(

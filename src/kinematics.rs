@@ -5,7 +5,7 @@
 
 use crate::linalg::procrustes;
 use crate::numbers::{List, Num};
-use crate::params::{limits, within, Mechanism, Param, ParamError};
+use crate::params::{pose_range, within, Mechanism, Param, ParamError};
 use crate::rotation::{omega_map, omega_map_rate, rodrigues, rotation};
 use crate::scalar::Real;
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
@@ -239,16 +239,11 @@ pub fn inverse_position(m: &Mechanism, x: &Vector6<f64>) -> Result<Vector18, Unr
     Ok(joint_coordinates(&legs).0)
 }
 
-/// The pose x as a parameter: finite, the centre within `limits::LENGTH` and the Rodrigues parameters
-/// within `limits::RODRIGUES`, and every leg reachable. The error names `param`.
+/// The pose x as a parameter: each element in its [`pose_range`], and every leg reachable. The error names `param`.
 pub fn check_pose(m: &Mechanism, param: Param, x: &Vector6<f64>) -> Result<(), ParamError> {
     for (i, v) in x.iter().enumerate() {
-        let limit = if i < 3 {
-            limits::LENGTH
-        } else {
-            limits::RODRIGUES
-        };
-        within(param.element(i).unwrap_or(param), *v, -limit, limit, "")?;
+        let r = pose_range(i);
+        within(param.element(i).unwrap_or(param), *v, r.min, r.max, "")?;
     }
     inverse_position(m, x).map(|_| ()).map_err(|e| {
         ParamError::new(

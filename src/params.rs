@@ -391,6 +391,96 @@ pub mod limits {
     /// The closest two attachment points of a hexagon may come, as an angle (rad): γ ∈
     /// [GAMMA_GAP / 2, π/3 − GAMMA_GAP / 2].
     pub const GAMMA_GAP: f64 = 1e-6;
+    /// The floors of the quantities that must be positive, so that every range is closed (what an
+    /// importer's min and max can say): far below any body or gain of a platform.
+    pub const MIN_MASS: f64 = 1e-12;
+    pub const MIN_INERTIA: f64 = 1e-12;
+    pub const MIN_LENGTH: f64 = 1e-6;
+    pub const MIN_GAIN: f64 = 1e-12;
+}
+
+/// The closed interval one parameter's value must lie in, whatever the others are: the one
+/// definition that the model's checks use and that a binding declares (an FMU's min and max).
+/// What involves several parameters (an inertia's triangle inequality, a reachable pose, the
+/// stroke's max above its min) is checked on top.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    pub min: f64,
+    pub max: f64,
+}
+
+const fn range(min: f64, max: f64) -> Option<Range> {
+    Some(Range { min, max })
+}
+
+const fn symmetric(limit: f64) -> Option<Range> {
+    range(-limit, limit)
+}
+
+/// Element `i` of any pose (x, y, z, c1, c2, c3): the centre within `LENGTH`, a Rodrigues parameter
+/// within `RODRIGUES`.
+pub const fn pose_range(i: usize) -> Range {
+    let limit = if i < 3 {
+        limits::LENGTH
+    } else {
+        limits::RODRIGUES
+    };
+    Range {
+        min: -limit,
+        max: limit,
+    }
+}
+
+impl Param {
+    /// The parameter's [`Range`]; `None` for a whole vector (its elements have one) or an element
+    /// past its end.
+    pub const fn range(self) -> Option<Range> {
+        use limits::*;
+        let half_gap = 0.5 * GAMMA_GAP;
+        match self {
+            Param::BaseRadius | Param::PlatformRadius => range(MIN_LENGTH, LENGTH),
+            Param::BaseGamma | Param::PlatformGamma => {
+                range(half_gap, std::f64::consts::FRAC_PI_3 - half_gap)
+            }
+            Param::PlatformMass | Param::LegMass(_) => range(MIN_MASS, MASS),
+            Param::PlatformInertia(0..3) => range(MIN_INERTIA, INERTIA),
+            Param::LegCom(_) => range(0.0, LENGTH),
+            Param::LegInertia(_, 0..3) => range(0.0, INERTIA),
+            Param::Gravity => symmetric(GRAVITY),
+            // The max is above the min too (`Stroke::validate`).
+            Param::StrokeMin | Param::StrokeMax => range(MIN_LENGTH, LENGTH),
+            Param::VelocityMax => range(0.0, RATE),
+            Param::Mrp(0..3) | Param::PayloadCom(0..3) => symmetric(LENGTH),
+            Param::PayloadMass => range(0.0, MASS),
+            Param::PayloadInertia(0..3) => range(0.0, INERTIA),
+            Param::PayloadInertia(3..6) => symmetric(INERTIA),
+            Param::Wrench(0..6) => symmetric(FORCE),
+            Param::Target(Some(i @ 0..6))
+            | Param::Start(Some(i @ 0..6))
+            | Param::End(Some(i @ 0..6))
+            | Param::InitialPose(Some(i @ 0..6)) => Some(pose_range(i)),
+            Param::TargetRate(0..6) | Param::InitialRate(Some(0..6)) => symmetric(RATE),
+            Param::TargetAcc(0..6) => symmetric(TARGET_ACC),
+            Param::Duration => range(MIN_TIME, MAX_TIME),
+            Param::InitialOffset(Some(0..6)) => symmetric(RODRIGUES),
+            Param::Kp => range(MIN_GAIN, GAIN),
+            Param::Kv => range(0.0, GAIN),
+            Param::ForceLimit => range(0.0, FORCE),
+            // 0 = continuous; a period in (0, MIN_TIME) is refused too (`Control::validate`).
+            Param::SamplePeriod => range(0.0, MAX_TIME),
+            Param::Tolerance => range(TOLERANCE.0, TOLERANCE.1),
+            _ => None,
+        }
+    }
+}
+
+/// `Ok` if `value` is in `param`'s [`Range`] (finite), else an error naming `param` and the range,
+/// in `unit`.
+pub fn check(param: Param, value: f64, unit: &str) -> Result<(), ParamError> {
+    match param.range() {
+        Some(r) => within(param, value, r.min, r.max, unit),
+        None => Err(ParamError::new(param, "has no range of its own")),
+    }
 }
 
 /// `Ok` if `lo ≤ value ≤ hi` (finite), else an error naming `param` and the range, in `unit`.
@@ -422,19 +512,11 @@ pub fn positive(param: Param, value: f64, hi: f64, unit: &str) -> Result<(), Par
     }
 }
 
-/// The principal moments of one body: each in [0, ceiling] (> 0 if `strict`), and each at most the
-/// sum of the other two (the triangle inequality every rigid body's inertia satisfies).
-fn inertia(
-    param: impl Fn(usize) -> Param,
-    i: &Vector3<f64>,
-    strict: bool,
-) -> Result<(), ParamError> {
+/// The principal moments of one body: each in its range, and each at most the sum of the other two
+/// (the triangle inequality every rigid body's inertia satisfies).
+fn inertia(param: impl Fn(usize) -> Param, i: &Vector3<f64>) -> Result<(), ParamError> {
     for k in 0..3 {
-        if strict {
-            positive(param(k), i[k], limits::INERTIA, " kg.m2")?;
-        } else {
-            within(param(k), i[k], 0.0, limits::INERTIA, " kg.m2")?;
-        }
+        check(param(k), i[k], " kg.m2")?;
     }
     for k in 0..3 {
         let others = i[(k + 1) % 3] + i[(k + 2) % 3];
@@ -457,14 +539,14 @@ impl Mechanism {
     /// The legs' centres of mass are checked against the leg lengths at a pose by `check_legs_hold`.
     pub fn validate(&self) -> Result<(), ParamError> {
         let g = &self.geometry;
-        positive(Param::BaseRadius, g.r_b, limits::LENGTH, " m")?;
-        positive(Param::PlatformRadius, g.r_t, limits::LENGTH, " m")?;
+        check(Param::BaseRadius, g.r_b, " m")?;
+        check(Param::PlatformRadius, g.r_t, " m")?;
         let half_gap = 0.5 * limits::GAMMA_GAP;
         for (param, v) in [
             (Param::BaseGamma, g.gamma_b),
             (Param::PlatformGamma, g.gamma_t),
         ] {
-            if !(v.is_finite() && v >= half_gap && v <= std::f64::consts::FRAC_PI_3 - half_gap) {
+            if check(param, v, "").is_err() {
                 return Err(ParamError::new(
                     param,
                     format!(
@@ -479,20 +561,14 @@ impl Mechanism {
         }
         self.stroke.validate()?;
         let m = &self.mass;
-        positive(Param::PlatformMass, m.platform.mass, limits::MASS, " kg")?;
-        inertia(Param::PlatformInertia, &m.platform.inertia, true)?;
+        check(Param::PlatformMass, m.platform.mass, " kg")?;
+        inertia(Param::PlatformInertia, &m.platform.inertia)?;
         for (part, body) in [(Part::Lower, &m.lower), (Part::Upper, &m.upper)] {
-            positive(Param::LegMass(part), body.body.mass, limits::MASS, " kg")?;
-            within(Param::LegCom(part), body.com, 0.0, limits::LENGTH, " m")?;
-            inertia(|k| Param::LegInertia(part, k), &body.body.inertia, false)?;
+            check(Param::LegMass(part), body.body.mass, " kg")?;
+            check(Param::LegCom(part), body.com, " m")?;
+            inertia(|k| Param::LegInertia(part, k), &body.body.inertia)?;
         }
-        within(
-            Param::Gravity,
-            m.gravity,
-            -limits::GRAVITY,
-            limits::GRAVITY,
-            " m/s2",
-        )?;
+        check(Param::Gravity, m.gravity, " m/s2")?;
         m.payload.validate()?;
         validate_wrench(&self.wrench)
     }

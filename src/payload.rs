@@ -9,7 +9,7 @@
 //! off h_t (reduced) or off G through J_pqᵀ F + J_ωqᵀ M (the paper's 18 coordinates).
 
 use crate::numbers::Num;
-use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
+use crate::params::{check, limits, positive, Mechanism, Param, ParamError};
 use crate::rotation::rotation;
 use crate::scalar::{lift, Real};
 use nalgebra::{Matrix3, Vector3, Vector6};
@@ -63,19 +63,12 @@ impl Payload {
     /// each principal moment at most the sum of the other two); without, no inertia. The error
     /// names the parameter.
     pub fn validate(&self) -> Result<(), ParamError> {
-        within(Param::PayloadMass, self.mass, 0.0, limits::MASS, " kg")?;
+        check(Param::PayloadMass, self.mass, " kg")?;
         for (k, v) in self.com.iter().enumerate() {
-            within(
-                Param::PayloadCom(k),
-                *v,
-                -limits::LENGTH,
-                limits::LENGTH,
-                " m",
-            )?;
+            check(Param::PayloadCom(k), *v, " m")?;
         }
         for (k, v) in self.inertia.iter().enumerate() {
-            let lo = if k < 3 { 0.0 } else { -limits::INERTIA };
-            within(Param::PayloadInertia(k), *v, lo, limits::INERTIA, " kg.m2")?;
+            check(Param::PayloadInertia(k), *v, " kg.m2")?;
         }
         if self.mass == 0.0 {
             return match self.inertia.iter().position(|v| *v != 0.0) {
@@ -211,7 +204,7 @@ pub fn fold<T: Real>(m: &Mechanism, x: &Vector6<T>, x_dot: &Vector6<T>) -> Folde
 pub fn validate_wrench(w: &Vector6<f64>) -> Result<(), ParamError> {
     for (k, v) in w.iter().enumerate() {
         let unit = if k < 3 { " N" } else { " N.m" };
-        within(Param::Wrench(k), *v, -limits::FORCE, limits::FORCE, unit)?;
+        check(Param::Wrench(k), *v, unit)?;
     }
     Ok(())
 }

@@ -3,7 +3,7 @@
 
 use crate::kinematics::lengths_and_rates;
 use crate::numbers::{Fixed, Num};
-use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
+use crate::params::{check, limits, Mechanism, Param, ParamError};
 use crate::trajectory::Trajectory;
 use nalgebra::Vector6;
 
@@ -73,10 +73,11 @@ impl std::fmt::Display for Crossing {
 pub type LegState = (f64, Vector6<f64>, Vector6<f64>);
 
 impl Stroke {
-    /// min in (0, LENGTH], max in (min, LENGTH], velocity_max in [0, RATE].
+    /// Each in its range (`Param::range`), and max above min.
     pub fn validate(&self) -> Result<(), ParamError> {
-        positive(Param::StrokeMin, self.min, limits::LENGTH, " m")?;
-        if !(self.max.is_finite() && self.max > self.min && self.max <= limits::LENGTH) {
+        check(Param::StrokeMin, self.min, " m")?;
+        check(Param::StrokeMax, self.max, " m")?;
+        if self.max <= self.min {
             return Err(ParamError::new(
                 Param::StrokeMax,
                 format!(
@@ -87,13 +88,7 @@ impl Stroke {
                 ),
             ));
         }
-        within(
-            Param::VelocityMax,
-            self.velocity_max,
-            0.0,
-            limits::RATE,
-            " m/s (0 = none)",
-        )
+        check(Param::VelocityMax, self.velocity_max, " m/s (0 = none)")
     }
 
     /// The smallest distance of any leg to a stroke limit (m), negative outside.

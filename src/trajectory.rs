@@ -2,7 +2,7 @@
 
 use crate::kinematics::{check_pose, legs};
 use crate::numbers::{List, Num};
-use crate::params::{limits, within, Mechanism, Param, ParamError};
+use crate::params::{check, Mechanism, Param, ParamError};
 use crate::scalar::{lift, Real};
 use crate::sim::Input;
 use nalgebra::Vector6;
@@ -28,15 +28,9 @@ pub struct Reference<T = f64> {
 }
 
 impl Trajectory {
-    /// The duration in [`limits::MIN_TIME`, `limits::MAX_TIME`], and both poses reachable.
+    /// The duration in its range, and both poses reachable.
     pub fn validate(&self, m: &Mechanism) -> Result<(), ParamError> {
-        within(
-            Param::Duration,
-            self.duration,
-            limits::MIN_TIME,
-            limits::MAX_TIME,
-            " s",
-        )?;
+        check(Param::Duration, self.duration, " s")?;
         check_pose(m, Param::Start(None), &self.start)?;
         check_pose(m, Param::End(None), &self.end)?;
         match &self.target {
@@ -53,8 +47,8 @@ fn target_at<T: Real>(u: &Input<6>, t: T) -> Reference<T> {
     Reference { x, x_dot, x_ddot }
 }
 
-/// The target's pose reachable, its rate and acceleration within `limits::RATE` and
-/// `limits::TARGET_ACC`; the error names the target's element.
+/// The target's pose reachable, its rate and acceleration in their ranges (`Param::range`);
+/// the error names the target's element.
 pub fn check_target(m: &Mechanism, u: &Input<6>) -> Result<(), ParamError> {
     check_pose(m, Param::Target(None), &u.value)?;
     let zero = Vector6::zeros();
@@ -74,14 +68,8 @@ pub fn check_target(m: &Mechanism, u: &Input<6>) -> Result<(), ParamError> {
     let (_, rate, acc) = u.derivatives.unwrap_or_default();
     for i in 0..6 {
         let (r, a) = (Param::TargetRate(i), Param::TargetAcc(i));
-        within(r, rate[i], -limits::RATE, limits::RATE, " (m/s or 1/s)")?;
-        within(
-            a,
-            acc[i],
-            -limits::TARGET_ACC,
-            limits::TARGET_ACC,
-            " (m/s2 or 1/s2)",
-        )?;
+        check(r, rate[i], " (m/s or 1/s)")?;
+        check(a, acc[i], " (m/s2 or 1/s2)")?;
     }
     Ok(())
 }

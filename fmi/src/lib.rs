@@ -101,8 +101,8 @@ pub use model_exchange::{EventUpdate, ModelExchange, ModelExchangeFns};
 pub use package::write_fmu;
 pub use table::{table, table_len};
 pub use variables::{
-    validate, Access, Causality, Dependencies, Experiment, Log, Num, Slave, StepError, Unit,
-    Variability, Variable,
+    validate, Access, Causality, Dependencies, Enumeration, Experiment, Item, Log, Num, Slave,
+    StepError, Unit, Variability, Variable,
 };
 
 /// Exports the 44 FMI 2.0 functions (common, Co-Simulation, Model Exchange) for slave type `$t`

@@ -5,7 +5,7 @@ use std::fmt::Write;
 
 use crate::model_exchange::{derivative_rows, state_rows};
 use crate::state::CATEGORIES;
-use crate::variables::{validate, Access, Causality, Dependencies, Slave, Variable};
+use crate::variables::{enumerations, validate, Access, Causality, Dependencies, Slave, Variable};
 
 /// XML attribute/text escaping; control characters other than tab/LF/CR become spaces.
 pub fn escape(s: &str) -> String {
@@ -41,8 +41,6 @@ pub fn initial(causality: Causality) -> Option<&'static str> {
     }
 }
 
-/// UnitDefinitions, LogCategories and DefaultExperiment of `S`, alike in FMI 2.0 and 3.0 but
-/// for the status names in the categories' descriptions (`version`: "fmi2" or "fmi3").
 /// The attributes every variable element has in both versions: description, causality,
 /// variability and initial (returned, since it decides whether a start value follows).
 pub fn roles<S>(x: &mut String, v: &Variable<S>) -> Option<&'static str> {
@@ -62,7 +60,8 @@ pub fn roles<S>(x: &mut String, v: &Variable<S>) -> Option<&'static str> {
     init
 }
 
-pub fn units_categories_experiment<S: Slave>(x: &mut String, version: &str) {
+/// UnitDefinitions of `S`, alike in FMI 2.0 and 3.0.
+pub fn unit_definitions<S: Slave>(x: &mut String) {
     if !S::UNITS.is_empty() {
         x.push_str("  <UnitDefinitions>\n");
         for u in S::UNITS {
@@ -76,6 +75,59 @@ pub fn units_categories_experiment<S: Slave>(x: &mut String, version: &str) {
         }
         x.push_str("  </UnitDefinitions>\n");
     }
+}
+
+/// The `min`, `max` and `start` attributes of an Integer row, each prefixed by `sep` (empty when
+/// absent): its bounds as integers, rounded inward, and its start value.
+pub fn integer_attributes<S>(v: &Variable<S>, start: Option<i32>, sep: &str) -> [String; 3] {
+    let opt = |name: &str, x: Option<String>| {
+        x.map_or_else(String::new, |x| format!("{sep}{name}=\"{x}\""))
+    };
+    [
+        opt("min", v.min.map(|m| (m.ceil() as i32).to_string())),
+        opt("max", v.max.map(|m| (m.floor() as i32).to_string())),
+        opt("start", start.map(|s| s.to_string())),
+    ]
+}
+
+/// The items of an enumeration type, as `<Item .../>` lines indented by `indent`.
+pub fn enumeration_items(x: &mut String, e: &crate::variables::Enumeration, indent: &str) {
+    for item in e.items {
+        let _ = write!(
+            x,
+            "{indent}<Item name=\"{}\" value=\"{}\"",
+            escape(item.name),
+            item.value
+        );
+        if !item.description.is_empty() {
+            let _ = write!(x, " description=\"{}\"", escape(item.description));
+        }
+        x.push_str("/>\n");
+    }
+}
+
+/// TypeDefinitions of FMI 2.0: one SimpleType per enumeration of the table.
+fn type_definitions<S: Slave>(x: &mut String) {
+    let types = enumerations(S::variables());
+    if types.is_empty() {
+        return;
+    }
+    x.push_str("  <TypeDefinitions>\n");
+    for e in types {
+        let _ = write!(x, "    <SimpleType name=\"{}\"", escape(e.name));
+        if !e.description.is_empty() {
+            let _ = write!(x, " description=\"{}\"", escape(e.description));
+        }
+        x.push_str(">\n      <Enumeration>\n");
+        enumeration_items(x, e, "        ");
+        x.push_str("      </Enumeration>\n    </SimpleType>\n");
+    }
+    x.push_str("  </TypeDefinitions>\n");
+}
+
+/// LogCategories and DefaultExperiment of `S`, alike in FMI 2.0 and 3.0 but for the status names
+/// in the categories' descriptions (`version`: "fmi2" or "fmi3").
+pub fn categories_experiment<S: Slave>(x: &mut String, version: &str) {
     x.push_str("  <LogCategories>\n");
     for (name, description) in CATEGORIES {
         let _ = writeln!(
@@ -145,7 +197,9 @@ pub fn model_description<S: Slave>() -> String {
         S::MAX_INPUT_DERIVATIVE_ORDER > 0,
         S::MAX_OUTPUT_DERIVATIVE_ORDER.max(0)
     );
-    units_categories_experiment::<S>(&mut x, "fmi2");
+    unit_definitions::<S>(&mut x);
+    type_definitions::<S>(&mut x);
+    categories_experiment::<S>(&mut x, "fmi2");
 
     x.push_str("  <ModelVariables>\n");
     for (vr, v) in vars.iter().enumerate() {
@@ -157,7 +211,10 @@ pub fn model_description<S: Slave>() -> String {
         );
         let init = roles(&mut x, v);
         x.push_str(">\n      <");
-        x.push_str(v.access.type_name());
+        x.push_str(v.type_name());
+        if let Some(e) = v.enumeration {
+            let _ = write!(x, " declaredType=\"{}\"", escape(e.name));
+        }
         let with_start = init != Some("calculated");
         match v.access {
             Access::Real { get, .. } => {
@@ -181,16 +238,9 @@ pub fn model_description<S: Slave>() -> String {
                 }
             }
             Access::Integer { get, .. } => {
-                if with_start {
-                    let _ = write!(x, " start=\"{}\"", get(&defaults, v.index));
-                }
-                // Integer bounds are xs:int: write them rounded inward.
-                if let Some(m) = v.min {
-                    let _ = write!(x, " min=\"{}\"", m.ceil() as i32);
-                }
-                if let Some(m) = v.max {
-                    let _ = write!(x, " max=\"{}\"", m.floor() as i32);
-                }
+                let start = with_start.then(|| get(&defaults, v.index));
+                let [min, max, start] = integer_attributes(v, start, " ");
+                x.push_str(&(start + &min + &max));
             }
             Access::Boolean { get, .. } => {
                 if with_start {

@@ -70,9 +70,9 @@ const fn fnv_opt_f64(h: u128, x: Option<f64>) -> u128 {
 }
 
 /// A GUID that fingerprints the interface: FNV-1a 128 over the model identifier and every row's
-/// value reference, name, type, causality, variability, unit, bounds, element index and
-/// dependencies, written as `{xxxxxxxx-xxxx-8xxx-yxxx-xxxxxxxxxxxx}` (an RFC 9562 version 8
-/// UUID). Any change of the table changes it. Start values are not in it: they are read from
+/// value reference, name, type, causality, variability, unit, bounds, element index,
+/// dependencies and enumeration, written as `{xxxxxxxx-xxxx-8xxx-yxxx-xxxxxxxxxxxx}` (an RFC 9562
+/// version 8 UUID). Any change of the table changes it. Start values are not in it: they are read from
 /// `Slave::new()`, which no const fn can call (a changed default does not move a value
 /// reference).
 pub const fn fingerprint<S>(model_identifier: &str, vars: &[Variable<S>]) -> [u8; 38] {
@@ -105,6 +105,15 @@ pub const fn fingerprint<S>(model_identifier: &str, vars: &[Variable<S>]) -> [u8
         };
         if let Some(state) = v.derivative {
             h = fnv(fnv(h, b"derivative"), state.as_bytes());
+        }
+        if let Some(e) = v.enumeration {
+            h = fnv(fnv(h, b"enumeration"), e.name.as_bytes());
+            let mut i = 0;
+            while i < e.items.len() {
+                h = fnv(h, e.items[i].name.as_bytes());
+                h = fnv(h, &e.items[i].value.to_le_bytes());
+                i += 1;
+            }
         }
         vr += 1;
     }

@@ -174,6 +174,52 @@ impl Value for bool {
     }
 }
 
+/// One named value of an [`Enumeration`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Item {
+    pub name: &'static str,
+    pub value: i32,
+    pub description: &'static str,
+}
+
+/// A choice among named values: an Integer row that declares one is an `Enumeration` variable
+/// of this type (FMI 2.0: TypeDefinitions/SimpleType; FMI 3.0: TypeDefinitions/EnumerationType),
+/// set through fmi2SetInteger or fmi3SetInt64, and only to one of its items.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Enumeration {
+    /// The type's name: unique among the types, and no variable's name (FMI 2.0.5 §2.2.3).
+    pub name: &'static str,
+    pub description: &'static str,
+    pub items: &'static [Item],
+}
+
+impl Enumeration {
+    /// The smallest and the largest item value (`(0, 0)` without items).
+    pub const fn bounds(&self) -> (i32, i32) {
+        if self.items.is_empty() {
+            return (0, 0);
+        }
+        let (mut lo, mut hi) = (self.items[0].value, self.items[0].value);
+        let mut i = 1;
+        while i < self.items.len() {
+            let v = self.items[i].value;
+            if v < lo {
+                lo = v;
+            }
+            if v > hi {
+                hi = v;
+            }
+            i += 1;
+        }
+        (lo, hi)
+    }
+
+    /// The item of value `v`, if there is one.
+    pub fn item(&self, v: i32) -> Option<&'static Item> {
+        self.items.iter().find(|i| i.value == v)
+    }
+}
+
 /// One row of the variable table. Its value reference is its index in `Slave::variables()`.
 pub struct Variable<S: 'static> {
     pub name: &'static str,
@@ -186,6 +232,8 @@ pub struct Variable<S: 'static> {
     /// error names the variable.
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// Integer only: the row is an `Enumeration` of this type, and takes only its items' values.
+    pub enumeration: Option<&'static Enumeration>,
     pub access: Access<S>,
     /// The element the accessor reads and writes (0 for a scalar).
     pub index: usize,
@@ -220,6 +268,7 @@ impl<S: 'static> Variable<S> {
             unit: None,
             min: None,
             max: None,
+            enumeration: None,
             access,
             index: 0,
             dependencies: Dependencies::All,
@@ -247,6 +296,21 @@ impl<S: 'static> Variable<S> {
     pub const fn max(mut self, max: f64) -> Self {
         self.max = Some(max);
         self
+    }
+    /// The row is an `Enumeration` of type `e`: its min and max are the items' bounds.
+    pub const fn enumeration(mut self, e: &'static Enumeration) -> Self {
+        let (lo, hi) = e.bounds();
+        self.enumeration = Some(e);
+        self.min = Some(lo as f64);
+        self.max = Some(hi as f64);
+        self
+    }
+    /// The FMI 2.0 type name of the row: `Enumeration` for one, else that of its access.
+    pub const fn type_name(&self) -> &'static str {
+        match self.enumeration {
+            Some(_) => "Enumeration",
+            None => self.access.type_name(),
+        }
     }
     /// The element of the accessor this row reads.
     pub const fn at(mut self, index: usize) -> Self {
@@ -278,6 +342,21 @@ impl<S: 'static> Variable<S> {
         }
         if let Some(hi) = self.max.filter(|&hi| x > hi) {
             return Err(format!("value {} is above max = {}", Num(x), Num(hi)));
+        }
+        if let Some(e) = self.enumeration {
+            if e.items.iter().all(|i| f64::from(i.value) != x) {
+                let items: Vec<String> = e
+                    .items
+                    .iter()
+                    .map(|i| format!("{} = {}", i.value, i.name))
+                    .collect();
+                return Err(format!(
+                    "value {} is none of the items of {} ({})",
+                    Num(x),
+                    e.name,
+                    items.join(", ")
+                ));
+            }
         }
         Ok(())
     }
@@ -430,6 +509,62 @@ pub fn validate_once<S: Slave>() -> Result<(), String> {
     Ok(())
 }
 
+/// The problems of row `vr`'s enumeration `e`: only on an Integer, items with unique names and
+/// values, a type name no variable has and that no other type of that name differs from.
+fn check_enumeration<S>(
+    vars: &[Variable<S>],
+    vr: usize,
+    e: &Enumeration,
+    problems: &mut Vec<String>,
+) {
+    let who = format!("variable {:?} (value reference {vr})", vars[vr].name);
+    if !matches!(vars[vr].access, Access::Integer { .. }) {
+        problems.push(format!("{who}: only an Integer can be an enumeration"));
+    }
+    if e.items.is_empty() {
+        problems.push(format!("{who}: enumeration {:?} has no items", e.name));
+    }
+    for (k, item) in e.items.iter().enumerate() {
+        let earlier = &e.items[..k];
+        if earlier
+            .iter()
+            .any(|o| o.name == item.name || o.value == item.value)
+        {
+            problems.push(format!(
+                "{who}: enumeration {:?} repeats the name or value of item {:?}",
+                e.name, item.name
+            ));
+        }
+    }
+    if vars.iter().any(|o| o.name == e.name) {
+        problems.push(format!(
+            "{who}: enumeration {:?} has the name of a variable",
+            e.name
+        ));
+    }
+    let clash = vars[..vr]
+        .iter()
+        .filter_map(|o| o.enumeration)
+        .any(|o| o.name == e.name && o != e);
+    if clash {
+        problems.push(format!(
+            "{who}: two different enumerations are named {:?}",
+            e.name
+        ));
+    }
+}
+
+/// The enumeration types of a table, each once, in the order of their first row.
+pub fn enumerations<S>(vars: &[Variable<S>]) -> Vec<&'static Enumeration> {
+    let mut out: Vec<&'static Enumeration> = Vec::new();
+    for e in vars.iter().filter_map(|v| v.enumeration) {
+        if !out.iter().any(|o| o.name == e.name) {
+            out.push(e);
+        }
+    }
+    out
+}
+
 /// Checks a variable table for what the layer and the XML rely on: unique names, declared
 /// units, legal causality/variability pairs, finite start values within `[min, max]`,
 /// dependencies naming inputs. Returns every problem found, one per line.
@@ -490,6 +625,9 @@ pub fn validate<S: Slave>() -> Result<(), String> {
             if !S::UNITS.iter().any(|u| u.name == unit) {
                 problems.push(format!("{who}: unit {unit:?} is not declared in UNITS"));
             }
+        }
+        if let Some(e) = v.enumeration {
+            check_enumeration(vars, vr, e, &mut problems);
         }
         if matches!(v.access, Access::Boolean { .. }) && (v.min.is_some() || v.max.is_some()) {
             problems.push(format!("{who}: a Boolean has no min/max"));

@@ -13,7 +13,8 @@
 //!
 //! How the table appears in FMI 3.0:
 //! - every row is a scalar of the same name and value reference as in FMI 2.0 (Real →
-//!   Float64, Integer → Int32, Boolean → Boolean), with the same causality, variability,
+//!   Float64, Integer → Int32, an enumeration → Enumeration of the same type, read and set
+//!   through fmi3Get/SetInt64, Boolean → Boolean), with the same causality, variability,
 //!   initial, start, unit and bounds;
 //! - the layer adds `time` (causality independent, value reference = number of rows) and,
 //!   with Model Exchange, `eventIndicator[k]` (k = 1 … n, right after `time`), because FMI 3.0

@@ -5,19 +5,43 @@
 
 use std::fmt::Write;
 
-use fmi2::model_description::{escape, initial, real, roles, units_categories_experiment};
+use fmi2::model_description::{
+    categories_experiment, enumeration_items, escape, initial, integer_attributes, real, roles,
+    unit_definitions,
+};
 use fmi2::model_exchange::{derivative_rows, state_rows};
-use fmi2::variables::{validate, Access, Causality, Dependencies, Slave};
+use fmi2::variables::{enumerations, validate, Access, Causality, Dependencies, Slave, Variable};
 
 use crate::api::{indicator_count, time_vr, token};
 
-/// The FMI 3.0 element of a table type.
-fn element<S>(a: &Access<S>) -> &'static str {
-    match a {
-        Access::Real { .. } => "Float64",
-        Access::Integer { .. } => "Int32",
-        Access::Boolean { .. } => "Boolean",
+/// The FMI 3.0 element of a row: Int32 for an Integer, Enumeration for one that declares a type
+/// (accessed through fmi3Get/SetInt64).
+pub fn element<S>(v: &Variable<S>) -> &'static str {
+    match (&v.access, v.enumeration) {
+        (Access::Real { .. }, _) => "Float64",
+        (Access::Integer { .. }, None) => "Int32",
+        (Access::Integer { .. }, Some(_)) => "Enumeration",
+        (Access::Boolean { .. }, _) => "Boolean",
     }
+}
+
+/// TypeDefinitions: one EnumerationType per enumeration of the table.
+fn type_definitions<S: Slave>(x: &mut String) {
+    let types = enumerations(S::variables());
+    if types.is_empty() {
+        return;
+    }
+    x.push_str("  <TypeDefinitions>\n");
+    for e in types {
+        let _ = write!(x, "    <EnumerationType name=\"{}\"", escape(e.name));
+        if !e.description.is_empty() {
+            let _ = write!(x, " description=\"{}\"", escape(e.description));
+        }
+        x.push_str(">\n");
+        enumeration_items(x, e, "      ");
+        x.push_str("    </EnumerationType>\n");
+    }
+    x.push_str("  </TypeDefinitions>\n");
 }
 
 fn join(vrs: &[usize]) -> String {
@@ -48,12 +72,15 @@ fn variables<S: Slave>(x: &mut String) {
     let defaults = S::new();
     x.push_str("  <ModelVariables>\n");
     for (vr, v) in vars.iter().enumerate() {
-        let ty = element(&v.access);
+        let ty = element(v);
         let _ = write!(
             x,
             "    <{ty}\n      name=\"{}\"\n      valueReference=\"{vr}\"",
             escape(v.name)
         );
+        if let Some(e) = v.enumeration {
+            let _ = write!(x, "\n      declaredType=\"{}\"", escape(e.name));
+        }
         let init = roles(x, v);
         let with_start = init != Some("calculated");
         match v.access {
@@ -79,16 +106,9 @@ fn variables<S: Slave>(x: &mut String) {
                 }
             }
             Access::Integer { get, .. } => {
-                // Int32 bounds are integers: rounded inward.
-                if let Some(m) = v.min {
-                    let _ = write!(x, "\n      min=\"{}\"", m.ceil() as i32);
-                }
-                if let Some(m) = v.max {
-                    let _ = write!(x, "\n      max=\"{}\"", m.floor() as i32);
-                }
-                if with_start {
-                    let _ = write!(x, "\n      start=\"{}\"", get(&defaults, v.index));
-                }
+                let start = with_start.then(|| get(&defaults, v.index));
+                let [min, max, start] = integer_attributes(v, start, "\n      ");
+                x.push_str(&(min + &max + &start));
             }
             Access::Boolean { get, .. } => {
                 if with_start {
@@ -218,7 +238,9 @@ pub fn model_description<S: Slave>() -> String {
         env!("CARGO_PKG_VERSION")
     );
     interfaces::<S>(&mut x);
-    units_categories_experiment::<S>(&mut x, "fmi3");
+    unit_definitions::<S>(&mut x);
+    type_definitions::<S>(&mut x);
+    categories_experiment::<S>(&mut x, "fmi3");
     variables::<S>(&mut x);
     structure::<S>(&mut x);
     x.push_str("</fmiModelDescription>\n");

@@ -5,6 +5,7 @@ use crate::rows::{output, param, Block, HasParams, M, M_S, M_S2};
 use fmi2::{Dependencies, Variable};
 use nalgebra::{Vector3, Vector6};
 use srspm::cues::Cues;
+use srspm::params::Param;
 use srspm::sim::Params;
 use srspm::stroke::Stroke;
 
@@ -14,6 +15,7 @@ pub enum StrokeBlock {}
 pub enum Mrp {}
 
 impl Block for StrokeBlock {
+    const PARAMS: &'static [Param] = &[Param::StrokeMin, Param::StrokeMax, Param::VelocityMax];
     type Data = Stroke;
     fn of(p: &Params) -> &Stroke {
         &p.mechanism.stroke
@@ -29,6 +31,7 @@ impl Block for StrokeBlock {
 }
 
 impl Block for Mrp {
+    const PARAMS: &'static [Param] = &[Param::Mrp(0), Param::Mrp(1), Param::Mrp(2)];
     type Data = Vector3<f64>;
     fn of(p: &Params) -> &Vector3<f64> {
         &p.mrp

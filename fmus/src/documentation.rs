@@ -1,6 +1,6 @@
 //! documentation/index.html of an FMU, generated from its variable table.
 
-use fmi2::{Access, Causality, Slave};
+use fmi2::{Access, Causality, Num, Slave, Variable};
 
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -8,7 +8,33 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-/// The page: `intro` (HTML), then every variable with its causality, unit, default and description.
+/// What a settable row may be set to, as the XML declares it: `[min, max]` (a side without a
+/// bound is open), or an enumeration's items one per line.
+fn allowed<S>(v: &Variable<S>) -> String {
+    if let Some(e) = v.enumeration {
+        let items: Vec<String> = e
+            .items
+            .iter()
+            .map(|i| {
+                format!(
+                    "{} = <code>{}</code>: {}",
+                    i.value,
+                    escape(i.name),
+                    escape(i.description)
+                )
+            })
+            .collect();
+        return items.join("<br>");
+    }
+    let bound = |b: Option<f64>, none: &str| b.map_or(none.to_string(), |x| Num(x).to_string());
+    match (v.causality, v.min, v.max) {
+        (Causality::Output | Causality::Local, ..) | (_, None, None) => String::new(),
+        (_, lo, hi) => format!("[{}, {}]", bound(lo, "−∞"), bound(hi, "∞")),
+    }
+}
+
+/// The page: `intro` (HTML), then every variable with its causality, unit, default, the values it
+/// may be set to and description.
 pub fn index_html<S: Slave>(intro: &str) -> String {
     let defaults = S::new();
     let mut rows = String::new();
@@ -20,11 +46,12 @@ pub fn index_html<S: Slave>(intro: &str) -> String {
             (_, Access::Boolean { get, .. }) => format!("{}", get(&defaults, v.index)),
         };
         rows += &format!(
-            "<tr><td>{vr}</td><td><code>{}</code></td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            "<tr><td>{vr}</td><td><code>{}</code></td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(v.name),
             v.causality,
             v.unit.unwrap_or(""),
             start,
+            allowed(v),
             escape(v.description)
         );
     }
@@ -32,7 +59,7 @@ pub fn index_html<S: Slave>(intro: &str) -> String {
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{id}</title>\
          <style>body{{font-family:sans-serif;max-width:60em;margin:auto}}td,th{{padding:2px 8px;text-align:left}}\
          tr:nth-child(even){{background:#f4f4f4}}</style></head><body>\n<h1>{id}</h1>\n<p>{desc}</p>\n{intro}\n\
-         <h2>Variables</h2>\n<table>\n<tr><th>VR</th><th>name</th><th>causality</th><th>unit</th><th>default</th><th>description</th></tr>\n\
+         <h2>Variables</h2>\n<table>\n<tr><th>VR</th><th>name</th><th>causality</th><th>unit</th><th>default</th><th>allowed</th><th>description</th></tr>\n\
          {rows}</table>\n</body></html>\n",
         id = S::MODEL_IDENTIFIER,
         desc = escape(S::DESCRIPTION),

@@ -1,11 +1,13 @@
 //! The rows of the external target and of the payload and external wrench (docs/model.md, "External
 //! target" and "Payload and wrench"), with what they read and write.
 
-use crate::rows::{input, param, HasParams, Mass, KG, KG_M2, M, M_S, M_S2, N, ONE, PER_S, PER_S2};
-use fmi2::{Access, Causality, Dependencies, Variability, Variable};
+use crate::rows::{
+    choice, input, param, ranged, HasParams, Mass, KG, KG_M2, M, M_S, M_S2, N, ONE, PER_S, PER_S2,
+};
+use fmi2::{Access, Causality, Dependencies, Enumeration, Item, Variability, Variable};
 use nalgebra::Vector6;
 use srspm::kinematics::paper_start;
-use srspm::params::limits;
+use srspm::params::Param;
 use srspm::sim::{Input, Params, SimError};
 
 /// The external target as the inputs set it, and whether the loop follows it
@@ -58,32 +60,48 @@ pub trait HasLoads: HasWrench {
     }
 }
 
+const CUBIC: i32 = 1;
+const TARGET: i32 = 2;
+
+/// `trajectory.source`'s items.
+pub static TRAJECTORY_SOURCE: Enumeration = Enumeration {
+    name: "TrajectorySource",
+    description: "What the controller tracks",
+    items: &[
+        Item {
+            name: "cubic",
+            value: CUBIC,
+            description: "The built-in cubic path (trajectory.*)",
+        },
+        Item {
+            name: "target",
+            value: TARGET,
+            description: "The target inputs (target.*, target_rate.*, target_acc.*)",
+        },
+    ],
+};
+
 fn get_source<T: HasLoads>(s: &T, _: usize) -> i32 {
     if s.target().follow {
-        2
+        TARGET
     } else {
-        1
+        CUBIC
     }
 }
 
 fn set_source<T: HasLoads>(s: &mut T, _: usize, v: i32) {
-    s.target_mut().follow = v == 2;
+    s.target_mut().follow = v == TARGET;
 }
 
 /// `trajectory.source`: 1 the built-in cubic, 2 the target inputs.
 pub const fn source<T: HasLoads>() -> Variable<T> {
-    Variable::new(
+    choice(
         "trajectory.source",
         "1 = the built-in cubic path, 2 = the target inputs (target.*, target_rate.*, target_acc.*)",
-        Causality::Parameter,
-        Variability::Fixed,
-        Access::Integer {
-            get: get_source::<T>,
-            set: Some(set_source::<T>),
-        },
+        &TRAJECTORY_SOURCE,
+        get_source::<T>,
+        set_source::<T>,
     )
-    .min(1.0)
-    .max(2.0)
 }
 
 fn get_target<T: HasLoads>(s: &T, i: usize) -> f64 {
@@ -102,15 +120,13 @@ const fn target_row<T: HasLoads>(
     description: &'static str,
     i: usize,
 ) -> Variable<T> {
-    let limit = match (i / 6, i % 6) {
-        (0, 0..3) => limits::LENGTH,
-        (0, _) => limits::RODRIGUES,
-        (1, _) => limits::RATE,
-        _ => limits::TARGET_ACC,
+    let p = match i / 6 {
+        0 => Param::Target(Some(i % 6)),
+        1 => Param::TargetRate(i % 6),
+        _ => Param::TargetAcc(i % 6),
     };
-    input(name, unit, description, get_target::<T>, set_target::<T>, i)
-        .min(-limit)
-        .max(limit)
+    let row = input(name, unit, description, get_target::<T>, set_target::<T>, i);
+    ranged(row, p)
 }
 
 /// `target.*`, `target_rate.*`, `target_acc.*`.
@@ -142,7 +158,7 @@ pub const fn target<T: HasLoads>() -> [Variable<T>; 18] {
 #[rustfmt::skip]
 pub const fn payload<T: HasParams>() -> [Variable<T>; 10] {
     [
-        param::<T, Mass>("payload.mass", KG, "Mass of a rigid payload fixed to the platform; 0 = none", 15).min(0.0),
+        param::<T, Mass>("payload.mass", KG, "Mass of a rigid payload fixed to the platform; 0 = none", 15),
         param::<T, Mass>("payload.com.x", M, "Payload centre of mass in the platform frame, from the platform centre: x", 16),
         param::<T, Mass>("payload.com.y", M, "Payload centre of mass in the platform frame, from the platform centre: y", 17),
         param::<T, Mass>("payload.com.z", M, "Payload centre of mass in the platform frame, from the platform centre: z", 18),
@@ -172,9 +188,8 @@ const fn wrench_row<T: HasWrench>(
     description: &'static str,
     i: usize,
 ) -> Variable<T> {
-    input(name, unit, description, get_wrench::<T>, set_wrench::<T>, i)
-        .min(-limits::FORCE)
-        .max(limits::FORCE)
+    let row = input(name, unit, description, get_wrench::<T>, set_wrench::<T>, i);
+    ranged(row, Param::Wrench(i))
 }
 
 /// `payload.force.*` and `payload.moment.*`: the external wrench, base frame.

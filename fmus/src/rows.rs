@@ -8,10 +8,10 @@
 
 use std::iter::once;
 
-use fmi2::{Access, Causality, Dependencies, Variability, Variable};
+use fmi2::{Access, Causality, Dependencies, Enumeration, Item, Variability, Variable};
 use srspm::control::{Control, Mode};
 use srspm::geometry::Geometry;
-use srspm::params::MassData;
+use srspm::params::{MassData, Param, Part};
 use srspm::sim::{Formulation, Params};
 use srspm::trajectory::Trajectory;
 
@@ -59,11 +59,28 @@ pub const ONE: Option<&str> = None;
 /// A block of Real parameters inside `Params`: where it lives, and its `i`-th number. The
 /// rows name a block and an index; a test checks that no two rows share a number.
 pub trait Block: 'static {
+    /// The model's name of number `i`: its range (`Param::range`) is the row's min and max, and
+    /// a test checks that `field(i)` is what the model reads as `PARAMS[i]`.
+    const PARAMS: &'static [Param];
     type Data: Copy;
     fn of(p: &Params) -> &Self::Data;
     fn of_mut(p: &mut Params) -> &mut Self::Data;
     /// The `i`-th number, or `None` past the end.
     fn field(d: &mut Self::Data, i: usize) -> Option<&mut f64>;
+}
+
+/// The six elements of a vector parameter.
+macro_rules! vector6 {
+    ($p:path) => {
+        [
+            $p(Some(0)),
+            $p(Some(1)),
+            $p(Some(2)),
+            $p(Some(3)),
+            $p(Some(4)),
+            $p(Some(5)),
+        ]
+    };
 }
 
 /// `r_b`, `r_t`, `gamma_b`, `gamma_t`.
@@ -80,6 +97,12 @@ pub enum Rate {}
 pub enum Gains {}
 
 impl Block for GeometryBlock {
+    const PARAMS: &'static [Param] = &[
+        Param::BaseRadius,
+        Param::PlatformRadius,
+        Param::BaseGamma,
+        Param::PlatformGamma,
+    ];
     type Data = Geometry;
     fn of(p: &Params) -> &Geometry {
         &p.mechanism.geometry
@@ -95,6 +118,38 @@ impl Block for GeometryBlock {
 }
 
 impl Block for Mass {
+    const PARAMS: &'static [Param] = {
+        use Param::*;
+        const L: Part = Part::Lower;
+        const U: Part = Part::Upper;
+        &[
+            PlatformMass,
+            PlatformInertia(0),
+            PlatformInertia(1),
+            PlatformInertia(2),
+            LegMass(L),
+            LegCom(L),
+            LegInertia(L, 0),
+            LegInertia(L, 1),
+            LegInertia(L, 2),
+            LegMass(U),
+            LegCom(U),
+            LegInertia(U, 0),
+            LegInertia(U, 1),
+            LegInertia(U, 2),
+            Gravity,
+            PayloadMass,
+            PayloadCom(0),
+            PayloadCom(1),
+            PayloadCom(2),
+            PayloadInertia(0),
+            PayloadInertia(1),
+            PayloadInertia(2),
+            PayloadInertia(3),
+            PayloadInertia(4),
+            PayloadInertia(5),
+        ]
+    };
     type Data = MassData;
     fn of(p: &Params) -> &MassData {
         &p.mechanism.mass
@@ -121,6 +176,24 @@ impl Block for Mass {
 }
 
 impl Block for Path {
+    const PARAMS: &'static [Param] = {
+        use Param::{Duration, End, Start};
+        &[
+            Start(Some(0)),
+            Start(Some(1)),
+            Start(Some(2)),
+            Start(Some(3)),
+            Start(Some(4)),
+            Start(Some(5)),
+            End(Some(0)),
+            End(Some(1)),
+            End(Some(2)),
+            End(Some(3)),
+            End(Some(4)),
+            End(Some(5)),
+            Duration,
+        ]
+    };
     type Data = Trajectory;
     fn of(p: &Params) -> &Trajectory {
         &p.trajectory
@@ -139,6 +212,7 @@ impl Block for Path {
 }
 
 impl Block for Offset {
+    const PARAMS: &'static [Param] = &vector6!(Param::InitialOffset);
     type Data = nalgebra::Vector6<f64>;
     fn of(p: &Params) -> &Self::Data {
         &p.initial_offset
@@ -152,6 +226,7 @@ impl Block for Offset {
 }
 
 impl Block for Rate {
+    const PARAMS: &'static [Param] = &vector6!(Param::InitialRate);
     type Data = nalgebra::Vector6<f64>;
     fn of(p: &Params) -> &Self::Data {
         &p.initial_rate
@@ -165,6 +240,8 @@ impl Block for Rate {
 }
 
 impl Block for Gains {
+    const PARAMS: &'static [Param] =
+        &[Param::Kp, Param::Kv, Param::ForceLimit, Param::SamplePeriod];
     type Data = Control;
     fn of(p: &Params) -> &Control {
         &p.control
@@ -184,6 +261,14 @@ impl Block for Gains {
     }
 }
 
+/// The row with the model's range of `p` as its min and max (none if `p` has no range).
+pub const fn ranged<T>(row: Variable<T>, p: Param) -> Variable<T> {
+    match p.range() {
+        Some(r) => row.min(r.min).max(r.max),
+        None => row,
+    }
+}
+
 fn get<T: HasParams, B: Block>(s: &T, i: usize) -> f64 {
     let mut block = *B::of(s.params());
     B::field(&mut block, i).map_or(f64::NAN, |x| *x)
@@ -195,7 +280,7 @@ fn set<T: HasParams, B: Block>(s: &mut T, i: usize, v: f64) {
     }
 }
 
-/// A fixed Real parameter: number `index` of block `B`.
+/// A fixed Real parameter: number `index` of block `B`, in the model's range of it.
 pub const fn param<T: HasParams, B: Block>(
     name: &'static str,
     unit: Option<&'static str>,
@@ -206,7 +291,7 @@ pub const fn param<T: HasParams, B: Block>(
         get: get::<T, B>,
         set: Some(set::<T, B>),
     };
-    Variable::new(
+    let row = Variable::new(
         name,
         description,
         Causality::Parameter,
@@ -214,7 +299,8 @@ pub const fn param<T: HasParams, B: Block>(
         access,
     )
     .maybe_unit(unit)
-    .at(index)
+    .at(index);
+    ranged(row, B::PARAMS[index])
 }
 
 /// A continuous Real output: element `index` of what `get` reads.
@@ -321,17 +407,19 @@ pub const fn gains<T: HasParams>() -> [Variable<T>; 2] {
 
 #[rustfmt::skip]
 pub const fn force_limit<T: HasParams>() -> Variable<T> {
-    param::<T, Gains>("control.force_limit", N, "Leg force saturation; 0 = none", 2).min(0.0)
+    param::<T, Gains>("control.force_limit", N, "Leg force saturation; 0 = none", 2)
 }
 
 #[rustfmt::skip]
 pub const fn sample_period<T: HasParams>() -> Variable<T> {
-    param::<T, Gains>("control.sample_period", S, "Control sample period (zero-order hold); 0 = continuous", 3).min(0.0)
+    param::<T, Gains>("control.sample_period", S, "Control sample period (zero-order hold); 0 = continuous, else at least 1e-6 s", 3)
 }
 
-const fn integer<T>(
+/// A fixed parameter that is one of the items of `e`.
+pub const fn choice<T>(
     name: &'static str,
     description: &'static str,
+    e: &'static Enumeration,
     get: fn(&T, usize) -> i32,
     set: fn(&mut T, usize, i32),
 ) -> Variable<T> {
@@ -346,9 +434,58 @@ const fn integer<T>(
         Variability::Fixed,
         access,
     )
-    .min(1.0)
-    .max(2.0)
+    .enumeration(e)
 }
+
+const fn item(name: &'static str, value: i32, description: &'static str) -> Item {
+    Item {
+        name,
+        value,
+        description,
+    }
+}
+
+/// `control.mode`'s items: the values of `srspm::control::Mode`.
+pub static CONTROL_MODE: Enumeration = Enumeration {
+    name: "ControlMode",
+    description:
+        "Which generalized forces the controller may use (docs/model.md, \"Control modes\")",
+    items: &[
+        item(
+            "actuated",
+            Mode::Actuated as i32,
+            "Only the six prismatic joints are driven",
+        ),
+        item(
+            "eq17",
+            Mode::Eq17 as i32,
+            "Eq 17 as printed: B^# of the inertial part, C q' + G added in full",
+        ),
+        item(
+            "min_norm",
+            Mode::MinNorm as i32,
+            "The minimum-norm F over all 18 coordinates (argmin |F| subject to eq 18)",
+        ),
+    ],
+};
+
+/// `model.formulation`'s items: the values of `srspm::sim::Formulation`.
+pub static FORMULATION: Enumeration = Enumeration {
+    name: "Formulation",
+    description: "Which equations of motion the plant integrates",
+    items: &[
+        item(
+            "reduced",
+            Formulation::Reduced as i32,
+            "6 platform coordinates",
+        ),
+        item(
+            "paper",
+            Formulation::Paper as i32,
+            "The paper's 18 coordinates with 12 loop closures",
+        ),
+    ],
+};
 
 fn get_mode<T: HasParams>(s: &T, _: usize) -> i32 {
     s.params().control.mode as i32
@@ -363,7 +500,7 @@ fn get_formulation<T: HasParams>(s: &T, _: usize) -> i32 {
 }
 
 fn set_formulation<T: HasParams>(s: &mut T, _: usize, v: i32) {
-    s.params_mut().formulation = if v == 2 {
+    s.params_mut().formulation = if v == Formulation::Paper as i32 {
         Formulation::Paper
     } else {
         Formulation::Reduced
@@ -371,19 +508,20 @@ fn set_formulation<T: HasParams>(s: &mut T, _: usize, v: i32) {
 }
 
 pub const fn mode<T: HasParams>() -> Variable<T> {
-    integer(
+    choice(
         "control.mode",
         "1 = actuated (only the six prismatic joints are driven), 2 = eq 17 as printed (B^# of the inertial part, C q' + G added in full), 3 = the minimum-norm F over all 18 coordinates (argmin |F| subject to eq 18)",
+        &CONTROL_MODE,
         get_mode::<T>,
         set_mode::<T>,
     )
-    .max(3.0)
 }
 
 pub const fn formulation<T: HasParams>() -> Variable<T> {
-    integer(
+    choice(
         "model.formulation",
         "1 = reduced (6 platform coordinates), 2 = the paper's 18 coordinates with 12 loop closures",
+        &FORMULATION,
         get_formulation::<T>,
         set_formulation::<T>,
     )
@@ -567,8 +705,12 @@ impl Saved {
 
 #[cfg(test)]
 mod tests {
+    use super::HasParams;
+    use crate::loads::HasLoads;
     use crate::{StewartPlatform, StewartPlatformController, StewartPlatformPlant};
     use fmi2::{Access, Causality, Slave};
+    use srspm::params::{ParamError, Parameters};
+    use srspm::sim::{Formulation, Params, PlantParams};
 
     /// Every Real parameter row writes its own number: set each to a distinct value through
     /// its row, then every row reads back exactly its own (so no two rows share a field, and
@@ -596,5 +738,83 @@ mod tests {
         fields_are_distinct::<StewartPlatform>();
         fields_are_distinct::<StewartPlatformPlant>();
         fields_are_distinct::<StewartPlatformController>();
+    }
+
+    /// The model's side of the one range: every Real parameter or input row with a min or a max,
+    /// written just outside it (past the layer's check, straight through the row), makes the
+    /// model's own validation fail for that row's parameter, with the row's name.
+    fn model_refuses_just_outside<T: Slave, P: Parameters>(
+        s: T,
+        model: impl Fn(&T) -> P,
+        validate: impl Fn(&P) -> Result<(), ParamError>,
+    ) {
+        validate(&model(&s)).expect("the defaults are valid");
+        let mut checked = 0;
+        for v in T::variables() {
+            let Access::Real {
+                set: Some(set),
+                get,
+            } = v.access
+            else {
+                continue;
+            };
+            let outside = [v.min.map(f64::next_down), v.max.map(f64::next_up)];
+            for x in outside.into_iter().flatten() {
+                let mut t = s.clone();
+                set(&mut t, v.index, x);
+                let e = validate(&model(&t)).expect_err(v.name);
+                let named = crate::names::name(T::variables(), &s, &model, e.param);
+                assert_eq!(named, v.name, "{x}: {e}");
+                // ... and the declared bounds are the range of the parameter refused.
+                let r = e.param.range().expect("a refused parameter has a range");
+                assert_eq!((v.min, v.max), (Some(r.min), Some(r.max)), "{}", v.name);
+                checked += 1;
+            }
+            // The bounds are the model's own: the default sits inside them.
+            let x = get(&s, v.index);
+            assert!(v.check(x).is_ok(), "{}: {x}", v.name);
+        }
+        assert!(checked > 40, "{checked}");
+    }
+
+    #[test]
+    fn the_model_refuses_just_outside_every_declared_range_naming_the_row() {
+        let mut closed = StewartPlatform::new();
+        closed.target_mut().follow = true;
+        model_refuses_just_outside(closed, HasLoads::model_params, Params::validate);
+        let mut controller = StewartPlatformController::new();
+        controller.target_mut().follow = true;
+        model_refuses_just_outside(controller, HasLoads::model_params, Params::validate);
+        model_refuses_just_outside(
+            StewartPlatformPlant::new(),
+            StewartPlatformPlant::plant_params,
+            PlantParams::validate,
+        );
+    }
+
+    /// The items of each enumeration are exactly the values the model has a choice for.
+    #[test]
+    fn the_enumerations_items_are_the_models_choices() {
+        use super::{CONTROL_MODE, FORMULATION};
+        for v in -3..8 {
+            let mode = srspm::control::Mode::from_number(v);
+            assert_eq!(CONTROL_MODE.item(v).is_some(), mode.is_some(), "{v}");
+            if let Some(m) = mode {
+                let mut s = StewartPlatform::new();
+                let row = StewartPlatform::variables()
+                    .iter()
+                    .find(|r| r.name == "control.mode")
+                    .unwrap();
+                if let Access::Integer { set: Some(set), .. } = row.access {
+                    set(&mut s, 0, v);
+                }
+                assert_eq!(s.params().control.mode, m);
+            }
+        }
+        let values: Vec<i32> = FORMULATION.items.iter().map(|i| i.value).collect();
+        assert_eq!(
+            values,
+            [Formulation::Reduced as i32, Formulation::Paper as i32]
+        );
     }
 }

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="StewartPlatform"
-  instantiationToken="b4b54af6-3a2b-841b-b3f3-cc8a4208a497"
+  instantiationToken="9f836143-6f89-8303-b226-9bd85f3d8dab"
   description="Semi-regular Stewart platform under computed-torque trajectory tracking (Anwar &amp; Bandyopadhyay): cubic path, PD with feedback linearisation, constrained-Lagrangian or reduced dynamics"
   author="SRSPM contributors"
   version="0.1.0"
@@ -77,6 +77,21 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="ControlMode" description="Which generalized forces the controller may use (docs/model.md, &quot;Control modes&quot;)">
+      <Item name="actuated" value="1" description="Only the six prismatic joints are driven"/>
+      <Item name="eq17" value="2" description="Eq 17 as printed: B^# of the inertial part, C q&apos; + G added in full"/>
+      <Item name="min_norm" value="3" description="The minimum-norm F over all 18 coordinates (argmin |F| subject to eq 18)"/>
+    </EnumerationType>
+    <EnumerationType name="Formulation" description="Which equations of motion the plant integrates">
+      <Item name="reduced" value="1" description="6 platform coordinates"/>
+      <Item name="paper" value="2" description="The paper&apos;s 18 coordinates with 12 loop closures"/>
+    </EnumerationType>
+    <EnumerationType name="TrajectorySource" description="What the controller tracks">
+      <Item name="cubic" value="1" description="The built-in cubic path (trajectory.*)"/>
+      <Item name="target" value="2" description="The target inputs (target.*, target_rate.*, target_acc.*)"/>
+    </EnumerationType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages with status fmi3Error or fmi3Fatal (always sent)"/>
     <Category name="logStatusWarning" description="Messages with status fmi3Warning"/>
@@ -93,6 +108,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="1.0"/>
     <Float64
       name="geometry.r_t"
@@ -102,6 +119,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="0.5803"/>
     <Float64
       name="geometry.gamma_b"
@@ -111,6 +130,8 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      min="5e-7"
+      max="1.0471970511965978"
       start="0.2985"/>
     <Float64
       name="geometry.gamma_t"
@@ -120,6 +141,8 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      min="5e-7"
+      max="1.0471970511965978"
       start="0.6573"/>
     <Float64
       name="platform.mass"
@@ -129,6 +152,8 @@
       variability="fixed"
       initial="exact"
       unit="kg"
+      min="1e-12"
+      max="1000000.0"
       start="24.5846"/>
     <Float64
       name="platform.Ixx"
@@ -138,6 +163,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="1e-12"
+      max="1000000.0"
       start="1.7249"/>
     <Float64
       name="platform.Iyy"
@@ -147,6 +174,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="1e-12"
+      max="1000000.0"
       start="1.7249"/>
     <Float64
       name="platform.Izz"
@@ -156,6 +185,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="1e-12"
+      max="1000000.0"
       start="3.4494"/>
     <Float64
       name="leg.lower.mass"
@@ -165,6 +196,8 @@
       variability="fixed"
       initial="exact"
       unit="kg"
+      min="1e-12"
+      max="1000000.0"
       start="2.31437"/>
     <Float64
       name="leg.lower.com"
@@ -174,6 +207,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="0.0"
+      max="1000.0"
       start="0.5"/>
     <Float64
       name="leg.lower.Ixx"
@@ -183,6 +218,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.193273"/>
     <Float64
       name="leg.lower.Iyy"
@@ -192,6 +229,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.193273"/>
     <Float64
       name="leg.lower.Izz"
@@ -201,6 +240,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.000817263"/>
     <Float64
       name="leg.upper.mass"
@@ -210,6 +251,8 @@
       variability="fixed"
       initial="exact"
       unit="kg"
+      min="1e-12"
+      max="1000000.0"
       start="11.3404"/>
     <Float64
       name="leg.upper.com"
@@ -219,6 +262,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="0.0"
+      max="1000.0"
       start="0.75"/>
     <Float64
       name="leg.upper.Ixx"
@@ -228,6 +273,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="2.12719"/>
     <Float64
       name="leg.upper.Iyy"
@@ -237,6 +284,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="2.12719"/>
     <Float64
       name="leg.upper.Izz"
@@ -246,6 +295,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0017365"/>
     <Float64
       name="gravity"
@@ -255,6 +306,8 @@
       variability="fixed"
       initial="exact"
       unit="m/s2"
+      min="-1000.0"
+      max="1000.0"
       start="9.81"/>
     <Float64
       name="leg.stroke.min"
@@ -264,6 +317,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="1.55"/>
     <Float64
       name="leg.stroke.max"
@@ -273,6 +328,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="2.4"/>
     <Float64
       name="leg.velocity.max"
@@ -282,6 +339,8 @@
       variability="fixed"
       initial="exact"
       unit="m/s"
+      min="0.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="mrp.x"
@@ -291,6 +350,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="mrp.y"
@@ -300,6 +361,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="mrp.z"
@@ -309,6 +372,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="trajectory.start.x"
@@ -318,6 +383,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.352"/>
     <Float64
       name="trajectory.start.y"
@@ -327,6 +394,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.704"/>
     <Float64
       name="trajectory.start.z"
@@ -336,6 +405,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="1.704"/>
     <Float64
       name="trajectory.start.c1"
@@ -344,6 +415,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.2056"/>
     <Float64
       name="trajectory.start.c2"
@@ -352,6 +425,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.3408"/>
     <Float64
       name="trajectory.start.c3"
@@ -360,6 +435,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.576"/>
     <Float64
       name="trajectory.end.x"
@@ -369,6 +446,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.352"/>
     <Float64
       name="trajectory.end.y"
@@ -378,6 +457,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.704"/>
     <Float64
       name="trajectory.end.z"
@@ -387,6 +468,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="1.704"/>
     <Float64
       name="trajectory.end.c1"
@@ -395,6 +478,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.3028"/>
     <Float64
       name="trajectory.end.c2"
@@ -403,6 +488,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.4704"/>
     <Float64
       name="trajectory.end.c3"
@@ -411,6 +498,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.738"/>
     <Float64
       name="trajectory.duration"
@@ -420,6 +509,8 @@
       variability="fixed"
       initial="exact"
       unit="s"
+      min="1e-6"
+      max="1000000000.0"
       start="1.0"/>
     <Float64
       name="initial.offset.x"
@@ -429,6 +520,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="initial.offset.y"
@@ -438,6 +531,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="initial.offset.z"
@@ -447,6 +542,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="initial.offset.c1"
@@ -455,6 +552,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="initial.offset.c2"
@@ -463,6 +562,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="initial.offset.c3"
@@ -471,6 +572,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="control.kp"
@@ -480,6 +583,8 @@
       variability="fixed"
       initial="exact"
       unit="1/s2"
+      min="1e-12"
+      max="1000000000.0"
       start="2000.0"/>
     <Float64
       name="control.kv"
@@ -489,10 +594,13 @@
       variability="fixed"
       initial="exact"
       unit="1/s"
+      min="0.0"
+      max="1000000000.0"
       start="89.44271909999159"/>
-    <Int32
+    <Enumeration
       name="control.mode"
       valueReference="46"
+      declaredType="ControlMode"
       description="1 = actuated (only the six prismatic joints are driven), 2 = eq 17 as printed (B^# of the inertial part, C q&apos; + G added in full), 3 = the minimum-norm F over all 18 coordinates (argmin |F| subject to eq 18)"
       causality="parameter"
       variability="fixed"
@@ -500,9 +608,10 @@
       min="1"
       max="3"
       start="1"/>
-    <Int32
+    <Enumeration
       name="model.formulation"
       valueReference="47"
+      declaredType="Formulation"
       description="1 = reduced (6 platform coordinates), 2 = the paper&apos;s 18 coordinates with 12 loop closures"
       causality="parameter"
       variability="fixed"
@@ -519,16 +628,18 @@
       initial="exact"
       unit="N"
       min="0.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="control.sample_period"
       valueReference="49"
-      description="Control sample period (zero-order hold); 0 = continuous"
+      description="Control sample period (zero-order hold); 0 = continuous, else at least 1e-6 s"
       causality="parameter"
       variability="fixed"
       initial="exact"
       unit="s"
       min="0.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="pose.x"
@@ -958,6 +1069,7 @@
       initial="exact"
       unit="kg"
       min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.com.x"
@@ -967,6 +1079,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.com.y"
@@ -976,6 +1090,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.com.z"
@@ -985,6 +1101,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixx"
@@ -994,6 +1112,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Iyy"
@@ -1003,6 +1123,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Izz"
@@ -1012,6 +1134,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixy"
@@ -1021,6 +1145,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixz"
@@ -1030,6 +1156,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Iyz"
@@ -1039,10 +1167,13 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
-    <Int32
+    <Enumeration
       name="trajectory.source"
       valueReference="112"
+      declaredType="TrajectorySource"
       description="1 = the built-in cubic path, 2 = the target inputs (target.*, target_rate.*, target_acc.*)"
       causality="parameter"
       variability="fixed"

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="StewartPlatformController"
-  instantiationToken="73b8ce69-c4bb-8e1b-87aa-47ca904e4e67"
+  instantiationToken="dbd70fa3-75aa-8c9b-8207-8009918c95e2"
   description="Computed-torque trajectory-tracking controller for the semi-regular Stewart platform (Anwar &amp; Bandyopadhyay, eqs 18-23): cubic path, PD with feedback linearisation, six leg forces"
   author="SRSPM contributors"
   version="0.1.0"
@@ -66,6 +66,12 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="TrajectorySource" description="What the controller tracks">
+      <Item name="cubic" value="1" description="The built-in cubic path (trajectory.*)"/>
+      <Item name="target" value="2" description="The target inputs (target.*, target_rate.*, target_acc.*)"/>
+    </EnumerationType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages with status fmi3Error or fmi3Fatal (always sent)"/>
     <Category name="logStatusWarning" description="Messages with status fmi3Warning"/>
@@ -82,6 +88,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="1.0"/>
     <Float64
       name="geometry.r_t"
@@ -91,6 +99,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="0.5803"/>
     <Float64
       name="geometry.gamma_b"
@@ -100,6 +110,8 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      min="5e-7"
+      max="1.0471970511965978"
       start="0.2985"/>
     <Float64
       name="geometry.gamma_t"
@@ -109,6 +121,8 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      min="5e-7"
+      max="1.0471970511965978"
       start="0.6573"/>
     <Float64
       name="platform.mass"
@@ -118,6 +132,8 @@
       variability="fixed"
       initial="exact"
       unit="kg"
+      min="1e-12"
+      max="1000000.0"
       start="24.5846"/>
     <Float64
       name="platform.Ixx"
@@ -127,6 +143,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="1e-12"
+      max="1000000.0"
       start="1.7249"/>
     <Float64
       name="platform.Iyy"
@@ -136,6 +154,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="1e-12"
+      max="1000000.0"
       start="1.7249"/>
     <Float64
       name="platform.Izz"
@@ -145,6 +165,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="1e-12"
+      max="1000000.0"
       start="3.4494"/>
     <Float64
       name="leg.lower.mass"
@@ -154,6 +176,8 @@
       variability="fixed"
       initial="exact"
       unit="kg"
+      min="1e-12"
+      max="1000000.0"
       start="2.31437"/>
     <Float64
       name="leg.lower.com"
@@ -163,6 +187,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="0.0"
+      max="1000.0"
       start="0.5"/>
     <Float64
       name="leg.lower.Ixx"
@@ -172,6 +198,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.193273"/>
     <Float64
       name="leg.lower.Iyy"
@@ -181,6 +209,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.193273"/>
     <Float64
       name="leg.lower.Izz"
@@ -190,6 +220,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.000817263"/>
     <Float64
       name="leg.upper.mass"
@@ -199,6 +231,8 @@
       variability="fixed"
       initial="exact"
       unit="kg"
+      min="1e-12"
+      max="1000000.0"
       start="11.3404"/>
     <Float64
       name="leg.upper.com"
@@ -208,6 +242,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="0.0"
+      max="1000.0"
       start="0.75"/>
     <Float64
       name="leg.upper.Ixx"
@@ -217,6 +253,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="2.12719"/>
     <Float64
       name="leg.upper.Iyy"
@@ -226,6 +264,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="2.12719"/>
     <Float64
       name="leg.upper.Izz"
@@ -235,6 +275,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0017365"/>
     <Float64
       name="gravity"
@@ -244,6 +286,8 @@
       variability="fixed"
       initial="exact"
       unit="m/s2"
+      min="-1000.0"
+      max="1000.0"
       start="9.81"/>
     <Float64
       name="leg.stroke.min"
@@ -253,6 +297,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="1.55"/>
     <Float64
       name="leg.stroke.max"
@@ -262,6 +308,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="2.4"/>
     <Float64
       name="leg.velocity.max"
@@ -271,6 +319,8 @@
       variability="fixed"
       initial="exact"
       unit="m/s"
+      min="0.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="trajectory.start.x"
@@ -280,6 +330,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.352"/>
     <Float64
       name="trajectory.start.y"
@@ -289,6 +341,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.704"/>
     <Float64
       name="trajectory.start.z"
@@ -298,6 +352,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="1.704"/>
     <Float64
       name="trajectory.start.c1"
@@ -306,6 +362,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.2056"/>
     <Float64
       name="trajectory.start.c2"
@@ -314,6 +372,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.3408"/>
     <Float64
       name="trajectory.start.c3"
@@ -322,6 +382,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.576"/>
     <Float64
       name="trajectory.end.x"
@@ -331,6 +393,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.352"/>
     <Float64
       name="trajectory.end.y"
@@ -340,6 +404,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.704"/>
     <Float64
       name="trajectory.end.z"
@@ -349,6 +415,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="1.704"/>
     <Float64
       name="trajectory.end.c1"
@@ -357,6 +425,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.3028"/>
     <Float64
       name="trajectory.end.c2"
@@ -365,6 +435,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.4704"/>
     <Float64
       name="trajectory.end.c3"
@@ -373,6 +445,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.738"/>
     <Float64
       name="trajectory.duration"
@@ -382,6 +456,8 @@
       variability="fixed"
       initial="exact"
       unit="s"
+      min="1e-6"
+      max="1000000000.0"
       start="1.0"/>
     <Float64
       name="control.kp"
@@ -391,6 +467,8 @@
       variability="fixed"
       initial="exact"
       unit="1/s2"
+      min="1e-12"
+      max="1000000000.0"
       start="2000.0"/>
     <Float64
       name="control.kv"
@@ -400,6 +478,8 @@
       variability="fixed"
       initial="exact"
       unit="1/s"
+      min="0.0"
+      max="1000000000.0"
       start="89.44271909999159"/>
     <Float64
       name="control.force_limit"
@@ -410,6 +490,7 @@
       initial="exact"
       unit="N"
       min="0.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="pose.x"
@@ -622,6 +703,7 @@
       initial="exact"
       unit="kg"
       min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.com.x"
@@ -631,6 +713,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.com.y"
@@ -640,6 +724,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.com.z"
@@ -649,6 +735,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixx"
@@ -658,6 +746,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Iyy"
@@ -667,6 +757,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Izz"
@@ -676,6 +768,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixy"
@@ -685,6 +779,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixz"
@@ -694,6 +790,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Iyz"
@@ -703,10 +801,13 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
-    <Int32
+    <Enumeration
       name="trajectory.source"
       valueReference="74"
+      declaredType="TrajectorySource"
       description="1 = the built-in cubic path, 2 = the target inputs (target.*, target_rate.*, target_acc.*)"
       causality="parameter"
       variability="fixed"

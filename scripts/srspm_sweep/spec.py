@@ -119,10 +119,10 @@ class _Checker:
             if not isinstance(value, bool):
                 _fail(self.where, key, f"{name} is Boolean: true or false, got {value!r}")
             return value
-        if v.type not in ("Real", "Integer"):
-            _fail(self.where, key, f"{name} is of type {v.type}: the sweep sets Real, Integer and Boolean")
-        if v.type == "Integer" and (isinstance(value, bool) or not isinstance(value, int)):
-            _fail(self.where, key, f"{name} is an Integer, got {value!r}")
+        if v.type not in ("Real", "Integer", "Enumeration"):
+            _fail(self.where, key, f"{name} is of type {v.type}: the sweep sets Real, Integer, Enumeration and Boolean")
+        if v.type != "Real" and (isinstance(value, bool) or not isinstance(value, int)):
+            _fail(self.where, key, f"{name} is an {v.type}, got {value!r}")
         x = _number(self.where, key, value)
         self.inside(key, name, x, x)
         return int(value) if v.type != "Real" else x

@@ -23,7 +23,7 @@ pub use plant::{PaperPlant, Plant, ReducedPlant};
 use crate::control::Control;
 use crate::kinematics::{check_pose, halfway_end, legs, paper_start, Unreachable};
 use crate::numbers::{Fixed, List, Num};
-use crate::params::{limits, within, Mechanism, Param, ParamError, Parameters};
+use crate::params::{check, Mechanism, Param, ParamError, Parameters};
 use crate::stroke::Crossing;
 use crate::trajectory::Trajectory;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
@@ -105,16 +105,15 @@ fn check_start(
     }
     for (i, v) in rate.iter().enumerate() {
         let p = Param::InitialRate(Some(i));
-        within(p, *v, -limits::RATE, limits::RATE, " (m/s or 1/s)")?;
+        check(p, *v, " (m/s or 1/s)")?;
     }
-    let (lo, hi) = limits::TOLERANCE;
-    within(Param::Tolerance, tolerance, lo, hi, "")
+    check(Param::Tolerance, tolerance, "")
 }
 
 /// The motion reference point: each coordinate within `limits::LENGTH`.
 fn check_mrp(mrp: &Vector3<f64>) -> Result<(), ParamError> {
     for (i, v) in mrp.iter().enumerate() {
-        within(Param::Mrp(i), *v, -limits::LENGTH, limits::LENGTH, " m")?;
+        check(Param::Mrp(i), *v, " m")?;
     }
     Ok(())
 }
@@ -133,7 +132,7 @@ impl Params {
         self.control.validate()?;
         for (i, v) in self.initial_offset.iter().enumerate() {
             let p = Param::InitialOffset(Some(i));
-            within(p, *v, -limits::RODRIGUES, limits::RODRIGUES, "")?;
+            check(p, *v, "")?;
         }
         check_mrp(&self.mrp)?;
         let x0 = self.trajectory.initial() + self.initial_offset;

@@ -78,7 +78,14 @@ static void values(Inst *in, Inst *fresh) {
     expect(in, G.GetFloat64(c, NULL, 1, &x, 1), "valueReferences", "GetFloat64 NULL vr");
     expect(in, G.GetFloat64(c, &vr, 1, NULL, 1), "values", "GetFloat64 NULL values");
     expect(in, G.GetInt32(c, &vr, 1, &i, 1), "no Int32 variable", "GetInt32 of a Float64");
-    expect(in, G.GetFloat64(c, &mode, 1, &x, 1), "no Float64 variable", "GetFloat64 of an Int32");
+    expect(in, G.GetFloat64(c, &mode, 1, &x, 1), "no Float64 variable", "GetFloat64 of an Enumeration");
+    expect(in, G.GetInt32(c, &mode, 1, &i, 1), "fmi3GetInt64", "GetInt32 of an Enumeration");
+    expect(fresh, G.SetInt32(f0, &mode, 1, &i, 1), "control.mode", "SetInt32 of an Enumeration");
+    {
+        fmi3Int64 items[2] = {0, 4};
+        expect(fresh, G.SetInt64(f0, &mode, 1, &items[0], 1), "below min = 1", "SetInt64 below the items");
+        expect(fresh, G.SetInt64(f0, &mode, 1, &items[1], 1), "above max = 3", "SetInt64 above the items");
+    }
     x = NAN;
     expect(fresh, G.SetFloat64(f0, &vr, 1, &x, 1), "platform.mass", "SetFloat64 NaN");
     x = INFINITY;

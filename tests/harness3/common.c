@@ -95,6 +95,8 @@ int load_fmu(const char *dir) {
     RESOLVE(SetFloat64, "fmi3SetFloat64");
     RESOLVE(GetInt32, "fmi3GetInt32");
     RESOLVE(SetInt32, "fmi3SetInt32");
+    RESOLVE(GetInt64, "fmi3GetInt64");
+    RESOLVE(SetInt64, "fmi3SetInt64");
     RESOLVE(GetBoolean, "fmi3GetBoolean");
     RESOLVE(GetFloat32, "fmi3GetFloat32");
     RESOLVE(SetString, "fmi3SetString");

@@ -15,6 +15,7 @@ typedef uint32_t fmi3ValueReference;
 typedef double fmi3Float64;
 typedef float fmi3Float32;
 typedef int32_t fmi3Int32;
+typedef int64_t fmi3Int64;
 typedef uint64_t fmi3UInt64;
 typedef bool fmi3Boolean;
 typedef bool fmi3Clock;
@@ -52,6 +53,8 @@ typedef fmi3Status (*fmi3GetFloat64F)(fmi3Instance, const fmi3ValueReference[], 
 typedef fmi3Status (*fmi3SetFloat64F)(fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Float64[], size_t);
 typedef fmi3Status (*fmi3GetInt32F)(fmi3Instance, const fmi3ValueReference[], size_t, fmi3Int32[], size_t);
 typedef fmi3Status (*fmi3SetInt32F)(fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Int32[], size_t);
+typedef fmi3Status (*fmi3GetInt64F)(fmi3Instance, const fmi3ValueReference[], size_t, fmi3Int64[], size_t);
+typedef fmi3Status (*fmi3SetInt64F)(fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Int64[], size_t);
 typedef fmi3Status (*fmi3GetBooleanF)(fmi3Instance, const fmi3ValueReference[], size_t, fmi3Boolean[], size_t);
 typedef fmi3Status (*fmi3GetFloat32F)(fmi3Instance, const fmi3ValueReference[], size_t, fmi3Float32[], size_t);
 typedef fmi3Status (*fmi3SetStringF)(fmi3Instance, const fmi3ValueReference[], size_t, const fmi3String[], size_t);

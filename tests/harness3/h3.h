@@ -40,6 +40,8 @@ typedef struct {
     fmi3SetFloat64F SetFloat64;
     fmi3GetInt32F GetInt32;
     fmi3SetInt32F SetInt32;
+    fmi3GetInt64F GetInt64; /* the enumerations (control.mode, ...) */
+    fmi3SetInt64F SetInt64;
     fmi3GetBooleanF GetBoolean;
     fmi3GetFloat32F GetFloat32;
     fmi3SetStringF SetString;

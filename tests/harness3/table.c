@@ -30,8 +30,8 @@ static const Row ROWS[] = {
     {"fmi3Reset", ALL, MUST_OK, 0},
     {"fmi3GetFloat64", GET, MUST_OK, 0},
     {"fmi3SetFloat64", SET, MUST_OK, 0},
-    {"fmi3GetInt32", GET, MUST_OK, 0},
-    {"fmi3SetInt32", SET, MUST_OK, 0},
+    {"fmi3GetInt64", GET, MUST_OK, 0},
+    {"fmi3SetInt64", SET, MUST_OK, 0},
     {"fmi3GetBoolean", GET, MUST_OK, 0},
     {"fmi3GetFloat32", GET, MUST_OK, 0},
     {"fmi3SetString", SET, MUST_OK, 0},
@@ -69,7 +69,7 @@ static fmi3Status call(Inst *in, int k) {
     const char *n = ROWS[k].name;
     fmi3ValueReference vr_mass = VR_MASS, vr_mode = VR_MODE, vr_time = VR_TIME;
     double x[64] = {0}, y[64] = {0};
-    fmi3Int32 i32 = 0;
+    fmi3Int64 i64 = 0;
     fmi3Boolean b = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0;
     size_t nx = 0, sz = 0;
     fmi3FMUState s = NULL;
@@ -82,8 +82,8 @@ static fmi3Status call(Inst *in, int k) {
     if (!strcmp(n, "fmi3Reset")) return G.Reset(c);
     if (!strcmp(n, "fmi3GetFloat64")) return G.GetFloat64(c, &vr_time, 1, x, 1);
     if (!strcmp(n, "fmi3SetFloat64")) return G.SetFloat64(c, &vr_mass, 0, x, 0);
-    if (!strcmp(n, "fmi3GetInt32")) return G.GetInt32(c, &vr_mode, 1, &i32, 1);
-    if (!strcmp(n, "fmi3SetInt32")) return G.SetInt32(c, &vr_mode, 0, &i32, 0);
+    if (!strcmp(n, "fmi3GetInt64")) return G.GetInt64(c, &vr_mode, 1, &i64, 1);
+    if (!strcmp(n, "fmi3SetInt64")) return G.SetInt64(c, &vr_mode, 0, &i64, 0);
     if (!strcmp(n, "fmi3GetBoolean")) return G.GetBoolean(c, NULL, 0, &b, 0);
     if (!strcmp(n, "fmi3GetFloat32")) return G.GetFloat32(c, NULL, 0, NULL, 0);
     if (!strcmp(n, "fmi3SetString")) return G.SetString(c, NULL, 0, NULL, 0);

@@ -29,7 +29,7 @@ def one_run(fmu, vrs, step_times, settings=()):
     fmu.reset()
     fmu.setupExperiment(startTime=0.0)
     for v, value in settings:
-        if v.type == "Integer":
+        if v.type in ("Integer", "Enumeration"):
             fmu.setInteger([v.valueReference], [int(value)])
         else:
             fmu.setReal([v.valueReference], [float(value)])

@@ -68,12 +68,15 @@ def test_every_fmi2_variable_keeps_its_name_value_reference_and_attributes(name)
     md3 = read_model_description(str(fmi3_path(name)))
     md2 = read_model_description(str(fmi2_path(name)))
     by_name = {v.name: v for v in md3.modelVariables}
-    types = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
+    types = {"Real": "Float64", "Integer": "Int32", "Enumeration": "Enumeration", "Boolean": "Boolean"}
     for v in md2.modelVariables:
         w = by_name.pop(v.name)
         assert (w.valueReference, w.type) == (v.valueReference, types[v.type]), v.name
         for attribute in ["causality", "variability", "initial", "unit", "min", "max"]:
             assert getattr(w, attribute) == getattr(v, attribute), (v.name, attribute)
+        # an enumeration has the same type, with the same items
+        types2, types3 = (x.declaredType and (x.declaredType.name, [(i.name, i.value) for i in x.declaredType.items]) for x in (v, w))
+        assert types2 == types3, v.name
         assert (w.start is None) == (v.start is None), v.name
         if v.start is not None:
             assert float(w.start in ("true", True) if v.type == "Boolean" else w.start) == float(
@@ -243,7 +246,8 @@ def test_the_actuated_paper_case_discards_with_terminate_requested(slave3):
     fmi3Discard with terminateSimulation and the step's start as lastSuccessfulTime."""
     s = slave3()
     s.setFloat64([slave3.vr[k] for k in PAPER_END], [PAPER_END[k] for k in PAPER_END])
-    s.setInt32([slave3.vr["control.mode"]], [ACTUATED_MODE["control.mode"]])
+    # control.mode is an Enumeration: FMI 3.0 sets it through fmi3SetInt64
+    s.setInt64([slave3.vr["control.mode"]], [ACTUATED_MODE["control.mode"]])
     s.enterInitializationMode(startTime=0.0)
     s.exitInitializationMode()
     t = 0.0

@@ -21,7 +21,8 @@ OFFSET_NAMES = [f"initial.offset.{k}" for k in ("x", "y", "z", "c1", "c2", "c3")
 
 def test_formulation_parameter_is_exposed(variables):
     v = variables["model.formulation"]
-    assert v.type == "Integer" and v.causality == "parameter" and v.start == "1"
+    assert v.type == "Enumeration" and v.causality == "parameter" and v.start == "1"
+    assert [(i.value, i.name) for i in v.declaredType.items] == [("1", "reduced"), ("2", "paper")]
 
 
 @pytest.mark.parametrize("case", ON_PATH, ids=list(ON_PATH))

@@ -1,11 +1,13 @@
 """Parameters reach the model: a heavier platform raises the static leg forces exactly as statics
 predicts (checked against a Jacobian computed in numpy from the geometry of docs/model.md, "Geometry");
 two instances with different parameters live side by side in one process; invalid parameters are
-refused at fmi2ExitInitializationMode with a message naming the parameter."""
+refused with a message naming the parameter: by fmi2SetReal outside the declared range, at
+fmi2ExitInitializationMode where they do not fit the others."""
 
 import numpy as np
 import pytest
 from fmpy.fmi2 import fmi2Error
+from fmpy.fmi1 import FMICallException
 
 from conftest import START_POSE, forces
 
@@ -54,12 +56,22 @@ def test_zero_gravity_needs_no_leg_forces_at_rest(simulate):
     "name, value",
     [("platform.mass", -1.0), ("trajectory.duration", 0.0), ("control.kp", -5.0), ("geometry.r_b", 0.0)],
 )
-def test_bad_parameter_is_refused_at_exit_initialization_naming_it(new_slave, name, value):
+def test_bad_parameter_is_refused_by_fmi2SetReal_naming_it_and_the_declared_bound(new_slave, variables, name, value):
     sp = new_slave()
-    assert sp.initialize({name: value}) == fmi2Error
+    with pytest.raises(FMICallException) as refused:
+        sp.initialize({name: value})
+    assert refused.value.status == fmi2Error
     errors = sp.log_text(min_status=fmi2Error)
-    assert "fmi2ExitInitializationMode" in errors
-    assert name in errors, errors
+    assert "fmi2SetReal" in errors and name in errors, errors
+    assert f"below min = {variables[name].min}" in errors, errors
+
+
+def test_a_parameter_refused_for_another_is_refused_at_exit_initialization_naming_it(new_slave):
+    # Each moment is in its range; Izz is more than Ixx + Iyy, which no rigid body has.
+    sp = new_slave()
+    assert sp.initialize({"platform.Izz": 10.0}) == fmi2Error
+    errors = sp.log_text(min_status=fmi2Error)
+    assert "fmi2ExitInitializationMode" in errors and "platform.Izz" in errors, errors
 
 
 OFFSET = {"initial.offset.z": 0.02, "initial.offset.c1": 0.01}

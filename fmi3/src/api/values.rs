@@ -1,12 +1,12 @@
-//! Getting and setting values: Float64, Int32 and Boolean address the table's Real, Integer and
-//! Boolean rows (value reference = row index, as in FMI 2.0); the layer adds the independent
+//! Getting and setting values: Float64, Int32, Int64 and Boolean address the table's Real,
+//! Integer, enumeration and Boolean rows (value reference = row index, as in FMI 2.0); the layer adds the independent
 //! variable `time` and, with Model Exchange, one Float64 per event indicator ([`Extra`]).
 //! The other types have no variables.
 
 use fmi2::boundary::{slice, slice_mut, Ctx, Error};
 use fmi2::state::State;
 use fmi2::types::fmi2OK;
-use fmi2::variables::{Accessor, Causality, Slave, Value, Variability, Variable};
+use fmi2::variables::{Access, Accessor, Causality, Slave, Value, Variability, Variable};
 
 use super::allowed;
 use crate::types::*;
@@ -40,44 +40,76 @@ pub fn extra<S: Slave>(vr: fmi3ValueReference) -> Option<Extra> {
     }
 }
 
-/// An FMI 3.0 type backed by a table type: the C value and the FMI 3.0 name.
-pub trait CValue: Value {
+/// An FMI 3.0 type backed by a table type `T`: the C value, the FMI 3.0 name and the rows it
+/// addresses (Int32 the plain Integers, Int64 the enumerations, FMI 3.0 §2.4.7.6).
+pub trait CValue {
+    type T: Value;
     type C: Copy;
     const NAME: &'static str;
-    fn to_c(self) -> Self::C;
-    fn from_c(c: Self::C) -> Self;
+    fn admits<S>(_v: &Variable<S>) -> bool {
+        true
+    }
+    fn to_c(x: Self::T) -> Self::C;
+    /// The table's value of `c`; `Err` if the table type cannot hold it.
+    fn from_c(c: Self::C) -> Result<Self::T, String>;
 }
 
-impl CValue for f64 {
+pub enum Float64 {}
+pub enum Int32 {}
+pub enum Int64 {}
+pub enum Boolean {}
+
+impl CValue for Float64 {
+    type T = f64;
     type C = fmi3Float64;
     const NAME: &'static str = "Float64";
-    fn to_c(self) -> f64 {
-        self
+    fn to_c(x: f64) -> f64 {
+        x
     }
-    fn from_c(c: f64) -> f64 {
-        c
+    fn from_c(c: f64) -> Result<f64, String> {
+        Ok(c)
     }
 }
 
-impl CValue for i32 {
+impl CValue for Int32 {
+    type T = i32;
     type C = fmi3Int32;
     const NAME: &'static str = "Int32";
-    fn to_c(self) -> i32 {
-        self
+    fn admits<S>(v: &Variable<S>) -> bool {
+        v.enumeration.is_none()
     }
-    fn from_c(c: i32) -> i32 {
-        c
+    fn to_c(x: i32) -> i32 {
+        x
+    }
+    fn from_c(c: i32) -> Result<i32, String> {
+        Ok(c)
     }
 }
 
-impl CValue for bool {
+impl CValue for Int64 {
+    type T = i32;
+    type C = fmi3Int64;
+    const NAME: &'static str = "Int64";
+    fn admits<S>(v: &Variable<S>) -> bool {
+        v.enumeration.is_some()
+    }
+    fn to_c(x: i32) -> i64 {
+        i64::from(x)
+    }
+    fn from_c(c: i64) -> Result<i32, String> {
+        i32::try_from(c).map_err(|_| format!("value {c} is none of the items"))
+    }
+}
+
+impl CValue for Boolean {
+    type T = bool;
     type C = fmi3Boolean;
     const NAME: &'static str = "Boolean";
-    fn to_c(self) -> fmi3Boolean {
-        fmi3Boolean::from(self)
+    fn to_c(x: bool) -> fmi3Boolean {
+        fmi3Boolean::from(x)
     }
-    fn from_c(c: fmi3Boolean) -> bool {
-        c != fmi3False
+    fn from_c(c: fmi3Boolean) -> Result<bool, String> {
+        Ok(c != fmi3False)
     }
 }
 
@@ -87,15 +119,26 @@ fn unknown(func: &str, vr: fmi3ValueReference, ty: &str) -> Error {
     ))
 }
 
-/// The table row behind `vr` with its typed accessor, if it has type `T`.
-fn lookup<S: Slave, T: CValue>(
+/// The table row behind `vr` with its typed accessor, if `K` addresses it; an enumeration or an
+/// Integer asked for by the other Int type is named, with the functions that address it.
+fn lookup<S: Slave, K: CValue>(
     func: &str,
     vr: fmi3ValueReference,
-) -> Result<(&'static Variable<S>, Accessor<S, T>), Error> {
-    S::variables()
-        .get(vr as usize)
-        .and_then(|v| Some((v, T::accessor(&v.access)?)))
-        .ok_or_else(|| unknown(func, vr, T::NAME))
+) -> Result<(&'static Variable<S>, Accessor<S, K::T>), Error> {
+    let v = S::variables().get(vr as usize);
+    if let Some(v) = v.filter(|v| !K::admits(v) && matches!(v.access, Access::Integer { .. })) {
+        let (what, with) = match v.enumeration {
+            Some(e) => (format!("an Enumeration ({})", e.name), "Int64"),
+            None => ("an Int32".to_string(), "Int32"),
+        };
+        return Err(Error(format!(
+            "{func}: variable {:?} (value reference {vr}) is {what}: fmi3Get{with} and fmi3Set{with} address it",
+            v.name
+        )));
+    }
+    v.filter(|v| K::admits(v))
+        .and_then(|v| Some((v, K::T::accessor(&v.access)?)))
+        .ok_or_else(|| unknown(func, vr, K::NAME))
 }
 
 /// Whether `v` may be set in `state` (FMI 3.0 §2.3: parameters before and during
@@ -158,15 +201,15 @@ fn extra_value<S: Slave>(func: &str, inst: &Ctx<'_, S>, e: Extra) -> Result<f64,
 /// The value of one of the layer's own variables behind a value reference, if it is one.
 type ExtrasFn<S, T> = fn(&str, &Ctx<'_, S>, fmi3ValueReference) -> Result<Option<T>, Error>;
 
-/// Shared body of fmi3GetFloat64, fmi3GetInt32 and fmi3GetBoolean.
-unsafe fn get_values<S: Slave, T: CValue>(
+/// Shared body of fmi3GetFloat64, fmi3GetInt32, fmi3GetInt64 and fmi3GetBoolean.
+unsafe fn get_values<S: Slave, K: CValue>(
     c: fmi3Instance,
     func: &'static str,
     vr: *const fmi3ValueReference,
     nvr: usize,
-    value: *mut T::C,
+    value: *mut K::C,
     n_values: usize,
-    extras: ExtrasFn<S, T>,
+    extras: ExtrasFn<S, K::T>,
 ) -> fmi3Status {
     on_instance!(c, func, allowed::GET, |inst| {
         check_counts(func, nvr, n_values)?;
@@ -181,7 +224,7 @@ unsafe fn get_values<S: Slave, T: CValue>(
         for &r in vrs {
             rows.push(match extras(func, inst, r)? {
                 Some(x) => Err(x),
-                None => Ok(lookup::<S, T>(func, r)?),
+                None => Ok(lookup::<S, K>(func, r)?),
             });
         }
         let reads_output = rows
@@ -194,7 +237,7 @@ unsafe fn get_values<S: Slave, T: CValue>(
                 .map_err(|e| Error(format!("{func}: the outputs are refused: {e}")))?;
         }
         for (slot, row) in values.iter_mut().zip(rows) {
-            *slot = T::to_c(match row {
+            *slot = K::to_c(match row {
                 Ok((v, a)) => (a.get)(&inst.data.slave, v.index),
                 Err(x) => x,
             });
@@ -221,14 +264,14 @@ fn no_extras<S: Slave, T>(
     Ok(None)
 }
 
-/// Shared body of fmi3SetFloat64, fmi3SetInt32 and fmi3SetBoolean: check every value, then
+/// Shared body of fmi3SetFloat64, fmi3SetInt32, fmi3SetInt64 and fmi3SetBoolean: check every value, then
 /// apply all.
-unsafe fn set_values<S: Slave, T: CValue>(
+unsafe fn set_values<S: Slave, K: CValue>(
     c: fmi3Instance,
     func: &'static str,
     vr: *const fmi3ValueReference,
     nvr: usize,
-    value: *const T::C,
+    value: *const K::C,
     n_values: usize,
 ) -> fmi3Status {
     on_instance!(c, func, allowed::SET, |inst| {
@@ -242,7 +285,7 @@ unsafe fn set_values<S: Slave, T: CValue>(
         };
         let mut checked = Vec::with_capacity(nvr);
         for (&r, &x) in vrs.iter().zip(values) {
-            match extra::<S>(r).filter(|_| T::NAME == "Float64") {
+            match extra::<S>(r).filter(|_| K::NAME == "Float64") {
                 Some(Extra::Time) => {
                     return Err(Error(format!(
                         "{func}: value reference {r} is time, the independent variable: set it with fmi3DoStep or fmi3SetTime"
@@ -256,13 +299,13 @@ unsafe fn set_values<S: Slave, T: CValue>(
                 }
                 None => {}
             }
-            let (v, a) = lookup::<S, T>(func, r)?;
+            let (v, a) = lookup::<S, K>(func, r)?;
             let set = settable(func, r, v, &a, inst.data.state)?;
-            let x = T::from_c(x);
+            let refuse =
+                |e: String| format!("{func}: variable {:?} (value reference {r}): {e}", v.name);
+            let x = K::from_c(x).map_err(refuse)?;
             if let Some(n) = x.number() {
-                v.check(n).map_err(|e| {
-                    format!("{func}: variable {:?} (value reference {r}): {e}", v.name)
-                })?;
+                v.check(n).map_err(refuse)?;
             }
             checked.push((v, set, x));
         }
@@ -282,7 +325,7 @@ pub unsafe fn get_float64<S: Slave>(
 ) -> fmi3Status {
     let f = "fmi3GetFloat64";
     // SAFETY: forwarded contract.
-    unsafe { get_values::<S, f64>(c, f, vr, nvr, values, n_values, float64_extras::<S>) }
+    unsafe { get_values::<S, Float64>(c, f, vr, nvr, values, n_values, float64_extras::<S>) }
 }
 
 pub unsafe fn get_int32<S: Slave>(
@@ -294,7 +337,7 @@ pub unsafe fn get_int32<S: Slave>(
 ) -> fmi3Status {
     let f = "fmi3GetInt32";
     // SAFETY: forwarded contract.
-    unsafe { get_values::<S, i32>(c, f, vr, nvr, values, n_values, no_extras::<S, i32>) }
+    unsafe { get_values::<S, Int32>(c, f, vr, nvr, values, n_values, no_extras::<S, i32>) }
 }
 
 pub unsafe fn get_boolean<S: Slave>(
@@ -306,7 +349,7 @@ pub unsafe fn get_boolean<S: Slave>(
 ) -> fmi3Status {
     let f = "fmi3GetBoolean";
     // SAFETY: forwarded contract.
-    unsafe { get_values::<S, bool>(c, f, vr, nvr, values, n_values, no_extras::<S, bool>) }
+    unsafe { get_values::<S, Boolean>(c, f, vr, nvr, values, n_values, no_extras::<S, bool>) }
 }
 
 pub unsafe fn set_float64<S: Slave>(
@@ -317,7 +360,7 @@ pub unsafe fn set_float64<S: Slave>(
     n_values: usize,
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { set_values::<S, f64>(c, "fmi3SetFloat64", vr, nvr, values, n_values) }
+    unsafe { set_values::<S, Float64>(c, "fmi3SetFloat64", vr, nvr, values, n_values) }
 }
 
 pub unsafe fn set_int32<S: Slave>(
@@ -328,7 +371,30 @@ pub unsafe fn set_int32<S: Slave>(
     n_values: usize,
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { set_values::<S, i32>(c, "fmi3SetInt32", vr, nvr, values, n_values) }
+    unsafe { set_values::<S, Int32>(c, "fmi3SetInt32", vr, nvr, values, n_values) }
+}
+
+pub unsafe fn get_int64<S: Slave>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Int64,
+    n_values: usize,
+) -> fmi3Status {
+    let f = "fmi3GetInt64";
+    // SAFETY: forwarded contract.
+    unsafe { get_values::<S, Int64>(c, f, vr, nvr, values, n_values, no_extras::<S, i32>) }
+}
+
+pub unsafe fn set_int64<S: Slave>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Int64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe { set_values::<S, Int64>(c, "fmi3SetInt64", vr, nvr, values, n_values) }
 }
 
 pub unsafe fn set_boolean<S: Slave>(
@@ -339,10 +405,10 @@ pub unsafe fn set_boolean<S: Slave>(
     n_values: usize,
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { set_values::<S, bool>(c, "fmi3SetBoolean", vr, nvr, values, n_values) }
+    unsafe { set_values::<S, Boolean>(c, "fmi3SetBoolean", vr, nvr, values, n_values) }
 }
 
-/// The getters and setters of the types no variable has (Float32, Int8 … UInt64 but Int32,
+/// The getters and setters of the types no variable has (Float32, Int8 … UInt64 but Int32 and Int64,
 /// String, Binary, Clock): after the state and pointer checks, every value reference is
 /// unknown. `values` is checked for `n_values` elements.
 pub unsafe fn no_variables<S: Slave, P>(
@@ -406,7 +472,6 @@ without_variables! {
     get_int16 set_int16 fmi3Int16, "Int16";
     get_uint16 set_uint16 fmi3UInt16, "UInt16";
     get_uint32 set_uint32 fmi3UInt32, "UInt32";
-    get_int64 set_int64 fmi3Int64, "Int64";
     get_uint64 set_uint64 fmi3UInt64, "UInt64";
     get_string set_string fmi3String, "String";
 }

@@ -95,7 +95,7 @@ pub fn c_header<S: Slave>(prefix: &str) -> String {
         h += &format!(
             "#define {prefix}_VR_{} {vr} /* {} {} */\n",
             c_name(v.name),
-            v.access.type_name(),
+            v.type_name(),
             v.causality.as_str()
         );
     }
