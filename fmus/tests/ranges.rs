@@ -12,6 +12,7 @@ use std::sync::Mutex;
 
 use fmi2::types::*;
 use fmi2::Slave;
+use fmi3::types::{fmi3Error, fmi3OK};
 use srspm_fmus::{StewartPlatform, StewartPlatformController, StewartPlatformPlant};
 
 /// One settable variable as the XML declares it.
@@ -255,24 +256,25 @@ fn fmi3_bounds_are_enforced<S: Slave>() {
             journal.lock().unwrap().clear();
             let status = unsafe { api::set_int32::<S>(c, &d.vr, 1, &one, 1) };
             assert_eq!(status, fmi3Error, "{}", d.name);
-            let mut got = 0i32;
-            assert_eq!(
-                unsafe { api::get_int32::<S>(c, &d.vr, 1, &mut got, 1) },
-                fmi3Error
-            );
             let log = journal.lock().unwrap().join("\n");
-            assert!(log.contains(&d.name) && log.contains("Int64"), "{log}");
-            let mut got = 0i64;
-            assert_eq!(
-                unsafe { api::get_int64::<S>(c, &d.vr, 1, &mut got, 1) },
-                fmi3OK
-            );
-            let (lo, hi) = (d.min.as_ref().unwrap(), d.max.as_ref().unwrap());
-            assert!(
-                (lo.parse().unwrap()..=hi.parse().unwrap()).contains(&got),
-                "{got}"
-            );
+            assert!(log.contains(&d.name) && log.contains("fmi3SetInt64"), "{log}");
         }
+    }
+    // Read in Initialization Mode (FMI 3.0 has no getters before it).
+    let status = unsafe { api::enter_initialization_mode::<S>(c, 0, 0.0, 0.0, 0, 0.0) };
+    assert_eq!(status, fmi3OK);
+    for d in vars.iter().filter(|d| d.ty == "Enumeration") {
+        journal.lock().unwrap().clear();
+        let mut got = 0i32;
+        let status = unsafe { api::get_int32::<S>(c, &d.vr, 1, &mut got, 1) };
+        assert_eq!(status, fmi3Error, "{}", d.name);
+        let log = journal.lock().unwrap().join("\n");
+        assert!(log.contains(&d.name) && log.contains("fmi3GetInt64"), "{log}");
+        let mut got = 0i64;
+        let status = unsafe { api::get_int64::<S>(c, &d.vr, 1, &mut got, 1) };
+        assert_eq!(status, fmi3OK, "{}", d.name);
+        // The last value set: the max.
+        assert_eq!(Some(got.to_string()), d.max, "{}", d.name);
     }
     assert!(enumerations >= 1);
     unsafe { api::free_instance::<S>(c) };

@@ -34,7 +34,7 @@ step = 0.001
 
 [grid]
 "trajectory.end.c1" = [0.3, 0.4]
-"control.kp" = [2000.0, -1.0]   # -1: refused at initialization, an Error row
+"platform.Izz" = [3.4494, 10.0]   # 10: inside its range but over Ixx + Iyy, refused at initialization (an Error row)
 
 [monte_carlo]
 samples = 5
@@ -131,15 +131,15 @@ def test_the_runs_are_the_grid_times_the_seeded_samples(spec):
     assert len(runs) == 20
     draws = np.random.default_rng(15).uniform(0.35, 0.65, 5)
     assert [r["trajectory.end.c2"] for r in runs[:5]] == list(draws)
-    assert [(r["trajectory.end.c1"], r["control.kp"]) for r in runs[::5]] == [
-        (0.3, 2000.0), (0.3, -1.0), (0.4, 2000.0), (0.4, -1.0)]
+    assert [(r["trajectory.end.c1"], r["platform.Izz"]) for r in runs[::5]] == [
+        (0.3, 3.4494), (0.3, 10.0), (0.4, 3.4494), (0.4, 10.0)]
 
 
 def test_the_reference_loop_has_every_kind_of_row(reference):
     """The sweep covers completed runs, a singularity's Discard and an initialization's Error."""
     counts = reference["status"].value_counts()
     assert counts["Error"] == 10 and counts.get("Discard", 0) >= 1 and counts.get("OK", 0) + counts.get("Warning", 0) >= 1
-    assert all("control.kp" in m for m in reference.loc[reference["status"] == "Error", "message"])
+    assert all("platform.Izz" in m for m in reference.loc[reference["status"] == "Error", "message"])
     assert all("singularity" in m or "stroke" in m for m in reference.loc[reference["status"] == "Discard", "message"])
 
 
@@ -254,6 +254,8 @@ BAD = {
                           'grid."trajectory.end.c9": unknown parameter of StewartPlatform.fmu (did you mean'),
     "output as parameter": ('"trajectory.end.c3" = 0.9', '"pose.x" = 0.9',
                             'start."pose.x": is not a parameter or input'),
+    "outside the declared range": ('"platform.Izz" = [3.4494, 10.0]', '"platform.Izz" = [3.4494, -1.0]',
+                                   'grid."platform.Izz"[1]: bad range: platform.Izz takes [1e-12, 1000000.0], got [-1.0, -1.0]'),
     "bad grid range": ('"trajectory.end.c1" = [0.3, 0.4]', '"trajectory.end.c1" = { from = 0.4, to = 0.3, steps = 3 }',
                        'grid."trajectory.end.c1": bad range: from = 0.4 must be less than to = 0.3'),
     "bad steps": ('"trajectory.end.c1" = [0.3, 0.4]', '"trajectory.end.c1" = { from = 0.3, to = 0.4, steps = 1 }',
@@ -327,7 +329,7 @@ def test_the_cli_writes_the_table_and_the_spec(reference, tmp_path):
     assert cli.returncode == 0, cli.stderr
     assert "20 runs in" in cli.stderr and f"wrote {out / 'results.parquet'}" in cli.stderr
     frame = pd.read_parquet(out / "results.parquet")
-    assert list(frame.columns) == ["run", "trajectory.end.c1", "control.kp", "trajectory.end.c2", *reference.columns[4:-3],
+    assert list(frame.columns) == ["run", "trajectory.end.c1", "platform.Izz", "trajectory.end.c2", *reference.columns[4:-3],
                                    "status", "message", "t_last", "wall_time"]
     same_table(frame, reference)
     assert (out / "spec.toml").read_text() == path.read_text()
