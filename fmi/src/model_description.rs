@@ -90,37 +90,45 @@ pub fn integer_attributes<S>(v: &Variable<S>, start: Option<i32>, sep: &str) -> 
     ]
 }
 
-/// The items of an enumeration type, as `<Item .../>` lines indented by `indent`.
-pub fn enumeration_items(x: &mut String, e: &crate::variables::Enumeration, indent: &str) {
-    for item in e.items {
-        let _ = write!(
-            x,
-            "{indent}<Item name=\"{}\" value=\"{}\"",
-            escape(item.name),
-            item.value
-        );
-        if !item.description.is_empty() {
-            let _ = write!(x, " description=\"{}\"", escape(item.description));
-        }
-        x.push_str("/>\n");
-    }
-}
-
-/// TypeDefinitions of FMI 2.0: one SimpleType per enumeration of the table.
-fn type_definitions<S: Slave>(x: &mut String) {
+/// TypeDefinitions: one `<outer name=...>` per enumeration of the table, holding its items,
+/// inside `<inner>` if there is one (FMI 2.0: SimpleType / Enumeration; FMI 3.0:
+/// EnumerationType).
+pub fn type_definitions<S: Slave>(x: &mut String, outer: &str, inner: Option<&str>) {
     let types = enumerations(S::variables());
     if types.is_empty() {
         return;
     }
+    let indent = if inner.is_some() {
+        "        "
+    } else {
+        "      "
+    };
     x.push_str("  <TypeDefinitions>\n");
     for e in types {
-        let _ = write!(x, "    <SimpleType name=\"{}\"", escape(e.name));
+        let _ = write!(x, "    <{outer} name=\"{}\"", escape(e.name));
         if !e.description.is_empty() {
             let _ = write!(x, " description=\"{}\"", escape(e.description));
         }
-        x.push_str(">\n      <Enumeration>\n");
-        enumeration_items(x, e, "        ");
-        x.push_str("      </Enumeration>\n    </SimpleType>\n");
+        x.push_str(">\n");
+        if let Some(inner) = inner {
+            let _ = writeln!(x, "      <{inner}>");
+        }
+        for item in e.items {
+            let _ = write!(
+                x,
+                "{indent}<Item name=\"{}\" value=\"{}\"",
+                escape(item.name),
+                item.value
+            );
+            if !item.description.is_empty() {
+                let _ = write!(x, " description=\"{}\"", escape(item.description));
+            }
+            x.push_str("/>\n");
+        }
+        if let Some(inner) = inner {
+            let _ = writeln!(x, "      </{inner}>");
+        }
+        let _ = writeln!(x, "    </{outer}>");
     }
     x.push_str("  </TypeDefinitions>\n");
 }
@@ -198,7 +206,7 @@ pub fn model_description<S: Slave>() -> String {
         S::MAX_OUTPUT_DERIVATIVE_ORDER.max(0)
     );
     unit_definitions::<S>(&mut x);
-    type_definitions::<S>(&mut x);
+    type_definitions::<S>(&mut x, "SimpleType", Some("Enumeration"));
     categories_experiment::<S>(&mut x, "fmi2");
 
     x.push_str("  <ModelVariables>\n");

@@ -6,11 +6,11 @@
 use std::fmt::Write;
 
 use fmi2::model_description::{
-    categories_experiment, enumeration_items, escape, initial, integer_attributes, real, roles,
+    categories_experiment, escape, initial, integer_attributes, real, roles, type_definitions,
     unit_definitions,
 };
 use fmi2::model_exchange::{derivative_rows, state_rows};
-use fmi2::variables::{enumerations, validate, Access, Causality, Dependencies, Slave, Variable};
+use fmi2::variables::{validate, Access, Causality, Dependencies, Slave, Variable};
 
 use crate::api::{indicator_count, time_vr, token};
 
@@ -23,25 +23,6 @@ pub fn element<S>(v: &Variable<S>) -> &'static str {
         (Access::Integer { .. }, Some(_)) => "Enumeration",
         (Access::Boolean { .. }, _) => "Boolean",
     }
-}
-
-/// TypeDefinitions: one EnumerationType per enumeration of the table.
-fn type_definitions<S: Slave>(x: &mut String) {
-    let types = enumerations(S::variables());
-    if types.is_empty() {
-        return;
-    }
-    x.push_str("  <TypeDefinitions>\n");
-    for e in types {
-        let _ = write!(x, "    <EnumerationType name=\"{}\"", escape(e.name));
-        if !e.description.is_empty() {
-            let _ = write!(x, " description=\"{}\"", escape(e.description));
-        }
-        x.push_str(">\n");
-        enumeration_items(x, e, "      ");
-        x.push_str("    </EnumerationType>\n");
-    }
-    x.push_str("  </TypeDefinitions>\n");
 }
 
 fn join(vrs: &[usize]) -> String {
@@ -239,7 +220,7 @@ pub fn model_description<S: Slave>() -> String {
     );
     interfaces::<S>(&mut x);
     unit_definitions::<S>(&mut x);
-    type_definitions::<S>(&mut x);
+    type_definitions::<S>(&mut x, "EnumerationType", None);
     categories_experiment::<S>(&mut x, "fmi3");
     variables::<S>(&mut x);
     structure::<S>(&mut x);

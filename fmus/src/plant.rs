@@ -176,6 +176,8 @@ const PARTS: &[&[Variable<S>]] = &[
     &loads::wrench::<S>(&loads::ACTING),
 ];
 
+// A const, for the GUID computed from it at compile time; the rows live in the static below.
+#[allow(clippy::large_const_arrays)]
 const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
 static VARIABLES: [Variable<S>; TABLE.len()] = TABLE;
 

@@ -744,11 +744,11 @@ mod tests {
     /// written just outside it (past the layer's check, straight through the row), makes the
     /// model's own validation fail for that row's parameter, with the row's name.
     fn model_refuses_just_outside<T: Slave, P: Parameters>(
-        s: T,
+        s: &T,
         model: impl Fn(&T) -> P,
         validate: impl Fn(&P) -> Result<(), ParamError>,
     ) {
-        validate(&model(&s)).expect("the defaults are valid");
+        validate(&model(s)).expect("the defaults are valid");
         let mut checked = 0;
         for v in T::variables() {
             let Access::Real {
@@ -763,7 +763,7 @@ mod tests {
                 let mut t = s.clone();
                 set(&mut t, v.index, x);
                 let e = validate(&model(&t)).expect_err(v.name);
-                let named = crate::names::name(T::variables(), &s, &model, e.param);
+                let named = crate::names::name(T::variables(), s, &model, e.param);
                 assert_eq!(named, v.name, "{x}: {e}");
                 // ... and the declared bounds are the range of the parameter refused.
                 let r = e.param.range().expect("a refused parameter has a range");
@@ -771,7 +771,7 @@ mod tests {
                 checked += 1;
             }
             // The bounds are the model's own: the default sits inside them.
-            let x = get(&s, v.index);
+            let x = get(s, v.index);
             assert!(v.check(x).is_ok(), "{}: {x}", v.name);
         }
         assert!(checked > 40, "{checked}");
@@ -781,12 +781,12 @@ mod tests {
     fn the_model_refuses_just_outside_every_declared_range_naming_the_row() {
         let mut closed = StewartPlatform::new();
         closed.target_mut().follow = true;
-        model_refuses_just_outside(closed, HasLoads::model_params, Params::validate);
+        model_refuses_just_outside(&closed, HasLoads::model_params, Params::validate);
         let mut controller = StewartPlatformController::new();
         controller.target_mut().follow = true;
-        model_refuses_just_outside(controller, HasLoads::model_params, Params::validate);
+        model_refuses_just_outside(&controller, HasLoads::model_params, Params::validate);
         model_refuses_just_outside(
-            StewartPlatformPlant::new(),
+            &StewartPlatformPlant::new(),
             StewartPlatformPlant::plant_params,
             PlantParams::validate,
         );

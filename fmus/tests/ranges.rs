@@ -257,7 +257,10 @@ fn fmi3_bounds_are_enforced<S: Slave>() {
             let status = unsafe { api::set_int32::<S>(c, &d.vr, 1, &one, 1) };
             assert_eq!(status, fmi3Error, "{}", d.name);
             let log = journal.lock().unwrap().join("\n");
-            assert!(log.contains(&d.name) && log.contains("fmi3SetInt64"), "{log}");
+            assert!(
+                log.contains(&d.name) && log.contains("fmi3SetInt64"),
+                "{log}"
+            );
         }
     }
     // Read in Initialization Mode (FMI 3.0 has no getters before it).
@@ -269,7 +272,10 @@ fn fmi3_bounds_are_enforced<S: Slave>() {
         let status = unsafe { api::get_int32::<S>(c, &d.vr, 1, &mut got, 1) };
         assert_eq!(status, fmi3Error, "{}", d.name);
         let log = journal.lock().unwrap().join("\n");
-        assert!(log.contains(&d.name) && log.contains("fmi3GetInt64"), "{log}");
+        assert!(
+            log.contains(&d.name) && log.contains("fmi3GetInt64"),
+            "{log}"
+        );
         let mut got = 0i64;
         let status = unsafe { api::get_int64::<S>(c, &d.vr, 1, &mut got, 1) };
         assert_eq!(status, fmi3OK, "{}", d.name);

@@ -119,12 +119,12 @@ fn unknown(func: &str, vr: fmi3ValueReference, ty: &str) -> Error {
     ))
 }
 
+/// A row and its accessor of table type `T`.
+type Row<S, T> = (&'static Variable<S>, Accessor<S, T>);
+
 /// The table row behind `vr` with its typed accessor, if `K` addresses it; an enumeration or an
 /// Integer asked for by the other Int type is named, with the functions that address it.
-fn lookup<S: Slave, K: CValue>(
-    func: &str,
-    vr: fmi3ValueReference,
-) -> Result<(&'static Variable<S>, Accessor<S, K::T>), Error> {
+fn lookup<S: Slave, K: CValue>(func: &str, vr: fmi3ValueReference) -> Result<Row<S, K::T>, Error> {
     let v = S::variables().get(vr as usize);
     if let Some(v) = v.filter(|v| !K::admits(v) && matches!(v.access, Access::Integer { .. })) {
         let (what, with) = match v.enumeration {
