@@ -149,7 +149,8 @@ static int set_real1(Inst *in, fmi2ValueReference vr, double x) {
  *   stepFailed: the paper's end pose (c = 0.4, 0.6, 0.9) in actuated mode, no force limit,
  *               stepped at 1 ms until fmi2Discard;
  *   terminated: stepComplete + Terminate;
- *   error: platform.mass = -1, then ExitInitializationMode (which must fail). */
+ *   error: platform.Izz = 10 (inside its range, more than Ixx + Iyy: no rigid body), then
+ *          ExitInitializationMode (which must fail). */
 int bring(Inst *in, int state) {
     fmi2Component c = in->c;
     if (state == ST_INSTANTIATED) return 0;
@@ -158,7 +159,7 @@ int bring(Inst *in, int state) {
             set_real1(in, VR_END_C3, 0.9))
             return -1;
     }
-    if (state == ST_ERROR && set_real1(in, VR_MASS, -1.0)) return -1;
+    if (state == ST_ERROR && set_real1(in, VR_IZZ, 10.0)) return -1;
     if (F.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) != fmi2OK) return -1;
     if (F.EnterInitializationMode(c) != fmi2OK) return -1;
     in->state = ST_INIT;

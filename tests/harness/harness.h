@@ -22,8 +22,9 @@ enum {
     VR_DURATION = SP_VR_trajectory_duration,
     VR_KP = SP_VR_control_kp,
     VR_KV = SP_VR_control_kv,
-    VR_MODE = SP_VR_control_mode,               /* Integer */
-    VR_FORMULATION = SP_VR_model_formulation,   /* Integer */
+    VR_IZZ = SP_VR_platform_Izz,
+    VR_MODE = SP_VR_control_mode,               /* Enumeration (set as an Integer) */
+    VR_FORMULATION = SP_VR_model_formulation,   /* Enumeration (set as an Integer) */
     VR_FORCE_LIMIT = SP_VR_control_force_limit,
     VR_SAMPLE_PERIOD = SP_VR_control_sample_period,
     VR_OUT_FIRST = SP_VR_OUT_FIRST, /* the outputs are one block of value references */

@@ -24,7 +24,7 @@ typedef struct {
     int state;
     double start, t, lst;
     int terminated;
-    int mass_bad; /* platform.mass = -1: ExitInitializationMode must fail */
+    int mass_bad; /* platform.Izz = 10 (over Ixx + Iyy): ExitInitializationMode must fail */
     int singular; /* the paper's end pose, no force limit: DoStep may Discard */
 } Model;
 
@@ -277,9 +277,9 @@ static int one_call(Slot *s, Rng *r, int forced) {
             x = kind == 0 ? nf[rng_below(r, 3)] : 1.0;
             want = WANT_ERROR;
         } else if (pick == 0) {
-            vr = VR_MASS;
-            x = rng_below(r, 3) == 0 ? -1.0 : 24.5846;
-            next.mass_bad = x < 0;
+            vr = VR_IZZ;
+            x = rng_below(r, 3) == 0 ? 10.0 : 3.4494;
+            next.mass_bad = x > 5.0;
         } else if (pick == 1) {
             /* the paper's end pose (singular in actuated mode) or the default one */
             int sing = (int)rng_below(r, 2);
