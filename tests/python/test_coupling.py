@@ -216,7 +216,7 @@ def libcosim_pair(plant_fmu, controller_fmu, h, stop_time=1.0, plant=None, contr
     for index, packaged, values in ((ip, plant_fmu, {**ROOM, **(plant or {})}), (ic, controller_fmu, controller)):
         for name, value in (values or {}).items():
             v = packaged.vars[name]
-            if v.type == "Integer":
+            if v.type in ("Integer", "Enumeration"):
                 assert execution.integer_initial_value(index, v.valueReference, int(value))
             else:
                 assert execution.real_initial_value(index, v.valueReference, float(value))

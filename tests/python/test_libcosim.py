@@ -4,7 +4,7 @@ in fmpy: same start values, same 1 ms steps, the same numbers bit for bit (check
 import numpy as np
 import pytest
 
-from conftest import FORCES, PAPER_END, POSE, columns
+from conftest import FORCES, POSE, columns
 
 libcosim = pytest.importorskip("libcosimpy")
 from libcosimpy.CosimEnums import CosimVariableType  # noqa: E402
@@ -17,7 +17,9 @@ NAMES = POSE + FORCES + ["jacobian.condition", "effort.passive"]
 NS = 1_000_000  # 1 ms in nanoseconds
 CASES = {
     "default": {},
-    "paper-mode-offset": {**PAPER_END, "control.mode": 2, "initial.offset.z": 0.01, "platform.mass": 30.0},
+    # libcosim ignores FMI 2.0 Enumeration variables (control.mode ...; see the last test): the
+    # half-way path with an offset, a heavier platform and a softer gain instead of the paper's in mode 2
+    "offset-mass-gain": {"initial.offset.z": 0.01, "platform.mass": 30.0, "control.kp": 500.0},
 }
 
 
@@ -28,7 +30,7 @@ def run_libcosim(fmu_path, variables, start_values, steps):
     index = execution.add_local_slave(CosimLocalSlave(fmu_path=fmu_path, instance_name="sp"))
     for name, value in start_values.items():
         v = variables[name]
-        if v.type == "Integer":
+        if v.type in ("Integer", "Enumeration"):
             assert execution.integer_initial_value(index, v.valueReference, int(value))
         else:
             assert execution.real_initial_value(index, v.valueReference, float(value))
@@ -57,7 +59,7 @@ def test_libcosim_final_state_agrees_with_fmpy(fmu_path, variables, simulate, ca
 
 
 def test_libcosim_time_series_agrees_with_fmpy_at_every_step(fmu_path, variables, simulate):
-    values = CASES["paper-mode-offset"]
+    values = CASES["offset-mass-gain"]
     _, series, index, vrs = run_libcosim(fmu_path, variables, values, 500)
     r = simulate(values, stop_time=0.5, output=NAMES)
     expected = columns(r, NAMES)[1:]  # fmpy also records t = 0
@@ -66,3 +68,15 @@ def test_libcosim_time_series_agrees_with_fmpy_at_every_step(fmu_path, variables
         assert list(steps) == list(range(1, 501))
         np.testing.assert_allclose(np.array(times) * 1e-9, r["time"][1:], rtol=0, atol=1e-12)
         np.testing.assert_allclose(samples, expected[:, k], rtol=1e-12, atol=1e-12, err_msg=NAMES[k])
+
+
+def test_libcosim_ignores_the_enumerations(fmu_path):
+    """libcosim leaves out FMI 2.0 Enumeration variables (it logs "FMI 2.0 Enumeration variable type not
+    supported"): under it, control.mode, model.formulation and trajectory.source keep their defaults.
+    Should a libcosim release support them, this test says so."""
+    log_output_level(CosimLogLevel.ERROR)
+    execution = CosimExecution.from_step_size(step_size=NS)
+    index = execution.add_local_slave(CosimLocalSlave(fmu_path=fmu_path, instance_name="sp"))
+    names = {v.name.decode() for v in execution.slave_variables(index)}
+    assert "control.kp" in names
+    assert not names & {"control.mode", "model.formulation", "trajectory.source"}
