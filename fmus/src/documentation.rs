@@ -65,3 +65,36 @@ pub fn index_html<S: Slave>(intro: &str) -> String {
         desc = escape(S::DESCRIPTION),
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::StewartPlatform;
+
+    /// Each settable row shows what it may be set to: its range, or its enumeration's items.
+    #[test]
+    fn the_page_shows_every_range_and_every_item() {
+        let page = index_html::<StewartPlatform>("");
+        for v in StewartPlatform::variables() {
+            let row = page
+                .lines()
+                .find(|l| l.contains(&format!("<code>{}</code>", escape(v.name))))
+                .unwrap_or_else(|| panic!("{} is not on the page", v.name));
+            match (v.enumeration, v.min, v.max) {
+                (Some(e), ..) => {
+                    for i in e.items {
+                        assert!(row.contains(&format!("{} = <code>{}</code>", i.value, i.name)));
+                    }
+                }
+                (None, Some(lo), Some(hi)) if v.causality != Causality::Output => {
+                    assert!(
+                        row.contains(&format!("[{}, {}]", Num(lo), Num(hi))),
+                        "{row}"
+                    );
+                }
+                _ => {}
+            }
+        }
+        assert!(page.contains("<td>[1e-12, 1e6]</td><td>Platform mass</td>"));
+    }
+}
