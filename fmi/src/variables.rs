@@ -678,3 +678,89 @@ pub fn validate<S: Slave>() -> Result<(), String> {
         Err(problems.join("\n"))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn get(_: &(), _: usize) -> i32 {
+        1
+    }
+    fn set(_: &mut (), _: usize, _: i32) {}
+
+    const ITEMS: &[Item] = &[
+        Item {
+            name: "one",
+            value: 1,
+            description: "",
+        },
+        Item {
+            name: "three",
+            value: 3,
+            description: "",
+        },
+    ];
+    static CHOICE: Enumeration = Enumeration {
+        name: "Choice",
+        description: "",
+        items: ITEMS,
+    };
+
+    fn row(name: &'static str, e: &'static Enumeration) -> Variable<()> {
+        let access = Access::Integer {
+            get,
+            set: Some(set),
+        };
+        Variable::new(name, "", Causality::Parameter, Variability::Fixed, access).enumeration(e)
+    }
+
+    /// The bounds are the items' and a value between them that is no item is refused.
+    #[test]
+    fn an_enumeration_takes_only_its_items() {
+        let v = row("choice", &CHOICE);
+        assert_eq!((v.min, v.max), (Some(1.0), Some(3.0)));
+        assert_eq!(v.type_name(), "Enumeration");
+        assert!(v.check(1.0).is_ok() && v.check(3.0).is_ok());
+        let e = v.check(2.0).unwrap_err();
+        assert!(
+            e.contains("none of the items of Choice (1 = one, 3 = three)"),
+            "{e}"
+        );
+        assert!(v.check(4.0).unwrap_err().contains("above max = 3"));
+    }
+
+    #[test]
+    fn a_bad_enumeration_is_reported() {
+        static TWICE: Enumeration = Enumeration {
+            name: "Choice",
+            description: "",
+            items: &[
+                Item {
+                    name: "a",
+                    value: 1,
+                    description: "",
+                },
+                Item {
+                    name: "a",
+                    value: 2,
+                    description: "",
+                },
+            ],
+        };
+        let vars = [row("choice", &CHOICE), row("Choice", &TWICE)];
+        let mut problems = Vec::new();
+        check_enumeration(&vars, 0, &CHOICE, &mut problems);
+        check_enumeration(&vars, 1, &TWICE, &mut problems);
+        let text = problems.join("\n");
+        assert!(
+            text.contains("repeats the name or value of item \"a\""),
+            "{text}"
+        );
+        assert!(text.contains("has the name of a variable"), "{text}");
+        assert!(
+            text.contains("two different enumerations are named"),
+            "{text}"
+        );
+        assert_eq!(enumerations(&vars).len(), 1);
+    }
+}
