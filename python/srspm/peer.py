@@ -1,12 +1,12 @@
 """MuJoCo side by side: the same platform, path and control law in MuJoCo, against StewartPlatform.fmu.
 
-    scripts/bench --peer            (or: .venv/bin/python scripts/bench-peer.py [--fmu PATH] [--repeats N])
+    scripts/bench --peer            (or: .venv/bin/srspm-peer [--fmu PATH] [--repeats N])
 
-Needs `mujoco` (scripts/requirements-peer.txt, kept out of scripts/requirements.txt) and gcc.
+Needs `mujoco` (the package's `peer` extra, scripts/setup-venv peer; kept out of the test set) and gcc.
 
 The model. Every number comes from the FMU's modelDescription start values (geometry.*, platform.*,
 leg.*, gravity, trajectory.*, control.kp/kv), checked first against docs/model.md ("Geometry",
-"Mass data", "Cases") as scripts/srspm_reference.py holds them. The MJCF has, per leg, a body at b_i with
+"Mass data", "Cases") as srspm.reference holds them. The MJCF has, per leg, a body at b_i with
 two hinges, y then x, so that the leg turns by R_y(φ) R_x(ψ) (MuJoCo turns a later joint's axis with the
 earlier joints), carrying the lower part (mass, centre of mass d_a along the leg, inertia in the leg
 frame); a child body on a slider along the leg's z carrying the upper part (centre of mass d_b below the
@@ -83,11 +83,10 @@ from fmpy.fmi2 import FMU2Slave
 
 try:
     import mujoco
-except ImportError:  # pragma: no cover - the peer's package is not in scripts/requirements.txt
-    sys.exit("mujoco is not installed: .venv/bin/pip install -r scripts/requirements-peer.txt (or scripts/bench --peer)")
+except ImportError:  # pragma: no cover - the peer's package is in the `peer` extra only; main says so
+    mujoco = None
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from srspm_reference import (  # noqa: E402
+from .reference import (  # noqa: E402
     FORCES,
     HALFWAY_END_POSE,
     KP,
@@ -102,7 +101,7 @@ from srspm_reference import (  # noqa: E402
     rotation,
 )
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]  # the checkout: benches/peer/peer.c, target/
 STEPS = (1e-3, 1e-4, 1e-5)
 INTEGRATORS = ("Euler", "implicitfast", "RK4")
 SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)  # mjMAXIMP: the largest impedance MuJoCo allows
@@ -437,13 +436,21 @@ def scan(lib, par):
                 print(f"| {h:g} | {integrator} | {name} | {viol} | {err} |", flush=True)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+def parse(argv=None):
+    """The arguments; scripts/bench --peer calls this before it builds the FMU, so that a bad one costs
+    no build."""
+    ap = argparse.ArgumentParser(prog="scripts/bench --peer", description=__doc__.split("\n")[0])
     ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "StewartPlatform.fmu"))
     ap.add_argument("--repeats", type=int, default=5, help="timed repeats per row (3 at 0.01 ms)")
     ap.add_argument("--scan", action="store_true", help="print the loop-closure settings tried, and stop")
     ap.add_argument("--no-cargo", action="store_true", help="skip the binding's figure (cargo bench -p srspm-fmus)")
-    args = ap.parse_args()
+    return ap.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse(argv)
+    if mujoco is None:
+        sys.exit("mujoco is not installed: scripts/setup-venv peer (or scripts/bench --peer)")
     args.fmu = str(Path(args.fmu).resolve())
     par, stale = parameters(args.fmu)
     lib = build_library()

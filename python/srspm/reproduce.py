@@ -4,9 +4,9 @@ the paper's claims beside what the reproduction measures, and adds the findings 
 "Findings" (the singularity on the paper's path and the growth constant of the actuated forces near it,
 the minimum-norm forces on the passive joints, the verified half-way path).
 
-Usage: .venv/bin/python scripts/reproduce.py [--fmu target/fmu/StewartPlatform.fmu] [--out results/]
+Usage: scripts/reproduce [--fmu PATH] [--out DIR]   (or, once it built the FMU: .venv/bin/srspm-reproduce)
 
-The FMU is driven through fmpy's FMU2Slave in 1 ms communication steps (scripts/srspm_reference.py),
+The FMU is driven through fmpy's FMU2Slave in 1 ms communication steps (srspm.fmu),
 not through simulate_fmu: in the actuated mode on the paper's path the FMU answers fmi2Discard at the
 singularity, and we keep the outputs up to the last good step.
 """
@@ -25,7 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
-from srspm_reference import (  # noqa: E402
+from .reference import (  # noqa: E402
     HALFWAY_END_C,
     HALFWAY_END_POSE,
     KP,
@@ -39,17 +39,18 @@ from srspm_reference import (  # noqa: E402
     STROKE_MAX_M,
     STROKE_MIN_M,
     Geometry,
-    Packaged,
     path_check,
     rotation,
 )
+
+from .fmu import Packaged  # noqa: E402
 
 GEOMETRY = Geometry()
 PAPER_CPU_S = {1.0: 600.0, 2.0: 1200.0}  # "approximately 10 minutes ... and 20 minutes"
 PAPER_TRACKING_ERROR_M = 1e-5
 OFFSET_X_M = 1e-3  # initial.offset.x of the offset-decay runs
 
-# The laws the cases use, by meaning; srspm_reference.control_modes maps them to the FMU's
+# The laws the cases use, by meaning; srspm.fmu.control_modes maps them to the FMU's
 # control.mode values (docs/model.md, "Control modes": 1 actuated, 2 eq 17 as printed, 3 the
 # minimum-norm F). Where the FMU lacks eq 17 as printed, its rows run the minimum-norm law instead and
 # say so: both give the same motion, not the same forces.
@@ -507,13 +508,25 @@ def comparison(summary, checks, same_law):
 
 
 # ---------------------------------------------------------------------------------------
+DEFAULT_FMU = "target/fmu/StewartPlatform.fmu"
+
+
+def parse(argv=None):
+    """The arguments; scripts/reproduce calls this before it builds anything, so that a bad one costs no
+    build. `fmu` is None for the default FMU, which scripts/reproduce builds."""
+    ap = argparse.ArgumentParser(prog="scripts/reproduce", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fmu", metavar="PATH", help=f"the FMU to reproduce with (default: {DEFAULT_FMU}, "
+                    "which scripts/reproduce builds first)")
+    ap.add_argument("--out", metavar="DIR", default="results", help="where the figures and tables go (default: results)")
+    return ap.parse_args(argv)
+
+
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--fmu", default="target/fmu/StewartPlatform.fmu")
-    ap.add_argument("--out", default="results")
-    args = ap.parse_args(argv)
+    args = parse(argv)
+    args.fmu = args.fmu or DEFAULT_FMU
     if not os.path.isfile(args.fmu):
-        sys.exit(f"no FMU at {args.fmu}: run scripts/build-fmu first")
+        sys.exit(f"no FMU at {args.fmu}: scripts/reproduce builds it (or scripts/build-fmu)")
     os.makedirs(args.out, exist_ok=True)
     total0 = time.perf_counter()
 

@@ -17,8 +17,7 @@ import time
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-sys.path.insert(0, __file__.rsplit("/", 1)[0])
-from conftest import OUTPUTS, fmu_file  # noqa: E402
+from conftest import OUTPUTS, fmu_file  # (this file's directory is on sys.path when it runs as a script)
 
 H = 1e-3
 STEPS = 1000

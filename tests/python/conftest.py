@@ -1,5 +1,5 @@
-"""Shared fixtures for the FMU tests. The numpy model and the FMU wrapper they use live in
-scripts/srspm_reference.py, the one reference module that scripts/reproduce.py uses too.
+"""Shared fixtures for the FMU tests. The numpy model and the FMU wrapper they use are the package's
+srspm.reference and srspm.fmu (python/srspm/), which srspm.reproduce uses too.
 
 The FMU is looked for in ``target/fmu/`` of the repository (where ``scripts/build-fmu`` puts
 it); set ``SRSPM_FMU_DIR`` to test one elsewhere.
@@ -33,29 +33,27 @@ import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "scripts"))
 
-import srspm_reference  # noqa: E402
-from srspm_reference import (  # noqa: E402,F401  (re-exported for the test modules)
+from srspm import fmu as srspm_fmu  # noqa: E402
+from srspm.fmu import Slave, control_modes, status_of  # noqa: E402,F401  (re-exported for the test modules)
+from srspm.reference import (  # noqa: E402,F401
     FORCES,
     LENGTHS,
     OUTPUTS,
+    PAPER_END_C,
     POSE,
     REFERENCE,
     START_POSE,
     STEP,
     Geometry,
-    Slave,
-    control_modes,
     cubic_pose,
     det_sign_change,
-    status_of,
 )
 
 FMU_NAME = "StewartPlatform.fmu"
 
 # The paper's end pose (docs/model.md, "Cases"); the FMU's default is the verified half-way pose.
-PAPER_END = dict(zip(["trajectory.end.c1", "trajectory.end.c2", "trajectory.end.c3"], srspm_reference.PAPER_END_C))
+PAPER_END = dict(zip(["trajectory.end.c1", "trajectory.end.c2", "trajectory.end.c3"], PAPER_END_C))
 # The paper's inverse dynamics (control.mode = 2): eq 17 as printed, or, in an FMU built before it was
 # implemented, the minimum-norm law. Either gives the paper's motion. docs/model.md, "Control modes".
 PAPER_MODE = {"control.mode": 2}
@@ -168,7 +166,7 @@ POSE_RATE = ["pose_rate.x", "pose_rate.y", "pose_rate.z", "pose_rate.c1", "pose_
 LEG_FORCES = [f"force[{i}]" for i in range(1, 7)]  # the controller's outputs, the plant's inputs
 
 
-class Packaged(srspm_reference.Packaged):
+class Packaged(srspm_fmu.Packaged):
     """One FMU of fmu_dir(), read and unzipped once per session."""
 
     def __init__(self, name, unzipdir):

@@ -7,7 +7,7 @@ import sys
 import pytest
 from fmpy.validation import validate_fmu
 
-from srspm_reference import mass_data
+from srspm.reference import mass_data
 
 
 def test_fmpy_validate_reports_no_problems(fmu_path):
@@ -74,7 +74,7 @@ def test_parameter_defaults_are_the_reference_data(variables):
 
 @pytest.mark.parametrize("name", list(mass_data()))
 def test_mass_defaults_are_the_stand_ins_derived_from_their_dimensions(variables, name):
-    """Each stand-in body's mass, centre of mass and inertia as derived in scripts/srspm_reference.py from
+    """Each stand-in body's mass, centre of mass and inertia as derived in srspm.reference from
     its dimensions and density (docs/model.md, "Mass data"); the table rounds to 5-6 digits."""
     assert float(variables[name].start) == pytest.approx(mass_data()[name], rel=1e-4), name
 

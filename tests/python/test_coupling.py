@@ -14,7 +14,7 @@ What the two FMUs promise together, checked here:
   sag the gains allow;
 * the plant's two formulations give the same trajectory under the controller;
 * both FMUs pass fmpy's validator and fmutool's checker;
-* scripts/couple.py, the README's example, runs and prints the max tracking error (its second master,
+* examples/couple.py, the README's example, runs and prints the max tracking error (its second master,
   which interpolates, is checked in test_higher_order_coupling.py).
 """
 
@@ -372,7 +372,7 @@ def test_fmutool_check_passes(name, tmp_path):
 
 
 def test_the_readme_example_prints_the_max_tracking_error(component, plant_fmu, controller_fmu):
-    script = REPO / "scripts" / "couple.py"
+    script = REPO / "examples" / "couple.py"
     assert len(script.read_text().splitlines()) <= 50  # two masters: the hold, and the interpolating one
     run = subprocess.run(
         [sys.executable, str(script), str(fmu_dir())], capture_output=True, text=True, timeout=60,

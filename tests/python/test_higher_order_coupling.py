@@ -246,7 +246,7 @@ def test_scripts_couple_py_prints_the_interpolating_masters_error(component, pla
     """Its second line is this module's master at 1 ms on the half-way path (the controller's own
     error.position, |p - p_ref| of the pose it was given, is the error computed here to ~1e-13 m)."""
     run = subprocess.run(
-        [sys.executable, str(REPO / "scripts" / "couple.py"), str(fmu_dir())], capture_output=True, text=True,
+        [sys.executable, str(REPO / "examples" / "couple.py"), str(fmu_dir())], capture_output=True, text=True,
         timeout=60, env={**os.environ, "PYTHONPATH": ""},
     )
     assert run.returncode == 0, run.stdout + run.stderr

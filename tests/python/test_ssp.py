@@ -20,7 +20,7 @@ from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd
 
 from conftest import LEG_FORCES, POSE
-from srspm_reference import addLoggerProxy
+from srspm.fmu import addLoggerProxy
 from test_coupling import HALF_WAY_END, MEASURED, couple, libcosim_pair, position_error, run_execution
 
 NS = 1_000_000  # 1 ms

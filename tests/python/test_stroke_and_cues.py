@@ -10,7 +10,7 @@ import pytest
 from conftest import START_POSE, Geometry, cubic_pose, existing
 from fmpy import simulate_fmu
 from fmpy.fmi2 import fmi2Discard, fmi2Error, fmi2Terminated, fmi2Warning
-from srspm_reference import HALFWAY_END_POSE, rotation
+from srspm.reference import HALFWAY_END_POSE, rotation
 
 STROKE_MAX = 2.28  # inside the half-way path's range (its longest leg reaches 2.3082 m)
 MRP = (0.1, -0.2, 0.3)
@@ -185,7 +185,7 @@ FMUS = ["StewartPlatform.fmu", "StewartPlatformPlant.fmu", "StewartPlatformContr
 @pytest.mark.parametrize("fmu", FMUS)
 @pytest.mark.parametrize("name, value", BAD + NON_FINITE)
 def test_bad_values_are_refused_naming_the_parameter(fmu, name, value, tmp_path):
-    from srspm_reference import Packaged, status_of
+    from srspm.fmu import Packaged, status_of
 
     packaged = Packaged(existing(fmu), str(tmp_path))
     if name not in packaged.vars:
@@ -205,7 +205,7 @@ def test_bad_values_are_refused_naming_the_parameter(fmu, name, value, tmp_path)
 
 @pytest.mark.parametrize("fmu", FMUS)
 def test_a_lower_limit_above_the_upper_is_refused_naming_both(fmu, tmp_path):
-    from srspm_reference import Packaged
+    from srspm.fmu import Packaged
 
     packaged = Packaged(existing(fmu), str(tmp_path))
     s = packaged.slave()

@@ -11,6 +11,7 @@ import os
 import pathlib
 import signal
 import subprocess
+import sys
 import time
 
 import dask
@@ -20,10 +21,13 @@ import pytest
 from conftest import REPO, Slave, fmu_file, status_of
 from fmpy import extract, read_model_description
 
-from srspm_sweep import engine, worker
-from srspm_sweep import spec as specs
+from srspm.sweep import engine, worker
+from srspm.sweep import spec as specs
 
-DASK = REPO / ".venv" / "bin" / "dask"
+# The venv's `dask` command without the checkout: site-packages on the path but not its .pth files (-S),
+# so not the editable install of srspm either; a node that runs a sweep receives srspm as a wheel.
+DASK = [sys.executable, "-S", "-c", "import sys, sysconfig; sys.path.append(sysconfig.get_paths()['purelib']); "
+        "sys.argv[0] = 'dask'; from dask.__main__ import main; main()"]
 SPEC = """
 fmu = "{fmu}"
 stop_time = 1.0
@@ -163,6 +167,23 @@ def test_local_cluster_of_two_processes_equals_the_loop(spec, reference):
     assert sum(c["instantiations"] + c["resets"] for c in counts.values()) == len(reference)
 
 
+def test_the_shipped_wheel_installs_and_holds_the_package(tmp_path):
+    """pip accepts engine.wheel() as a wheel (name, version and RECORD checked), and what it installs is
+    srspm/ as it is in the checkout, file for file."""
+    name, data = engine.wheel()
+    path = tmp_path / name
+    path.write_bytes(data)
+    target = tmp_path / "site"
+    pip = subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--no-index",
+                          "--target", str(target), str(path)], capture_output=True, text=True, timeout=120)
+    assert pip.returncode == 0, pip.stderr
+    package = REPO / "python" / "srspm"
+    mine = sorted(p.relative_to(package).as_posix() for p in package.rglob("*.py"))
+    theirs = sorted(p.relative_to(target / "srspm").as_posix() for p in (target / "srspm").rglob("*.py"))
+    assert theirs == mine
+    assert all((target / "srspm" / f).read_bytes() == (package / f).read_bytes() for f in mine)
+
+
 class Processes:
     """Processes started by a test, killed (the whole session) whatever happens."""
 
@@ -204,10 +225,10 @@ def test_scheduler_and_two_workers_lose_nothing_when_one_is_killed(spec, referen
     scheduler_file = tmp_path / "scheduler.json"
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     common = dict(cwd=tmp_path, env=env)
-    processes.start([str(DASK), "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+    processes.start([*DASK, "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
                      "--scheduler-file", str(scheduler_file)], **common)
     wait_for(scheduler_file.exists, "no scheduler file")
-    workers = [processes.start([str(DASK), "worker", "--scheduler-file", str(scheduler_file), "--nthreads", "1",
+    workers = [processes.start([*DASK, "worker", "--scheduler-file", str(scheduler_file), "--nthreads", "1",
                                 "--no-nanny", "--no-dashboard", "--host", "127.0.0.1",
                                 "--local-directory", str(tmp_path / f"w{i}")], **common)
                for i in range(2)]
@@ -229,7 +250,8 @@ def test_scheduler_and_two_workers_lose_nothing_when_one_is_killed(spec, referen
     with dask.config.set({"distributed.comm.timeouts.connect": "4s"}), \
             Client(scheduler_file=str(scheduler_file), timeout="30s") as client:
         client.wait_for_workers(2, timeout=60)
-        assert set(client.run(importlib.util.find_spec, "srspm_sweep").values()) == {None}  # no checkout there
+        assert set(client.run(importlib.util.find_spec, "srspm").values()) == {None}  # no checkout there
+        assert client.run_on_scheduler(importlib.util.find_spec, "srspm") is None
         frame = engine.run_on(client, spec, on_row=kill_one, timeout=120)
         alive = list(client.scheduler_info()["workers"])
     assert killed and killed["busy"], f"no worker was killed while it ran a task: {killed}"
@@ -304,7 +326,7 @@ def test_the_singularity_map_agrees_with_the_numpy_path_check(tmp_path):
     """On a 5 x 5 subgrid of sweeps/singularity-map.toml: a run the FMU stops at a singularity has a
     planned path on which the numpy model (independent of the FMU) finds det J changing sign, and a
     run that reaches the end has none."""
-    from srspm_sweep import plots
+    from srspm.sweep import plots
 
     spec = specs.load(REPO / "sweeps" / "singularity-map.toml", fmu=fmu_file())
     spec.grid = {k: v[::3] for k, v in spec.grid.items()}

@@ -1,7 +1,7 @@
 """The external target, the payload and the external wrench (docs/model.md, "External target" and
 "Payload and wrench"; README, "Target, payload and wrench"). Expectations come from numpy alone:
 the target's sine in closed form, and the leg forces from a Newton–Euler sum over the bodies
-(srspm_reference.newton_euler_leg_forces: d'Alembert's principle body by body, every body's motion
+(srspm.reference.newton_euler_leg_forces: d'Alembert's principle body by body, every body's motion
 from the inverse kinematics by finite differences), which shares nothing with the model's equations."""
 
 import math
@@ -13,7 +13,7 @@ from conftest import Geometry, cubic_pose, existing
 from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2Discard, fmi2Error, fmi2OK
-from srspm_reference import HALFWAY_END_POSE, KP, KV, newton_euler_leg_forces, rodrigues, rotation, turn
+from srspm.reference import HALFWAY_END_POSE, KP, KV, newton_euler_leg_forces, rodrigues, rotation, turn
 
 POSE_ACC = [n.replace("pose", "pose_acc") for n in POSE]
 TARGET = [n.replace("pose", "target") for n in POSE]
@@ -205,7 +205,7 @@ BAD_PAYLOAD = [
 
 @pytest.mark.parametrize("name", [PLANT_FMU, CONTROLLER_FMU, "StewartPlatform.fmu"])
 def test_bad_payload_parameters_are_refused_by_name(name, tmp_path):
-    from srspm_reference import Packaged
+    from srspm.fmu import Packaged
 
     fmu = Packaged(existing(name), str(tmp_path))
 
@@ -231,7 +231,7 @@ def test_bad_payload_parameters_are_refused_by_name(name, tmp_path):
 
 @pytest.mark.parametrize("name", [PLANT_FMU, CONTROLLER_FMU, "StewartPlatform.fmu"])
 def test_non_finite_and_out_of_range_inputs_are_refused_naming_the_input_and_the_time(name, tmp_path):
-    from srspm_reference import Packaged
+    from srspm.fmu import Packaged
 
     fmu = Packaged(existing(name), str(tmp_path))
     names = WRENCH_NAMES + ([] if name == PLANT_FMU else TARGET + TARGET_RATE + TARGET_ACC)

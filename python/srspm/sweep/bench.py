@@ -17,7 +17,7 @@ from fmpy.fmi2 import FMU2Slave
 
 from . import engine, spec as specs, worker
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
+REPO = pathlib.Path(__file__).resolve().parents[3]  # the checkout (python/srspm/sweep/bench.py)
 
 
 def bare_loop(spec):

@@ -2,24 +2,23 @@
 running dask cluster. The table is keyed by run index and sorted by it, so the same SPEC gives the
 same table in every engine and worker count (wall_time aside)."""
 
+import base64
 import contextlib
+import hashlib
+import importlib.metadata
+import io
 import logging
 import os
 import pathlib
-import shutil
 import sys
-import tempfile
 import uuid
 import zipfile
 
 import pandas as pd
 
-from . import worker
+from . import ship as shipping, worker
 
-PACKAGE = pathlib.Path(__file__).resolve().parent
-# What a worker without the checkout imports (numpy and fmpy besides): zip name → file.
-SHIPPED = {"srspm_sweep/__init__.py": PACKAGE / "__init__.py", "srspm_sweep/worker.py": PACKAGE / "worker.py",
-           "srspm_reference.py": PACKAGE.parent / "srspm_reference.py"}
+PACKAGE = pathlib.Path(__file__).resolve().parents[1]  # srspm/
 
 
 MAX_CHUNK = 8
@@ -66,23 +65,40 @@ def run_serial(spec, progress=False):
     return table(spec, rows)
 
 
-def ship(client):
-    """Sends the worker module (a zip of the package's shipped files) to every worker, current and
-    future, so that workers without this checkout can run it; and to the scheduler, which unpickles the
-    tasks, unless it runs in this process (a LocalCluster), where the package is imported already and
-    re-importing it from the zip would hide the modules not shipped."""
-    from distributed.diagnostics.plugin import UploadFile
+def wheel():
+    """The installed package as a pure-Python wheel (PEP 427): (file name, bytes). Its files are those
+    of srspm/ as they are now, its METADATA the installed distribution's. Written here, not by `pip
+    wheel`, which would build in the source tree and take seconds for a zip of text files."""
+    try:
+        dist = importlib.metadata.distribution("srspm")
+    except importlib.metadata.PackageNotFoundError as e:
+        raise SweepError("srspm is not installed in this Python (scripts/setup-venv sweep installs it)") from e
+    info = f"srspm-{dist.version}.dist-info"
+    files = {f"srspm/{p.relative_to(PACKAGE).as_posix()}": p.read_bytes() for p in sorted(PACKAGE.rglob("*.py"))}
+    files[f"{info}/METADATA"] = dist.read_text("METADATA").encode()
+    files[f"{info}/WHEEL"] = b"Wheel-Version: 1.0\nGenerator: srspm.sweep.engine\nRoot-Is-Purelib: true\nTag: py3-none-any\n"
+    digest = lambda data: base64.urlsafe_b64encode(hashlib.sha256(data).digest()).rstrip(b"=").decode()  # noqa: E731
+    record = [f"{name},sha256={digest(data)},{len(data)}" for name, data in files.items()] + [f"{info}/RECORD,,"]
+    files[f"{info}/RECORD"] = ("\n".join(record) + "\n").encode()
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
+        for name, data in files.items():
+            z.writestr(name, data)
+    return f"srspm-{dist.version}-py3-none-any.whl", out.getvalue()
 
-    directory = tempfile.mkdtemp(prefix="srspm-sweep-ship-")
-    path = os.path.join(directory, "srspm_sweep.zip")
-    with zipfile.ZipFile(path, "w") as z:
-        for name, source in SHIPPED.items():
-            z.write(source, name)
-    if getattr(getattr(client, "cluster", None), "scheduler", None) is not None:
-        client.register_plugin(UploadFile(path), name=f"srspm-sweep-{uuid.uuid4().hex[:8]}")
-    else:
-        client.upload_file(path)
-    shutil.rmtree(directory, ignore_errors=True)
+
+def ship(client):
+    """Sends the package as a wheel to every worker, current and future, so that workers without this
+    checkout can run it; and to the scheduler, which unpickles the tasks, unless it runs in this process
+    (a LocalCluster), where the package is imported already."""
+    import cloudpickle
+
+    cloudpickle.register_pickle_by_value(shipping)  # the nodes lack srspm, so its plugins go by value
+    name, data = wheel()
+    tag = uuid.uuid4().hex[:8]
+    if getattr(getattr(client, "cluster", None), "scheduler", None) is None:
+        client.register_plugin(shipping.SchedulerWheel(name, data), name=f"srspm-wheel-scheduler-{tag}")
+    client.register_plugin(shipping.WorkerWheel(name, data), name=f"srspm-wheel-{tag}")
 
 
 def chunk_size(runs, workers):

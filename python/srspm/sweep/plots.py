@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
-import srspm_reference as ref  # noqa: E402  (scripts/, on the path: scripts/sweep sets PYTHONPATH)
+from .. import reference as ref  # noqa: E402
 
 POSE_KEYS = ["x", "y", "z", "c1", "c2", "c3"]
 GEOMETRY_KEYS = {"geometry.r_b": ref.Geometry.r_b, "geometry.r_t": ref.Geometry.r_t,

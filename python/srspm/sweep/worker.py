@@ -1,8 +1,7 @@
 """The part of a sweep that runs on a dask worker: one FMU run, reduced to its metrics.
 
-This module is shipped to workers that do not have the checkout (``Client.upload_file`` of the
-package as a zip, with scripts/srspm_reference.py, the FMU wrapper it builds on), so it imports only
-the standard library, numpy, fmpy and that wrapper. The FMU arrives as its
+Workers that do not have the checkout receive the package as a wheel (``engine.ship``), so this
+module imports only the standard library, numpy, fmpy and the package's FMU wrapper (``srspm.fmu``). The FMU arrives as its
 bytes; each worker process extracts it once (keyed by the bytes' SHA-256), each worker thread
 instantiates it once, and every later run on that thread starts with fmi2Reset: the shared library is
 never loaded again for a run.
@@ -20,8 +19,8 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 
-# The project's fmpy wrapper (numpy and fmpy only): shipped beside this module.
-from srspm_reference import Slave, status_of
+# The project's fmpy wrapper (numpy and fmpy only): in the same wheel.
+from ..fmu import Slave, status_of
 
 STATUS_NAMES = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 OK, WARNING, DISCARD, ERROR, FATAL = range(5)
