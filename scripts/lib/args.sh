@@ -1,6 +1,6 @@
 # Sourced by the scripts in scripts/ (not run): one behaviour for their arguments.
 #   check_args "VALID OPTIONS..." "$@"
-# -h or --help anywhere prints the script's header comment (its usage) and exits 0, before anything
+# -h or --help anywhere prints a usage line and the script's header comment, and exits 0, before anything
 # is built or installed; an argument not among VALID OPTIONS exits 2 and names the valid ones.
 
 usage() { sed -n '2,/^set /{/^set /d;s/^# \{0,1\}//;p}' "$0"; }
@@ -10,6 +10,7 @@ check_args() {
     shift
     for a in "$@"; do
         if [[ $a == -h || $a == --help ]]; then
+            echo "usage: scripts/$(basename "$0")${valid:+ [${valid// / | }]}"
             usage
             exit 0
         fi

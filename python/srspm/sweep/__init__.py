@@ -2,5 +2,7 @@
 
 ``spec`` reads and checks a SPEC, ``engine`` runs it (serially, on a local cluster or on any dask
 cluster), ``worker`` is the part shipped to the workers, ``plots`` draws the pictures. This file
-imports nothing: a worker imports ``srspm.sweep.worker`` alone.
+imports nothing: a worker imports ``srspm.sweep.worker`` alone, and ``--help`` answers at once.
 """
+
+MAX_CHUNK = 8  # runs per dask task at most (engine.chunk_size)

@@ -7,7 +7,7 @@ import shutil
 import sys
 import time
 
-from . import engine, plots, spec as specs
+from . import MAX_CHUNK
 
 
 def parse(argv):
@@ -19,7 +19,7 @@ def parse(argv):
     p.add_argument("--out", metavar="DIR", help="output directory (default: results/sweep-<SPEC name>)")
     p.add_argument("--fmu", metavar="PATH", help="the FMU to sweep instead of the SPEC's `fmu`")
     p.add_argument("--chunk", type=int, default=None, metavar="K",
-                   help=f"runs per dask task (default: about ten tasks per worker, at most {engine.MAX_CHUNK})")
+                   help=f"runs per dask task (default: about ten tasks per worker, at most {MAX_CHUNK})")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-plots", action="store_true", help="the table only")
     args = p.parse_args(argv)
@@ -34,6 +34,8 @@ def parse(argv):
 
 def main(argv=None):
     args = parse(sys.argv[1:] if argv is None else argv)
+    from . import engine, plots, spec as specs  # pandas, matplotlib, fmpy: after the arguments are checked
+
     try:
         spec = specs.load(args.spec, fmu=args.fmu)
     except specs.SpecError as e:

@@ -16,12 +16,10 @@ import zipfile
 
 import pandas as pd
 
-from . import ship as shipping, worker
+from . import MAX_CHUNK, worker
 
 PACKAGE = pathlib.Path(__file__).resolve().parents[1]  # srspm/
 
-
-MAX_CHUNK = 8
 
 
 class SweepError(RuntimeError):
@@ -92,6 +90,8 @@ def ship(client):
     checkout can run it; and to the scheduler, which unpickles the tasks, unless it runs in this process
     (a LocalCluster), where the package is imported already."""
     import cloudpickle
+
+    from . import ship as shipping
 
     cloudpickle.register_pickle_by_value(shipping)  # the nodes lack srspm, so its plugins go by value
     name, data = wheel()
