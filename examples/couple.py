@@ -1,7 +1,7 @@
 """StewartPlatformPlant.fmu driven by StewartPlatformController.fmu at 1 ms, wired by hand with fmpy: the
 forces held over each step, then interpolated from the time derivatives both FMUs exchange too.
 
-    python scripts/couple.py [directory of the FMUs, default target/fmu]
+    .venv/bin/python examples/couple.py [directory of the FMUs, default target/fmu]
 """
 import sys
 from fmpy import extract, read_model_description
