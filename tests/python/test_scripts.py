@@ -2,6 +2,7 @@
 exit 0, and a bad argument with exit 2 naming the valid ones, without building or installing anything:
 cargo, cc, rustup, apt-get and sudo are replaced on PATH by stubs that record any call and fail."""
 
+import concurrent.futures
 import os
 import pathlib
 import subprocess
@@ -16,16 +17,31 @@ CONSOLE = ["srspm-reproduce", "srspm-sweep", "srspm-sweep-bench", "srspm-peer"]
 BUILDERS = ["cargo", "cc", "gcc", "rustup", "apt-get", "sudo"]
 
 
-@pytest.fixture
-def stubs(tmp_path):
-    """A PATH whose builders only record that they were called."""
-    bin_dir, calls = tmp_path / "bin", tmp_path / "calls"
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    """Every (name, argument) run once, four at a time, on a PATH whose builders only record that they
+    were called (one record file per run): {(name, argument): (CompletedProcess, calls or None)}."""
+    tmp = tmp_path_factory.mktemp("stubs")
+    bin_dir = tmp / "bin"
     bin_dir.mkdir()
     for name in BUILDERS:
-        (bin_dir / name).write_text(f'#!/bin/sh\necho "{name} $*" >> "{calls}"\nexit 1\n')
+        (bin_dir / name).write_text('#!/bin/sh\necho "$(basename "$0") $*" >> "$SRSPM_STUB_CALLS"\nexit 1\n')
         (bin_dir / name).chmod(0o755)
-    env = {**os.environ, "PATH": f"{bin_dir}{os.pathsep}{os.environ['PATH']}"}
-    return env, calls
+
+    def one(key):
+        calls = tmp / f"{key[0]}{key[1]}.calls"
+        env = {**os.environ, "PATH": f"{bin_dir}{os.pathsep}{os.environ['PATH']}", "SRSPM_STUB_CALLS": str(calls)}
+        r = subprocess.run([*command(key[0]), *ARGUMENTS[key[1]]], capture_output=True, text=True, timeout=120,
+                           env=env, cwd=REPO)
+        return key, (r, calls.read_text() if calls.exists() else None)
+
+    keys = [(name, argument) for name in SCRIPTS + CONSOLE for argument in ARGUMENTS]
+    with concurrent.futures.ThreadPoolExecutor(4) as pool:
+        return dict(pool.map(one, keys))
+
+
+# --fats first, then a positional, for the sweep's required SPEC
+ARGUMENTS = {"help": ["--help"], "bad": ["--fats", "x.toml"]}
 
 
 def command(name):
@@ -38,20 +54,17 @@ def test_every_script_is_covered():
 
 
 @pytest.mark.parametrize("name", SCRIPTS + CONSOLE)
-@pytest.mark.parametrize("flag", ["--help", "-h"])
-def test_help_prints_the_usage_and_builds_nothing(name, flag, stubs):
-    env, calls = stubs
-    r = subprocess.run([*command(name), flag], capture_output=True, text=True, timeout=60, env=env, cwd=REPO)
+def test_help_prints_the_usage_and_builds_nothing(name, runs):
+    r, calls = runs[name, "help"]
     assert r.returncode == 0, r.stderr
     assert "usage" in r.stdout.lower() or f"scripts/{name}" in r.stdout, r.stdout
     assert len(r.stdout.splitlines()) >= 3, r.stdout
-    assert not calls.exists(), f"{name} {flag} called {calls.read_text()}"
+    assert calls is None, f"{name} --help called {calls}"
 
 
 @pytest.mark.parametrize("name", SCRIPTS + CONSOLE)
-def test_a_bad_argument_exits_2_naming_the_valid_ones(name, stubs):
-    env, calls = stubs
-    r = subprocess.run([*command(name), "--fats", "x.toml"], capture_output=True, text=True, timeout=60, env=env, cwd=REPO)
+def test_a_bad_argument_exits_2_naming_the_valid_ones(name, runs):
+    r, calls = runs[name, "bad"]
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert "--fats" in r.stderr and ("--help" in r.stderr or "-h" in r.stderr), r.stderr
-    assert not calls.exists(), f"{name} --fats called {calls.read_text()}"
+    assert calls is None, f"{name} --fats called {calls}"

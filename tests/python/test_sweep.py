@@ -12,6 +12,7 @@ import pathlib
 import signal
 import subprocess
 import sys
+import sysconfig
 import time
 
 import dask
@@ -26,7 +27,7 @@ from srspm.sweep import spec as specs
 
 # The venv's `dask` command without the checkout: site-packages on the path but not its .pth files (-S),
 # so not the editable install of srspm either; a node that runs a sweep receives srspm as a wheel.
-DASK = [sys.executable, "-S", "-c", "import sys, sysconfig; sys.path.append(sysconfig.get_paths()['purelib']); "
+DASK = [sys.executable, "-S", "-c", f"import sys; sys.path.append({sysconfig.get_paths()['purelib']!r}); "
         "sys.argv[0] = 'dask'; from dask.__main__ import main; main()"]
 SPEC = """
 fmu = "{fmu}"
