@@ -10,14 +10,13 @@ reading the outputs after each step, terminate), over N runs in one process.
 import argparse
 import shutil
 import statistics
-import sys
 import tempfile
 import time
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from conftest import OUTPUTS, fmu_file  # (this file's directory is on sys.path when it runs as a script)
+from conftest import OUTPUTS, fmu_file  # beside this file, which Python puts on the path of a script
 
 H = 1e-3
 STEPS = 1000

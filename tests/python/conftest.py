@@ -25,7 +25,6 @@ The plant and the controller FMUs, and the SSP wiring them (same directory):
 import os
 import pathlib
 import shutil
-import sys
 import tempfile
 
 import numpy as np
