@@ -31,11 +31,9 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-
-from srspm import fmu as srspm_fmu  # noqa: E402
-from srspm.fmu import Slave, control_modes, status_of  # noqa: E402,F401  (re-exported for the test modules)
-from srspm.reference import (  # noqa: E402,F401
+from srspm import fmu as srspm_fmu
+from srspm.fmu import Slave, control_modes, status_of  # noqa: F401  (re-exported for the test modules)
+from srspm.reference import (  # noqa: F401
     FORCES,
     LENGTHS,
     OUTPUTS,
@@ -48,6 +46,8 @@ from srspm.reference import (  # noqa: E402,F401
     cubic_pose,
     det_sign_change,
 )
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
 
 FMU_NAME = "StewartPlatform.fmu"
 
