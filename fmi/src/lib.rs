@@ -42,8 +42,9 @@
 //!   instance to state `error`; a refused call (bad state, bad argument) answers fmi2Error
 //!   and leaves the state as it was. A panic answers fmi2Fatal and moves it to `fatal`,
 //!   where only fmi2FreeInstance is accepted (the table lists none, but memory must go).
-//! - Errors always reach the logger; warnings, discards and infos only when their category
-//!   or `logAll` is enabled. A call during which the model warned returns fmi2Warning.
+//! - Errors, discards and the reason a run ends always reach the logger; warnings and infos
+//!   only when their category or `logAll` is enabled. A model's warning is a message, and the
+//!   call answers fmi2OK; only a degraded answer ([`Log::degraded`]) returns fmi2Warning.
 //! - The master's time is the truth: a step ends at exactly `currentCommunicationPoint +
 //!   communicationStepSize`. `currentCommunicationPoint` must equal the FMU's time within
 //!   `1e-9 · max(1, |t|)` ([`api::time_tolerance`]); within it the model integrates from

@@ -241,7 +241,10 @@ pub const CATEGORIES: [(&str, &str); 4] = [
         "Messages with status fmi2Error or fmi2Fatal (always sent)",
     ),
     ("logStatusWarning", "Messages with status fmi2Warning"),
-    ("logStatusDiscard", "Messages with status fmi2Discard"),
+    (
+        "logStatusDiscard",
+        "Messages with status fmi2Discard, and those that end a run (always sent)",
+    ),
     ("logAll", "All messages, including information"),
 ];
 const LOG_ERROR: usize = 0;
@@ -296,8 +299,9 @@ impl Logger {
         }
     }
 
-    /// Errors always reach the logger; other messages only if their category (or logAll)
-    /// is enabled.
+    /// Errors and discards always reach the logger (FMI 2.0.5 §2.1.5 leaves it to the FMU: a
+    /// master that turned logging off has no other way to learn why a run ended); warnings and
+    /// infos only if their category (or logAll) is enabled.
     pub fn log(&self, status: fmi2Status, msg: &str) {
         let category = match status {
             s if s == fmi2Error || s == fmi2Fatal => LOG_ERROR,
@@ -306,9 +310,20 @@ impl Logger {
             _ => LOG_ALL,
         };
         let enabled = self.enabled.get();
-        if category != LOG_ERROR && !(enabled[category] || enabled[LOG_ALL]) {
+        let always = matches!(category, LOG_ERROR | LOG_DISCARD);
+        if !always && !(enabled[category] || enabled[LOG_ALL]) {
             return;
         }
+        self.send(status, category, msg);
+    }
+
+    /// `msg` with `status`, in category logStatusDiscard whatever the settings: why the run ends
+    /// where the call itself answers OK (FMI 3.0's terminateSimulation, ME's event update).
+    pub fn ending(&self, status: fmi2Status, msg: &str) {
+        self.send(status, LOG_DISCARD, msg);
+    }
+
+    fn send(&self, status: fmi2Status, category: usize, msg: &str) {
         let cat = CString::new(CATEGORIES[category].0).unwrap_or_default();
         match self.sink {
             Sink::Fmi2(callbacks) => {
@@ -345,7 +360,7 @@ impl Logger {
     }
 }
 
-/// The `Log` handed to the model: forwards to the master and remembers warnings.
+/// The `Log` handed to the model: forwards to the master and remembers a degraded answer.
 pub struct ModelLog<'a> {
     pub logger: &'a Logger,
     pub warned: bool,
@@ -353,8 +368,14 @@ pub struct ModelLog<'a> {
 
 impl Log for ModelLog<'_> {
     fn warning(&mut self, msg: &str) {
+        self.logger.log(fmi2Warning, msg);
+    }
+    fn degraded(&mut self, msg: &str) {
         self.warned = true;
         self.logger.log(fmi2Warning, msg);
+    }
+    fn ending(&mut self, msg: &str) {
+        self.logger.ending(fmi2Warning, msg);
     }
     fn info(&mut self, msg: &str) {
         self.logger.log(fmi2OK, msg);

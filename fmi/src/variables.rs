@@ -312,11 +312,20 @@ pub enum StepError {
     Error(String),
 }
 
-/// Messages from the model to the master's logger. `warning` makes the call return
-/// fmi2Warning (unless it fails anyway).
+/// Messages from the model to the master's logger. `warning` is a message only (status
+/// fmi2Warning, category logStatusWarning): the call still answers fmi2OK, since strict masters
+/// stop on fmi2Warning. `degraded` also makes the call answer fmi2Warning (unless it fails
+/// anyway): for an answer that really is degraded. `ending` says why the run ends where the
+/// call answers OK with a request to stop; it reaches the logger whatever its settings.
 pub trait Log {
     fn warning(&mut self, msg: &str);
     fn info(&mut self, msg: &str);
+    fn degraded(&mut self, msg: &str) {
+        self.warning(msg);
+    }
+    fn ending(&mut self, msg: &str) {
+        self.warning(msg);
+    }
 }
 
 /// A co-simulation slave: the model's equations behind the generic layer.

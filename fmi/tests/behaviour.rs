@@ -134,7 +134,7 @@ fn non_finite_and_out_of_range_values_are_refused_by_name_and_nothing_is_applied
     );
     assert_eq!(f.set_real(&[U], &[-5.5]), fmi2Error);
     assert!(has(&f, "below min = -5"));
-    assert_eq!(f.set_integer(&[MODE], &[4]), fmi2Error);
+    assert_eq!(f.set_integer(&[MODE], &[5]), fmi2Error);
     assert!(has(&f, "\"mode\""));
     // Nothing of the failed calls was applied.
     assert_eq!(
@@ -348,6 +348,44 @@ fn warnings_escape_percent_and_return_warning() {
         fmi2Error
     );
     assert!(has(&f, "unknown log category \"50%%\""), "{:?}", f.texts());
+}
+
+/// A model's warning is a message (status and category Warning) on a call that answers OK:
+/// strict masters stop on fmi2Warning, which is kept for a degraded answer (the `flag` above).
+#[test]
+fn a_warning_is_a_message_and_the_call_answers_ok() {
+    let f = Fmu::new();
+    f.init(0.0);
+    assert_eq!(f.set_integer(&[MODE], &[4]), fmi2OK);
+    f.clear();
+    assert_eq!(f.step(0.0, 0.1), fmi2OK);
+    let m = f.messages().pop().expect("the warning is logged");
+    assert_eq!(m.status, fmi2Warning);
+    assert_eq!(m.category, "logStatusWarning");
+    assert_eq!(m.text, "a warning, and the step is fine");
+}
+
+/// With logging off (loggingOn = false), a discard still reaches the logger: the master has no
+/// other way to learn why the run ended (FMI 2.0.5 §2.1.5 leaves this to the FMU).
+#[test]
+fn discards_reach_the_logger_with_logging_off() {
+    let f = Fmu::with(GUID, fmi2CoSimulation, None, false).unwrap();
+    f.init(0.0);
+    assert_eq!(f.set_integer(&[MODE], &[1]), fmi2OK);
+    f.clear();
+    assert_eq!(f.step(0.0, 0.1), fmi2Discard);
+    let m = f.messages();
+    assert_eq!(m.len(), 1, "{m:?}");
+    assert_eq!(m[0].status, fmi2Discard);
+    assert_eq!(m[0].category, "logStatusDiscard");
+    assert!(m[0].text.contains("cannot go on"), "{m:?}");
+    // A plain warning still respects the settings.
+    assert_eq!(unsafe { api::reset::<Probe>(f.c) }, fmi2OK);
+    f.init(0.0);
+    assert_eq!(f.set_integer(&[MODE], &[4]), fmi2OK);
+    f.clear();
+    assert_eq!(f.step(0.0, 0.1), fmi2OK);
+    assert!(f.texts().is_empty(), "{:?}", f.texts());
 }
 
 #[test]

@@ -267,7 +267,7 @@ fn xml_is_well_formed_ordered_and_matches_the_table() {
     );
     assert_eq!(
         vars.children[MODE as usize].child("Integer").attr("max"),
-        Some("3")
+        Some("4")
     );
     assert_eq!(
         vars.children[BPAR as usize].child("Boolean").attr("start"),

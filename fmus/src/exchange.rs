@@ -46,7 +46,7 @@ pub fn stop_if(
     let Some(e) = error else {
         return fmi2::EventUpdate::default();
     };
-    log.warning(&format!("terminating at t = {} s: {e}", fmi2::Num(time)));
+    log.ending(&format!("terminating at t = {} s: {e}", fmi2::Num(time)));
     fmi2::EventUpdate {
         terminate: true,
         states_changed: false,

@@ -12,6 +12,7 @@ import re
 
 import numpy as np
 import pytest
+from fmpy import simulate_fmu
 from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime, fmi2OK, fmi2Terminated, fmi2Warning
 
 from conftest import ACTUATED_MODE, FORCES, OUTPUTS, PAPER_END, PAPER_MODE, START_POSE, det_sign_change, forces
@@ -59,13 +60,27 @@ def run_until_discard(sp, t_end=1.0):
 def test_actuated_paper_case_warns_at_initialization_with_crossing_time(new_slave, geometry):
     sp = new_slave()
     status = sp.initialize({**PAPER_END, **ACTUATED_MODE})
-    assert status == fmi2Warning
+    # The warning is a message (category logStatusWarning); the initialization itself succeeded,
+    # and a strict importer (fmusim) stops on an fmi2Warning status.
+    assert status == fmi2OK
+    assert any(c == "logStatusWarning" for s, c, _ in sp.messages if s == fmi2Warning), sp.messages
     warnings = [m for s, _, m in sp.messages if s == fmi2Warning]
     assert warnings, sp.messages
     text = " ".join(warnings)
     assert "singularity" in text and "det J" in text
     crossing = float(re.search(r"det J changes sign at t = ([0-9.]+) s", text).group(1))
     assert crossing == pytest.approx(det_sign_change(geometry, START_POSE, PAPER_END_POSE), abs=1e-5)
+
+
+def test_the_plainest_fmpy_call_prints_why_the_run_ended(fmu_path, capsys):
+    """simulate_fmu without debug logging: the discard still reaches fmpy's default logger, which
+    prints it; the rows so far are returned."""
+    result = simulate_fmu(fmu_path, start_values=PAPER_END)
+    out = capsys.readouterr().out
+    assert "[DISCARD]" in out and "singularity" in out and "control.force_limit" in out, out
+    crossing = float(re.search(r"singularity at t = ([0-9.]+) s", out).group(1))
+    assert result["time"][-1] == pytest.approx(crossing, abs=2e-3)
+    assert result["time"][-1] < 0.8
 
 
 def test_halfway_path_initializes_without_warning(new_slave):

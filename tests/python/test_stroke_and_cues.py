@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from conftest import START_POSE, Geometry, cubic_pose, existing
 from fmpy import simulate_fmu
-from fmpy.fmi2 import fmi2Discard, fmi2Error, fmi2Terminated, fmi2Warning
+from fmpy.fmi2 import fmi2Discard, fmi2Error, fmi2OK, fmi2Terminated, fmi2Warning
 from srspm_reference import HALFWAY_END_POSE, rotation
 
 STROKE_MAX = 2.28  # inside the half-way path's range (its longest leg reaches 2.3082 m)
@@ -39,7 +39,7 @@ def stroke_messages(messages):
 def test_a_leg_leaving_its_stroke_discards_at_the_path_crossing(new_slave):
     leg, t_ref = crossing()
     sp = new_slave()
-    assert sp.initialize({"leg.stroke.max": STROKE_MAX}) == fmi2Warning
+    assert sp.initialize({"leg.stroke.max": STROKE_MAX}) == fmi2OK  # the warning is a message
     warned = stroke_messages(m for s, _, m in sp.messages if s == fmi2Warning)
     assert warned and warned[0][0] == leg and abs(warned[0][1] - t_ref) < 1e-9, (warned, leg, t_ref)
     times, rows, status = sp.run_until_stopped(1.0, names=["stroke.margin", f"leg[{leg}].length"])

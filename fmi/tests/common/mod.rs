@@ -85,7 +85,7 @@ static VARIABLES: [Variable<Probe>; 11] = [
     .max(5.0),
     Variable::new(
         "mode",
-        "0 normal, 1 discard, 2 error, 3 panic",
+        "0 normal, 1 discard, 2 error, 3 panic, 4 warn (a message only)",
         Input,
         Discrete,
         Access::Integer {
@@ -94,7 +94,7 @@ static VARIABLES: [Variable<Probe>; 11] = [
         },
     )
     .min(0.0)
-    .max(3.0),
+    .max(4.0),
     Variable::new(
         "flag",
         "Warn with a % in the message",
@@ -225,10 +225,11 @@ impl Slave for Probe {
             1 => return Err(StepError::Discard("cannot go on".into())),
             2 => return Err(StepError::Error("broken".into())),
             3 => panic!("probe panics at t = {t}"),
+            4 => log.warning("a warning, and the step is fine"),
             _ => {}
         }
         if self.flag {
-            log.warning("100% sure: %d %s");
+            log.degraded("100% sure: %d %s");
         }
         // Something whose bits depend on the whole history.
         self.acc = (self.acc + self.p_tun * self.u * h).sin() * 1.000001 + 1e-3 * t.cos();
