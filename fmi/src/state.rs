@@ -240,10 +240,13 @@ pub const CATEGORIES: [(&str, &str); 4] = [
         "logStatusError",
         "Messages with status fmi2Error or fmi2Fatal (always sent)",
     ),
-    ("logStatusWarning", "Messages with status fmi2Warning"),
+    (
+        "logStatusWarning",
+        "Messages with status fmi2Warning (always sent when a run ends)",
+    ),
     (
         "logStatusDiscard",
-        "Messages with status fmi2Discard, and those that end a run (always sent)",
+        "Messages with status fmi2Discard (always sent)",
     ),
     ("logAll", "All messages, including information"),
 ];
@@ -251,6 +254,15 @@ const LOG_ERROR: usize = 0;
 const LOG_WARNING: usize = 1;
 const LOG_DISCARD: usize = 2;
 pub const LOG_ALL: usize = 3;
+
+fn category_of(status: fmi2Status) -> usize {
+    match status {
+        s if s == fmi2Error || s == fmi2Fatal => LOG_ERROR,
+        s if s == fmi2Warning => LOG_WARNING,
+        s if s == fmi2Discard => LOG_DISCARD,
+        _ => LOG_ALL,
+    }
+}
 
 /// FMI 3.0's `fmi3LogMessageCallback(instanceEnvironment, status, category, message)`: no
 /// instance name, and the message is plain text, not a printf format.
@@ -303,24 +315,18 @@ impl Logger {
     /// master that turned logging off has no other way to learn why a run ended); warnings and
     /// infos only if their category (or logAll) is enabled.
     pub fn log(&self, status: fmi2Status, msg: &str) {
-        let category = match status {
-            s if s == fmi2Error || s == fmi2Fatal => LOG_ERROR,
-            s if s == fmi2Warning => LOG_WARNING,
-            s if s == fmi2Discard => LOG_DISCARD,
-            _ => LOG_ALL,
-        };
+        let category = category_of(status);
         let enabled = self.enabled.get();
         let always = matches!(category, LOG_ERROR | LOG_DISCARD);
-        if !always && !(enabled[category] || enabled[LOG_ALL]) {
-            return;
+        if always || enabled[category] || enabled[LOG_ALL] {
+            self.send(status, category, msg);
         }
-        self.send(status, category, msg);
     }
 
-    /// `msg` with `status`, in category logStatusDiscard whatever the settings: why the run ends
-    /// where the call itself answers OK (FMI 3.0's terminateSimulation, ME's event update).
+    /// `msg` with `status` whatever the settings: why the run ends where the call itself answers
+    /// OK with a request to stop (ME's terminateSimulation, FMI 3.0's fmi3DoStep).
     pub fn ending(&self, status: fmi2Status, msg: &str) {
-        self.send(status, LOG_DISCARD, msg);
+        self.send(status, category_of(status), msg);
     }
 
     fn send(&self, status: fmi2Status, category: usize, msg: &str) {

@@ -202,7 +202,7 @@ impl ModelExchange for Osc {
         self.events += 1;
         let terminate = self.events >= 3;
         if terminate {
-            log.warning("three events: stopping");
+            log.ending("three events: stopping");
         }
         Ok(EventUpdate {
             terminate,
@@ -475,11 +475,20 @@ fn an_me_run_integrates_and_reports_its_events() {
     unsafe { api::get_event_indicators::<Osc>(f.c, z.as_mut_ptr(), 1) };
     assert_eq!(z[0], x[0]);
     unsafe { api::enter_event_mode::<Osc>(f.c) };
+    // With logging off, the reason the run ends still reaches the logger; the call answers OK
+    // with terminateSimulation (a strict importer stops on fmi2Warning).
+    assert_eq!(
+        unsafe { api::set_debug_logging::<Osc>(f.c, 0, 0, ptr::null()) },
+        fmi2OK
+    );
     for expected_terminate in [fmi2False, fmi2True] {
-        assert!(unsafe { api::new_discrete_states::<Osc>(f.c, &mut info) } <= fmi2Warning);
+        assert_eq!(
+            unsafe { api::new_discrete_states::<Osc>(f.c, &mut info) },
+            fmi2OK
+        );
         assert_eq!(info.terminateSimulation, expected_terminate);
     }
-    assert!(f.texts().iter().any(|t| t.contains("three events")));
+    assert_eq!(f.texts(), ["three events: stopping"]);
     assert_eq!(unsafe { api::terminate::<Osc>(f.c) }, fmi2OK);
 }
 
