@@ -63,15 +63,15 @@ impl State {
         State::ContinuousTimeMode,
     ];
     /// The name of the state in FMI 3.0's machine (§2.3): `StepComplete` is its Step Mode,
-    /// and `StepFailed` Step Mode after a discarded step (only fmi3Terminate, the getters and
-    /// the FMU-state functions are allowed there).
+    /// and `StepFailed` Step Mode after fmi3DoStep asked to terminate (only fmi3Terminate, the
+    /// getters and the FMU-state functions are allowed there).
     pub const fn fmi3_name(self) -> &'static str {
         match self {
             State::Instantiated => "Instantiated",
             State::InitializationMode => "Initialization Mode",
             State::StepComplete => "Step Mode",
             State::StepInProgress => "Step Mode (a step in progress)",
-            State::StepFailed => "Step Mode (after a discarded step)",
+            State::StepFailed => "Step Mode (after terminateSimulation)",
             State::StepCanceled => "Step Mode (after a canceled step)",
             State::Terminated => "Terminated",
             State::Error => "Model Error (error)",

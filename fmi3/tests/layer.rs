@@ -223,21 +223,44 @@ fn a_run_gets_time_and_outputs_and_refuses_what_the_state_forbids() {
     assert_eq!(f.step(0.1, 0.1).0, fmi3Error);
 }
 
+/// The model's discard answers fmi3OK with terminateSimulation and lastSuccessfulTime = the step's
+/// start (FMI 3.0 §4.2.1), where fmpy and fmusim stop cleanly; the reason reaches the logger with
+/// logging off, and only fmi3Terminate, the getters and the FMU states are allowed after it.
 #[test]
 fn a_discarded_step_requests_termination_at_its_start() {
-    let mut mode = 1;
+    let mut mode = 0;
     let g = Fmu::co_simulation();
+    g.init();
+    assert_eq!(g.step(0.0, 0.1).0, fmi3OK);
+    mode = 1;
     assert_eq!(
         unsafe { api::set_int32::<Probe>(g.c, &MODE, 1, &mode, 1) },
         fmi3OK
     );
-    g.init();
-    let (s, [event, stop, early], last) = g.step(0.0, 0.1);
+    g.journal.lock().unwrap().clear();
+    let (s, [event, stop, early], last) = g.step(0.1, 0.1);
     assert_eq!(
         (s, event, stop, early, last),
-        (fmi3Discard, false, true, false, 0.0)
+        (fmi3OK, false, true, false, 0.1)
     );
-    assert_eq!(g.step(0.0, 0.1).0, fmi3Error, "no step after a discard");
+    let logged = g.journal.lock().unwrap().clone();
+    assert_eq!(logged.len(), 1, "{logged:?}");
+    assert_eq!(logged[0].0, fmi3Warning.0);
+    assert!(
+        logged[0]
+            .1
+            .contains("the run ends at t = 0.1 (terminateSimulation = true")
+            && logged[0].1.contains("cannot go on"),
+        "{logged:?}"
+    );
+    assert_eq!(g.get(ACC).0, fmi3OK, "the outputs at the step's start");
+    assert_eq!(g.step(0.1, 0.1).0, fmi3Error, "no step after it");
+    assert!(
+        g.last()
+            .contains("not allowed in state Step Mode (after terminateSimulation)"),
+        "{}",
+        g.last()
+    );
     assert_eq!(unsafe { api::terminate::<Probe>(g.c) }, fmi3OK);
     mode = 3;
     let p = Fmu::co_simulation();

@@ -155,6 +155,12 @@ int step(Inst *in, double h) {
     fmi3Boolean event, stop, early;
     double last;
     fmi3Status s = G.DoStep(in->c, in->t, h, true, &event, &stop, &early, &last);
+    if (ok(s) && stop) {
+        /* the model could not go on (FMI 3.0 §4.2.1): the FMU stays at the step's start, and the
+           run ends there, as after a discard */
+        CHECK(last == in->t && !early, "terminateSimulation with lastSuccessfulTime %g at t = %g", last, in->t);
+        return fmi3Discard;
+    }
     if (ok(s)) in->t += h;
     return s;
 }

@@ -125,9 +125,8 @@ def test_results_equal_the_fmi2_fmus(name, fmi_type, case):
     names = outputs_to_compare(name)
     if name == "StewartPlatform":
         assert set(POSE + FORCES + ERRORS) <= set(names)
-    # The plant under no forces leaves its workspace (a leg its stroke) at 0.231 s and discards that
-    # step; fmpy's FMI 2.0 loop then stops at lastSuccessfulTime, its FMI 3.0 loop raises on
-    # fmi3Discard (each as its standard allows), so the plant is compared up to 0.2 s.
+    # The plant under no forces leaves its workspace (a leg its stroke) at 0.231 s and ends the run
+    # there (fmi2Discard in FMI 2.0, terminateSimulation in FMI 3.0), so it is compared up to 0.2 s.
     stop = 0.2 if name == "StewartPlatformPlant" else 1.0
     kwargs = dict(fmi_type=fmi_type, stop_time=stop, output_interval=STEP, start_values=dict(start), output=names)
     if fmi_type == "ModelExchange":
@@ -238,9 +237,10 @@ def test_a_wrong_instantiation_token_is_refused():
         shutil.rmtree(directory, ignore_errors=True)
 
 
-def test_the_actuated_paper_case_discards_with_terminate_requested(slave3):
+def test_the_actuated_paper_case_requests_termination_at_the_singularity(slave3):
     """At the singularity on the paper's path the actuated mode cannot go on: fmi3DoStep answers
-    fmi3Discard with terminateSimulation and the step's start as lastSuccessfulTime."""
+    fmi3OK with terminateSimulation and the step's start as lastSuccessfulTime (FMI 3.0 §4.2.1),
+    and no step after it."""
     s = slave3()
     s.setFloat64([slave3.vr[k] for k in PAPER_END], [PAPER_END[k] for k in PAPER_END])
     s.setInt32([slave3.vr["control.mode"]], [ACTUATED_MODE["control.mode"]])
@@ -253,13 +253,27 @@ def test_the_actuated_paper_case_discards_with_terminate_requested(slave3):
         early = ctypes.c_bool()
         last = ctypes.c_double()
         status = raw(s, "fmi3DoStep", t, STEP, True, ctypes.byref(event), ctypes.byref(terminate), ctypes.byref(early), ctypes.byref(last))
-        if status != fmi3OK:
+        if status != fmi3OK or terminate.value:
             break
         assert last.value == t + STEP
         t += STEP
-    assert status == 2 and terminate.value and last.value == t and 0.0 < t < 1.0
+    assert status == fmi3OK and terminate.value and not early.value and last.value == t and 0.0 < t < 1.0
     assert raw(s, "fmi3DoStep", t, STEP, True, ctypes.byref(event), ctypes.byref(terminate), ctypes.byref(early), ctypes.byref(last)) == 3
     s.terminate()
+
+
+@pytest.mark.parametrize("version", [2, 3])
+def test_fmpy_stops_cleanly_at_the_singularity_with_the_results_so_far(version, capsys):
+    """fmpy's plainest call on the paper's path, FMI 2.0 and 3.0 alike: no exception, the rows up
+    to the singularity, and the reason printed by fmpy's default logger (debug logging off)."""
+    path = fmi2_path("StewartPlatform") if version == 2 else fmi3_path("StewartPlatform")
+    result = simulate_fmu(str(path), start_values=PAPER_END, output=["pose.z"])
+    out = capsys.readouterr().out
+    assert "singularity" in out and "control.force_limit" in out, out
+    crossing = float(re.search(r"singularity at t = ([0-9.]+) s", out).group(1))
+    assert 0.7 < crossing < 0.8
+    assert result["time"][-1] == pytest.approx(crossing, abs=2e-3)
+    assert np.isfinite(result["pose.z"]).all()
 
 
 # ---------------------------------------------------------------- the binaries

@@ -33,20 +33,34 @@ pub unsafe fn do_step<S: Slave>(
     const F: &str = "fmi2DoStep";
     on_instance!(c, F, allowed::DO_STEP, |inst| {
         let (t, h) = (current_communication_point, communication_step_size);
-        step(inst, F, "fmi2SetupExperiment", t, h)
+        step(inst, F, "fmi2SetupExperiment", t, h, Discarded::Discard)
     })
+}
+
+/// How [`step`] answers the model's discard (the instance terminated, at the step's start).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Discarded {
+    /// fmi2Discard, the message logged with it: FMI 2.0's master then reads fmi2Terminated and
+    /// fmi2LastSuccessfulTime and stops there (§4.2.3).
+    Discard,
+    /// fmi2OK, the message logged as a warning whatever the settings: FMI 3.0's fmi3DoStep
+    /// answers OK with terminateSimulation and lastSuccessfulTime = the step's start (§4.2.1),
+    /// where a standard master stops cleanly with its results so far (a discard raises in fmpy
+    /// and fails fmusim).
+    Terminate,
 }
 
 /// One communication step from `t` to exactly `t + h`, shared by fmi2DoStep and fmi3DoStep
 /// (`setup` names the call that set the stop time): the checks of `t` and `h`, the model's step,
 /// and the instance's time and state after it. A discard leaves `last_successful_time` at the
-/// step's start and the instance terminated.
+/// step's start and the instance terminated, and is answered as `discarded` says.
 pub fn step<S: Slave>(
     inst: &mut Ctx<'_, S>,
     func: &str,
     setup: &str,
     t: f64,
     h: f64,
+    discarded: Discarded,
 ) -> Result<fmi2Status, Error> {
     let now = inst.data.time;
     if !(h.is_finite() && h > 0.0) {
@@ -87,6 +101,19 @@ pub fn step<S: Slave>(
             d.state = State::StepFailed;
             d.terminated = true;
             d.last_successful_time = now;
+            if discarded == Discarded::Terminate {
+                inst.logger.ending(
+                    fmi2Warning,
+                    &format!(
+                        "{func}: the run ends at t = {} (terminateSimulation = true, \
+                         lastSuccessfulTime = {}), the step to {} not taken: {msg}",
+                        Num(now),
+                        Num(now),
+                        Num(end)
+                    ),
+                );
+                return Ok(fmi2OK);
+            }
             inst.logger.log(
                 fmi2Discard,
                 &format!("{func}: step from t = {} discarded: {msg}", Num(now)),

@@ -1,8 +1,7 @@
 //! Co-Simulation (§4.2): fmi3DoStep, fmi3EnterStepMode, fmi3GetOutputDerivatives.
 
-use fmi2::api::step;
+use fmi2::api::{step, Discarded};
 use fmi2::boundary::{out, Error};
-use fmi2::types::fmi2Discard;
 use fmi2::variables::Slave;
 
 use super::allowed;
@@ -12,11 +11,14 @@ use crate::types::*;
 /// `noSetFMUStatePriorToCurrentPoint` is ignored. As in FMI 2.0 (`fmi2::api::do_step`), the
 /// importer's time is the truth: the step ends at exactly `currentCommunicationPoint +
 /// communicationStepSize`, and a communication point farther from the FMU's time than
-/// `fmi2::api::time_tolerance` is refused. The model's discard answers fmi3Discard with
-/// `terminateSimulation` = true and `lastSuccessfulTime` = the step's start, and leaves the
-/// instance where only fmi3Terminate, the getters and the FMU-state functions are allowed.
-/// `eventHandlingNeeded` and `earlyReturn` are always false (no events in Co-Simulation, no
-/// early return).
+/// `fmi2::api::time_tolerance` is refused. The model's discard (a singularity, a leg outside its
+/// limits) answers fmi3OK with `terminateSimulation` = true and `lastSuccessfulTime` = the step's
+/// start, where the FMU still is (§4.2.1 lets `lastSuccessfulTime` differ from the step's end
+/// without `earlyReturn`); the reason is logged whatever the settings, and the instance is left
+/// where only fmi3Terminate, the getters and the FMU-state functions are allowed. A standard
+/// master stops there with its results so far, as an FMI 2.0 master does after fmi2Discard.
+/// `eventHandlingNeeded` and `earlyReturn` are always false (no events in Co-Simulation; the
+/// early return is only for importers that allow it, and the stop needs none).
 pub unsafe fn do_step<S: Slave>(
     c: fmi3Instance,
     current_communication_point: fmi3Float64,
@@ -40,9 +42,16 @@ pub unsafe fn do_step<S: Slave>(
         };
         let (t, h) = (current_communication_point, communication_step_size);
         (*event, *stop, *early, *last) = (fmi3False, fmi3False, fmi3False, inst.data.time);
-        let status = step(inst, F, "fmi3EnterInitializationMode", t, h)?;
+        let status = step(
+            inst,
+            F,
+            "fmi3EnterInitializationMode",
+            t,
+            h,
+            Discarded::Terminate,
+        )?;
         *last = inst.data.last_successful_time;
-        *stop = if status == fmi2Discard {
+        *stop = if inst.data.terminated {
             fmi3True
         } else {
             fmi3False

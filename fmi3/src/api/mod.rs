@@ -60,8 +60,8 @@ pub fn flag(b: fmi3Boolean) -> bool {
 }
 
 /// Which states allow which function in FMI 3.0 (§2.3, §3.2, §4.2), as masks over the state
-/// set `fmi2::state::State`: Step Mode is its `StepComplete`, Step Mode after a discarded step
-/// its `StepFailed`. Where FMI 3.0 keeps FMI 2.0's rule, the mask is fmi2's.
+/// set `fmi2::state::State`: Step Mode is its `StepComplete`, Step Mode after fmi3DoStep asked
+/// to terminate its `StepFailed`. Where FMI 3.0 keeps FMI 2.0's rule, the mask is fmi2's.
 pub mod allowed {
     pub use fmi2::state::allowed::*;
     use fmi2::state::State;
