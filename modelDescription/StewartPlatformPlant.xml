@@ -73,8 +73,8 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always sent)"/>
-    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning (always sent when a run ends)"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard (always sent)"/>
     <Category name="logAll" description="All messages, including information"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>

@@ -332,3 +332,58 @@ fn the_derivative_functions_are_refused_in_model_exchange() {
     assert!(says("fmi2SetRealInputDerivatives"));
     unsafe { api::free_instance::<P>(c) };
 }
+
+/// Sampled control: an importer that sets a time past sample instants (stepping over their events)
+/// gets one sample at its next event mode, and a next time event after the current time; a state
+/// serialized there restores. Past 2^52 periods fmi2SetTime is refused, naming the parameter.
+#[test]
+fn the_next_time_event_is_always_after_the_current_time() {
+    type S = StewartPlatform;
+    let period = 1e-3;
+    let c = instance::<S>(&[("control.sample_period", period)], &[]).unwrap();
+    let mut info = fmi2EventInfo::default();
+    for t in [0.0105, 0.0105, 0.25, 0.2505, 3.0] {
+        unsafe {
+            assert_eq!(api::set_time::<S>(c, t), fmi2OK);
+            assert_eq!(api::enter_event_mode::<S>(c), fmi2OK);
+            assert_eq!(api::new_discrete_states::<S>(c, &mut info), fmi2OK);
+            assert_eq!(api::enter_continuous_time_mode::<S>(c), fmi2OK);
+        }
+        assert_eq!(info.nextEventTimeDefined, fmi2True);
+        let next = info.nextEventTime;
+        assert!(
+            next > t && next <= t + period * (1.0 + 1e-9),
+            "t = {t}: next {next}"
+        );
+        assert_eq!(
+            (next / period).round() * period,
+            next,
+            "t = {t}: next {next} is k·T_s"
+        );
+        // The state here serializes and restores.
+        let mut st: fmi2FMUstate = std::ptr::null_mut();
+        let mut size = 0usize;
+        unsafe {
+            assert_eq!(api::get_fmu_state::<S>(c, &mut st), fmi2OK);
+            assert_eq!(
+                api::serialized_fmu_state_size::<S>(c, st, &mut size),
+                fmi2OK
+            );
+            let mut bytes = vec![0u8; size];
+            assert_eq!(
+                api::serialize_fmu_state::<S>(c, st, bytes.as_mut_ptr().cast(), size),
+                fmi2OK
+            );
+            let mut back: fmi2FMUstate = std::ptr::null_mut();
+            let status = api::deserialize_fmu_state::<S>(c, bytes.as_ptr().cast(), size, &mut back);
+            assert_eq!(status, fmi2OK, "t = {t}: {:?}", LOG.lock().unwrap().last());
+            api::free_fmu_state::<S>(c, &mut back);
+            api::free_fmu_state::<S>(c, &mut st);
+        }
+    }
+    LOG.lock().unwrap().clear();
+    assert_eq!(unsafe { api::set_time::<S>(c, 1e20) }, fmi2Error);
+    let log = LOG.lock().unwrap().join("\n");
+    assert!(log.contains("control.sample_period"), "{log}");
+    unsafe { api::free_instance::<S>(c) };
+}

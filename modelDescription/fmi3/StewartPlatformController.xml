@@ -68,8 +68,8 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages with status fmi3Error or fmi3Fatal (always sent)"/>
-    <Category name="logStatusWarning" description="Messages with status fmi3Warning"/>
-    <Category name="logStatusDiscard" description="Messages with status fmi3Discard"/>
+    <Category name="logStatusWarning" description="Messages with status fmi3Warning (always sent when a run ends)"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi3Discard (always sent)"/>
     <Category name="logAll" description="All messages, including information"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>

@@ -28,10 +28,31 @@ struct Sampler {
     held: Input<18>,
 }
 
+/// The most samples a loop counts: past 2^52 periods the instants k·T_s are no longer distinct
+/// doubles (and a saved count must stay an exact integer).
+const MAX_SAMPLE_COUNT: f64 = 4_503_599_627_370_496.0;
+
 impl Sampler {
     /// The next sample instant, if sampling.
     fn next(&self) -> Option<f64> {
         (self.period > 0.0).then_some(self.samples as f64 * self.period)
+    }
+
+    /// Whether sample instant `next` is due at `time` (reached, within rounding).
+    fn is_due(next: f64, time: f64) -> bool {
+        next <= time + 1e-12 * next.max(1.0)
+    }
+
+    /// After the sample at `time`: the instants an importer stepped over without an event (it
+    /// set a later time) are not taken afterwards, so the next one is after `time` (one sample now
+    /// stands for them).
+    fn skip_to(&mut self, time: f64) {
+        let instant = |k: u64| k as f64 * self.period;
+        let mut k = self.samples.max((time / self.period).floor() as u64);
+        while Self::is_due(instant(k), time) {
+            k += 1;
+        }
+        self.samples = k;
     }
 }
 
@@ -249,7 +270,7 @@ impl ClosedLoop {
         while self.time() < t_end {
             let time = self.time();
             let (segment_end, breakpoint) = match self.sampler.next() {
-                Some(next) if next <= time + 1e-12 * next.max(1.0) => {
+                Some(next) if Sampler::is_due(next, time) => {
                     samples += 1;
                     if samples > MAX_SAMPLES {
                         return Err(SimError::TooLong {
@@ -412,6 +433,18 @@ impl ClosedLoop {
 impl ClosedLoop {
     /// Sets the time and the continuous state (checked, see `Motion::set_state`).
     pub fn set_state(&mut self, time: f64, y: &[f64]) -> Result<(), SimError> {
+        let period = self.sampler.period;
+        if period > 0.0 && time / period >= MAX_SAMPLE_COUNT {
+            let why = ParamError::new(
+                Param::SamplePeriod,
+                format!(
+                    "{} s cannot be kept this far from the start: past 2^52 periods the sample \
+                     instants k·T_s are no longer distinct numbers",
+                    Num(period)
+                ),
+            );
+            return Err(SimError::Input { time, why });
+        }
         self.motion.set_state(&self.params.mechanism, time, y)?;
         // An importer's inputs hold at the time it sets: the target's polynomial starts there.
         if let Some((t_c, ..)) = self
@@ -449,12 +482,14 @@ impl ClosedLoop {
         self.motion.stroke(&self.params.mechanism)
     }
 
-    /// Takes the controller's sample if one is due at the current time; true if it did.
+    /// Takes the controller's sample if one is due at the current time; true if it did. The next
+    /// one is then after the current time, even where the importer skipped instants.
     pub fn sample_if_due(&mut self) -> Result<bool, SimError> {
         let time = self.time();
         match self.sampler.next() {
-            Some(next) if next <= time + 1e-12 * next.max(1.0) => {
+            Some(next) if Sampler::is_due(next, time) => {
                 self.sample()?;
+                self.sampler.skip_to(time);
                 Ok(true)
             }
             _ => Ok(false),
