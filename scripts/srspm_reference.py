@@ -31,12 +31,26 @@ from fmpy.fmi2 import (
     fmi2OK,
     fmi2Warning,
     free,
+    printLogMessage,
 )
 
-try:  # fmpy's C proxy formats the printf-style message before it reaches the logger
+try:  # fmpy's C proxy formats a printf-style message before it reaches a Python logger
     from fmpy.logging import addLoggerProxy
-except ImportError:  # pragma: no cover - older fmpy: messages arrive unformatted
+except ImportError:  # pragma: no cover - older fmpy
     addLoggerProxy = None
+
+# fmpy's proxy keeps ONE global callback: every addLoggerProxy (a custom logger, or
+# simulate_fmu(logger=...)) replaces it, and fmpy's default callbacks then call that one, freed
+# once its owner is gone. `restore_default_logger` points it back at printLogMessage, kept here.
+_PRINT_LOG = fmi2CallbackLoggerTYPE(printLogMessage)
+_DEFAULT_CALLBACKS = fmi2CallbackFunctions()
+
+
+def restore_default_logger():
+    """fmpy's default callbacks print again (after a simulate_fmu(logger=...) in this process)."""
+    if addLoggerProxy is not None:
+        _DEFAULT_CALLBACKS.logger = _PRINT_LOG
+        addLoggerProxy(byref(_DEFAULT_CALLBACKS))
 
 # ----------------------------------------------------------------------------- the paper's cases
 # docs/model.md, "Cases".
@@ -406,13 +420,14 @@ class Slave:
         self._callbacks.logger = fmi2CallbackLoggerTYPE(self._log)  # kept alive with self
         self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        if addLoggerProxy is not None:
-            addLoggerProxy(byref(self._callbacks))
+        # No fmpy proxy (see `restore_default_logger`): the FMU passes no printf arguments, and
+        # only escapes `%` as `%%`, which `_log` undoes.
         self.fmu.instantiate(callbacks=self._callbacks, loggingOn=True)
         self.time = 0.0
 
     def _log(self, env, instance, status, category, message):
-        self.messages.append((status, category.decode(errors="replace"), message.decode(errors="replace")))
+        text = message.decode(errors="replace").replace("%%", "%")
+        self.messages.append((status, category.decode(errors="replace"), text))
 
     def log_text(self, min_status=0) -> str:
         return "\n".join(m for s, _, m in self.messages if s >= min_status)

@@ -81,6 +81,8 @@ pub struct Ctx<'a, S> {
     pub resource_dir: Option<&'a Path>,
     /// The instance runs the Model Exchange state machine.
     pub model_exchange: bool,
+    /// Made by the FMI 3.0 layer: messages name its states.
+    pub fmi3: bool,
     pub body: &'a mut Body<S>,
 }
 
@@ -158,11 +160,7 @@ pub unsafe fn with_instance<S: Slave>(
         // can make one until `_busy` drops.
         let state = unsafe { (*cell).data.state };
         if state.bit() & mask == 0 {
-            let name = if inst.fmi3 {
-                state.fmi3_name()
-            } else {
-                state.name()
-            };
+            let name = state.name_in(inst.fmi3);
             inst.logger
                 .error(&format!("{func}: not allowed in state {name}"));
             return fmi2Error;
@@ -172,6 +170,7 @@ pub unsafe fn with_instance<S: Slave>(
                 logger: &inst.logger,
                 resource_dir: inst.resource_dir.as_deref(),
                 model_exchange: inst.model_exchange,
+                fmi3: inst.fmi3,
                 // SAFETY: as above: this call is the only one inside the body.
                 body: unsafe { &mut *cell },
             };

@@ -48,6 +48,18 @@ pub trait ModelExchange: Slave {
     /// the states and `du` of the Real inputs.
     fn directional_derivative(&self, dx: &[f64], du: &[f64], out: &mut [f64])
         -> Result<(), String>;
+    /// `out[k]` = (∂y/∂x) `dx` + (∂y/∂u) `du` for y the Real output with value reference
+    /// `outputs[k]`: what ModelStructure/Outputs declares. Also before initialization (of the
+    /// values set) and after it. None by default.
+    fn output_directional(
+        &self,
+        _outputs: &[usize],
+        _dx: &[f64],
+        _du: &[f64],
+        _out: &mut [f64],
+    ) -> Result<(), String> {
+        Err("the outputs' directional derivatives are not provided".into())
+    }
     /// Nominal magnitudes of the states (the importer's error scaling).
     fn nominals(&self, x: &mut [f64]) {
         x.fill(1.0);
@@ -56,6 +68,10 @@ pub trait ModelExchange: Slave {
 
 /// `out` = (∂f/∂x) `dx` + (∂f/∂u) `du` of model `S`.
 pub type DirectionalFn<S> = fn(&S, &[f64], &[f64], &mut [f64]) -> Result<(), String>;
+
+/// `out[k]` = (∂y/∂x) `dx` + (∂y/∂u) `du` for the outputs (value references) of model `S`.
+pub type OutputDirectionalFn<S> =
+    fn(&S, &[usize], &[f64], &[f64], &mut [f64]) -> Result<(), String>;
 
 /// The methods of a [`ModelExchange`] model as plain function pointers, so that the FMI
 /// layers, generic over [`Slave`] alone, reach them through [`Slave::MODEL_EXCHANGE`].
@@ -70,6 +86,7 @@ pub struct ModelExchangeFns<S> {
     pub next_time_event: fn(&S) -> Option<f64>,
     pub event_update: fn(&mut S, &mut dyn Log) -> Result<EventUpdate, String>,
     pub directional_derivative: DirectionalFn<S>,
+    pub output_directional: OutputDirectionalFn<S>,
     pub nominals: fn(&S, &mut [f64]),
 }
 
@@ -94,6 +111,7 @@ impl<S: ModelExchange> ModelExchangeFns<S> {
             next_time_event: S::next_time_event,
             event_update: S::event_update,
             directional_derivative: S::directional_derivative,
+            output_directional: S::output_directional,
             nominals: S::nominals,
         }
     }

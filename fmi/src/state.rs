@@ -80,6 +80,14 @@ impl State {
             State::ContinuousTimeMode => "Continuous-Time Mode",
         }
     }
+    /// The name in the messages of an instance of FMI 3.0 (`fmi3`) or FMI 2.0.
+    pub const fn name_in(self, fmi3: bool) -> &'static str {
+        if fmi3 {
+            self.fmi3_name()
+        } else {
+            self.name()
+        }
+    }
     /// Whether this state belongs to the Model Exchange machine only.
     pub const fn is_model_exchange(self) -> bool {
         matches!(self, State::EventMode | State::ContinuousTimeMode)

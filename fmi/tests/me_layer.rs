@@ -642,7 +642,23 @@ fn directional_derivatives_pick_states_and_inputs() {
     assert!(f
         .texts()
         .iter()
-        .any(|t| t.contains("not a state derivative")));
+        .any(|t| t.contains("value reference 5 is neither a state derivative nor a Real output")));
+    // The FMI 2.0.5 ME table allows the call in initializationMode, terminated and error too.
+    for state in ["initializationMode", "terminated", "error"] {
+        let g = Me::in_state(state);
+        let status = unsafe {
+            api::get_directional_derivative::<Osc>(
+                g.c,
+                unknown.as_ptr(),
+                2,
+                known.as_ptr(),
+                3,
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        assert_eq!(status, fmi2OK, "{state}: {:?}", g.texts());
+    }
     let cs = Me::new(fmi2CoSimulation);
     let status = unsafe {
         api::get_directional_derivative::<Osc>(

@@ -376,23 +376,46 @@ impl ModelExchange for StewartPlatformPlant {
     }
 
     /// The state and the input parts (the leg forces, the wrench), exactly: one pass in dual
-    /// numbers.
+    /// numbers; in Initialization Mode of the values set.
     fn directional_derivative(
         &self,
         dx: &[f64],
         du: &[f64],
         out: &mut [f64],
     ) -> Result<(), String> {
-        let run = self.run.as_ref().ok_or("not initialized")?;
-        if du.len() != 12 {
-            return Err(format!("12 input changes expected, {} given", du.len()));
-        }
-        let change = InputChange {
-            forces: Vector6::from_column_slice(&du[..6]),
-            wrench: Vector6::from_column_slice(&du[6..]),
-            ..InputChange::default()
-        };
-        let d = run.directional(dx, &change).map_err(|e| e.to_string())?;
+        let change = input_change(du)?;
+        let d = self
+            .running()?
+            .directional(dx, &change)
+            .map_err(|e| e.to_string())?;
         exchange::copy(out, &d)
     }
+
+    /// Every output's, exactly: the dual parts of the same pass.
+    fn output_directional(
+        &self,
+        outputs: &[usize],
+        dx: &[f64],
+        du: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let change = input_change(du)?;
+        let changes = self
+            .running()?
+            .output_changes(dx, &change)
+            .map_err(|e| e.to_string())?;
+        exchange::output_changes(Self::variables(), &changes, outputs, out)
+    }
+}
+
+/// The Real inputs' change, in table order: the leg forces, the wrench.
+fn input_change(du: &[f64]) -> Result<InputChange, String> {
+    if du.len() != 12 {
+        return Err(format!("12 input changes expected, {} given", du.len()));
+    }
+    Ok(InputChange {
+        forces: Vector6::from_column_slice(&du[..6]),
+        wrench: Vector6::from_column_slice(&du[6..]),
+        ..InputChange::default()
+    })
 }

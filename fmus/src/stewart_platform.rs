@@ -376,24 +376,48 @@ impl ModelExchange for StewartPlatform {
     }
 
     /// The state and the input parts (the target, the wrench), exactly: one pass in dual numbers
-    /// through the closed loop's right-hand side.
+    /// through the closed loop's right-hand side; in Initialization Mode of the values set.
     fn directional_derivative(
         &self,
         dx: &[f64],
         du: &[f64],
         out: &mut [f64],
     ) -> Result<(), String> {
-        let run = self.run.as_ref().ok_or("not initialized")?;
-        let mut change = InputChange::default();
-        if du.iter().any(|v| *v != 0.0) {
-            if du.len() != 24 {
-                return Err(format!("24 input changes expected, {} given", du.len()));
-            }
-            let part = |k: usize| Vector6::from_column_slice(&du[6 * k..6 * k + 6]);
-            change.target = [part(0), part(1), part(2)];
-            change.wrench = part(3);
-        }
-        let d = run.directional(dx, &change).map_err(|e| e.to_string())?;
+        let change = input_change(du)?;
+        let d = self
+            .running()?
+            .directional(dx, &change)
+            .map_err(|e| e.to_string())?;
         exchange::copy(out, &d)
     }
+
+    /// Every output's, exactly: the dual parts of the same pass.
+    fn output_directional(
+        &self,
+        outputs: &[usize],
+        dx: &[f64],
+        du: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let change = input_change(du)?;
+        let changes = self
+            .running()?
+            .output_changes(dx, &change)
+            .map_err(|e| e.to_string())?;
+        exchange::output_changes(Self::variables(), &changes, outputs, out)
+    }
+}
+
+/// The Real inputs' change, in table order: the target's pose, rate and acceleration, the wrench.
+fn input_change(du: &[f64]) -> Result<InputChange, String> {
+    let mut change = InputChange::default();
+    if du.iter().any(|v| *v != 0.0) {
+        if du.len() != 24 {
+            return Err(format!("24 input changes expected, {} given", du.len()));
+        }
+        let part = |k: usize| Vector6::from_column_slice(&du[6 * k..6 * k + 6]);
+        change.target = [part(0), part(1), part(2)];
+        change.wrench = part(3);
+    }
+    Ok(change)
 }

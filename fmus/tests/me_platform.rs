@@ -387,3 +387,161 @@ fn the_next_time_event_is_always_after_the_current_time() {
     assert!(log.contains("control.sample_period"), "{log}");
     unsafe { api::free_instance::<S>(c) };
 }
+
+/// The Real outputs of `S`, by value reference.
+fn real_outputs<S: Slave>() -> Vec<u32> {
+    (0..S::variables().len() as u32)
+        .filter(|&r| {
+            let v = &S::variables()[r as usize];
+            v.causality == Causality::Output && matches!(v.access, fmi2::Access::Real { .. })
+        })
+        .collect()
+}
+
+fn outputs_now<S: Slave>(c: fmi2Component, vrs: &[u32]) -> Vec<f64> {
+    let mut y = vec![0.0; vrs.len()];
+    let st = unsafe { api::get_real::<S>(c, vrs.as_ptr(), vrs.len(), y.as_mut_ptr()) };
+    assert_eq!(st, fmi2OK, "{:?}", LOG.lock().unwrap().last());
+    y
+}
+
+/// ∂y/∂(known) of every Real output by fmi2GetDirectionalDerivative (exact: dual numbers) against
+/// central differences of fmi2GetReal at 4h, 2h, h extrapolated twice (Richardson, O(h⁶)), each
+/// within 1e-6 of max(1, |exact|). `perturb(e)` moves the known by e (and back with 0).
+fn check_output_column<S: Slave>(c: fmi2Component, known: u32, h: f64, perturb: &dyn Fn(f64)) {
+    let vrs = real_outputs::<S>();
+    let mut exact = vec![0.0; vrs.len()];
+    let st = unsafe {
+        api::get_directional_derivative::<S>(
+            c,
+            vrs.as_ptr(),
+            vrs.len(),
+            &known,
+            1,
+            &1.0,
+            exact.as_mut_ptr(),
+        )
+    };
+    assert_eq!(st, fmi2OK, "{:?}", LOG.lock().unwrap().last());
+    let central = |h: f64| -> Vec<f64> {
+        perturb(h);
+        let p = outputs_now::<S>(c, &vrs);
+        perturb(-h);
+        let m = outputs_now::<S>(c, &vrs);
+        perturb(0.0);
+        p.iter().zip(&m).map(|(p, m)| (p - m) / (2.0 * h)).collect()
+    };
+    let (d1, d2, d4) = (central(4.0 * h), central(2.0 * h), central(h));
+    for (k, &vr) in vrs.iter().enumerate() {
+        let r1 = (4.0 * d2[k] - d1[k]) / 3.0;
+        let r2 = (4.0 * d4[k] - d2[k]) / 3.0;
+        let fd = (16.0 * r2 - r1) / 15.0;
+        let name = S::variables()[vr as usize].name;
+        let known = S::variables()[known as usize].name;
+        assert!(
+            (exact[k] - fd).abs() <= 1e-6 * exact[k].abs().max(1.0),
+            "d {name} / d {known}: exact {} differences {fd}",
+            exact[k]
+        );
+    }
+}
+
+/// Every Real output's directional derivatives along each state and each Real input `inputs`
+/// (name, value, step), at a state off the path (so that no distance output sits at its kink 0).
+fn check_outputs<S: Slave>(c: fmi2Component, t: f64, inputs: &[(&str, f64, f64)]) {
+    let mut x0 = vec![0.0; 12];
+    unsafe {
+        assert_eq!(api::set_time::<S>(c, t), fmi2OK);
+        assert_eq!(
+            api::get_continuous_states::<S>(c, x0.as_mut_ptr(), 12),
+            fmi2OK
+        );
+    }
+    for (i, x) in x0.iter_mut().enumerate() {
+        *x += 1e-3 * (1.0 + i as f64) * if i % 2 == 0 { 1.0 } else { -1.0 };
+    }
+    let set_states = |x: &[f64]| unsafe {
+        assert_eq!(api::set_continuous_states::<S>(c, x.as_ptr(), 12), fmi2OK);
+    };
+    set_states(&x0);
+    let states: Vec<u32> = names("pose")
+        .iter()
+        .chain(&names("pose_rate"))
+        .map(|n| vr::<S>(n))
+        .collect();
+    for (k, &known) in states.iter().enumerate() {
+        let perturb = |e: f64| {
+            let mut x = x0.clone();
+            x[k] += e;
+            set_states(&x);
+        };
+        check_output_column::<S>(c, known, 1e-4, &perturb);
+    }
+    for &(name, value, h) in inputs {
+        let r = vr::<S>(name);
+        let set = |u: f64| unsafe {
+            assert_eq!(api::set_real::<S>(c, &r, 1, &u), fmi2OK, "{name} = {u}");
+        };
+        set(value);
+        check_output_column::<S>(c, r, h, &|e| set(value + e));
+    }
+}
+
+#[test]
+fn every_outputs_directional_derivatives_match_central_differences() {
+    type P = StewartPlatform;
+    let c = instance::<P>(&[], &[]).unwrap();
+    let wrench = [
+        ("payload.force.x", 30.0, 0.1),
+        ("payload.force.z", -50.0, 0.1),
+        ("payload.moment.y", 5.0, 0.01),
+    ];
+    check_outputs::<P>(c, 0.3, &wrench);
+    unsafe { api::free_instance::<P>(c) };
+    // The paper's inverse dynamics (forces on all 18 coordinates: effort.passive > 0).
+    let c = instance::<P>(&[], &[("control.mode", 2)]).unwrap();
+    check_outputs::<P>(c, 0.3, &[]);
+    unsafe { api::free_instance::<P>(c) };
+    type Q = StewartPlatformPlant;
+    let c = instance::<Q>(&[], &[]).unwrap();
+    let forces: Vec<(String, f64)> = (1..=6)
+        .map(|i| (format!("force[{i}]"), 400.0 + 30.0 * i as f64))
+        .collect();
+    let inputs: Vec<(&str, f64, f64)> = forces
+        .iter()
+        .map(|(n, v)| (n.as_str(), *v, 0.1))
+        .chain(wrench)
+        .collect();
+    check_outputs::<Q>(c, 0.0, &inputs);
+    unsafe { api::free_instance::<Q>(c) };
+}
+
+/// The FMI 2.0.5 ME table allows fmi2GetDirectionalDerivative in initializationMode (of the
+/// values set there) and terminated too.
+#[test]
+fn directional_derivatives_are_served_in_initialization_mode_and_terminated() {
+    type P = StewartPlatform;
+    let c = instantiated::<P>();
+    let (unknown, known) = (vr::<P>("leg[1].length"), vr::<P>("pose.z"));
+    let ask = |c| {
+        let mut v = f64::NAN;
+        let st = unsafe {
+            api::get_directional_derivative::<P>(c, &unknown, 1, &known, 1, &1.0, &mut v)
+        };
+        (st, v)
+    };
+    unsafe {
+        assert_eq!(api::setup_experiment::<P>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(api::enter_initialization_mode::<P>(c), fmi2OK);
+    }
+    let (st, in_init) = ask(c);
+    assert_eq!(st, fmi2OK, "{:?}", LOG.lock().unwrap().last());
+    // dl₁/dz = u₁·e_z, the z part of leg 1's unit vector: positive for legs that rise to the top.
+    assert!(in_init > 0.0 && in_init <= 1.0, "{in_init}");
+    unsafe {
+        assert!(api::exit_initialization_mode::<P>(c) <= fmi2Warning);
+        assert_eq!(api::terminate::<P>(c), fmi2OK);
+    }
+    assert_eq!(ask(c), (fmi2OK, in_init));
+    unsafe { api::free_instance::<P>(c) };
+}

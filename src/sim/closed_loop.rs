@@ -1,7 +1,7 @@
 //! The closed loop: one `Motion` driven by the controller, continuous or sampled (zero-order hold),
 //! along the planned path.
 
-use super::exchange::InputChange;
+use super::exchange::{InputChange, OutputChanges};
 use super::motion::{Drive, Input, Motion};
 use super::{count, set_wrench, Outputs, Params, SimError, PATH_SAMPLES};
 use crate::control::passive_effort;
@@ -470,6 +470,13 @@ impl ClosedLoop {
     pub fn directional(&self, d: &[f64], du: &InputChange) -> Result<Vec<f64>, SimError> {
         let m = &self.params.mechanism;
         super::exchange::directional(m, &self.motion, &self.drive(), d, du)
+    }
+
+    /// The outputs' directional derivatives along d and du (the target and the wrench), exactly (see
+    /// `exchange::output_changes`).
+    pub fn output_changes(&self, d: &[f64], du: &InputChange) -> Result<OutputChanges, SimError> {
+        let m = &self.params.mechanism;
+        super::exchange::output_changes(m, &self.motion, &self.drive(), d, du, &self.params.mrp)
     }
 
     /// The event indicators, see `Motion::indicators`.

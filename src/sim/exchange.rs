@@ -8,12 +8,16 @@
 use super::motion::{drive_forces, Drive, Input, Motion};
 use super::plant::{halves, reduced_derivative};
 use super::SimError;
+use crate::control::Forces;
 use crate::linalg::finite;
 use crate::params::Mechanism;
 use crate::reduced::Dynamics;
+use crate::rotation::rotation;
 use crate::scalar::{derivatives, duals, Dual64};
-use nalgebra::{SVector, Vector6};
+use nalgebra::ComplexField;
+use nalgebra::{SVector, Vector3, Vector6};
 use std::borrow::Cow;
+use std::cell::Cell;
 
 /// A change of the inputs a model-exchange importer sets: the direction of a directional derivative.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -40,6 +44,17 @@ impl InputChange {
     }
 }
 
+/// One pass of the reduced right-hand side in dual numbers seeded with (dy, du): the state, the
+/// equations of motion, the forces, the reference the law follows (if it follows a path) and ẏ,
+/// each with its directional derivative.
+pub struct DualPass {
+    pub y: SVector<Dual64, 12>,
+    pub dynamics: Dynamics<Dual64>,
+    pub forces: Forces<Dual64>,
+    pub reference: Option<Vector6<Dual64>>,
+    pub y_dot: SVector<Dual64, 12>,
+}
+
 /// (∂ẏ/∂y) dy + (∂ẏ/∂u) du of the reduced formulation at (t, y) under `drive`, exactly: one pass of
 /// the right-hand side in dual numbers seeded with (dy, du). The leg forces change only a
 /// `Drive::Forces`; the target only a law that follows one; the wrench acts on the plant, and on the
@@ -52,6 +67,26 @@ pub fn reduced_directional(
     dy: &SVector<f64, 12>,
     du: &InputChange,
 ) -> Result<SVector<f64, 12>, SimError> {
+    let out = derivatives(&dual_pass(m, drive, t, y, dy, du)?.y_dot);
+    if !finite(&out) {
+        return Err(SimError::NotFinite {
+            time: t,
+            what: "directional derivative",
+            values: y.iter().chain(dy.iter()).copied().collect(),
+        });
+    }
+    Ok(out)
+}
+
+/// The [`DualPass`] of [`reduced_directional`].
+pub fn dual_pass(
+    m: &Mechanism,
+    drive: &Drive,
+    t: f64,
+    y: &SVector<f64, 12>,
+    dy: &SVector<f64, 12>,
+    du: &InputChange,
+) -> Result<DualPass, SimError> {
     let yd = duals(y, dy);
     let (x, x_dot) = halves(&yd);
     // The wrench enters h_t as −w (`payload::fold`).
@@ -62,6 +97,7 @@ pub fn reduced_directional(
     };
     let mut d = Dynamics::new(m, &x, &x_dot);
     seed_wrench(&mut d);
+    let reference = Cell::new(None);
     let mut f = drive_forces(drive, t, y.as_slice(), |path, control| {
         let mut r = path.at(Dual64::from(t));
         if let Some(u) = &path.target {
@@ -79,6 +115,7 @@ pub fn reduced_directional(
                 }
             }
         }
+        reference.set(Some(r.x));
         // The law on the controller's model of the plant, as `motion::law`.
         let sees_wrench = control.wrench_feedforward || du.wrench == Vector6::zeros();
         match control.model(m) {
@@ -97,15 +134,157 @@ pub fn reduced_directional(
             v.eps += dv;
         }
     }
-    let out = derivatives(&reduced_derivative(&yd, &d, &f));
-    if !finite(&out) {
-        return Err(SimError::NotFinite {
-            time: t,
-            what: "directional derivative",
-            values: y.iter().chain(dy.iter()).copied().collect(),
+    let y_dot = reduced_derivative(&yd, &d, &f);
+    Ok(DualPass {
+        y: yd,
+        dynamics: d,
+        forces: f,
+        reference: reference.get(),
+        y_dot,
+    })
+}
+
+/// |v| with its directional derivative, also at v = 0, where the norm has the one-sided
+/// derivative |dv| (the outputs that are distances: zero while the platform tracks exactly).
+fn norm(v: &[Dual64]) -> Dual64 {
+    let re = v.iter().map(|a| a.re * a.re).sum::<f64>().sqrt();
+    let eps = if re > 0.0 {
+        v.iter().map(|a| a.re * a.eps).sum::<f64>() / re
+    } else {
+        v.iter().map(|a| a.eps * a.eps).sum::<f64>().sqrt()
+    };
+    Dual64::new(re, eps)
+}
+
+/// The directional derivatives of the outputs (the fields of `Outputs` and `PlantOutputs`, the
+/// cues, ẍ) along the change of one [`DualPass`], each exact: the dual parts of the same formulas.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct OutputChanges {
+    pub pose: Vector6<f64>,
+    pub pose_rate: Vector6<f64>,
+    pub pose_acc: Vector6<f64>,
+    pub leg_length: Vector6<f64>,
+    pub leg_velocity: Vector6<f64>,
+    pub leg_force: Vector6<f64>,
+    pub reference: Vector6<f64>,
+    pub error_position: f64,
+    pub error_orientation: f64,
+    pub error_p1_x: f64,
+    pub effort_passive: f64,
+    pub jacobian_condition: f64,
+    /// Zero: the reduced formulation has no constraints.
+    pub constraint_residual: f64,
+    pub stroke_margin: f64,
+    /// Specific force, ω, α at the motion reference point, platform frame (`cues::Cues`).
+    pub cues: [f64; 9],
+}
+
+impl OutputChanges {
+    /// The changes at `pass` on mechanism `m`, for the motion reference point `mrp`.
+    pub fn of(m: &Mechanism, pass: &DualPass, mrp: &Vector3<f64>) -> Self {
+        let d = &pass.dynamics;
+        let eps6 = |v: &Vector6<Dual64>| v.map(|a| a.eps);
+        let (x, x_dot): (Vector6<Dual64>, Vector6<Dual64>) = halves(&pass.y);
+        let x_ddot: Vector6<Dual64> = pass.y_dot.fixed_rows::<6>(6).into();
+        let (l, _) = d.lengths_and_top_joints();
+        let l = Vector6::from(*l);
+        let legs = pass.forces.legs();
+        let full = match &pass.forces {
+            Forces::All(f) => Some(*f),
+            Forces::Legs(_) => None,
+        };
+        let r = pass.reference.unwrap_or(x);
+        let p = |v: &Vector6<Dual64>| -> Vector3<Dual64> { v.fixed_rows::<3>(0).into() };
+        let c = |v: &Vector6<Dual64>| -> Vector3<Dual64> { v.fixed_rows::<3>(3).into() };
+        let a1 = m.points().a[0].map(Dual64::from);
+        let p1 = |v: &Vector6<Dual64>| v[0] + (rotation(&c(v)) * a1).x;
+        // Rotation angle of R_ref^T R by unit quaternions q = (1, c)/|(1, c)| (`angle_between`).
+        let q = |c: &Vector3<Dual64>| {
+            let n = (c.norm_squared() + 1.0).sqrt();
+            (Dual64::from(1.0) / n, c / n)
+        };
+        let ((w0, v0), (w1, v1)) = (q(&c(&r)), q(&c(&x)));
+        // conj(q_ref) q = (w0 w1 + v0·v1, w0 v1 − w1 v0 − v0 × v1).
+        let rel_w = w0 * w1 + v0.dot(&v1);
+        let rel_v = v1 * w0 - v0 * w1 - v0.cross(&v1);
+        let s = norm(rel_v.as_slice());
+        let angle = (s / rel_w.abs()).atan() * 2.0;
+        // cond J = σ_max/σ_min, dσ_i = u_iᵀ dJ v_i (simple singular values).
+        let j = d.jacobian.map(|a| a.re);
+        let dj = d.jacobian.map(|a| a.eps);
+        let svd = j.svd(true, true);
+        let (k_max, k_min) = (svd.singular_values.imax(), svd.singular_values.imin());
+        let dsigma = |k: usize| match (&svd.u, &svd.v_t) {
+            (Some(u), Some(v_t)) => (u.column(k).transpose() * dj * v_t.row(k).transpose())[0],
+            _ => f64::NAN,
+        };
+        let (s_max, s_min) = (svd.singular_values[k_max], svd.singular_values[k_min]);
+        let condition = (dsigma(k_max) * s_min - s_max * dsigma(k_min)) / (s_min * s_min);
+        // The nearest limit of the leg nearest to one (`Stroke::margin`).
+        let margins = l.map(|l| {
+            let (low, high) = (l - m.stroke.min, -l + m.stroke.max);
+            if low.re <= high.re {
+                low
+            } else {
+                high
+            }
         });
+        let margin = margins[margins.map(|a| a.re).imin()];
+        // Cues at the reference point r_m: a = p̈ + ω̇ × R r_m + ω × (ω × R r_m), all as Rᵀ (·).
+        let twist_rate = d.twist_rate(&x_ddot);
+        let omega: Vector3<Dual64> = d.twist.fixed_rows::<3>(3).into();
+        let omega_dot: Vector3<Dual64> = twist_rate.fixed_rows::<3>(3).into();
+        let rot = rotation(&c(&x));
+        let rr = rot * mrp.map(Dual64::from);
+        let acc = p(&twist_rate) + omega_dot.cross(&rr) + omega.cross(&omega.cross(&rr));
+        let g = Vector3::new(0.0, 0.0, m.mass.gravity).map(Dual64::from);
+        let rt = rot.transpose();
+        let (sf, om, al) = (rt * (acc + g), rt * omega, rt * omega_dot);
+        let mut cues = [0.0; 9];
+        for (k, v) in sf.iter().chain(om.iter()).chain(al.iter()).enumerate() {
+            cues[k] = v.eps;
+        }
+        OutputChanges {
+            pose: eps6(&x),
+            pose_rate: eps6(&x_dot),
+            pose_acc: eps6(&x_ddot),
+            leg_length: eps6(&l),
+            leg_velocity: eps6(&d.leg_rates()),
+            leg_force: eps6(&legs),
+            reference: eps6(&r),
+            error_position: norm((p(&x) - p(&r)).as_slice()).eps,
+            error_orientation: angle.eps,
+            error_p1_x: (p1(&x) - p1(&r)).eps,
+            effort_passive: full.map_or(0.0, |f| norm(f.fixed_rows::<12>(6).as_slice()).eps),
+            jacobian_condition: condition,
+            constraint_residual: 0.0,
+            stroke_margin: margin.eps,
+            cues,
+        }
     }
-    Ok(out)
+}
+
+/// The [`OutputChanges`] of `motion` under `drive` along (d, du): the reduced formulation only (the
+/// paper's, which Model Exchange refuses, has no dual form).
+pub fn output_changes(
+    m: &Mechanism,
+    motion: &Motion,
+    drive: &Drive,
+    d: &[f64],
+    du: &InputChange,
+    mrp: &Vector3<f64>,
+) -> Result<OutputChanges, SimError> {
+    let time = motion.time();
+    let (Some(y), 12) = (motion.reduced_state(), d.len()) else {
+        return Err(SimError::NotFinite {
+            time,
+            what: "state direction (of the reduced formulation, model.formulation = 1)",
+            values: d.to_vec(),
+        });
+    };
+    let dy = SVector::<f64, 12>::from_column_slice(d);
+    let pass = dual_pass(m, drive, time, y, &dy, du)?;
+    Ok(OutputChanges::of(m, &pass, mrp))
 }
 
 /// (∂ẏ/∂y) d + (∂ẏ/∂u) du of `motion` under `drive`: exact in the reduced formulation; in the

@@ -15,7 +15,7 @@ mod open_loop;
 mod plant;
 
 pub use closed_loop::{ClosedLoop, MAX_SAMPLES};
-pub use exchange::InputChange;
+pub use exchange::{InputChange, OutputChanges};
 pub use motion::{Drive, Input, Motion};
 pub use open_loop::OpenLoop;
 pub use plant::{PaperPlant, Plant, ReducedPlant};

@@ -1,6 +1,6 @@
 //! The platform alone: one `Motion` under leg forces set from outside and held until set again.
 
-use super::exchange::InputChange;
+use super::exchange::{InputChange, OutputChanges};
 use super::motion::{Drive, Input, Motion};
 use super::{PlantOutputs, PlantParams, SimError};
 use crate::integrate::Stats;
@@ -193,6 +193,13 @@ impl OpenLoop {
     pub fn directional(&self, d: &[f64], du: &InputChange) -> Result<Vec<f64>, SimError> {
         let m = &self.params.mechanism;
         super::exchange::directional(m, &self.motion, &self.drive(), d, du)
+    }
+
+    /// The outputs' directional derivatives along d and du (the leg forces and the wrench), exactly (see
+    /// `exchange::output_changes`).
+    pub fn output_changes(&self, d: &[f64], du: &InputChange) -> Result<OutputChanges, SimError> {
+        let m = &self.params.mechanism;
+        super::exchange::output_changes(m, &self.motion, &self.drive(), d, du, &self.params.mrp)
     }
 
     /// The event indicators, see `Motion::indicators`.

@@ -49,6 +49,7 @@ from srspm_reference import (  # noqa: E402,F401  (re-exported for the test modu
     control_modes,
     cubic_pose,
     det_sign_change,
+    restore_default_logger,
     status_of,
 )
 
@@ -76,6 +77,14 @@ def existing(name) -> pathlib.Path:
     if not path.is_file():
         raise FileNotFoundError(f"{path} not found: run scripts/build-fmu, or set SRSPM_FMU_DIR")
     return path
+
+
+@pytest.fixture(autouse=True)
+def fmpy_default_logger():
+    """Each test starts with fmpy's default logger printing, as in a fresh process (see
+    srspm_reference.restore_default_logger: an earlier simulate_fmu(logger=...) leaves it freed)."""
+    restore_default_logger()
+    yield
 
 
 @pytest.fixture(scope="session")

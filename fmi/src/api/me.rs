@@ -6,7 +6,7 @@ use crate::boundary::{out, slice, slice_mut, Ctx, Error};
 use crate::model_exchange::{derivative_rows, input_rows, state_rows, ModelExchangeFns};
 use crate::state::{allowed, ModelLog, State};
 use crate::types::*;
-use crate::variables::{Num, Slave};
+use crate::variables::{Access, Causality, Num, Slave};
 
 /// The model's ME functions, or why there are none.
 fn fns<S: Slave>(func: &str) -> Result<ModelExchangeFns<S>, Error> {
@@ -244,7 +244,19 @@ pub unsafe fn get_derivatives_as<S: Slave>(
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    let (f, mask) = (func, allowed::GET_DERIVATIVES);
+    // SAFETY: forwarded contract.
+    unsafe { get_derivatives_in::<S>(func, allowed::GET_DERIVATIVES, c, derivatives, nx) }
+}
+
+/// [`get_derivatives_as`] in the states of `mask` (FMI 3.0 also allows Initialization Mode).
+pub unsafe fn get_derivatives_in<S: Slave>(
+    func: &'static str,
+    mask: u16,
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let f = func;
     let n = |_: &ModelExchangeFns<S>| state_count::<S>();
     // SAFETY: forwarded contract.
     unsafe {
@@ -363,9 +375,10 @@ pub unsafe fn get_nominals_of_continuous_states_as<S: Slave>(
     }
 }
 
-/// Partial derivatives of the derivatives with respect to the states and the Real inputs
-/// (providesDirectionalDerivative="true" in ModelExchange only): the unknowns must be
-/// derivatives, the knowns states or inputs.
+/// Partial derivatives of the derivatives and the Real outputs with respect to the states and the
+/// Real inputs (providesDirectionalDerivative="true" in ModelExchange only): the unknowns of
+/// ModelStructure (derivatives, outputs), the knowns states or inputs. Allowed where the FMI 2.0.5
+/// ME table allows it: initializationMode, eventMode, continuousTimeMode, terminated, error.
 pub unsafe fn get_directional_derivative<S: Slave>(
     c: fmi2Component,
     v_unknown_ref: *const fmi2ValueReference,
@@ -390,6 +403,14 @@ pub unsafe fn get_directional_derivative<S: Slave>(
     }
 }
 
+/// Where an unknown of a directional derivative is found.
+enum Unknown {
+    /// Element `k` of ẋ.
+    Derivative(usize),
+    /// The Real output with this value reference.
+    Output(usize),
+}
+
 /// [`get_directional_derivative`] with the function name `func` in its messages (the FMI 3.0 layer's).
 pub unsafe fn get_directional_derivative_as<S: Slave>(
     func: &'static str,
@@ -407,12 +428,6 @@ pub unsafe fn get_directional_derivative_as<S: Slave>(
                 "{func}: not supported in Co-Simulation (providesDirectionalDerivative=\"false\")"
             )));
         };
-        if !inst.data.state.is_model_exchange() {
-            return Err(Error(format!(
-                "{func}: only in eventMode or continuousTimeMode (state {})",
-                inst.data.state.name()
-            )));
-        }
         // SAFETY: the importer passes the arrays with the lengths given.
         let (unknowns, knowns, seed, result) = unsafe {
             (
@@ -450,21 +465,54 @@ pub unsafe fn get_directional_derivative_as<S: Slave>(
         let picks = unknowns
             .iter()
             .map(|&vr| {
-                derivatives
-                    .iter()
-                    .position(|&i| i == vr as usize)
-                    .ok_or_else(|| {
-                        Error(format!(
-                            "{func}: value reference {vr} is not a state derivative"
-                        ))
-                    })
+                let r = vr as usize;
+                if let Some(k) = derivatives.iter().position(|&i| i == r) {
+                    return Ok(Unknown::Derivative(k));
+                }
+                match vars.get(r) {
+                    Some(v)
+                        if v.causality == Causality::Output
+                            && matches!(v.access, Access::Real { .. }) =>
+                    {
+                        Ok(Unknown::Output(r))
+                    }
+                    _ => Err(Error(format!(
+                        "{func}: value reference {vr} is neither a state derivative nor a Real output"
+                    ))),
+                }
             })
             .collect::<Result<Vec<_>, _>>()?;
+        let slave = &inst.data.slave;
         let mut all = vec![0.0; derivatives.len()];
-        (me.directional_derivative)(&inst.data.slave, &dx, &du, &mut all)
-            .map_err(|e| format!("{func}: {e}"))?;
-        for (slot, k) in result.iter_mut().zip(picks) {
-            *slot = all[k];
+        if picks.iter().any(|p| matches!(p, Unknown::Derivative(_))) {
+            (me.directional_derivative)(slave, &dx, &du, &mut all)
+                .map_err(|e| format!("{func}: {e}"))?;
+        }
+        let outputs: Vec<usize> = picks
+            .iter()
+            .filter_map(|p| match p {
+                Unknown::Output(r) => Some(*r),
+                Unknown::Derivative(_) => None,
+            })
+            .collect();
+        let mut changes = vec![0.0; outputs.len()];
+        if !outputs.is_empty() {
+            (me.output_directional)(slave, &outputs, &dx, &du, &mut changes)
+                .map_err(|e| format!("{func}: {e}"))?;
+        }
+        let mut changes = changes.into_iter();
+        for (slot, p) in result.iter_mut().zip(picks) {
+            *slot = match p {
+                Unknown::Derivative(k) => all[k],
+                Unknown::Output(_) => changes.next().unwrap_or(f64::NAN),
+            };
+        }
+        if let Some(k) = result.iter().position(|v| !v.is_finite()) {
+            return Err(Error(format!(
+                "{func}: dvUnknown[{k}] (value reference {}) = {} is not finite",
+                unknowns[k],
+                Num(result[k])
+            )));
         }
         Ok(fmi2OK)
     })

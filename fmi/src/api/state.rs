@@ -242,11 +242,11 @@ pub unsafe fn deserialize_fmu_state_as<S: Slave>(
             snapshot(inst, *slot, func)?;
         }
         let data = state::decode::<S>(bytes).map_err(|e| format!("{func}: {e}"))?;
-        let (me, s) = (inst.model_exchange, data.state);
+        let (me, s, fmi3) = (inst.model_exchange, data.state, inst.fmi3);
         if (me && s.is_co_simulation()) || (!me && s.is_model_exchange()) {
             return Err(Error(format!(
                 "{func}: the serialized state is in state {}, which a {} instance never reaches",
-                s.name(),
+                s.name_in(fmi3),
                 if me {
                     "Model Exchange"
                 } else {

@@ -130,8 +130,9 @@ pub unsafe fn get_continuous_state_derivatives<S: Slave>(
     dx: *mut fmi3Float64,
     nx: usize,
 ) -> fmi3Status {
-    fmi2_call!(fmi2::api::get_derivatives_as::<S>(
+    fmi2_call!(fmi2::api::get_derivatives_in::<S>(
         "fmi3GetContinuousStateDerivatives",
+        allowed::GET_CONTINUOUS_STATE_DERIVATIVES,
         c,
         dx,
         nx
@@ -211,8 +212,9 @@ pub unsafe fn get_number_of_continuous_states<S: Slave>(
     unsafe { count::<S>(c, f, n, |_| fmi2::api::state_count::<S>()) }
 }
 
-/// Partial derivatives of the state derivatives with respect to the states and the Float64
-/// inputs (providesDirectionalDerivatives="true" in Model Exchange only); every variable is a
+/// Partial derivatives of the state derivatives and the Float64 outputs with respect to the
+/// states and the Float64 inputs (providesDirectionalDerivatives="true" in Model Exchange only),
+/// in Initialization, Event and Continuous-Time Mode and Terminated (§2.3); every variable is a
 /// scalar, so `nSeed` = `nKnowns` and `nSensitivity` = `nUnknowns`.
 pub unsafe fn get_directional_derivative<S: Slave>(
     c: fmi3Instance,

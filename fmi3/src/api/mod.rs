@@ -75,6 +75,10 @@ pub mod allowed {
     pub const ENTER_STEP_MODE: u16 = State::EventMode.bit();
     /// fmi3UpdateDiscreteStates (Model Exchange, Event Mode).
     pub const UPDATE_DISCRETE_STATES: u16 = NEW_DISCRETE_STATES;
+    /// fmi3GetContinuousStateDerivatives: fmi2GetDerivatives' states and Initialization Mode
+    /// (§2.3.3: the derivatives of the values set there).
+    pub const GET_CONTINUOUS_STATE_DERIVATIVES: u16 =
+        GET_DERIVATIVES | State::InitializationMode.bit();
     /// fmi3GetOutputDerivatives: after a step.
     pub const GET_OUTPUT_DERIVATIVES: u16 = GET_REAL_OUTPUT_DERIVATIVES;
 }
