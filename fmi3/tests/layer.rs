@@ -228,11 +228,10 @@ fn a_run_gets_time_and_outputs_and_refuses_what_the_state_forbids() {
 /// logging off, and only fmi3Terminate, the getters and the FMU states are allowed after it.
 #[test]
 fn a_discarded_step_requests_termination_at_its_start() {
-    let mut mode = 0;
     let g = Fmu::co_simulation();
     g.init();
     assert_eq!(g.step(0.0, 0.1).0, fmi3OK);
-    mode = 1;
+    let mut mode = 1;
     assert_eq!(
         unsafe { api::set_int32::<Probe>(g.c, &MODE, 1, &mode, 1) },
         fmi3OK

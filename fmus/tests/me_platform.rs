@@ -505,7 +505,7 @@ fn every_outputs_directional_derivatives_match_central_differences() {
     type Q = StewartPlatformPlant;
     let c = instance::<Q>(&[], &[]).unwrap();
     let forces: Vec<(String, f64)> = (1..=6)
-        .map(|i| (format!("force[{i}]"), 400.0 + 30.0 * i as f64))
+        .map(|i| (format!("force[{i}]"), 400.0 + 30.0 * f64::from(i)))
         .collect();
     let inputs: Vec<(&str, f64, f64)> = forces
         .iter()
