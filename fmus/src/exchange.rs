@@ -1,7 +1,7 @@
 //! What both Model Exchange FMUs share: the refusal of the paper's formulation, and the derivative
 //! cache behind the `pose_acc.*` outputs.
 
-use srspm::sim::{Formulation, OutputChanges, SimError};
+use srspm::sim::{Formulation, SimError};
 use std::cell::OnceCell;
 
 /// Refuses `model.formulation = 2` in Model Exchange (at fmi2ExitInitializationMode).
@@ -51,52 +51,6 @@ pub fn stop_if(
         terminate: true,
         states_changed: false,
     }
-}
-
-/// The directional derivative of the output row `name`, element `index`, in `changes`: the rows of
-/// both FMUs' tables that are outputs (a table test takes every Real output of both).
-pub fn output_change(changes: &OutputChanges, name: &str, index: usize) -> Result<f64, String> {
-    let c = changes;
-    let i = index;
-    let field = |v: &nalgebra::Vector6<f64>| v.get(i).copied();
-    let value = match name.split('.').next().unwrap_or_default() {
-        "pose" => field(&c.pose),
-        "pose_rate" => field(&c.pose_rate),
-        "pose_acc" => field(&c.pose_acc),
-        "reference" => field(&c.reference),
-        "mrp" | "platform" => c.cues.get(i).copied(),
-        leg if leg.starts_with("leg[") => match name.rsplit('.').next() {
-            Some("length") => field(&c.leg_length),
-            Some("velocity") => field(&c.leg_velocity),
-            Some("force") => field(&c.leg_force),
-            _ => None,
-        },
-        _ => match name {
-            "error.position" => Some(c.error_position),
-            "error.orientation" => Some(c.error_orientation),
-            "error.p1_x" => Some(c.error_p1_x),
-            "effort.passive" => Some(c.effort_passive),
-            "jacobian.condition" => Some(c.jacobian_condition),
-            "constraint.residual" => Some(c.constraint_residual),
-            "stroke.margin" => Some(c.stroke_margin),
-            _ => None,
-        },
-    };
-    value.ok_or_else(|| format!("{name} has no directional derivative"))
-}
-
-/// `out[k]`: the directional derivative of the output row `outputs[k]` of `rows`.
-pub fn output_changes<S>(
-    rows: &[fmi2::Variable<S>],
-    changes: &OutputChanges,
-    outputs: &[usize],
-    out: &mut [f64],
-) -> Result<(), String> {
-    for (slot, &vr) in out.iter_mut().zip(outputs) {
-        let v = rows.get(vr).ok_or_else(|| format!("no row {vr}"))?;
-        *slot = output_change(changes, v.name, v.index)?;
-    }
-    Ok(())
 }
 
 /// Copies `src` into `dst`, which must have its length.
@@ -206,4 +160,54 @@ macro_rules! model_exchange_states {
             $crate::exchange::nominals(x);
         }
     };
+}
+
+/// The directional derivative of the output row `name`, element `index`, in `changes`: the rows of
+/// both FMUs' tables that are outputs (a table test takes every Real output of both).
+pub fn output_change(
+    changes: &srspm::sim::OutputChanges,
+    name: &str,
+    index: usize,
+) -> Result<f64, String> {
+    let c = changes;
+    let i = index;
+    let field = |v: &nalgebra::Vector6<f64>| v.get(i).copied();
+    let value = match name.split('.').next().unwrap_or_default() {
+        "pose" => field(&c.pose),
+        "pose_rate" => field(&c.pose_rate),
+        "pose_acc" => field(&c.pose_acc),
+        "reference" => field(&c.reference),
+        "mrp" | "platform" => c.cues.get(i).copied(),
+        leg if leg.starts_with("leg[") => match name.rsplit('.').next() {
+            Some("length") => field(&c.leg_length),
+            Some("velocity") => field(&c.leg_velocity),
+            Some("force") => field(&c.leg_force),
+            _ => None,
+        },
+        _ => match name {
+            "error.position" => Some(c.error_position),
+            "error.orientation" => Some(c.error_orientation),
+            "error.p1_x" => Some(c.error_p1_x),
+            "effort.passive" => Some(c.effort_passive),
+            "jacobian.condition" => Some(c.jacobian_condition),
+            "constraint.residual" => Some(c.constraint_residual),
+            "stroke.margin" => Some(c.stroke_margin),
+            _ => None,
+        },
+    };
+    value.ok_or_else(|| format!("{name} has no directional derivative"))
+}
+
+/// `out[k]`: the directional derivative of the output row `outputs[k]` of `rows`.
+pub fn output_changes<S>(
+    rows: &[fmi2::Variable<S>],
+    changes: &srspm::sim::OutputChanges,
+    outputs: &[usize],
+    out: &mut [f64],
+) -> Result<(), String> {
+    for (slot, &vr) in out.iter_mut().zip(outputs) {
+        let v = rows.get(vr).ok_or_else(|| format!("no row {vr}"))?;
+        *slot = output_change(changes, v.name, v.index)?;
+    }
+    Ok(())
 }
