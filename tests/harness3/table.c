@@ -48,7 +48,7 @@ static const Row ROWS[] = {
     {"fmi3CompletedIntegratorStep", B(S_CONT), MUST_OK, 1},
     {"fmi3SetTime", B(S_EVENT) | B(S_CONT), MUST_OK, 1},
     {"fmi3SetContinuousStates", B(S_CONT), MUST_OK, 1},
-    {"fmi3GetContinuousStateDerivatives", B(S_EVENT) | B(S_CONT) | B(S_TERM), EITHER, 0},
+    {"fmi3GetContinuousStateDerivatives", B(S_INIT) | B(S_EVENT) | B(S_CONT) | B(S_TERM), EITHER, 0},
     {"fmi3GetEventIndicators", B(S_INIT) | B(S_EVENT) | B(S_CONT) | B(S_TERM), EITHER, 0},
     {"fmi3GetContinuousStates", B(S_INIT) | B(S_EVENT) | B(S_CONT) | B(S_TERM), EITHER, 0},
     {"fmi3GetNominalsOfContinuousStates", B(S_INST) | B(S_EVENT) | B(S_CONT) | B(S_TERM), EITHER, 0},
