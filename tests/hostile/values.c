@@ -183,7 +183,8 @@ static void items23_plant_inputs(const char *dir) {
 }
 
 /* Item 3: the controller on the paper's path (trajectory.end.c = 0.4/0.6/0.9), its pose set to
- * its own reference at each step: a warning at initialization, then a refusal naming the
+ * its own reference at each step: a warning at initialization (a message, status Warning; the
+ * call answers OK, since strict masters stop on a Warning status), then a refusal naming the
  * singularity when the pose crosses it (t = 0.766205 s), never a huge force with OK. */
 static void item3_path_singularity(const char *dir) {
     const Fmu *f = fmu(dir, 2);
@@ -194,7 +195,7 @@ static void item3_path_singularity(const char *dir) {
     set_real(f, c, "trajectory.end.c3", 0.9);
     log_clear();
     fmi2Status s = f->f.ExitInitializationMode(c);
-    if (s != fmi2Warning || !strstr(g_log.text, "singularity"))
+    if (s != fmi2OK || !strstr(g_log.text, "[1] planned path") || !strstr(g_log.text, "singularity"))
         fail("controller on the paper's path: ExitInitializationMode %d without the path warning: %.500s", s,
              g_log.text);
     const char *pose[6] = {"pose.x", "pose.y", "pose.z", "pose.c1", "pose.c2", "pose.c3"};
@@ -281,7 +282,7 @@ static void item8_reentry(const char *dir) {
         if (!f) continue;
         g_reenter_fmu = f;
         g_current = new_instance(f, 1);
-        if (k != 1) { /* the paper's path: a warning at ExitInitializationMode */
+        if (k != 1) { /* the paper's path: a warning (a message) at ExitInitializationMode */
             set_real(f, g_current, "trajectory.end.c1", 0.4);
             set_real(f, g_current, "trajectory.end.c2", 0.6);
             set_real(f, g_current, "trajectory.end.c3", 0.9);
@@ -295,7 +296,7 @@ static void item8_reentry(const char *dir) {
         fmi2ValueReference r = 999999;
         f->f.SetReal(g_current, &r, 1, &bad);
         g_log_hook = NULL;
-        if (k != 1 && s != fmi2Warning) fail("%s: re-entry: ExitInitializationMode %d", f->id, s);
+        if (s != fmi2OK) fail("%s: re-entry: ExitInitializationMode %d", f->id, s);
         for (int i = 0; i < 10; i++)
             accepted(f, g_current, f->f.DoStep(g_current, 1e-3 * i, 1e-3, fmi2True),
                      "a step after the re-entering logger");
