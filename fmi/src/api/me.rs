@@ -501,19 +501,22 @@ pub unsafe fn get_directional_derivative_as<S: Slave>(
                 .map_err(|e| format!("{func}: {e}"))?;
         }
         let mut changes = changes.into_iter();
-        for (slot, p) in result.iter_mut().zip(picks) {
-            *slot = match p {
-                Unknown::Derivative(k) => all[k],
+        let answers: Vec<f64> = picks
+            .iter()
+            .map(|p| match p {
+                Unknown::Derivative(k) => all[*k],
                 Unknown::Output(_) => changes.next().unwrap_or(f64::NAN),
-            };
-        }
-        if let Some(k) = result.iter().position(|v| !v.is_finite()) {
+            })
+            .collect();
+        // Nothing is written unless every answer is finite.
+        if let Some(k) = answers.iter().position(|v| !v.is_finite()) {
             return Err(Error(format!(
                 "{func}: dvUnknown[{k}] (value reference {}) = {} is not finite",
                 unknowns[k],
-                Num(result[k])
+                Num(answers[k])
             )));
         }
+        result.copy_from_slice(&answers);
         Ok(fmi2OK)
     })
 }
