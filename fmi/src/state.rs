@@ -63,21 +63,29 @@ impl State {
         State::ContinuousTimeMode,
     ];
     /// The name of the state in FMI 3.0's machine (§2.3): `StepComplete` is its Step Mode,
-    /// and `StepFailed` Step Mode after a discarded step (only fmi3Terminate, the getters and
-    /// the FMU-state functions are allowed there).
+    /// and `StepFailed` Step Mode after fmi3DoStep asked to terminate (only fmi3Terminate, the
+    /// getters and the FMU-state functions are allowed there).
     pub const fn fmi3_name(self) -> &'static str {
         match self {
             State::Instantiated => "Instantiated",
             State::InitializationMode => "Initialization Mode",
             State::StepComplete => "Step Mode",
             State::StepInProgress => "Step Mode (a step in progress)",
-            State::StepFailed => "Step Mode (after a discarded step)",
+            State::StepFailed => "Step Mode (after terminateSimulation)",
             State::StepCanceled => "Step Mode (after a canceled step)",
             State::Terminated => "Terminated",
             State::Error => "Model Error (error)",
             State::Fatal => "Model Error (fatal)",
             State::EventMode => "Event Mode",
             State::ContinuousTimeMode => "Continuous-Time Mode",
+        }
+    }
+    /// The name in the messages of an instance of FMI 3.0 (`fmi3`) or FMI 2.0.
+    pub const fn name_in(self, fmi3: bool) -> &'static str {
+        if fmi3 {
+            self.fmi3_name()
+        } else {
+            self.name()
         }
     }
     /// Whether this state belongs to the Model Exchange machine only.
@@ -240,14 +248,29 @@ pub const CATEGORIES: [(&str, &str); 4] = [
         "logStatusError",
         "Messages with status fmi2Error or fmi2Fatal (always sent)",
     ),
-    ("logStatusWarning", "Messages with status fmi2Warning"),
-    ("logStatusDiscard", "Messages with status fmi2Discard"),
+    (
+        "logStatusWarning",
+        "Messages with status fmi2Warning (always sent when a run ends)",
+    ),
+    (
+        "logStatusDiscard",
+        "Messages with status fmi2Discard (always sent)",
+    ),
     ("logAll", "All messages, including information"),
 ];
 const LOG_ERROR: usize = 0;
 const LOG_WARNING: usize = 1;
 const LOG_DISCARD: usize = 2;
 pub const LOG_ALL: usize = 3;
+
+fn category_of(status: fmi2Status) -> usize {
+    match status {
+        s if s == fmi2Error || s == fmi2Fatal => LOG_ERROR,
+        s if s == fmi2Warning => LOG_WARNING,
+        s if s == fmi2Discard => LOG_DISCARD,
+        _ => LOG_ALL,
+    }
+}
 
 /// FMI 3.0's `fmi3LogMessageCallback(instanceEnvironment, status, category, message)`: no
 /// instance name, and the message is plain text, not a printf format.
@@ -296,19 +319,25 @@ impl Logger {
         }
     }
 
-    /// Errors always reach the logger; other messages only if their category (or logAll)
-    /// is enabled.
+    /// Errors and discards always reach the logger (FMI 2.0.5 §2.1.5 leaves it to the FMU: a
+    /// master that turned logging off has no other way to learn why a run ended); warnings and
+    /// infos only if their category (or logAll) is enabled.
     pub fn log(&self, status: fmi2Status, msg: &str) {
-        let category = match status {
-            s if s == fmi2Error || s == fmi2Fatal => LOG_ERROR,
-            s if s == fmi2Warning => LOG_WARNING,
-            s if s == fmi2Discard => LOG_DISCARD,
-            _ => LOG_ALL,
-        };
+        let category = category_of(status);
         let enabled = self.enabled.get();
-        if category != LOG_ERROR && !(enabled[category] || enabled[LOG_ALL]) {
-            return;
+        let always = matches!(category, LOG_ERROR | LOG_DISCARD);
+        if always || enabled[category] || enabled[LOG_ALL] {
+            self.send(status, category, msg);
         }
+    }
+
+    /// `msg` with `status` whatever the settings: why the run ends where the call itself answers
+    /// OK with a request to stop (ME's terminateSimulation, FMI 3.0's fmi3DoStep).
+    pub fn ending(&self, status: fmi2Status, msg: &str) {
+        self.send(status, category_of(status), msg);
+    }
+
+    fn send(&self, status: fmi2Status, category: usize, msg: &str) {
         let cat = CString::new(CATEGORIES[category].0).unwrap_or_default();
         match self.sink {
             Sink::Fmi2(callbacks) => {
@@ -345,7 +374,7 @@ impl Logger {
     }
 }
 
-/// The `Log` handed to the model: forwards to the master and remembers warnings.
+/// The `Log` handed to the model: forwards to the master and remembers a degraded answer.
 pub struct ModelLog<'a> {
     pub logger: &'a Logger,
     pub warned: bool,
@@ -353,8 +382,14 @@ pub struct ModelLog<'a> {
 
 impl Log for ModelLog<'_> {
     fn warning(&mut self, msg: &str) {
+        self.logger.log(fmi2Warning, msg);
+    }
+    fn degraded(&mut self, msg: &str) {
         self.warned = true;
         self.logger.log(fmi2Warning, msg);
+    }
+    fn ending(&mut self, msg: &str) {
+        self.logger.ending(fmi2Warning, msg);
     }
     fn info(&mut self, msg: &str) {
         self.logger.log(fmi2OK, msg);

@@ -32,7 +32,7 @@ import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 
 from srspm import fmu as srspm_fmu
-from srspm.fmu import Slave, control_modes, status_of  # noqa: F401  (re-exported for the test modules)
+from srspm.fmu import Slave, control_modes, restore_default_logger, status_of  # noqa: F401  (re-exported for the test modules)
 from srspm.reference import (  # noqa: F401
     FORCES,
     LENGTHS,
@@ -73,6 +73,14 @@ def existing(name) -> pathlib.Path:
     if not path.is_file():
         raise FileNotFoundError(f"{path} not found: run scripts/build-fmu, or set SRSPM_FMU_DIR")
     return path
+
+
+@pytest.fixture(autouse=True)
+def fmpy_default_logger():
+    """Each test starts with fmpy's default logger printing, as in a fresh process (see
+    srspm.fmu.restore_default_logger: an earlier simulate_fmu(logger=...) leaves it freed)."""
+    restore_default_logger()
+    yield
 
 
 @pytest.fixture(scope="session")
