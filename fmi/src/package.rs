@@ -113,15 +113,24 @@ pub fn write_archive(
             )));
         }
     }
-    let mut libraries = Vec::with_capacity(binaries.len());
+    let mut libraries: Vec<(String, Vec<Vec<u8>>)> = Vec::with_capacity(binaries.len());
     for (folder, extension, path) in binaries {
-        if binaries.iter().filter(|(f, ..)| f == folder).count() > 1 {
-            return Err(invalid(format!("two libraries for {folder}")));
-        }
         let bytes = fs::read(path)
             .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", path.display())))?;
-        libraries.push((format!("binaries/{folder}/{id}.{extension}"), bytes));
+        let name = format!("binaries/{folder}/{id}.{extension}");
+        match libraries.iter_mut().find(|(n, _)| *n == name) {
+            // FMI 2.0's darwin64 is one file for every architecture
+            Some((_, slices)) if *extension == "dylib" => slices.push(bytes),
+            Some(_) => return Err(invalid(format!("two libraries for {folder}"))),
+            None => libraries.push((name, vec![bytes])),
+        }
     }
+    let libraries = (libraries.into_iter())
+        .map(|(name, mut slices)| match slices.len() {
+            1 => Ok((name, slices.pop().unwrap_or_default())),
+            _ => universal(&slices).map(|fat| (name, fat)),
+        })
+        .collect::<io::Result<Vec<_>>>()?;
     fs::create_dir_all(out_dir)?;
     let path = out_dir.join(format!("{id}.fmu"));
     let file = fs::File::create(&path)?;
@@ -145,4 +154,54 @@ pub fn write_archive(
     }
     zip.finish().map_err(io::Error::other)?;
     Ok(path)
+}
+
+/// A universal ("fat") Mach-O file of 64-bit little-endian Mach-O `slices`, one per CPU type, as
+/// `lipo -create` writes it: the big-endian `fat_header` and a `fat_arch` per slice
+/// (`<mach-o/fat.h>`), each slice at a 16 KiB boundary (arm64's page, a multiple of x86_64's).
+pub fn universal(slices: &[Vec<u8>]) -> io::Result<Vec<u8>> {
+    const FAT_MAGIC: u32 = 0xcafe_babe;
+    const MH_MAGIC_64: u32 = 0xfeed_facf;
+    const ALIGN: u32 = 14;
+    let word = |b: &[u8], at: usize| -> Option<u32> {
+        Some(u32::from_le_bytes(b.get(at..at + 4)?.try_into().ok()?))
+    };
+    let mut cpus = Vec::with_capacity(slices.len());
+    for s in slices {
+        match (word(s, 0), word(s, 4), word(s, 8)) {
+            (Some(MH_MAGIC_64), Some(cpu), Some(sub)) if !cpus.iter().any(|(c, _)| *c == cpu) => {
+                cpus.push((cpu, sub));
+            }
+            (Some(MH_MAGIC_64), ..) => {
+                return Err(invalid("two Mach-O slices of one CPU type".into()))
+            }
+            _ => {
+                return Err(invalid(
+                    "a library of a universal file is no 64-bit Mach-O".into(),
+                ))
+            }
+        }
+    }
+    let too_big = || invalid("a universal file over 4 GiB".into());
+    let count = u32::try_from(slices.len()).map_err(|_| too_big())?;
+    let mut fat = Vec::new();
+    fat.extend(FAT_MAGIC.to_be_bytes());
+    fat.extend(count.to_be_bytes());
+    let mut offset = 8 + 20 * slices.len();
+    let mut placed = Vec::with_capacity(slices.len());
+    for (s, (cpu, sub)) in slices.iter().zip(&cpus) {
+        offset = offset.next_multiple_of(1 << ALIGN);
+        for v in [*cpu, *sub, u32::try_from(offset).map_err(|_| too_big())?] {
+            fat.extend(v.to_be_bytes());
+        }
+        fat.extend(u32::try_from(s.len()).map_err(|_| too_big())?.to_be_bytes());
+        fat.extend(ALIGN.to_be_bytes());
+        placed.push(offset);
+        offset += s.len();
+    }
+    for (s, at) in slices.iter().zip(placed) {
+        fat.resize(at, 0);
+        fat.extend_from_slice(s);
+    }
+    Ok(fat)
 }

@@ -12,6 +12,8 @@ pub enum Platform {
     X86_64Linux,
     X86_64Windows,
     Aarch64Linux,
+    X86_64Darwin,
+    Aarch64Darwin,
 }
 
 impl Platform {
@@ -21,13 +23,16 @@ impl Platform {
             Platform::X86_64Linux => "x86_64-linux",
             Platform::X86_64Windows => "x86_64-windows",
             Platform::Aarch64Linux => "aarch64-linux",
+            Platform::X86_64Darwin => "x86_64-darwin",
+            Platform::Aarch64Darwin => "aarch64-darwin",
         }
     }
     /// The shared library's extension on that platform.
     pub const fn extension(self) -> &'static str {
         match self {
             Platform::X86_64Windows => "dll",
-            _ => "so",
+            Platform::X86_64Darwin | Platform::Aarch64Darwin => "dylib",
+            Platform::X86_64Linux | Platform::Aarch64Linux => "so",
         }
     }
 }

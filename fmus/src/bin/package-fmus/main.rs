@@ -1,9 +1,12 @@
 //! Packages every FMU of the project and the SSP that wires the plant and the controller:
 //!
 //! `package-fmus --out <dir> --linux64 <dir> [--win64 <dir>] [--update <modelDescription dir>]
-//! [--c-header <file>] [--x86_64-linux <dir>] [--x86_64-windows <dir>] [--aarch64-linux <dir>]`
+//! [--c-header <file>] [--darwin64-x86_64 <dir>] [--darwin64-aarch64 <dir>] [--x86_64-linux <dir>]
+//! [--x86_64-windows <dir>] [--aarch64-linux <dir>] [--x86_64-darwin <dir>] [--aarch64-darwin <dir>]`
 //!
-//! `--linux64` / `--win64` name the folders holding the built `lib<crate>.so` / `<crate>.dll`.
+//! `--linux64` / `--win64` name the folders holding the built `lib<crate>.so` / `<crate>.dll`;
+//! `--darwin64-<arch>` those of the `lib<crate>.dylib` of one architecture, the slices of the one
+//! universal `binaries/darwin64/<id>.dylib`.
 //! The FMI 3.0 folders (`--x86_64-linux` …) hold the `*-fmi3` crates' libraries: with any of
 //! them, the same FMUs are also written as FMI 3.0 to `<out>/fmi3/` (and `--update` refreshes
 //! `<modelDescription dir>/fmi3/<id>.xml`).
@@ -55,6 +58,14 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
             "--win64" => a
                 .binaries
                 .push((Platform::Win64, value, "x86_64-pc-windows-gnu")),
+            "--darwin64-x86_64" => {
+                a.binaries
+                    .push((Platform::Darwin64, value, "x86_64-apple-darwin"))
+            }
+            "--darwin64-aarch64" => {
+                a.binaries
+                    .push((Platform::Darwin64, value, "aarch64-apple-darwin"))
+            }
             "--x86_64-linux" => {
                 a.binaries3
                     .push((Platform3::X86_64Linux, value, "x86_64-unknown-linux-gnu"));
@@ -66,6 +77,14 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
             "--aarch64-linux" => {
                 a.binaries3
                     .push((Platform3::Aarch64Linux, value, "aarch64-unknown-linux-gnu"));
+            }
+            "--x86_64-darwin" => {
+                a.binaries3
+                    .push((Platform3::X86_64Darwin, value, "x86_64-apple-darwin"));
+            }
+            "--aarch64-darwin" => {
+                a.binaries3
+                    .push((Platform3::Aarch64Darwin, value, "aarch64-apple-darwin"));
             }
             "--update" => a.update = Some(value),
             "--c-header" => a.c_header = Some(value),
