@@ -503,3 +503,58 @@ fn write_fmu_packages_description_library_and_documentation() {
     assert!(fmi2::write_fmu::<Probe>(&so, &out, bad).is_err());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A fake 64-bit Mach-O of CPU type `cpu`: its header and a tail.
+fn macho(cpu: u32, tail: &[u8]) -> Vec<u8> {
+    let mut m = 0xfeed_facf_u32.to_le_bytes().to_vec();
+    m.extend(cpu.to_le_bytes());
+    m.extend(0u32.to_le_bytes());
+    m.extend(tail);
+    m
+}
+
+#[test]
+fn universal_puts_each_slice_at_a_16_kib_boundary_behind_a_big_endian_fat_header() {
+    let (x86, arm) = (macho(0x0100_0007, b"x86_64"), macho(0x0100_000c, b"arm64!"));
+    let fat = fmi2::package::universal(&[x86.clone(), arm.clone()]).unwrap();
+    let be = |at: usize| u32::from_be_bytes(fat[at..at + 4].try_into().unwrap());
+    assert_eq!((be(0), be(4)), (0xcafe_babe, 2));
+    for (k, slice) in [x86, arm].iter().enumerate() {
+        let arch = 8 + 20 * k;
+        let (offset, size) = (be(arch + 8) as usize, be(arch + 12) as usize);
+        assert_eq!(
+            be(arch),
+            u32::from_le_bytes(slice[4..8].try_into().unwrap())
+        );
+        assert_eq!((offset % (1 << 14), be(arch + 16)), (0, 14));
+        assert_eq!(&fat[offset..offset + size], slice.as_slice());
+    }
+    let err = |s: &[Vec<u8>]| fmi2::package::universal(s).unwrap_err().to_string();
+    assert!(err(&[macho(7, b""), macho(7, b"")]).contains("two Mach-O slices of one CPU type"));
+    assert!(err(&[b"\x7fELF not really".to_vec()]).contains("no 64-bit Mach-O"));
+}
+
+#[test]
+fn write_fmu_with_joins_darwin64_slices_and_refuses_two_libraries_elsewhere() {
+    use fmi2::package::Platform;
+    let dir = std::env::temp_dir().join(format!("fmi2-fat-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (a, b) = (dir.join("a.dylib"), dir.join("b.dylib"));
+    std::fs::write(&a, macho(0x0100_0007, b"a")).unwrap();
+    std::fs::write(&b, macho(0x0100_000c, b"b")).unwrap();
+    let libs = [(Platform::Darwin64, a.as_path()), (Platform::Darwin64, &b)];
+    let path = fmi2::package::write_fmu_with::<Probe>(&libs, &dir, &[]).unwrap();
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(&path).unwrap()).unwrap();
+    let mut fat = Vec::new();
+    std::io::Read::read_to_end(
+        &mut zip.by_name("binaries/darwin64/Probe.dylib").unwrap(),
+        &mut fat,
+    )
+    .unwrap();
+    let slices = [std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap()];
+    assert_eq!(fat, fmi2::package::universal(&slices).unwrap());
+    let two = [(Platform::Win64, a.as_path()), (Platform::Win64, &b)];
+    let err = fmi2::package::write_fmu_with::<Probe>(&two, &dir, &[]).unwrap_err();
+    assert!(err.to_string().contains("two libraries for win64"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -21,7 +21,7 @@ def test_the_checked_fmus_are_multi_platform(fmu_path):
     from conftest import CONTROLLER_FMU, PLANT_FMU, existing
 
     for path in (fmu_path, existing(PLANT_FMU), existing(CONTROLLER_FMU)):
-        assert sorted(fmpy.supported_platforms(str(path))) == ["linux64", "win64"], path
+        assert sorted(fmpy.supported_platforms(str(path))) == ["darwin64", "linux64", "win64"], path
 
 
 def test_fmutool_check_passes(fmu_path, tmp_path):

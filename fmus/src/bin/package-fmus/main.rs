@@ -60,11 +60,11 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
                 .push((Platform::Win64, value, "x86_64-pc-windows-gnu")),
             "--darwin64-x86_64" => {
                 a.binaries
-                    .push((Platform::Darwin64, value, "x86_64-apple-darwin"))
+                    .push((Platform::Darwin64, value, "x86_64-apple-darwin"));
             }
             "--darwin64-aarch64" => {
                 a.binaries
-                    .push((Platform::Darwin64, value, "aarch64-apple-darwin"))
+                    .push((Platform::Darwin64, value, "aarch64-apple-darwin"));
             }
             "--x86_64-linux" => {
                 a.binaries3
