@@ -13,6 +13,7 @@ import re
 import shutil
 import struct
 import subprocess
+import sys
 import zipfile
 
 import pytest
@@ -131,7 +132,7 @@ def test_ssp_carries_the_portable_fmus(tmp_path):
 # ---------------------------------------------------------------- macOS (Mach-O)
 
 FMI3_FUNCTIONS = set(re.findall(r'"(fmi3\w+)"', (REPO / "tests/harness3/common.c").read_text()))
-# The deployment targets (LC_BUILD_VERSION minos) of each architecture, as llvm-objdump names it.
+# The deployment target of each architecture (llvm-objdump's names): the oldest macOS it loads on.
 MINOS = {"x86_64": "10.13", "arm64": "11.0"}
 # zig's Mach-O linker exports the image's header under these two names in every dylib (Apple's ld
 # keeps them private): data symbols, no function an importer could look up by an FMI name.
@@ -207,19 +208,25 @@ def check_slice(path, arch, macho, functions):
     kinds = [c for c, _ in commands]
     libraries = [f["name"].split(" (offset")[0] for c, f in commands if c == "LC_LOAD_DYLIB"]
     assert libraries == ["/usr/lib/libSystem.B.dylib"], libraries
-    assert not {"LC_RPATH", "LC_LOAD_WEAK_DYLIB", "LC_REEXPORT_DYLIB", "LC_VERSION_MIN_MACOSX"} & set(kinds)
+    assert not {"LC_RPATH", "LC_LOAD_WEAK_DYLIB", "LC_REEXPORT_DYLIB"} & set(kinds)
     [install_name] = [f["name"].split(" (offset")[0] for c, f in commands if c == "LC_ID_DYLIB"]
     assert install_name == f"@rpath/{model}.dylib"
-    [build] = [f for c, f in commands if c == "LC_BUILD_VERSION"]
-    assert (build["platform"], build["minos"]) == ("macos", MINOS[arch])
+    # The deployment target: LC_BUILD_VERSION's minos from macOS 10.14 on; below it, as Apple's ld
+    # does, LC_VERSION_MIN_MACOSX (the command the dyld of those versions reads).
+    targets = [(c, f.get("minos", f.get("version"))) for c, f in commands if c in ("LC_BUILD_VERSION", "LC_VERSION_MIN_MACOSX")]
+    command = "LC_VERSION_MIN_MACOSX" if tuple(map(int, MINOS[arch].split("."))) < (10, 14) else "LC_BUILD_VERSION"
+    assert targets == [(command, MINOS[arch])], targets
+    assert all(f["platform"] == "macos" for c, f in commands if c == "LC_BUILD_VERSION")
     signatures = [f for c, f in commands if c == "LC_CODE_SIGNATURE"]
     if arch == "arm64":
         [sig] = signatures
         assert signature_matches(macho, int(sig["dataoff"]), int(sig["datasize"])), f"{model} {arch}"
     assert len(macho) <= 1 << 20, f"{model} {arch}: {len(macho)} bytes"
     exported = set(re.findall(r"^0x[0-9A-F]+\s+(\S+)", objdump_macho("--exports-trie", str(thin)), re.M))
-    assert {s[1:] for s in exported - ZIG_HEADER_SYMBOLS} == functions, exported ^ functions
-    print(f"{model} {arch}: {len(macho)} bytes, minos {build['minos']}, {len(exported)} exports")
+    assert ZIG_HEADER_SYMBOLS <= exported and all(s.startswith("_") for s in exported)
+    names = {s[1:] for s in exported - ZIG_HEADER_SYMBOLS}
+    assert names == functions, sorted(names ^ functions)
+    print(f"{model} {arch}: {len(macho)} bytes, {command} {MINOS[arch]}, {len(exported)} exports")
 
 
 def test_darwin64_is_universal_x86_64_and_arm64_exporting_fmi2(unpacked):
@@ -281,3 +288,13 @@ def slices_of(name, data, tmp_path):
     path = tmp_path / pathlib.PurePosixPath(name).name
     path.write_bytes(data)
     return slices(path)
+
+
+def test_the_macos_docs_command_prints_what_they_say_on_linux64():
+    # docs/macos.md asks the first macOS user to run one command and compare with the line it
+    # prints: that line must be what the same FMU gives here.
+    text = (REPO / "docs/macos.md").read_text()
+    command, expected = re.search(r"\n    (python -c .+)\n(?:.*\n)+?\n    (\S.*)\n", text).groups()
+    code = re.fullmatch(r'python -c "(.+)"', command).group(1)
+    out = subprocess.run([sys.executable, "-c", code], cwd=fmu_dir(), capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == expected
