@@ -260,8 +260,10 @@ def test_fmi3_darwin_folders_hold_one_architecture_each_exporting_fmi3(model, tm
 
 def model_strings(md):
     """What a library built from this modelDescription's table must carry: the GUID (its
-    instantiate compares it) and every variable's name (its error messages name them)."""
-    return [md.guid.encode()] + [v.name.encode() for v in md.modelVariables]
+    instantiate compares it) and every variable's name (its error messages name them), but FMI
+    3.0's event indicators, numbered at run time."""
+    names = [v.name for v in md.modelVariables if not re.fullmatch(r"eventIndicator\[\d+\]", v.name)]
+    return [md.guid.encode()] + [n.encode() for n in names]
 
 
 @pytest.mark.parametrize("fmi", ["2.0", "3.0"])
@@ -275,10 +277,11 @@ def test_every_platforms_library_carries_the_model_description_it_ships_with(mod
     with zipfile.ZipFile(path) as z:
         libraries = {n: z.read(n) for n in z.namelist() if n.startswith("binaries/")}
     assert len(libraries) == (3 if fmi == "2.0" else 5)
+    wanted = model_strings(md)
+    assert len(wanted) > 20
     for name, data in libraries.items():
-        parts = slices_of(name, data, tmp_path)
-        for arch, lib in parts.items():
-            missing = [s for s in model_strings(md) if s not in lib]
+        for arch, lib in slices_of(name, data, tmp_path).items():
+            missing = [s for s in wanted if s not in lib]
             assert not missing, (name, arch, missing[:5])
 
 
