@@ -34,6 +34,10 @@ them and runs this).
   --x86_64-linux DIR    the FMI 3.0 crates' libraries, per platform; with any of these the
   --x86_64-windows DIR  FMUs are also written as FMI 3.0
   --aarch64-linux DIR
+  --x86_64-darwin DIR
+  --aarch64-darwin DIR
+  --darwin64-x86_64 DIR the FMI 2.0 crates' lib<crate>.dylib of one architecture: the slices of
+  --darwin64-aarch64 DIR  the one universal binaries/darwin64/<id>.dylib
   --update DIR          refresh DIR/<id>.xml (and DIR/fmi3/<id>.xml) from the tables
   --c-header FILE       write the C harness's header of StewartPlatform's names and GUID
   -h, --help            print this and exit
@@ -54,7 +58,7 @@ struct Args {
 type Set = fn(&mut Args, PathBuf);
 
 /// Every option (each takes a value) and what it sets.
-const OPTIONS: [(&str, Set); 8] = [
+const OPTIONS: [(&str, Set); 12] = [
     ("--out", |a, v| a.out = v),
     ("--linux64", |a, v| {
         a.binaries
@@ -75,6 +79,22 @@ const OPTIONS: [(&str, Set); 8] = [
     ("--aarch64-linux", |a, v| {
         a.binaries3
             .push((Platform3::Aarch64Linux, v, "aarch64-unknown-linux-gnu"));
+    }),
+    ("--darwin64-x86_64", |a, v| {
+        a.binaries
+            .push((Platform::Darwin64, v, "x86_64-apple-darwin"));
+    }),
+    ("--darwin64-aarch64", |a, v| {
+        a.binaries
+            .push((Platform::Darwin64, v, "aarch64-apple-darwin"));
+    }),
+    ("--x86_64-darwin", |a, v| {
+        a.binaries3
+            .push((Platform3::X86_64Darwin, v, "x86_64-apple-darwin"));
+    }),
+    ("--aarch64-darwin", |a, v| {
+        a.binaries3
+            .push((Platform3::Aarch64Darwin, v, "aarch64-apple-darwin"));
     }),
     ("--update", |a, v| a.update = Some(v)),
     ("--c-header", |a, v| a.c_header = Some(v)),
