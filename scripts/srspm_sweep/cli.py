@@ -1,4 +1,4 @@
-"""scripts/sweep SPEC [--workers N] [--scheduler ADDRESS] [--out DIR] [--fmu PATH] [--no-progress]"""
+"""scripts/sweep SPEC [--workers N] [--scheduler ADDRESS] [--out DIR] [--fmu PATH] [--runner R] [--no-progress]"""
 
 import argparse
 import collections
@@ -20,6 +20,9 @@ def parse(argv):
     p.add_argument("--fmu", metavar="PATH", help="the FMU to sweep instead of the SPEC's `fmu`")
     p.add_argument("--chunk", type=int, default=None, metavar="K",
                    help=f"runs per dask task (default: about ten tasks per worker, at most {engine.MAX_CHUNK})")
+    p.add_argument("--runner", choices=engine.RUNNERS, default="auto",
+                   help="how a run is driven: the native runner (sweep-runner/), fmpy (the reference), or auto "
+                        "(default: native where it loads, fmpy elsewhere)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-plots", action="store_true", help="the table only")
     args = p.parse_args(argv)
@@ -46,7 +49,7 @@ def main(argv=None):
     t0 = time.perf_counter()
     try:
         frame = engine.run(spec, workers=args.workers, scheduler=args.scheduler, progress=not args.no_progress,
-                           chunk=args.chunk)
+                           chunk=args.chunk, runner=args.runner)
     except engine.SweepError as e:
         print(f"sweep: {e}", file=sys.stderr)
         return 1

@@ -1,8 +1,10 @@
-"""scripts/sweep (issue 15): the dask engines against an independent serial loop, a worker killed
-mid-sweep, and the SPEC's errors. About 30 s: one local cluster, one scheduler with two workers.
+"""scripts/sweep (issues 15, 28): the dask engines against an independent serial loop, a worker killed
+mid-sweep, the native runner against the fmpy path, and the SPEC's errors. About 30 s: one local
+cluster, one scheduler with two workers.
 
 The reference is a plain loop here: a fresh fmpy instance per run (no fmi2Reset), stepped at the
-communication points k h, each metric reduced by numpy. Every engine must give its table bit for bit.
+communication points k h, each metric reduced by numpy. Every engine must give its table bit for bit,
+through the native runner (the default where it loads) and through fmpy.
 """
 
 import importlib.util
@@ -143,24 +145,84 @@ def test_the_reference_loop_has_every_kind_of_row(reference):
     assert all("singularity" in m or "stroke" in m for m in reference.loc[reference["status"] == "Discard", "message"])
 
 
-def test_serial_engine_equals_the_loop(spec, reference):
-    same_table(engine.run(spec, workers=0), reference)
+def bits(frame):
+    """Every column but wall_time; floats as their bits (any NaN as one value)."""
+    out = {}
+    for column in frame.columns.drop("wall_time"):
+        a = frame[column].to_numpy()
+        if a.dtype.kind == "f":
+            a = np.where(np.isnan(a), np.nan, a).view(np.int64)
+        out[column] = list(a)
+    return out
+
+
+@pytest.mark.parametrize("runner", ["native", "fmpy"])
+def test_serial_engine_equals_the_loop(spec, reference, runner):
+    before = dict(worker.stats)
+    same_table(engine.run(spec, workers=0, runner=runner), reference)
+    other = "fmpy" if runner == "native" else "native"
+    assert worker.stats[runner] - before[runner] == len(reference) and worker.stats[other] == before[other]
+
+
+def test_the_native_runner_gives_the_fmpy_paths_bits(tmp_path, variables):
+    """The shipped studies (the singularity map's runs at every 4th c1 and c2, stopped by singularities
+    and the stroke; the payload study's first 12 runs): both paths, every column bit for bit (zeros'
+    signs too)."""
+    studies = [("singularity-map.toml", lambda s: setattr(s, "grid", {k: v[::4] for k, v in s.grid.items()}))]
+    if "control.payload_known" in variables:
+        studies.append(("payload-mismatch.toml", lambda s: setattr(s, "samples", 12)))
+    for name, cut in studies:
+        spec = specs.load(REPO / "sweeps" / name, fmu=fmu_file())
+        cut(spec)
+        native_frame = engine.run(spec, workers=0, runner="native")
+        fmpy_frame = engine.run(spec, workers=0, runner="fmpy")
+        assert len(native_frame) in (16, 12) and bits(native_frame) == bits(fmpy_frame), name
+        if name == "singularity-map.toml":
+            assert {"OK", "Discard"} <= set(native_frame["status"]), list(native_frame["status"])
+
+
+def test_a_missing_runner_falls_back_to_fmpy_or_is_named(spec, reference, monkeypatch, capsys):
+    monkeypatch.setenv("SRSPM_SWEEP_RUNNER", "/nonexistent/libsrspm_sweep_runner.so")
+    with pytest.raises(engine.SweepError, match="runner native: SRSPM_SWEEP_RUNNER: /nonexistent/"):
+        engine.run(spec, workers=0, runner="native")
+    before = worker.stats["fmpy"]
+    same_table(engine.run(spec, workers=0), reference)  # auto: every run through fmpy, and says so
+    assert worker.stats["fmpy"] - before == len(reference)
+    assert "the native runner is not available" in capsys.readouterr().err
+
+
+def test_a_worker_where_the_runner_does_not_load_runs_fmpy(spec, reference):
+    """A runner library this worker cannot load (another platform's build): its runs go through fmpy."""
+    data = spec.fmu.read_bytes()
+    not_a_library = (worker.sha256(b"not a library"), b"not a library")
+    before = worker.stats["fmpy"]
+    rows = worker.run_many(list(enumerate(spec.runs())), data, worker.sha256(data), spec.setup(), not_a_library)
+    same_table(engine.table(spec, rows), reference)
+    assert worker.stats["fmpy"] - before == len(reference)
+    assert "the runner does not load here" in worker.stats["refused"]
 
 
 def test_local_cluster_of_two_processes_equals_the_loop(spec, reference):
-    """In tasks of 3 runs; the kill test below has one run a task (the default for 20 runs on 2 workers)."""
+    """In tasks of 3 runs, through the native runner, then through fmpy; the kill test below has one run
+    a task (the default for 20 runs on 2 workers)."""
     from distributed import Client, LocalCluster
 
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
-        frame = engine.run_on(client, spec, timeout=120, chunk=3)  # 7 tasks, the last of 2 runs
-        counts = client.run(worker.counters)
-    same_table(frame, reference)
-    assert frame["wall_time"].gt(0).all()
-    # Each worker process extracted once and instantiated once; every later run began with fmi2Reset.
-    assert len(counts) == 2
-    assert all(c["extractions"] <= 1 and c["instantiations"] == c["extractions"] for c in counts.values())
-    assert sum(c["instantiations"] + c["resets"] for c in counts.values()) == len(reference)
+        frames, counts = {}, {}
+        for runner in ("native", "fmpy"):
+            frames[runner] = engine.run_on(client, spec, timeout=120, chunk=3, runner=runner)  # 7 tasks
+            counts[runner] = client.run(worker.counters)
+    for runner in ("native", "fmpy"):
+        same_table(frames[runner], reference)
+        assert frames[runner]["wall_time"].gt(0).all()
+    # Each worker process extracted once and instantiated once per path; every later run began with fmi2Reset.
+    native, both = counts["native"].values(), counts["fmpy"].values()
+    assert len(native) == 2 and sum(c["native"] for c in native) == len(reference) and not any(c["fmpy"] for c in native)
+    assert all(c["extractions"] <= 1 and c["instantiations"] == c["extractions"] for c in native)
+    assert sum(c["instantiations"] + c["resets"] for c in native) == len(reference)
+    assert sum(c["fmpy"] for c in both) == len(reference)
+    assert sum(c["instantiations"] + c["resets"] for c in both) == 2 * len(reference)
 
 
 class Processes:
@@ -230,12 +292,14 @@ def test_scheduler_and_two_workers_lose_nothing_when_one_is_killed(spec, referen
             Client(scheduler_file=str(scheduler_file), timeout="30s") as client:
         client.wait_for_workers(2, timeout=60)
         assert set(client.run(importlib.util.find_spec, "srspm_sweep").values()) == {None}  # no checkout there
-        frame = engine.run_on(client, spec, on_row=kill_one, timeout=120)
+        frame = engine.run_on(client, spec, on_row=kill_one, timeout=120)  # the native runner
         alive = list(client.scheduler_info()["workers"])
+        survivor = client.run(worker.counters)
     assert killed and killed["busy"], f"no worker was killed while it ran a task: {killed}"
     print(f"killed {killed['address']} (pid {killed['pid']}) after {killed['done']} rows, while it ran a task")
     assert killed["pid"] in {w.pid for w in workers if w.poll() is not None}
     assert killed["address"] not in alive and len(alive) == 1
+    assert [(c["native"] > 0, c["fmpy"]) for c in survivor.values()] == [(True, 0)]
     same_table(frame, reference)  # every row, exactly once, the same bits
     assert frame["run"].is_unique
 
