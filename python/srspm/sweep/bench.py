@@ -26,7 +26,7 @@ from fmpy.fmi2 import FMU2Slave
 
 from . import engine, native, spec as specs, worker
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
+REPO = pathlib.Path(__file__).resolve().parents[3]  # the checkout (python/srspm/sweep/bench.py)
 DEFAULT = ["singularity-map.toml", "payload-mismatch.toml"]
 
 
@@ -140,6 +140,7 @@ def bench(spec, lib, repeats, workers):
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
                           silence_logs=50) as cluster, Client(cluster) as client:
             starts.append(f"local cluster of {n}: {time.perf_counter() - t0:.2f} s")
+            engine.ship(client)  # the package the workers import from now on (their counters with it)
             for runner in ("native", "fmpy") if n == max(workers) else ("native",):
                 chunk = engine.chunk_size(runs, n, native=runner == "native")
                 results.append((f"local cluster, {n} worker{'s' if n > 1 else ''}, {runner}, {chunk} runs a task",
@@ -152,6 +153,7 @@ def bench(spec, lib, repeats, workers):
             with Client(scheduler_file=str(scheduler_file), timeout="30s") as client:
                 client.wait_for_workers(n, timeout=60)
                 starts.append(f"scheduler and {n} workers as processes: {time.perf_counter() - t0:.2f} s")
+                engine.ship(client)
                 chunk = engine.chunk_size(runs, n, native=True)
                 results.append((f"scheduler + {n} workers on 127.0.0.1, native, {chunk} runs a task",
                                 best(lambda: engine.run_on(client, spec), repeats, client, [p.pid for p in procs])))

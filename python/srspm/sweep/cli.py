@@ -7,7 +7,7 @@ import shutil
 import sys
 import time
 
-from . import engine, plots, spec as specs
+from . import MAX_CHUNK, RUNNERS
 
 
 def parse(argv):
@@ -19,8 +19,8 @@ def parse(argv):
     p.add_argument("--out", metavar="DIR", help="output directory (default: results/sweep-<SPEC name>)")
     p.add_argument("--fmu", metavar="PATH", help="the FMU to sweep instead of the SPEC's `fmu`")
     p.add_argument("--chunk", type=int, default=None, metavar="K",
-                   help=f"runs per dask task (default: about ten tasks per worker, at most {engine.MAX_CHUNK})")
-    p.add_argument("--runner", choices=engine.RUNNERS, default="auto",
+                   help=f"runs per dask task (default: about ten tasks per worker, at most {MAX_CHUNK})")
+    p.add_argument("--runner", choices=RUNNERS, default="auto",
                    help="how a run is driven: the native runner (sweep-runner/), fmpy (the reference), or auto "
                         "(default: native where it loads, fmpy elsewhere)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -37,6 +37,8 @@ def parse(argv):
 
 def main(argv=None):
     args = parse(sys.argv[1:] if argv is None else argv)
+    from . import engine, plots, spec as specs  # pandas, matplotlib, fmpy: after the arguments are checked
+
     try:
         spec = specs.load(args.spec, fmu=args.fmu)
     except specs.SpecError as e:

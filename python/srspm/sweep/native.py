@@ -2,8 +2,8 @@
 Co-Simulation FMU in native code, reduced to the sweep's metrics, with the fmpy path's calls, statuses
 and reductions to the bit (worker.simulate and worker.reduce stay the reference).
 
-Shipped to the workers with worker.py (standard library only). The runner library itself travels as
-bytes, like the FMU; ``library`` finds or builds it on the client.
+It imports the standard library only. The runner library travels to the workers as bytes, like the
+FMU; ``library`` finds or builds it on the client.
 """
 
 import ctypes
@@ -60,7 +60,7 @@ def library(repo=None):
         if not path.is_file():
             raise RunnerError(f"SRSPM_SWEEP_RUNNER: {path} not found")
         return path
-    repo = pathlib.Path(repo or pathlib.Path(__file__).resolve().parents[2])
+    repo = pathlib.Path(repo or pathlib.Path(__file__).resolve().parents[3])  # python/srspm/sweep/native.py
     path = repo / "target" / "ci" / NAME
     if repo in _built:
         return _built[repo]
@@ -109,7 +109,7 @@ class Plan:
         self.steps = int(round(self.stop_time / self.step))  # as worker.simulate
 
     def starts(self, start):
-        """The start values as the fmpy wrapper (srspm_reference.Slave.set) converts them."""
+        """The start values as the fmpy wrapper (srspm.fmu.Slave.set) converts them."""
         out = (Start * len(start))()
         for s, (name, value) in zip(out, start.items()):
             v = self.variables[name]
