@@ -37,24 +37,9 @@ type SetupExperiment = unsafe extern "C" fn(
     fmi2Real,
 ) -> fmi2Status;
 type Call = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
-type SetReal = unsafe extern "C" fn(
-    fmi2Component,
-    *const fmi2ValueReference,
-    usize,
-    *const fmi2Real,
-) -> fmi2Status;
-type SetInteger = unsafe extern "C" fn(
-    fmi2Component,
-    *const fmi2ValueReference,
-    usize,
-    *const fmi2Integer,
-) -> fmi2Status;
-type SetBoolean = unsafe extern "C" fn(
-    fmi2Component,
-    *const fmi2ValueReference,
-    usize,
-    *const fmi2Boolean,
-) -> fmi2Status;
+/// fmi2SetReal, fmi2SetInteger, fmi2SetBoolean over values of type T.
+type SetValues<T> =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const T) -> fmi2Status;
 type GetReal = unsafe extern "C" fn(
     fmi2Component,
     *const fmi2ValueReference,
@@ -63,19 +48,39 @@ type GetReal = unsafe extern "C" fn(
 ) -> fmi2Status;
 type DoStep = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
 
-/// The FMI functions a run calls.
-struct Api {
-    instantiate: Instantiate,
-    free_instance: FreeInstance,
-    setup_experiment: SetupExperiment,
-    enter_initialization_mode: Call,
-    exit_initialization_mode: Call,
-    reset: Call,
-    set_real: SetReal,
-    set_integer: SetInteger,
-    set_boolean: SetBoolean,
-    get_real: GetReal,
-    do_step: DoStep,
+/// The FMI functions a run calls: the struct, and its loading by symbol name.
+macro_rules! api {
+    ($($field:ident: $ty:ty = $symbol:literal,)*) => {
+        struct Api {
+            $($field: $ty,)*
+        }
+
+        impl Api {
+            fn load(lib: &Library, path: &str) -> Result<Self, String> {
+                Ok(Self {
+                    $($field: {
+                        // SAFETY: the symbol's type is the FMI 2.0 signature of that name (fmi2Functions.h).
+                        *unsafe { lib.get::<$ty>(concat!($symbol, "\0").as_bytes()) }
+                            .map_err(|e| format!("{path}: no {}: {e}", $symbol))?
+                    },)*
+                })
+            }
+        }
+    };
+}
+
+api! {
+    instantiate: Instantiate = "fmi2Instantiate",
+    free_instance: FreeInstance = "fmi2FreeInstance",
+    setup_experiment: SetupExperiment = "fmi2SetupExperiment",
+    enter_initialization_mode: Call = "fmi2EnterInitializationMode",
+    exit_initialization_mode: Call = "fmi2ExitInitializationMode",
+    reset: Call = "fmi2Reset",
+    set_real: SetValues<fmi2Real> = "fmi2SetReal",
+    set_integer: SetValues<fmi2Integer> = "fmi2SetInteger",
+    set_boolean: SetValues<fmi2Boolean> = "fmi2SetBoolean",
+    get_real: GetReal = "fmi2GetReal",
+    do_step: DoStep = "fmi2DoStep",
 }
 
 /// What the FMU logged at Warning and worse during the current run, as fmpy's logger proxy passes it
@@ -200,26 +205,7 @@ impl Instance {
         // SAFETY: loading runs the library's initializers; the FMU is what the user asked to run.
         let lib =
             unsafe { Library::new(library) }.map_err(|e| format!("{library}: cannot load: {e}"))?;
-        macro_rules! symbol {
-            ($name:literal) => {
-                // SAFETY: the symbol's type is the FMI 2.0 signature of that name (fmi2Functions.h).
-                *unsafe { lib.get(concat!($name, "\0").as_bytes()) }
-                    .map_err(|e| format!("{library}: no {}: {e}", $name))?
-            };
-        }
-        let api = Api {
-            instantiate: symbol!("fmi2Instantiate"),
-            free_instance: symbol!("fmi2FreeInstance"),
-            setup_experiment: symbol!("fmi2SetupExperiment"),
-            enter_initialization_mode: symbol!("fmi2EnterInitializationMode"),
-            exit_initialization_mode: symbol!("fmi2ExitInitializationMode"),
-            reset: symbol!("fmi2Reset"),
-            set_real: symbol!("fmi2SetReal"),
-            set_integer: symbol!("fmi2SetInteger"),
-            set_boolean: symbol!("fmi2SetBoolean"),
-            get_real: symbol!("fmi2GetReal"),
-            do_step: symbol!("fmi2DoStep"),
-        };
+        let api = Api::load(&lib, library)?;
         let log = Box::<Log>::default();
         let callbacks = Box::new(fmi2CallbackFunctions {
             // SAFETY: `record` takes the five fixed arguments; the FMU's printf arguments, if any, it
