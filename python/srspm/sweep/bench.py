@@ -76,7 +76,7 @@ def cpu(pids=()):
     """CPU s of this process, its descendants (a LocalCluster's nannies and workers) and `pids`."""
     me = psutil.Process()
     total = 0.0
-    for p in [me, *me.children(recursive=True), *(psutil.Process(pid) for pid in pids)]:
+    for p in {me, *me.children(recursive=True), *(psutil.Process(pid) for pid in pids)}:  # each once
         try:
             t = p.cpu_times()
             total += t.user + t.system
@@ -86,8 +86,9 @@ def cpu(pids=()):
 
 
 def best(f, repeats, client=None, pids=()):
-    """(wall s, CPU s, task CPU s) of f(), each the least of the repeats. Task CPU: the workers' time
-    inside their tasks (worker.stats), or, without a client, all of it."""
+    """(wall s, CPU s, task CPU s) of f(): the least wall time of the repeats, and the CPU times of the
+    repeat that took the least CPU. Task CPU: the workers' time inside their tasks (worker.stats), or,
+    without a client, all of it."""
 
     def task_cpu():
         return sum(c["task_cpu"] for c in client.run(worker.counters).values()) if client else 0.0
@@ -99,7 +100,8 @@ def best(f, repeats, client=None, pids=()):
         walls.append(time.perf_counter() - t0)
         cpus.append(cpu(pids) - c0)
         tasks.append(task_cpu() - k0 if client else cpus[-1])
-    return min(walls), min(cpus), min(tasks)
+    least = cpus.index(min(cpus))
+    return min(walls), cpus[least], tasks[least]
 
 
 def separate_cluster(n, directory):
