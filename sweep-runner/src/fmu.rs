@@ -266,8 +266,11 @@ impl Instance {
     /// Back to the instantiated state: fmi2Reset, or after fmi2Fatal or a refused reset, a new instance.
     fn fresh(&mut self) -> Result<bool, String> {
         let mut renewed = false;
-        if self.used {
-            // SAFETY: a live instance (fresh is only called on one).
+        if self.component.is_null() {
+            self.instantiate()?; // the last renewal failed: try again, never call into a NULL instance
+            renewed = true;
+        } else if self.used {
+            // SAFETY: a live instance (checked non-NULL above).
             if self.fatal || unsafe { (self.api.reset)(self.component) }.0 > WARNING {
                 self.free();
                 self.instantiate()?;
