@@ -1,4 +1,4 @@
-"""scripts/sweep-bench [SPEC ...] [--repeats N] [--workers N ...]: runs per second of sweeps (default
+"""scripts/sweep-bench [SPEC ...] [--repeats N] [--workers N ...] [--fmu PATH] [--json FILE]: runs per second of sweeps (default
 sweeps/singularity-map.toml and sweeps/payload-mismatch.toml) through fmpy and the native runner:
 a bare fmpy loop over the same runs (one instance, fmi2Reset, the same start values, steps and outputs;
 no metrics, no log, no dask), the bare native loop (the runner with no metrics: the model's own time,
@@ -189,6 +189,7 @@ def main(argv=None):
     p.add_argument("specs", nargs="*", default=[str(REPO / "sweeps" / s) for s in DEFAULT])
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--workers", type=int, nargs="+", default=[1, 2], metavar="N")
+    p.add_argument("--fmu", metavar="PATH", help="the FMU to sweep instead of each SPEC's `fmu`")
     p.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
     args = p.parse_args(argv)
     lib = native.library()
@@ -196,7 +197,7 @@ def main(argv=None):
           f"runner {lib}")
     figures = {}
     for path in args.specs:
-        figures[pathlib.Path(path).name] = bench(specs.load(path), lib, args.repeats, args.workers)
+        figures[pathlib.Path(path).name] = bench(specs.load(path, fmu=args.fmu), lib, args.repeats, args.workers)
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps(figures, indent=1))
     return 0
