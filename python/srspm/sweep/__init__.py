@@ -6,3 +6,6 @@ imports nothing: a worker imports ``srspm.sweep.worker`` alone, and ``--help`` a
 """
 
 MAX_CHUNK = 8  # runs per dask task at most (engine.chunk_size)
+# Through the native runner (a run costs about a tenth of an fmpy one): larger tasks keep the scheduler's share small.
+MAX_CHUNK_NATIVE = 32
+RUNNERS = ("auto", "native", "fmpy")  # engine.run's `runner`, scripts/sweep's --runner
