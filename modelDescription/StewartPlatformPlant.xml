@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformPlant"
-  guid="{4128d55d-bd6d-809a-8bf2-03825d9783dc}"
+  guid="{0e12eead-578b-869d-a9c8-2f5a16efe810}"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
   version="0.1.0"
@@ -466,7 +466,7 @@
       description="Actuator force in leg 1, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable
@@ -475,7 +475,7 @@
       description="Actuator force in leg 2, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable
@@ -484,7 +484,7 @@
       description="Actuator force in leg 3, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable
@@ -493,7 +493,7 @@
       description="Actuator force in leg 4, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable
@@ -502,7 +502,7 @@
       description="Actuator force in leg 5, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable
@@ -511,7 +511,7 @@
       description="Actuator force in leg 6, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable

@@ -2,7 +2,7 @@
 //! coordinates of the reduced plant and in the paper's 18 coordinates; and the controller alone, on a
 //! measured pose, with the checks the closed loop makes.
 
-use crate::kinematics::{check_legs, jacobian_of, joint_coordinates, legs, Vector18};
+use crate::kinematics::{check_legs, jacobian_of, joint_coordinates, legs, Unreachable, Vector18};
 use crate::linalg::{finite, SVD_EPS, SVD_ITERATIONS};
 use crate::paper;
 use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
@@ -417,6 +417,17 @@ impl Controller {
         let zero = Vector6::zeros();
         let legs = legs(m, x, &zero, &zero);
         check_legs(&legs).map_err(|why| SimError::Unreachable { time: t, why })?;
+        // A measured pose no leg can take, as a target's (`check_target`).
+        let s = &m.stroke;
+        if let Some(i) = (0..6).find(|&i| !(s.min..=s.max).contains(&legs[i].l)) {
+            let why = Unreachable::Stroke {
+                leg: i + 1,
+                length: legs[i].l,
+                min: s.min,
+                max: s.max,
+            };
+            return Err(SimError::Unreachable { time: t, why });
+        }
         if self.control.unbounded() {
             let j = jacobian_of(&legs);
             if j.determinant().signum() != self.det_sign {

@@ -4,7 +4,7 @@
 //! the paper's q = (l_1..l_6, φ_1..φ_6, ψ_1..ψ_6), with leg i along u_i = R_y(φ_i) R_x(ψ_i) e_z.
 
 use crate::linalg::procrustes;
-use crate::numbers::{List, Num};
+use crate::numbers::{List, Num, Sig};
 use crate::params::{limits, within, Mechanism, Param, ParamError};
 use crate::rotation::{omega_map, omega_map_rate, rodrigues, rotation};
 use crate::scalar::Real;
@@ -212,6 +212,13 @@ pub enum Unreachable {
     Orientation,
     /// Leg `leg` (1-based) would have zero length or point below the base plane.
     Leg { leg: usize, length: f64, u_z: f64 },
+    /// Leg `leg` (1-based) would be `length` long, outside its stroke [min, max].
+    Stroke {
+        leg: usize,
+        length: f64,
+        min: f64,
+        max: f64,
+    },
 }
 
 impl std::fmt::Display for Unreachable {
@@ -223,6 +230,18 @@ impl std::fmt::Display for Unreachable {
                 "leg {leg} cannot reach it (length {} m, u_z {}): it must have positive length and point upwards",
                 Num(*length),
                 Num(*u_z)
+            ),
+            Self::Stroke {
+                leg,
+                length,
+                min,
+                max,
+            } => write!(
+                f,
+                "leg {leg} would be {} m long, outside its stroke [{}, {}] m",
+                Sig(*length),
+                Num(*min),
+                Num(*max)
             ),
         }
     }

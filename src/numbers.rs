@@ -40,6 +40,44 @@ impl fmt::Display for Fixed {
     }
 }
 
+/// A computed number (a leg length, a margin) to 6 significant digits, trailing zeros dropped:
+/// `Sig(2.547272994138728)` shows "2.54727". The user's own numbers keep `Num`'s exact digits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sig(pub f64);
+
+impl fmt::Display for Sig {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if !plain(x) || x == 0.0 {
+            return write!(f, "{}", Num(format!("{x:.5e}").parse().unwrap_or(x)));
+        }
+        let digits = (5 - x.abs().log10().floor() as i32).max(0) as usize;
+        let text = format!("{x:.digits$}");
+        let text = if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            &text
+        };
+        write!(f, "{text}")
+    }
+}
+
+/// Computed numbers as "[a, b, …]", each `Sig`.
+pub struct SigList<'a>(pub &'a [f64]);
+
+impl fmt::Display for SigList<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "[")?;
+        for (i, v) in self.0.iter().enumerate() {
+            if i > 0 {
+                write!(f, ", ")?;
+            }
+            write!(f, "{}", Sig(*v))?;
+        }
+        write!(f, "]")
+    }
+}
+
 /// The six numbers of a pose or a force, as "[a, b, …]".
 pub struct List<'a>(pub &'a [f64]);
 
@@ -72,5 +110,15 @@ mod tests {
         assert_eq!(Fixed(0.7662051234, 6).to_string(), "0.766205");
         assert_eq!(Fixed(1e300, 3).to_string(), "1.000e300");
         assert_eq!(List(&[1.0, 1e154]).to_string(), "[1, 1e154]");
+        assert_eq!(Sig(2.547272994138728).to_string(), "2.54727");
+        assert_eq!(Sig(-997.2960000001).to_string(), "-997.296");
+        assert_eq!(Sig(1.5).to_string(), "1.5");
+        assert_eq!(Sig(2.0).to_string(), "2");
+        assert_eq!(Sig(1.234567891e300).to_string(), "1.23457e300");
+        assert_eq!(Sig(0.0).to_string(), "0");
+        assert_eq!(
+            SigList(&[2.547272994138728, 1e-7]).to_string(),
+            "[2.54727, 1e-7]"
+        );
     }
 }

@@ -1,7 +1,7 @@
 //! Mass data (docs/model.md, "Mass data"), the assembled mechanism, and the model's parameters by name.
 
 use crate::geometry::Geometry;
-use crate::numbers::Num;
+use crate::numbers::{Num, Sig};
 use crate::payload::{validate_wrench, Payload};
 use crate::stroke::Stroke;
 use nalgebra::{Vector3, Vector6};
@@ -510,7 +510,7 @@ impl Mechanism {
                     Param::LegCom(part),
                     format!(
                         "must lie on the leg: in [0, {}] m, the shortest leg at {at}, got {}",
-                        Num(shortest),
+                        Sig(shortest),
                         Num(body.com)
                     ),
                 ));

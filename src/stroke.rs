@@ -2,7 +2,7 @@
 //! crossing of a limit located inside an integrator step, and the planned path's check.
 
 use crate::kinematics::lengths_and_rates;
-use crate::numbers::{Fixed, Num};
+use crate::numbers::{Fixed, Num, Sig};
 use crate::params::{limits, positive, within, Mechanism, Param, ParamError};
 use crate::trajectory::Trajectory;
 use nalgebra::Vector6;
@@ -63,7 +63,7 @@ impl std::fmt::Display for Crossing {
             Fixed(self.time, 12),
             Num(self.bound),
             self.leg + 1,
-            Num(self.value),
+            Sig(self.value),
             Fixed(self.step_end, 12)
         )
     }

@@ -1,7 +1,7 @@
 //! The planned path (Section 5): each pose coordinate follows a cubic with zero end velocities, then holds.
 
 use crate::kinematics::{check_pose, legs};
-use crate::numbers::{List, Num};
+use crate::numbers::{List, Num, SigList};
 use crate::params::{limits, within, Mechanism, Param, ParamError};
 use crate::scalar::{lift, Real};
 use crate::sim::Input;
@@ -67,7 +67,7 @@ pub fn check_target(m: &Mechanism, u: &Input<6>) -> Result<(), ParamError> {
                 List(u.value.as_slice()),
                 Num(m.stroke.min),
                 Num(m.stroke.max),
-                List(lengths.as_slice())
+                SigList(lengths.as_slice())
             ),
         ));
     }

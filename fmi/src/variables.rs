@@ -393,6 +393,12 @@ pub trait Slave: Clone + Send + Sized + 'static {
     fn input_derivative_refused(_vr: usize, _order: i32) -> Option<String> {
         None
     }
+    /// The input whose value a derivative of `order` of the input `vr` is, if it is one (a rate
+    /// that is an input of its own): fmi2SetRealInputDerivatives checks the value against that
+    /// row's range, as fmi2SetReal of it would.
+    fn input_derivative_row(_vr: usize, _order: i32) -> Option<usize> {
+        None
+    }
     /// fmi2GetRealOutputDerivatives: the `order`-th time derivative of the Real output `vr` at
     /// the FMU's time. Called after [`Slave::outputs`] succeeded; the layer has checked that `vr`
     /// is an output and `order` in 1 ..= `MAX_OUTPUT_DERIVATIVE_ORDER`. `Err(msg)` (an order

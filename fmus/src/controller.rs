@@ -56,10 +56,10 @@ type S = StewartPlatformController;
 has_params!(StewartPlatformController);
 
 impl HasWrench for StewartPlatformController {
-    /// The model follows the target from the controller's time on, and feeds the wrench forward.
+    /// The model follows the target's polynomial, and feeds the wrench forward.
     fn loads_changed(&mut self) {
         self.out = OnceCell::new();
-        let (wrench, target) = (self.params.mechanism.wrench, self.target.input(self.time));
+        let (wrench, target) = (self.params.mechanism.wrench, self.target.input());
         if let Some(c) = &mut self.model {
             c.mechanism.wrench = wrench;
             c.trajectory.target = target;
@@ -73,6 +73,9 @@ impl HasLoads for StewartPlatformController {
     }
     fn target_mut(&mut self) -> &mut Target {
         &mut self.target
+    }
+    fn now(&self) -> f64 {
+        self.time
     }
 }
 
@@ -345,9 +348,19 @@ impl Slave for StewartPlatformController {
         // Element `index` of x_d (0-5), ẋ_d (6-11) or ẍ_d (12-17): its derivative is 6·order on.
         let k = v.index + 6 * order as usize;
         if v.name.starts_with("target") && k < 18 {
-            self.target.value[k / 6][k % 6] = value;
-            self.loads_changed();
+            loads::set_target(self, k, value);
         }
+    }
+
+    /// A derivative of target.* or target_rate.* is the value of target_rate.* or target_acc.*,
+    /// and passes that row's range.
+    fn input_derivative_row(vr: usize, order: i32) -> Option<usize> {
+        let v = &Self::variables()[vr];
+        let k = v.index + 6 * usize::try_from(order).ok()?;
+        let target = |w: &Variable<S>| w.name.starts_with("target") && w.index == k;
+        (v.name.starts_with("target") && k < 18)
+            .then(|| Self::variables().iter().position(target))
+            .flatten()
     }
 
     fn input_derivative_refused(vr: usize, order: i32) -> Option<String> {
@@ -482,14 +495,8 @@ impl Slave for StewartPlatformController {
     fn serialize(&self, out: &mut Vec<u8>) {
         put_f64s(out, rows::save_parameters(Self::variables(), self));
         put_f64s(out, interpolation::save(&self.measured));
-        put_f64s(out, self.target.value.iter().flatten().copied());
+        loads::save_target(out, &self.target);
         put_f64s(out, self.params.mechanism.wrench.iter().copied());
-        // Where the model's target polynomial starts.
-        let anchor = self
-            .model
-            .as_ref()
-            .and_then(|c| c.trajectory.target?.derivatives);
-        put_f64s(out, [anchor.map_or(0.0, |d| d.0)]);
         put_f64s(
             out,
             [
@@ -503,16 +510,17 @@ impl Slave for StewartPlatformController {
     fn deserialize(bytes: &[u8]) -> Result<Self, String> {
         let (mut s, mut saved) = Saved::open::<Self>(bytes)?;
         s.measured = interpolation::load(|what| saved.next(what))?;
-        for v in &mut s.target.value {
-            *v = saved.vector6("the target")?;
-        }
+        s.target = loads::load_target(&mut saved, s.target.follow)?;
         s.params.mechanism.wrench = saved.vector6("the wrench")?;
-        let anchor = saved.next("the target's time")?;
         s.start_time = saved.next("the start time")?;
         s.time = saved.next("the time")?;
         if saved.next("the initialization flag")? != 0.0 {
-            let mut model = s.controller()?;
-            model.trajectory.target = s.target.input(anchor);
+            // The parameters as initialization checked them; the target since is checked where
+            // the law uses it (one set unreachable is refused there, and stays in the state).
+            let mut without = s.clone();
+            without.target.follow = false;
+            let mut model = without.controller()?;
+            model.trajectory.target = s.target.input();
             s.model = Some(model);
         }
         Ok(s)

@@ -1,7 +1,7 @@
 //! What both Model Exchange FMUs share: the refusal of the paper's formulation, and the derivative
 //! cache behind the `pose_acc.*` outputs.
 
-use srspm::sim::{Formulation, SimError};
+use srspm::sim::Formulation;
 use std::cell::OnceCell;
 
 /// Refuses `model.formulation = 2` in Model Exchange (at fmi2ExitInitializationMode).
@@ -22,17 +22,15 @@ pub type Derivative = OnceCell<Result<[f64; 12], String>>;
 /// ẏ from `derivative` (the reduced formulation's 12 numbers), cached in `cell`.
 pub fn derivative(
     cell: &Derivative,
-    derivative: impl FnOnce() -> Option<Result<Vec<f64>, SimError>>,
+    derivative: impl FnOnce() -> Result<Vec<f64>, String>,
 ) -> &Result<[f64; 12], String> {
-    cell.get_or_init(|| match derivative() {
-        None => Err("not initialized".into()),
-        Some(Err(e)) => Err(e.to_string()),
-        Some(Ok(v)) => v.try_into().map_err(|v: Vec<f64>| {
+    cell.get_or_init(|| {
+        derivative()?.try_into().map_err(|v: Vec<f64>| {
             format!(
                 "{} derivatives, expected 12 (model.formulation = 1)",
                 v.len()
             )
-        }),
+        })
     })
 }
 
@@ -53,13 +51,22 @@ pub fn stop_if(
     }
 }
 
-/// Copies `src` into `dst`, which must have its length.
+/// Copies `src` into `dst`, which must have its length; refused unless every value is finite
+/// (no answer is a NaN or an infinity with fmi2OK).
 pub fn copy(dst: &mut [f64], src: &[f64]) -> Result<(), String> {
     if dst.len() != src.len() {
         return Err(format!(
             "{} values expected, {} given",
             src.len(),
             dst.len()
+        ));
+    }
+    if let Some(i) = src.iter().position(|v| !v.is_finite()) {
+        return Err(format!(
+            "value {} of {} is {}: the inputs or the state overflow the model",
+            i + 1,
+            src.len(),
+            fmi2::Num(src[i])
         ));
     }
     dst.copy_from_slice(src);
@@ -74,25 +81,28 @@ pub fn nominals(x: &mut [f64]) {
 }
 
 /// The run-state methods both FMUs share, for a type with `run: Option<$run>`, `out` and
-/// `derivative` (the caches) and `$params()` (the parameters the loop starts from): `out()` (the
-/// outputs at the current state, computed when first asked for; before initialization those of the
-/// default parameters, once per process: a `OnceLock` of plain numbers holds no heap memory),
-/// `changed()` (the state changed: the caches no longer hold), `running()` (the loop, or in
-/// initialization mode the one the parameters would start) and `run_mut()` (the loop after
-/// initialization, the caches dropped).
+/// `derivative` (the caches) and `$start()` (the loop the parameters and inputs as set start):
+/// `out()` (the outputs at the current state, computed when first asked for; in initialization
+/// mode those of the loop the values as set start, or of the defaults where those are refused, a
+/// `OnceLock` of plain numbers that holds no heap memory), `changed()` (the state changed: the
+/// caches no longer hold), `running()` (the loop, or in initialization mode the one the values as
+/// set would start), `run_mut()` (the loop after initialization, the caches dropped) and
+/// `checked_outputs()` (the body of `Slave::outputs`).
 #[macro_export]
 macro_rules! run_state {
-    ($run:ty, $outputs:ty, $params:ident) => {
+    ($run:ty, $outputs:ty, $start:ident) => {
         fn out(&self) -> &$outputs {
             static DEFAULT: std::sync::OnceLock<$outputs> = std::sync::OnceLock::new();
-            match &self.run {
-                Some(run) => self.out.get_or_init(|| run.outputs()),
-                None => DEFAULT.get_or_init(|| {
-                    <$run>::new(Default::default())
-                        .expect("the default parameters are valid")
-                        .outputs()
-                }),
-            }
+            self.out.get_or_init(|| match self.running() {
+                Ok(run) => run.outputs(),
+                Err(_) => DEFAULT
+                    .get_or_init(|| {
+                        <$run>::new(Default::default())
+                            .expect("the default parameters are valid")
+                            .outputs()
+                    })
+                    .clone(),
+            })
         }
 
         fn changed(&mut self) {
@@ -103,15 +113,24 @@ macro_rules! run_state {
         fn running(&self) -> Result<std::borrow::Cow<'_, $run>, String> {
             match &self.run {
                 Some(run) => Ok(std::borrow::Cow::Borrowed(run)),
-                None => <$run>::new(self.$params())
-                    .map(std::borrow::Cow::Owned)
-                    .map_err(|e| e.to_string()),
+                None => self.$start().map(std::borrow::Cow::Owned),
             }
         }
 
         fn run_mut(&mut self) -> Result<&mut $run, String> {
             self.changed();
             self.run.as_mut().ok_or_else(|| "not initialized".into())
+        }
+
+        /// In initialization mode from the values as set now; refused where the values are, or
+        /// where ẏ or any output is not finite, naming it.
+        fn checked_outputs(&mut self) -> Result<(), String> {
+            if self.run.is_none() {
+                self.changed();
+                self.running()?;
+            }
+            self.derivative().as_ref().map_err(Clone::clone)?;
+            $crate::finite_outputs(Self::variables(), self)
         }
     };
 }

@@ -72,6 +72,21 @@ pub fn inputs_text<S: 'static>(table: &[fmi2::Variable<S>], s: &S) -> String {
     inputs.join(", ")
 }
 
+/// `Ok` if every Real output of `s` is finite, else the first that is not, named.
+pub fn finite_outputs<S: 'static>(table: &[fmi2::Variable<S>], s: &S) -> Result<(), String> {
+    let real = |v: &&fmi2::Variable<S>| {
+        v.causality == fmi2::Causality::Output && matches!(v.access, fmi2::Access::Real { .. })
+    };
+    match table.iter().filter(real).find(|v| !v.value(s).is_finite()) {
+        Some(v) => Err(format!(
+            "{} is {} at this state: the inputs overflow the model",
+            v.name,
+            fmi2::Num(v.value(s))
+        )),
+        None => Ok(()),
+    }
+}
+
 pub fn put_f64s(out: &mut Vec<u8>, values: impl IntoIterator<Item = f64>) {
     for v in values {
         out.extend_from_slice(&v.to_le_bytes());

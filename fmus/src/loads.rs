@@ -9,12 +9,15 @@ use srspm::params::limits;
 use srspm::sim::{Input, Params, SimError};
 
 /// The external target as the inputs set it, and whether the loop follows it
-/// (`trajectory.source` = 2).
+/// (`trajectory.source` = 2): one polynomial in the model's time (docs/model.md, "How a set target
+/// evolves"), x_d(t) = x + ẋ (t − t_c) + ẍ (t − t_c)² / 2 from the time t_c of the last change.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Target {
     pub follow: bool,
-    /// x_d, ẋ_d, ẍ_d.
+    /// x, ẋ, ẍ at `anchor`.
     pub value: [Vector6<f64>; 3],
+    /// t_c: the model's time (since the start) of the last change.
+    pub anchor: f64,
 }
 
 impl Default for Target {
@@ -23,19 +26,63 @@ impl Default for Target {
         Self {
             follow: false,
             value: [paper_start(), Vector6::zeros(), Vector6::zeros()],
+            anchor: 0.0,
         }
     }
 }
 
 impl Target {
-    /// The target as the model follows it from time `t_c`, if it does.
-    pub fn input(&self, t_c: f64) -> Option<Input<6>> {
-        let [x, x_dot, x_ddot] = self.value;
-        self.follow.then_some(Input {
-            value: x,
-            derivatives: Some((t_c, x_dot, x_ddot)),
-        })
+    /// The polynomial, if the model follows it.
+    pub fn input(&self) -> Option<Input<6>> {
+        self.follow.then_some(self.polynomial())
     }
+
+    fn polynomial(&self) -> Input<6> {
+        let [x, x_dot, x_ddot] = self.value;
+        Input {
+            value: x,
+            derivatives: Some((self.anchor, x_dot, x_ddot)),
+        }
+    }
+
+    /// (x_d, ẋ_d, ẍ_d) at the model's time `t`.
+    pub fn at(&self, t: f64) -> [Vector6<f64>; 3] {
+        let (x, x_dot, x_ddot) = self.polynomial().taylor(t);
+        [x, x_dot, x_ddot]
+    }
+
+    /// Element `k` (0-17: x_d, ẋ_d, ẍ_d) set to `v` at the model's time `now`: the polynomial is
+    /// re-anchored at `now` (the same function) with that element replaced. A value it already has
+    /// there changes nothing; false then.
+    pub fn set(&mut self, now: f64, k: usize, v: f64) -> bool {
+        let mut c = self.at(now);
+        if c[k / 6][k % 6].to_bits() == v.to_bits() {
+            return false;
+        }
+        c[k / 6][k % 6] = v;
+        self.value = c;
+        self.anchor = now;
+        true
+    }
+}
+
+/// A [`Target`] as `Slave::serialize` writes it: x, ẋ, ẍ, then t_c.
+pub fn save_target(out: &mut Vec<u8>, t: &Target) {
+    crate::put_f64s(out, t.value.iter().flatten().copied());
+    crate::put_f64s(out, [t.anchor]);
+}
+
+/// The inverse of [`save_target`].
+pub fn load_target(saved: &mut crate::rows::Saved, follow: bool) -> Result<Target, String> {
+    let mut t = Target {
+        follow,
+        ..Target::default()
+    };
+    for v in &mut t.value {
+        *v = saved.vector6("the target")?;
+    }
+    t.anchor = saved.next("the target's time")?;
+    Ok(t)
 }
 
 /// An FMU with the wrench inputs (its value lives in `params.mechanism.wrench`).
@@ -49,11 +96,13 @@ pub trait HasWrench: HasParams {
 pub trait HasLoads: HasWrench {
     fn target(&self) -> &Target;
     fn target_mut(&mut self) -> &mut Target;
+    /// The model's time since the start (0 before initialization).
+    fn now(&self) -> f64;
 
-    /// The model's parameters: the prepared ones with the target as set at t = 0.
+    /// The model's parameters: the prepared ones with the target as set.
     fn model_params(&self) -> Params {
         let mut p = self.prepared_params();
-        p.trajectory.target = self.target().input(0.0);
+        p.trajectory.target = self.target().input();
         p
     }
 }
@@ -86,13 +135,16 @@ pub const fn source<T: HasLoads>() -> Variable<T> {
     .max(2.0)
 }
 
+/// The target's element now, on its polynomial.
 fn get_target<T: HasLoads>(s: &T, i: usize) -> f64 {
-    s.target().value[i / 6][i % 6]
+    s.target().at(s.now())[i / 6][i % 6]
 }
 
-fn set_target<T: HasLoads>(s: &mut T, i: usize, v: f64) {
-    s.target_mut().value[i / 6][i % 6] = v;
-    s.loads_changed();
+pub(crate) fn set_target<T: HasLoads>(s: &mut T, i: usize, v: f64) {
+    let now = s.now();
+    if s.target_mut().set(now, i, v) {
+        s.loads_changed();
+    }
 }
 
 /// A target input: element `i % 6` of x_d, ẋ_d or ẍ_d (`i / 6`), within the model's ranges.
@@ -160,8 +212,11 @@ fn get_wrench<T: HasWrench>(s: &T, i: usize) -> f64 {
 }
 
 fn set_wrench<T: HasWrench>(s: &mut T, i: usize, v: f64) {
-    s.params_mut().mechanism.wrench[i] = v;
-    s.loads_changed();
+    let w = &mut s.params_mut().mechanism.wrench[i];
+    if w.to_bits() != v.to_bits() {
+        *w = v;
+        s.loads_changed();
+    }
 }
 
 const N_M: Option<&str> = Some("N.m");

@@ -62,14 +62,52 @@ pub fn name<S: Clone, P: Parameters>(
     }
 }
 
-/// The error as the user of the FMU reads it: "<variable>: <why>".
-pub fn message<S: Clone, P: Parameters>(
+/// The error as the user of the FMU reads it: "<variable>: <why>" when the user set that
+/// variable; else (a default made invalid by another value, or a start pose the values set move)
+/// the values set away from their defaults first, which are what the user can change:
+/// "leg.stroke.min = 3: with it, leg.stroke.max (not set) must be > …", "geometry.r_t = 2: with
+/// it, the start pose (initial.offset not set) puts a leg outside …".
+pub fn message<S: fmi2::Slave, P: Parameters>(
     table: &[Variable<S>],
     s: &S,
     model: impl Fn(&S) -> P,
     e: &ParamError,
 ) -> String {
-    format!("{}: {}", name(table, s, model, e.param), e.message)
+    let blamed = name(table, s, model, e.param);
+    let defaults = S::new();
+    let differs = |v: &Variable<S>| v.value(s).to_bits() != v.value(&defaults).to_bits();
+    let settable =
+        |v: &&Variable<S>| matches!(v.causality, Causality::Parameter | Causality::Input);
+    let rows: Vec<&Variable<S>> = table
+        .iter()
+        .filter(settable)
+        .filter(|v| {
+            v.name == blamed
+                || v.name
+                    .strip_prefix(blamed.as_str())
+                    .is_some_and(|r| r.starts_with('.'))
+        })
+        .collect();
+    let changed: Vec<String> = table
+        .iter()
+        .filter(settable)
+        .filter(|v| differs(v))
+        .map(|v| format!("{} = {}", v.name, fmi2::Num(v.value(s))))
+        .collect();
+    if rows.is_empty() || rows.iter().any(|v| differs(v)) || changed.is_empty() {
+        return format!("{blamed}: {}", e.message);
+    }
+    let pose = matches!(
+        e.param,
+        Param::Start(None) | Param::InitialOffset(None) | Param::InitialPose(None)
+    );
+    let what = if pose {
+        format!("the start pose ({blamed} not set)")
+    } else {
+        format!("{blamed} (not set)")
+    };
+    let with = if changed.len() == 1 { "it" } else { "them" };
+    format!("{}: with {with}, {what} {}", changed.join(", "), e.message)
 }
 
 #[cfg(test)]

@@ -15,9 +15,9 @@ use fmi2::{
     Unit, Variable,
 };
 use nalgebra::Vector6;
+use srspm::params::limits;
 use srspm::sim::{Input, InputChange, OpenLoop, Params, PlantOutputs, PlantParams};
 use std::cell::OnceCell;
-use std::sync::OnceLock;
 
 /// Instance data: parameters (the initial pose lives in `params.trajectory.start`), the forces as
 /// last set (a polynomial in the plant's time since the start), and the plant after initialization.
@@ -57,19 +57,9 @@ fn force(s: &S, i: usize) -> f64 {
 fn set_force(s: &mut S, i: usize, v: f64) {
     s.set_forces(i, 0, v);
 }
-/// Before initialization: that of the default parameters, as every output (`out`).
+/// NaN where there is none: `outputs` refuses it first.
 fn pose_acc(s: &S, i: usize) -> f64 {
-    // Plain numbers: a static holds no heap memory.
-    static DEFAULT: OnceLock<[f64; 12]> = OnceLock::new();
-    match &s.run {
-        Some(_) => s.derivative().as_ref().map_or(f64::NAN, |d| d[6 + i]),
-        None => DEFAULT.get_or_init(|| {
-            let run =
-                OpenLoop::new(PlantParams::default()).expect("the default parameters are valid");
-            let d = exchange::derivative(&OnceCell::new(), || Some(run.derivative())).clone();
-            d.unwrap_or([f64::NAN; 12])
-        })[6 + i],
-    }
+    s.derivative().as_ref().map_or(f64::NAN, |d| d[6 + i])
 }
 fn pose(s: &S, i: usize) -> f64 {
     s.out().pose[i]
@@ -133,14 +123,28 @@ const INITIAL: [Variable<S>; 12] = [
     param::<S, Rate>("initial.rate.c3", PER_S, "Initial rate of c3", 5),
 ];
 
+/// A leg force input, within ±`limits::FORCE` (the wrench's range and the force limit's ceiling).
+const fn force_row(
+    name: &'static str,
+    unit: Option<&'static str>,
+    description: &'static str,
+    get: fn(&S, usize) -> f64,
+    set: fn(&mut S, usize, f64),
+    index: usize,
+) -> Variable<S> {
+    input(name, unit, description, get, set, index)
+        .min(-limits::FORCE)
+        .max(limits::FORCE)
+}
+
 #[rustfmt::skip]
 const FORCES: [Variable<S>; 6] = [
-    input("force[1]", N, "Actuator force in leg 1, positive extending, held over the step (or on its derivatives)", force, set_force, 0),
-    input("force[2]", N, "Actuator force in leg 2, positive extending, held over the step (or on its derivatives)", force, set_force, 1),
-    input("force[3]", N, "Actuator force in leg 3, positive extending, held over the step (or on its derivatives)", force, set_force, 2),
-    input("force[4]", N, "Actuator force in leg 4, positive extending, held over the step (or on its derivatives)", force, set_force, 3),
-    input("force[5]", N, "Actuator force in leg 5, positive extending, held over the step (or on its derivatives)", force, set_force, 4),
-    input("force[6]", N, "Actuator force in leg 6, positive extending, held over the step (or on its derivatives)", force, set_force, 5),
+    force_row("force[1]", N, "Actuator force in leg 1, positive extending, held over the step (or on its derivatives)", force, set_force, 0),
+    force_row("force[2]", N, "Actuator force in leg 2, positive extending, held over the step (or on its derivatives)", force, set_force, 1),
+    force_row("force[3]", N, "Actuator force in leg 3, positive extending, held over the step (or on its derivatives)", force, set_force, 2),
+    force_row("force[4]", N, "Actuator force in leg 4, positive extending, held over the step (or on its derivatives)", force, set_force, 3),
+    force_row("force[5]", N, "Actuator force in leg 5, positive extending, held over the step (or on its derivatives)", force, set_force, 4),
+    force_row("force[6]", N, "Actuator force in leg 6, positive extending, held over the step (or on its derivatives)", force, set_force, 5),
 ];
 
 // The forces act through the dynamics only: no output but `pose_acc.*` depends directly on them.
@@ -180,7 +184,17 @@ const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
 static VARIABLES: [Variable<S>; TABLE.len()] = TABLE;
 
 impl StewartPlatformPlant {
-    crate::run_state!(OpenLoop, PlantOutputs, plant_params);
+    crate::run_state!(OpenLoop, PlantOutputs, start);
+
+    /// The plant the parameters and inputs as set start; the error names the parameter.
+    fn start(&self) -> Result<OpenLoop, String> {
+        let mut run = OpenLoop::new(self.plant_params())
+            .map_err(|e| names::message(Self::variables(), self, Self::plant_params, &e))?;
+        run.set_input(&self.forces)
+            .and_then(|()| run.set_wrench(&self.params.mechanism.wrench))
+            .map_err(|e| e.to_string())?;
+        Ok(run)
+    }
 
     /// The plant's parameters: its initial pose is kept in `params.trajectory.start`.
     pub fn plant_params(&self) -> PlantParams {
@@ -197,13 +211,46 @@ impl StewartPlatformPlant {
 
     fn derivative(&self) -> &Result<[f64; 12], String> {
         exchange::derivative(&self.derivative, || {
-            self.run.as_ref().map(OpenLoop::derivative)
+            self.running()?.derivative().map_err(|e| e.to_string())
         })
     }
 
     /// The plant's time since the start (0 before initialization).
     fn now(&self) -> f64 {
         self.run.as_ref().map_or(0.0, OpenLoop::time)
+    }
+
+    /// The forces on their polynomial within their rows' range up to `t_end` (at its ends and at
+    /// its extremum): else the message names the force and its derivatives.
+    fn forces_within(&self, t_end: f64) -> Result<(), String> {
+        let Some((t_c, rate, acc)) = self.forces.derivatives else {
+            return Ok(());
+        };
+        let now = self.now();
+        for (i, v) in FORCES.iter().enumerate() {
+            let vertex = (acc[i] != 0.0).then(|| t_c - rate[i] / acc[i]);
+            let times = [
+                Some(now),
+                Some(t_end),
+                vertex.filter(|t| (now..=t_end).contains(t)),
+            ];
+            for time in times.into_iter().flatten() {
+                let f = self.forces.at(time)[i];
+                if let Err(e) = v.check(f) {
+                    return Err(format!(
+                        "{} on its derivatives (order 1 = {} N/s, order 2 = {} N/s2 from t = {} s, \
+                         set by fmi2SetRealInputDerivatives) is {} N at t = {} s: {e}",
+                        v.name,
+                        fmi2::Num(rate[i]),
+                        fmi2::Num(acc[i]),
+                        fmi2::Num(t_c + self.start_time),
+                        fmi2::Num(f),
+                        fmi2::Num(time + self.start_time),
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Coefficient `order` of force `i` (see `interpolation::set`), at once in the running plant.
@@ -298,11 +345,7 @@ impl Slave for StewartPlatformPlant {
         if let Some(tol) = tolerance {
             self.params.tolerance = tol;
         }
-        let mut run = OpenLoop::new(self.plant_params())
-            .map_err(|e| names::message(Self::variables(), self, Self::plant_params, &e))?;
-        run.set_input(&self.forces)
-            .and_then(|()| run.set_wrench(&self.params.mechanism.wrench))
-            .map_err(|e| e.to_string())?;
+        let run = self.start()?;
         self.changed();
         self.start_time = start_time;
         self.run = Some(run);
@@ -310,6 +353,8 @@ impl Slave for StewartPlatformPlant {
     }
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), StepError> {
+        self.forces_within(t + h - self.start_time)
+            .map_err(StepError::Discard)?;
         let run = self
             .run
             .as_mut()
@@ -325,6 +370,11 @@ impl Slave for StewartPlatformPlant {
                 inputs_text(Self::variables(), self)
             ))
         })
+    }
+
+    /// Refused wherever an output is not finite, naming it.
+    fn outputs(&mut self) -> Result<(), String> {
+        self.checked_outputs()
     }
 
     fn serialize(&self, out: &mut Vec<u8>) {

@@ -11,9 +11,8 @@ use fmi2::{
     Unit, Variable,
 };
 use nalgebra::Vector6;
-use srspm::sim::{ClosedLoop, InputChange, Outputs, Params};
+use srspm::sim::{ClosedLoop, InputChange, Outputs, Params, SimError};
 use std::cell::OnceCell;
-use std::sync::OnceLock;
 
 /// The FMU's instance data: parameters as set, and the running loop after initialization.
 #[derive(Clone, Debug)]
@@ -29,8 +28,11 @@ pub struct StewartPlatform {
     saturation_logged: bool,
     /// The target inputs (docs/model.md, "External target").
     target: Target,
-    /// Why the running loop refused the inputs as last set (Model Exchange), naming them.
-    input_error: Option<String>,
+    /// The target as set at initialization, where the loop started from.
+    started: Target,
+    /// Why the running loop refused the inputs as last set: until they change, no outputs, no
+    /// derivatives and no step.
+    input_error: Option<SimError>,
 }
 
 type S = StewartPlatform;
@@ -50,6 +52,9 @@ impl HasLoads for StewartPlatform {
     }
     fn target_mut(&mut self) -> &mut Target {
         &mut self.target
+    }
+    fn now(&self) -> f64 {
+        self.run.as_ref().map_or(0.0, ClosedLoop::time)
     }
 }
 
@@ -82,18 +87,9 @@ fn pose_rate(s: &S, i: usize) -> f64 {
         .as_ref()
         .map_or(s.params.initial_rate[i], |run| run.pose().1[i])
 }
-/// Before initialization: that of the default parameters, as every output (`out`).
+/// NaN where there is none: `outputs` refuses it first.
 fn pose_acc(s: &S, i: usize) -> f64 {
-    // Plain numbers: a static holds no heap memory.
-    static DEFAULT: OnceLock<[f64; 12]> = OnceLock::new();
-    match &s.run {
-        Some(_) => s.derivative().as_ref().map_or(f64::NAN, |d| d[6 + i]),
-        None => DEFAULT.get_or_init(|| {
-            let run = ClosedLoop::new(Params::default()).expect("the default parameters are valid");
-            let d = exchange::derivative(&OnceCell::new(), || Some(run.derivative())).clone();
-            d.unwrap_or([f64::NAN; 12])
-        })[6 + i],
-    }
+    s.derivative().as_ref().map_or(f64::NAN, |d| d[6 + i])
 }
 fn cue(s: &S, i: usize) -> f64 {
     let o = s.out();
@@ -181,28 +177,43 @@ const TABLE: [Variable<S>; fmi2::table_len(PARTS)] = fmi2::table(PARTS);
 static VARIABLES: [Variable<S>; TABLE.len()] = TABLE;
 
 impl StewartPlatform {
-    crate::run_state!(ClosedLoop, Outputs, model_params);
+    crate::run_state!(ClosedLoop, Outputs, start);
+
+    /// The loop the parameters and inputs as set start; the error names the parameter.
+    fn start(&self) -> Result<ClosedLoop, String> {
+        let model = |s: &Self| s.model_params();
+        ClosedLoop::new(self.model_params())
+            .map_err(|e| names::message(Self::variables(), self, model, &e))
+    }
 
     fn derivative(&self) -> &Result<[f64; 12], String> {
-        if let Some(e) = &self.input_error {
-            return self.derivative.get_or_init(|| Err(e.clone()));
+        if let Some(e) = self.refusal() {
+            return self.derivative.get_or_init(|| Err(e));
         }
         exchange::derivative(&self.derivative, || {
-            self.run.as_ref().map(ClosedLoop::derivative)
+            self.running()?.derivative().map_err(|e| e.to_string())
         })
     }
 
-    /// Hands the target and the wrench as set on to the running loop (the target from the loop's
-    /// time on); the error names the inputs and the time.
-    fn hand_on(&mut self) -> Result<(), String> {
+    /// Why the inputs as set are refused, at the time now; the message names the inputs.
+    fn refusal(&self) -> Option<String> {
+        let mut e = self.input_error.clone()?;
+        if let SimError::Target { time, .. } | SimError::Input { time, .. } = &mut e {
+            *time = self.now() + self.start_time;
+        }
+        Some(loads::target_message(Self::variables(), self, &e))
+    }
+
+    /// Hands the target and the wrench as set on to the running loop; a refusal keeps the loop's.
+    fn hand_on(&mut self) -> Result<(), SimError> {
         let Some(run) = self.run.as_mut() else {
             return Ok(());
         };
-        let [x, x_dot, x_ddot] = self.target.value;
-        let result = run
-            .set_wrench(&self.params.mechanism.wrench)
-            .and_then(|()| run.set_target(&x, &x_dot, &x_ddot));
-        result.map_err(|e| loads::target_message(Self::variables(), self, &e))
+        run.set_wrench(&self.params.mechanism.wrench)?;
+        match self.target.input() {
+            Some(target) => run.set_target_input(target),
+            None => Ok(()),
+        }
     }
 
     /// The running loop (after initialization).
@@ -237,6 +248,7 @@ impl Slave for StewartPlatform {
             derivative: OnceCell::new(),
             saturation_logged: false,
             target: Target::default(),
+            started: Target::default(),
             input_error: None,
         }
     }
@@ -252,7 +264,7 @@ impl Slave for StewartPlatform {
         }
         let model = |s: &Self| s.model_params();
         let named = |e| names::message(Self::variables(), self, model, &e);
-        let run = ClosedLoop::new(self.model_params()).map_err(named)?;
+        let run = self.start()?;
         if self.target.follow {
             log.info("trajectory.source = 2: the target inputs are checked as they are set");
         } else {
@@ -269,16 +281,19 @@ impl Slave for StewartPlatform {
         self.changed();
         self.start_time = start_time;
         self.run = Some(run);
+        self.started = self.target;
         self.saturation_logged = false;
-        self.hand_on()
+        self.input_error = None;
+        Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), StepError> {
         if self.run.is_none() {
             return Err(StepError::Error("not initialized".into()));
         }
-        // The inputs as set now hold from the step's start (the target as its polynomial).
-        self.hand_on().map_err(StepError::Discard)?;
+        if let Some(e) = self.refusal() {
+            return Err(StepError::Discard(e));
+        }
         let start = self.start_time;
         let run = self
             .run
@@ -304,6 +319,14 @@ impl Slave for StewartPlatform {
         result.map_err(StepError::Discard)
     }
 
+    /// Refused while the inputs as set are (naming them), and wherever an output is not finite.
+    fn outputs(&mut self) -> Result<(), String> {
+        match self.refusal() {
+            Some(e) => Err(e),
+            None => self.checked_outputs(),
+        }
+    }
+
     /// Every parameter through the table, then the loop's dynamic state.
     fn serialize(&self, out: &mut Vec<u8>) {
         put_f64s(out, rows::save_parameters(Self::variables(), self));
@@ -315,11 +338,10 @@ impl Slave for StewartPlatform {
                 f64::from(u8::from(self.saturation_logged)),
             ],
         );
-        put_f64s(out, self.target.value.iter().flatten().copied());
+        for t in [&self.target, &self.started] {
+            loads::save_target(out, t);
+        }
         put_f64s(out, self.params.mechanism.wrench.iter().copied());
-        // Where the loop's target polynomial starts.
-        let anchor = self.run.as_ref().and_then(|r| r.target()?.derivatives);
-        put_f64s(out, [anchor.map_or(0.0, |d| d.0)]);
         if let Some(run) = &self.run {
             put_f64s(out, run.save());
         }
@@ -330,23 +352,31 @@ impl Slave for StewartPlatform {
         s.params.tolerance = saved.next("the tolerance")?;
         s.start_time = saved.next("the start time")?;
         s.saturation_logged = saved.next("the saturation flag")? != 0.0;
-        for v in &mut s.target.value {
-            *v = saved.vector6("the target")?;
+        let follow = s.target.follow;
+        for t in [&mut s.target, &mut s.started] {
+            *t = loads::load_target(&mut saved, follow)?;
         }
         s.params.mechanism.wrench = saved.vector6("the wrench")?;
-        let anchor = saved.next("the target's time")?;
         let rest = saved.rest()?;
         if !rest.is_empty() {
-            let mut run = ClosedLoop::new(s.model_params())
-                .map_err(|e| names::message(Self::variables(), &s, Self::model_params, &e))?;
+            // The loop as it started (its initial pose and det J's sign), then its saved state,
+            // the target it follows included.
+            let started = Self {
+                target: s.started,
+                ..s.clone()
+            };
+            let mut run = started.start()?;
             run.load(&rest)?;
-            if let Some(target) = s.target.input(anchor) {
-                run.set_target_input(target).map_err(|e| e.to_string())?;
-            }
-            run.set_wrench(&s.params.mechanism.wrench)
-                .map_err(|e| e.to_string())?;
             s.changed();
             s.run = Some(run);
+            // Inputs the loop refused stay refused.
+            let handed = s.run.as_ref().is_some_and(|r| {
+                r.target() == s.target.input()
+                    && r.params().mechanism.wrench == s.params.mechanism.wrench
+            });
+            if !handed {
+                s.input_error = s.hand_on().err();
+            }
         }
         Ok(s)
     }
@@ -384,6 +414,9 @@ impl ModelExchange for StewartPlatform {
         out: &mut [f64],
     ) -> Result<(), String> {
         let run = self.run.as_ref().ok_or("not initialized")?;
+        if let Some(e) = self.refusal() {
+            return Err(e);
+        }
         let mut change = InputChange::default();
         if du.iter().any(|v| *v != 0.0) {
             if du.len() != 24 {

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="StewartPlatformPlant"
-  instantiationToken="4128d55d-bd6d-809a-8bf2-03825d9783dc"
+  instantiationToken="0e12eead-578b-869d-a9c8-2f5a16efe810"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
   version="0.1.0"
@@ -432,6 +432,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="force[2]"
@@ -440,6 +442,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="force[3]"
@@ -448,6 +452,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="force[4]"
@@ -456,6 +462,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="force[5]"
@@ -464,6 +472,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="force[6]"
@@ -472,6 +482,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="pose.x"

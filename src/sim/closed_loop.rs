@@ -344,6 +344,12 @@ impl ClosedLoop {
     pub fn save(&self) -> Vec<f64> {
         let mut v = vec![self.sampler.samples as f64, self.det_sign];
         v.extend(self.sampler.held.value.iter());
+        // The target followed now (its polynomial: t_c, x_d, ẋ_d, ẍ_d), if the loop follows one.
+        if let Some(u) = &self.params.trajectory.target {
+            let (t_c, rate, acc) = u.derivatives.unwrap_or_default();
+            v.push(t_c);
+            v.extend(u.value.iter().chain(&rate).chain(&acc));
+        }
         self.motion.save(&mut v);
         v
     }
@@ -382,9 +388,34 @@ impl ClosedLoop {
         }
         let mut lp = self.clone();
         lp.sampler.held = held;
+        let mut motion_at = HEAD;
+        if self.params.trajectory.target.is_some() {
+            const TARGET: usize = 19;
+            let Some(r) = saved.get(HEAD..HEAD + TARGET) else {
+                return Err("a saved loop that follows a target ends before the target".into());
+            };
+            let target = Input {
+                value: Vector6::from_column_slice(&r[1..7]),
+                derivatives: Some((
+                    r[0],
+                    Vector6::from_column_slice(&r[7..13]),
+                    Vector6::from_column_slice(&r[13..19]),
+                )),
+            };
+            if !target.is_finite() {
+                return Err(format!("the saved target is not finite: {}", List(r)));
+            }
+            check_target(&self.params.mechanism, &target)
+                .map_err(|e| format!("the saved target: {e}"))?;
+            lp.params.trajectory.target = Some(target);
+            motion_at += TARGET;
+        }
         let m = &self.params.mechanism;
-        lp.motion
-            .load(m, &drive(&lp.params, &lp.sampler, None), &saved[HEAD..])?;
+        lp.motion.load(
+            m,
+            &drive(&lp.params, &lp.sampler, None),
+            &saved[motion_at..],
+        )?;
         let period = lp.sampler.period;
         if period > 0.0 {
             // Sample k is taken at k·T_s once the loop reaches it: 1 + ⌊t / T_s⌋ of them, or one fewer
@@ -412,18 +443,9 @@ impl ClosedLoop {
 impl ClosedLoop {
     /// Sets the time and the continuous state (checked, see `Motion::set_state`).
     pub fn set_state(&mut self, time: f64, y: &[f64]) -> Result<(), SimError> {
-        self.motion.set_state(&self.params.mechanism, time, y)?;
-        // An importer's inputs hold at the time it sets: the target's polynomial starts there.
-        if let Some((t_c, ..)) = self
-            .params
-            .trajectory
-            .target
-            .as_mut()
-            .and_then(|u| u.derivatives.as_mut())
-        {
-            *t_c = time;
-        }
-        Ok(())
+        // The target's polynomial is a function of time (docs/model.md, "How a set target
+        // evolves"): it goes on from its own t_c.
+        self.motion.set_state(&self.params.mechanism, time, y)
     }
 
     /// ẏ at the current time and state, under the held sample or the continuous law.

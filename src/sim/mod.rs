@@ -22,7 +22,7 @@ pub use plant::{PaperPlant, Plant, ReducedPlant};
 
 use crate::control::Control;
 use crate::kinematics::{check_pose, halfway_end, legs, paper_start, Unreachable};
-use crate::numbers::{Fixed, List, Num};
+use crate::numbers::{Fixed, List, Num, SigList};
 use crate::params::{limits, within, Mechanism, Param, ParamError, Parameters};
 use crate::stroke::Crossing;
 use crate::trajectory::Trajectory;
@@ -99,7 +99,7 @@ fn check_start(
                 "puts a leg outside its stroke [{}, {}] m: leg lengths {}",
                 Num(s.min),
                 Num(s.max),
-                List(&lengths)
+                SigList(&lengths)
             ),
         ));
     }

@@ -68,6 +68,11 @@ int load_fmu(Fmu *fmu, const char *dir, const char *id) {
     }
     if (!attr(strstr(xml, "<fmiModelDescription"), "guid", fmu->guid, sizeof fmu->guid))
         fail("%s: no guid in modelDescription.xml", id);
+    char nz[16] = "0";
+    attr(strstr(xml, "<fmiModelDescription"), "numberOfEventIndicators", nz, sizeof nz);
+    fmu->nz = atoi(nz);
+    for (const char *p = strstr(xml, "derivative=\""); p; p = strstr(p + 1, "derivative=\""))
+        fmu->nx++;
     for (const char *p = strstr(xml, "<ScalarVariable"); p && fmu->nvars < MAX_VARS;
          p = strstr(p + 1, "<ScalarVariable")) {
         Var *v = &fmu->vars[fmu->nvars++];
@@ -97,13 +102,27 @@ int load_fmu(Fmu *fmu, const char *dir, const char *id) {
         "GetDirectionalDerivative", "SetRealInputDerivatives", "GetRealOutputDerivatives",
         "DoStep", "CancelStep", "GetStatus", "GetRealStatus", "GetIntegerStatus",
         "GetBooleanStatus", "GetStringStatus"};
-    void **slots = (void **)&fmu->f;
+    Fmi2 raw;
+    void **slots = (void **)&raw;
     for (int i = 0; i < FMI2_NFUNCS; i++) {
         char sym[64];
         snprintf(sym, sizeof sym, "fmi2%s", names[i]);
         slots[i] = dlsym(so, sym);
         if (!slots[i]) fail("%s: no symbol %s", id, sym);
     }
+    /* Model Exchange, where the FMU offers it (NULL otherwise). */
+    static const char *me_names[] = {"EnterEventMode",      "NewDiscreteStates",
+                                     "EnterContinuousTimeMode", "SetTime",
+                                     "SetContinuousStates", "GetDerivatives",
+                                     "GetEventIndicators",  "GetContinuousStates"};
+    Fmi2Me raw_me;
+    void **me_slots = (void **)&raw_me;
+    for (size_t i = 0; i < sizeof me_names / sizeof *me_names; i++) {
+        char sym[64];
+        snprintf(sym, sizeof sym, "fmi2%s", me_names[i]);
+        me_slots[i] = dlsym(so, sym);
+    }
+    rule_wrap(fmu, &raw, &raw_me);
     return 1;
 }
 

@@ -18,15 +18,41 @@ typedef struct {
     char type[16]; /* Real, Integer, Boolean */
 } Var;
 
-/* One unzipped, dlopened FMU. */
+typedef struct {
+    fmi2Boolean newDiscreteStatesNeeded, terminateSimulation, nominalsOfContinuousStatesChanged,
+        valuesOfContinuousStatesChanged, nextEventTimeDefined;
+    fmi2Real nextEventTime;
+} fmi2EventInfo;
+
+/* The Model Exchange functions the suite calls. */
+typedef struct {
+    fmi2Status (*EnterEventMode)(fmi2Component);
+    fmi2Status (*NewDiscreteStates)(fmi2Component, fmi2EventInfo *);
+    fmi2Status (*EnterContinuousTimeMode)(fmi2Component);
+    fmi2Status (*SetTime)(fmi2Component, fmi2Real);
+    fmi2Status (*SetContinuousStates)(fmi2Component, const fmi2Real[], size_t);
+    fmi2Status (*GetDerivatives)(fmi2Component, fmi2Real[], size_t);
+    fmi2Status (*GetEventIndicators)(fmi2Component, fmi2Real[], size_t);
+    fmi2Status (*GetContinuousStates)(fmi2Component, fmi2Real[], size_t);
+} Fmi2Me;
+
+/* One unzipped, dlopened FMU. Its function tables `f` and `me` call the FMU through the suite's
+ * rule (rule.c): after every call, no fmi2OK or fmi2Warning with a non-finite output,
+ * derivative or event indicator. */
 typedef struct {
     const char *id; /* model identifier */
     char guid[64];
     char resources[4200];
     Fmi2 f;
+    Fmi2Me me;
     Var vars[MAX_VARS];
     int nvars;
+    int nx, nz; /* continuous states and event indicators (Model Exchange) */
 } Fmu;
+
+/* rule.c: `f` and `me` of `fmu` replaced by the checking wrappers over `raw` and `raw_me`. */
+void rule_wrap(Fmu *fmu, const Fmi2 *raw, const Fmi2Me *raw_me);
+extern long g_rule_checks; /* calls after which the rule was checked */
 
 /* What the logger saw during the current call. */
 typedef struct {

@@ -151,25 +151,37 @@ static void items123_inputs(const char *dir) {
     printf("  %d absurd controller inputs tried\n", tried_inputs);
 }
 
-/* Items 2-3 on the plant's inputs: huge forces give a step that ends (the watchdog) with finite
- * outputs, or a refusal naming the force and its value. */
+/* Items 2-3 on the plant's inputs: a force beyond the rows' range (±1e9 N) is refused by
+ * fmi2SetReal naming the force, the value and the range, and the outputs stay finite; 1e9 N
+ * gives a step that ends (the watchdog) with finite outputs, or a refusal naming the force. */
 static void items23_plant_inputs(const char *dir) {
     const Fmu *f = fmu(dir, 1);
     if (!f) return;
-    static const double big[] = {1e154, -1e154, 1e300, -1e300, 1e9};
-    static const char *text[] = {"1e154", "-1e154", "1e300", "-1e300", "1e9"};
+    static const double big[] = {1e154, -1e154, 1e300, -1e300, 1.7e308, 1e9};
+    static const char *text[] = {"1e154", "-1e154", "1e300", "-1e300", "1.7e308", "1e9"};
     int tried = 0, refusals = 0;
     for (int i = 1; i <= 6; i++)
-        for (int b = 0; b < 5; b++) {
+        for (int b = 0; b < 6; b++) {
             char name[16], what[96];
             snprintf(name, sizeof name, "force[%d]", i);
             snprintf(what, sizeof what, "%s: input %s = %s", f->id, name, text[b]);
             fmi2Component c = new_instance(f, 1);
             accepted(f, c, f->f.ExitInitializationMode(c), what);
-            accepted(f, c, set_real(f, c, name, big[b]), what);
             log_clear();
-            fmi2Status s = f->f.DoStep(c, 0.0, 1e-3, fmi2True);
+            fmi2Status s = set_real(f, c, name, big[b]);
             tried++;
+            if (fabs(big[b]) > 1e9) {
+                refusals++;
+                if (refused(s, what, name, text[b]) && !strstr(g_log.text, "max =") &&
+                    !strstr(g_log.text, "min ="))
+                    fail("%s: the refusal states no range: %.500s", what, g_log.text);
+                accepted(f, c, f->f.DoStep(c, 0.0, 1e-3, fmi2True), what);
+                f->f.FreeInstance(c);
+                continue;
+            }
+            accepted(f, c, s, what);
+            log_clear();
+            s = f->f.DoStep(c, 0.0, 1e-3, fmi2True);
             if (s == fmi2OK || s == fmi2Warning) {
                 check_outputs(f, c, what);
             } else {
@@ -180,6 +192,69 @@ static void items23_plant_inputs(const char *dir) {
             f->f.FreeInstance(c);
         }
     printf("  %d absurd plant forces tried, %d refused\n", tried, refusals);
+}
+
+/* Issue 23, items 1 and 6: inputs within their rows' ranges that leave no answer (the closed
+ * loop's target.z = 5 with trajectory.source = 2, the controller's pose.z = 999) are refused by
+ * fmi2GetReal of the outputs (fmi2Error) and by fmi2DoStep (fmi2Discard), naming the input; in
+ * Model Exchange by fmi2GetDerivatives and fmi2GetDirectionalDerivative (fmi2Error). The rule
+ * checks every call on the way. */
+static void unreachable_inputs(const char *dir) {
+    for (int k = 0; k < 3; k += 2) {
+        const Fmu *f = fmu(dir, k);
+        if (!f) continue;
+        const char *name = k == 0 ? "target.z" : "pose.z";
+        double v = k == 0 ? 5 : 999;
+        const char *text = k == 0 ? "5" : "999";
+        for (int me = 0; me <= (k == 0); me++) {
+            char what[128];
+            snprintf(what, sizeof what, "%s%s: %s = %s", f->id, me ? " (ME)" : "", name, text);
+            fmi2Component c = f->f.Instantiate(f->id, me ? fmi2ModelExchange : fmi2CoSimulation,
+                                               f->guid, f->resources, callbacks(NULL), fmi2False,
+                                               fmi2True);
+            if (!c) {
+                fail("%s: fmi2Instantiate", what);
+                continue;
+            }
+            f->f.SetupExperiment(c, fmi2False, 0, 0, fmi2False, 0);
+            f->f.EnterInitializationMode(c);
+            fmi2ValueReference src = vr_of(f, "trajectory.source");
+            fmi2Integer two = 2;
+            if (k == 0 && f->f.SetInteger(c, &src, 1, &two) != fmi2OK) fail("%s: source", what);
+            accepted(f, c, f->f.ExitInitializationMode(c), what);
+            if (me) {
+                fmi2EventInfo info;
+                memset(&info, 0, sizeof info);
+                f->me.NewDiscreteStates(c, &info);
+                f->me.EnterContinuousTimeMode(c);
+            }
+            log_clear();
+            if (set_real(f, c, name, v) != fmi2OK) fail("%s: fmi2SetReal refused", what);
+            log_clear();
+            fmi2Status s = check_outputs(f, c, what);
+            refused(s, what, name, text);
+            if (s != fmi2Error) fail("%s: fmi2GetReal of the outputs answered %d", what, s);
+            if (me) {
+                double d[12], seed = 1;
+                fmi2ValueReference unknown = vr_of(f, "pose_acc.z"), known = vr_of(f, "pose.z");
+                log_clear();
+                refused(f->me.GetDerivatives(c, d, 12), what, name, text);
+                log_clear();
+                f->me.SetTime(c, 0.1);
+                refused(f->me.GetDerivatives(c, d, 12), what, "t = 0.1", "");
+                log_clear();
+                refused(f->f.GetDirectionalDerivative(c, &unknown, 1, &known, 1, &seed, d), what,
+                        name, text);
+            } else {
+                log_clear();
+                s = f->f.DoStep(c, 0.0, 1e-3, fmi2True);
+                refused(s, what, name, text);
+                if (s != fmi2Discard) fail("%s: fmi2DoStep answered %d", what, s);
+            }
+            f->f.FreeInstance(c);
+        }
+    }
+    printf("  unreachable inputs refused in the closed loop (CS, ME) and the controller\n");
 }
 
 /* Item 3: the controller on the paper's path (trajectory.end.c = 0.4/0.6/0.9), its pose set to
@@ -376,6 +451,7 @@ static const Probe PROBES[] = {
     {"item7-absurd-parameters", item7_parameters, 0},
     {"items1-3-controller-inputs", items123_inputs, 0},
     {"items2-3-plant-inputs", items23_plant_inputs, 0},
+    {"issue23-unreachable-inputs", unreachable_inputs, 0},
     {"item3-path-singularity", item3_path_singularity, 0},
     {"item4-tiny-first-step", item4_tiny_first_step, 0},
     {"item8-reentry", item8_reentry, 1},

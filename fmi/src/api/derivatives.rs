@@ -116,6 +116,15 @@ pub unsafe fn set_real_input_derivatives<S: Slave>(
                     Num(x)
                 )));
             }
+            if let Some(row) = S::input_derivative_row(r as usize, k) {
+                let w = &S::variables()[row];
+                w.check(x).map_err(|e| {
+                    Error(format!(
+                        "{F}: variable {:?} (value reference {r}): its derivative of order {k} is {}: {e}",
+                        v.name, w.name
+                    ))
+                })?;
+            }
             checked.push((r as usize, k, x));
         }
         for (r, k, x) in checked {
