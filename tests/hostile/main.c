@@ -50,6 +50,8 @@ static int run_probe(const Probe *p, const char *dir, unsigned timeout, int nofo
             p->run(dir);
             alarm(0);
             printf("   %ld logged messages checked for long digit runs\n", g_messages);
+            printf("   %ld calls checked by the rule (no OK with a non-finite value)\n",
+                   g_rule_checks);
             fflush(stdout);
             _exit(g_failures ? 1 : 0);
         }
@@ -95,7 +97,10 @@ int main(int argc, char **argv) {
             failed += run_probe(p, argv[1], timeout, nofork);
         }
     printf("hostile-probes: %d run, %d failed (watchdog %u s)\n", ran, failed, timeout);
-    if (nofork) printf("   %ld logged messages checked for long digit runs\n", g_messages);
+    if (nofork) {
+        printf("   %ld logged messages checked for long digit runs\n", g_messages);
+        printf("   %ld calls checked by the rule (no OK with a non-finite value)\n", g_rule_checks);
+    }
     if (ran == 0) return 100;
     return failed > 100 ? 100 : failed;
 }

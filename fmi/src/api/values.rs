@@ -80,11 +80,37 @@ unsafe fn get_values<S: Slave, T: Value + CValue>(
                 .outputs()
                 .map_err(|e| Error(format!("{func}: the outputs are refused: {e}")))?;
         }
-        for (slot, (v, a)) in values.iter_mut().zip(vars) {
-            *slot = T::to_c((a.get)(&inst.data.slave, v.index));
+        let read: Vec<T> = vars
+            .iter()
+            .map(|(v, a)| (a.get)(&inst.data.slave, v.index))
+            .collect();
+        not_finite(func, &vars, &read)?;
+        for (slot, x) in values.iter_mut().zip(read) {
+            *slot = T::to_c(x);
         }
         Ok(fmi2OK)
     })
+}
+
+/// No value is answered with fmi2OK unless finite: the first that is not refuses the read,
+/// named (a model's `outputs` should have refused it first, saying why).
+fn not_finite<S, T: Value>(
+    func: &str,
+    vars: &[(&Variable<S>, Accessor<S, T>)],
+    read: &[T],
+) -> Result<(), Error> {
+    match vars
+        .iter()
+        .zip(read)
+        .find(|(_, x)| x.number().is_some_and(|n| !n.is_finite()))
+    {
+        Some(((v, _), x)) => Err(Error(format!(
+            "{func}: variable {:?} is {} here (not finite): refused",
+            v.name,
+            Num(x.number().unwrap_or(f64::NAN))
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// Shared body of the typed setters: validate every value, then apply all.

@@ -193,11 +193,26 @@ unsafe fn get_values<S: Slave, T: CValue>(
                 .outputs()
                 .map_err(|e| Error(format!("{func}: the outputs are refused: {e}")))?;
         }
-        for (slot, row) in values.iter_mut().zip(rows) {
-            *slot = T::to_c(match row {
+        let read: Vec<T> = rows
+            .iter()
+            .map(|row| match row {
                 Ok((v, a)) => (a.get)(&inst.data.slave, v.index),
-                Err(x) => x,
-            });
+                Err(x) => *x,
+            })
+            .collect();
+        if let Some((row, x)) = rows
+            .iter()
+            .zip(&read)
+            .find(|(_, x)| x.number().is_some_and(|n| !n.is_finite()))
+        {
+            let name = row.as_ref().map_or("an event indicator", |(v, _)| v.name);
+            return Err(Error(format!(
+                "{func}: {name} is {} here (not finite): refused",
+                fmi2::Num(x.number().unwrap_or(f64::NAN))
+            )));
+        }
+        for (slot, x) in values.iter_mut().zip(read) {
+            *slot = T::to_c(x);
         }
         Ok(fmi2OK)
     })
