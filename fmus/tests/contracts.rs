@@ -349,3 +349,35 @@ fn messages_name_what_the_user_set() {
         i.free();
     }
 }
+
+/// Defect 3 in Model Exchange: the target inputs are x_d, ẋ_d and ẍ_d now, also when the time has
+/// run on from t_c: the exact directional derivative of ẍ by each equals the central difference of
+/// fmi2GetDerivatives under fmi2SetReal of that input (which writes the polynomial anew from now).
+#[test]
+fn directional_derivatives_by_the_target_are_those_of_the_inputs_now() {
+    type S = StewartPlatform;
+    for version in VERSIONS {
+        let mut i = following::<S>(version, true);
+        assert_eq!(i.set(vr::<S>("target_rate.z"), 0.01), OK);
+        assert_eq!(i.set(vr::<S>("target_acc.x"), 0.2), OK);
+        assert_eq!(i.set_time(0.3), OK);
+        for known in ["target.z", "target_rate.z", "target_acc.x"] {
+            let (s, exact) = i.directional("pose_acc.z", known);
+            assert_eq!(s, OK, "{}", i.messages());
+            let v = i.get(&[known]).1[0];
+            let h = 1e-6;
+            let mut acc = |x: f64| {
+                assert_eq!(i.set(vr::<S>(known), x), OK);
+                i.derivatives(&mut Vec::new()).unwrap()[8]
+            };
+            let central = (acc(v + h) - acc(v - h)) / (2.0 * h);
+            acc(v);
+            let scale = exact.abs().max(1.0);
+            assert!(
+                (exact - central).abs() <= 1e-6 * scale,
+                "{known}: {exact} vs {central}"
+            );
+        }
+        i.free();
+    }
+}

@@ -107,9 +107,8 @@ fn property<S: Slave>(
                 restored = Some(s);
                 at = (first.len(), inst.time, inst.next);
             }
-            if !inst.call(call, &mut first) {
-                break;
-            }
+            // On after a refusal too: the states of refused inputs and failed steps must restore.
+            inst.call(call, &mut first);
         }
         let Some(state) = restored else { continue };
         inst.set_state(state);
@@ -118,9 +117,7 @@ fn property<S: Slave>(
         let mut again = Vec::new();
         let from = calls.iter().position(|c| matches!(c, Call::Take)).unwrap();
         for &call in &calls[from..] {
-            if !inst.call(call, &mut again) {
-                break;
-            }
+            inst.call(call, &mut again);
         }
         assert!(
             first[at.0..] == again[..],

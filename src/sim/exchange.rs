@@ -5,7 +5,7 @@
 //! no dual form: there a Richardson-extrapolated central difference (O(h⁶) plus rounding, about 1e-10
 //! relative) gives the state part.
 
-use super::motion::{drive_forces, Drive, Input, Motion};
+use super::motion::{drive_forces, Drive, Motion};
 use super::plant::{halves, reduced_derivative};
 use super::SimError;
 use crate::linalg::finite;
@@ -22,7 +22,7 @@ pub struct InputChange {
     pub forces: Vector6<f64>,
     /// The external wrench (F at p, M about p, base frame).
     pub wrench: Vector6<f64>,
-    /// The external target's pose, rate and acceleration at its t_c (if the law follows one).
+    /// The external target's pose, rate and acceleration now (if the law follows one).
     pub target: [Vector6<f64>; 3],
 }
 
@@ -64,16 +64,11 @@ pub fn reduced_directional(
     seed_wrench(&mut d);
     let mut f = drive_forces(drive, t, y.as_slice(), |path, control| {
         let mut r = path.at(Dual64::from(t));
-        if let Some(u) = &path.target {
-            // The polynomial is linear in its coefficients: their change is its own polynomial.
+        if path.target.is_some() {
+            // The target inputs are x_d, ẋ_d and ẍ_d now (docs/model.md, "How a set target
+            // evolves"): a change of one moves that one.
             let [dv, dr, da] = du.target;
-            let t_c = u.derivatives.map_or(t, |c| c.0);
-            let change = Input {
-                value: dv,
-                derivatives: Some((t_c, dr, da)),
-            };
-            let (sx, sv, sa) = change.taylor(t);
-            for (r, s) in [(&mut r.x, sx), (&mut r.x_dot, sv), (&mut r.x_ddot, sa)] {
+            for (r, s) in [(&mut r.x, dv), (&mut r.x_dot, dr), (&mut r.x_ddot, da)] {
                 for (v, e) in r.iter_mut().zip(s.iter()) {
                     v.eps += e;
                 }
