@@ -3,6 +3,8 @@
 //! derivatives within the ranges of the inputs they set, outputs in initialization mode from the
 //! values set there, the controller's measured pose checked as a target is, and messages that
 //! name what the user set.
+// The unsafe blocks are calls of the FMI functions with the arguments the test means to pass.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 mod common;
 
@@ -366,7 +368,7 @@ fn directional_derivatives_by_the_target_are_those_of_the_inputs_now() {
             assert_eq!(s, OK, "{}", i.messages());
             let v = i.get(&[known]).1[0];
             let h = 1e-6;
-            let mut acc = |x: f64| {
+            let acc = |x: f64| {
                 assert_eq!(i.set(vr::<S>(known), x), OK);
                 i.derivatives(&mut Vec::new()).unwrap()[8]
             };
