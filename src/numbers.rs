@@ -67,15 +67,24 @@ pub struct SigList<'a>(pub &'a [f64]);
 
 impl fmt::Display for SigList<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "[")?;
-        for (i, v) in self.0.iter().enumerate() {
-            if i > 0 {
-                write!(f, ", ")?;
-            }
-            write!(f, "{}", Sig(*v))?;
-        }
-        write!(f, "]")
+        bracketed(f, self.0, |x| Sig(x).to_string())
     }
+}
+
+/// "[a, b, …]" of `values`, each as `each` writes it.
+fn bracketed(
+    f: &mut fmt::Formatter<'_>,
+    values: &[f64],
+    each: impl Fn(f64) -> String,
+) -> fmt::Result {
+    write!(f, "[")?;
+    for (i, v) in values.iter().enumerate() {
+        if i > 0 {
+            write!(f, ", ")?;
+        }
+        write!(f, "{}", each(*v))?;
+    }
+    write!(f, "]")
 }
 
 /// The six numbers of a pose or a force, as "[a, b, …]".
@@ -83,14 +92,7 @@ pub struct List<'a>(pub &'a [f64]);
 
 impl fmt::Display for List<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "[")?;
-        for (i, v) in self.0.iter().enumerate() {
-            if i > 0 {
-                write!(f, ", ")?;
-            }
-            write!(f, "{}", Num(*v))?;
-        }
-        write!(f, "]")
+        bracketed(f, self.0, |x| Num(x).to_string())
     }
 }
 

@@ -456,6 +456,12 @@ pub const fn leg_length<T>(get: fn(&T, usize) -> f64) -> [Variable<T>; 6] {
     ]
 }
 
+/// cond J as `jacobian.condition` shows it: at most 1/ε (≈ 4.5e15), singular to working precision,
+/// where σ_min = 0 makes it infinite (an output is never a non-finite number).
+pub fn shown_condition(cond: f64) -> f64 {
+    cond.min(1.0 / f64::EPSILON)
+}
+
 /// `jacobian.condition` and `constraint.residual`.
 #[rustfmt::skip]
 pub const fn condition_and_residual<T>(

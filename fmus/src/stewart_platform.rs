@@ -101,7 +101,7 @@ fn stroke_margin(s: &S, _: usize) -> f64 {
     s.out().stroke_margin
 }
 fn condition(s: &S, _: usize) -> f64 {
-    s.out().jacobian_condition
+    rows::shown_condition(s.out().jacobian_condition)
 }
 fn residual(s: &S, _: usize) -> f64 {
     s.out().constraint_residual
