@@ -50,7 +50,8 @@ HALF_WAY_END = (0.3520, 0.7040, 1.7040, 0.3028, 0.4704, 0.7380)  # the controlle
 # error (on the default half-way path only the orientation is planned to change).
 TRANSLATING = {"trajectory.end.x": 0.452, "trajectory.end.y": 0.654, "trajectory.end.z": 1.804}
 # Its legs reach 2.44 m, past the default stroke (2.40 m, docs/model.md, "Stroke limits"): the plants
-# of these tests get the room (an extended actuator).
+# of these tests get the room (an extended actuator), and the controllers the same legs in their model
+# (a measured pose with a leg outside the controller's stroke is refused).
 ROOM = {"leg.stroke.max": 2.6}
 TRANSLATING_END = (0.452, 0.654, 1.804) + HALF_WAY_END[3:]
 PATHS = {"half-way": ({}, HALF_WAY_END), "translating": (TRANSLATING, TRANSLATING_END)}
@@ -99,7 +100,7 @@ def couple(
     controller is given zeros in place of the plant's outputs of t_0.
     """
     p = component(plant_fmu, {**ROOM, **(plant or {})}, "plant")
-    c = component(controller_fmu, controller, "controller")
+    c = component(controller_fmu, {**ROOM, **(controller or {})}, "controller")
     p_out = plant_fmu.vr(PLANT_OUT)
     p_in = plant_fmu.vr(LEG_FORCES)
     c_in = controller_fmu.vr(MEASURED)
@@ -213,7 +214,7 @@ def libcosim_pair(plant_fmu, controller_fmu, h, stop_time=1.0, plant=None, contr
     execution = CosimExecution.from_step_size(step_size=ns)
     ip = execution.add_local_slave(CosimLocalSlave(fmu_path=plant_fmu.path, instance_name="plant"))
     ic = execution.add_local_slave(CosimLocalSlave(fmu_path=controller_fmu.path, instance_name="controller"))
-    for index, packaged, values in ((ip, plant_fmu, {**ROOM, **(plant or {})}), (ic, controller_fmu, controller)):
+    for index, packaged, values in ((ip, plant_fmu, {**ROOM, **(plant or {})}), (ic, controller_fmu, {**ROOM, **(controller or {})})):
         for name, value in (values or {}).items():
             v = packaged.vars[name]
             if v.type == "Integer":

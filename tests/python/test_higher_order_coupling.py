@@ -40,7 +40,7 @@ POSE_ACC = [n.replace("pose", "pose_acc") for n in POSE]
 def interpolating(component, plant_fmu, controller_fmu, h, stop_time=1.0, controller=None):
     """The master of test_coupling.couple, passing first derivatives along with the values."""
     p = component(plant_fmu, ROOM, "plant")
-    c = component(controller_fmu, controller, "controller")
+    c = component(controller_fmu, {**ROOM, **(controller or {})}, "controller")
     p_out, p_measured, p_in = plant_fmu.vr(PLANT_OUT), plant_fmu.vr(MEASURED), plant_fmu.vr(LEG_FORCES)
     c_in, c_forces = controller_fmu.vr(MEASURED), controller_fmu.vr(LEG_FORCES)
     n = int(round(stop_time / h))
