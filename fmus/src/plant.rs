@@ -211,7 +211,7 @@ impl StewartPlatformPlant {
 
     fn derivative(&self) -> &Result<[f64; 12], String> {
         exchange::derivative(&self.derivative, || {
-            self.running()?.derivative().map_err(|e| e.to_string())
+            self.running()?.pose_derivative().map_err(|e| e.to_string())
         })
     }
 

@@ -191,7 +191,7 @@ impl StewartPlatform {
             return self.derivative.get_or_init(|| Err(e));
         }
         exchange::derivative(&self.derivative, || {
-            self.running()?.derivative().map_err(|e| e.to_string())
+            self.running()?.pose_derivative().map_err(|e| e.to_string())
         })
     }
 

@@ -454,6 +454,12 @@ impl ClosedLoop {
             .derivative(&self.params.mechanism, &self.drive())
     }
 
+    /// (ẋ, ẍ) of the pose now, in either formulation (see `Motion::pose_derivative`).
+    pub fn pose_derivative(&self) -> Result<Vec<f64>, SimError> {
+        self.motion
+            .pose_derivative(&self.params.mechanism, &self.drive())
+    }
+
     /// (∂ẏ/∂y) d + (∂ẏ/∂u) du (the target and the wrench), exactly (see `exchange::directional`;
     /// the held sample stays held).
     pub fn directional(&self, d: &[f64], du: &InputChange) -> Result<Vec<f64>, SimError> {

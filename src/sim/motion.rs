@@ -374,6 +374,29 @@ impl Motion {
         .map(|k| k.as_slice().to_vec()))
     }
 
+    /// (ẋ, ẍ) of the pose at the current state: ẏ itself in the reduced formulation; in the
+    /// paper's, the reduced equations at the pose and rate the state implies under the generalized
+    /// forces `drive` gives there (the same dynamics in six coordinates, `reduced`).
+    pub fn pose_derivative(&self, m: &Mechanism, drive: &Drive) -> Result<Vec<f64>, SimError> {
+        let State::Paper(y) = &self.state else {
+            return self.derivative(m, drive);
+        };
+        let t = self.time;
+        let e = PaperPlant::equations(m, y);
+        let law = |path: &Trajectory, control: &Control| {
+            law::<PaperPlant, 36>(m, path, control, t, y, &e)
+        };
+        let f = with_forces(drive, t, y.as_slice(), law, Forces::full)?;
+        let (x, x_dot) = self.pose(m);
+        let y = SVector::<f64, 12>::from_iterator(x.iter().chain(x_dot.iter()).copied());
+        let input = Input::held(f);
+        let forces = Drive::Forces {
+            input: &input,
+            legs_only: false,
+        };
+        rhs::<ReducedPlant, 12>(m, &forces, t, &y, None).map(|k| k.as_slice().to_vec())
+    }
+
     /// The control law's forces at the current state (a sample); `None` if not finite.
     pub fn control(&self, m: &Mechanism, path: &Trajectory, control: &Control) -> Option<Vector18> {
         with_plant!(&self.state, |y, P| {

@@ -189,6 +189,12 @@ impl OpenLoop {
             .derivative(&self.params.mechanism, &self.drive())
     }
 
+    /// (ẋ, ẍ) of the pose now, in either formulation (see `Motion::pose_derivative`).
+    pub fn pose_derivative(&self) -> Result<Vec<f64>, SimError> {
+        self.motion
+            .pose_derivative(&self.params.mechanism, &self.drive())
+    }
+
     /// (∂ẏ/∂y) d + (∂ẏ/∂u) du (the leg forces and the wrench), exactly (see `exchange::directional`).
     pub fn directional(&self, d: &[f64], du: &InputChange) -> Result<Vec<f64>, SimError> {
         let m = &self.params.mechanism;
