@@ -306,8 +306,10 @@ def test_model_exchange_takes_the_target_into_the_derivatives_directly():
         fmu.exitInitializationMode()
         fmu.enterContinuousTimeMode()
         x_d, xd_d, xdd_d = sine_target(0.2)
-        fmu.setReal([vr[n] for n in TARGET + TARGET_RATE + TARGET_ACC], list(np.concatenate([x_d, xd_d, xdd_d])))
+        # The inputs as an importer sets them at t = 0.2 (set at 0, the polynomial would have moved
+        # on to 0.2: docs/model.md, "How a set target evolves").
         fmu.setTime(0.2)
+        fmu.setReal([vr[n] for n in TARGET + TARGET_RATE + TARGET_ACC], list(np.concatenate([x_d, xd_d, xdd_d])))
         states, dx = (c_double * 12)(), (c_double * 12)()
         fmu.getContinuousStates(states, 12)
         fmu.getDerivatives(dx, 12)
