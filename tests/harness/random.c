@@ -238,7 +238,9 @@ static int one_call(Slot *s, Rng *r, int forced) {
         vrs[n++] = VR_MASS;
         if (bad) vrs[rng_below(r, (uint64_t)n)] = rng_below(r, 2) ? VR_MODE : 1000 + (unsigned)rng_below(r, 9);
         got = F.GetReal(c, vrs, (size_t)n, (bad && rng_below(r, 3) == 0) ? NULL : outv);
-        if (bad) want = WANT_ERROR;
+        /* Before a run exists the outputs are those of the values as set: with platform.mass = -1
+         * there are none, and the read is refused naming it (issue 23). */
+        if (bad || m->mass_bad) want = WANT_ERROR;
         else check_outputs = 1;
         break;
     }

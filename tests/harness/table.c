@@ -57,6 +57,10 @@ static int expectation(int f, int s) {
     case F_ISTATUS: /* FMI 2.0 defines no Integer status */
     case F_SSTATUS: /* fmi2PendingStatus: only after fmi2Pending */
         return EXP_REFUSED;
+    case F_GETR:
+        /* the error state is a failed initialization (platform.mass = -1): with no run the
+         * outputs are those of the values as set, so the read is refused naming the mass */
+        return s == ST_ERROR ? EXP_REFUSED : EXP_WORKS;
     case F_SETR:
     case F_SETI:
         /* every parameter is fixed and there are no inputs: nothing is settable after
