@@ -2,12 +2,12 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformPlant"
-  guid="{13445866-ca21-85c2-8a84-16f1b1d49f2b}"
+  guid="{0e12eead-578b-869d-a9c8-2f5a16efe810}"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
-  version="0.2.0"
+  version="0.1.0"
   license="MIT OR Apache-2.0"
-  generationTool="srspm fmi2 0.2.0"
+  generationTool="srspm fmi2 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="3">
   <ModelExchange
@@ -71,18 +71,10 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Formulation" description="Which equations of motion the plant integrates">
-      <Enumeration>
-        <Item name="reduced" value="1" description="6 platform coordinates"/>
-        <Item name="paper" value="2" description="The paper&apos;s 18 coordinates with 12 loop closures"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always sent)"/>
-    <Category name="logStatusWarning" description="Messages with status fmi2Warning (always sent when a run ends)"/>
-    <Category name="logStatusDiscard" description="Messages with status fmi2Discard (always sent)"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
     <Category name="logAll" description="All messages, including information"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
@@ -95,7 +87,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.0" unit="m" min="1e-6" max="1000.0"/>
+      <Real start="1.0" unit="m"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable
@@ -105,7 +97,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.5803" unit="m" min="1e-6" max="1000.0"/>
+      <Real start="0.5803" unit="m"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable
@@ -115,7 +107,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.2985" unit="rad" min="5e-7" max="1.0471970511965978"/>
+      <Real start="0.2985" unit="rad"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable
@@ -125,7 +117,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.6573" unit="rad" min="5e-7" max="1.0471970511965978"/>
+      <Real start="0.6573" unit="rad"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable
@@ -135,7 +127,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="24.5846" unit="kg" min="1e-12" max="1000000.0"/>
+      <Real start="24.5846" unit="kg"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable
@@ -145,7 +137,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.7249" unit="kg.m2" min="1e-12" max="1000000.0"/>
+      <Real start="1.7249" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable
@@ -155,7 +147,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.7249" unit="kg.m2" min="1e-12" max="1000000.0"/>
+      <Real start="1.7249" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable
@@ -165,7 +157,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="3.4494" unit="kg.m2" min="1e-12" max="1000000.0"/>
+      <Real start="3.4494" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable
@@ -175,7 +167,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.31437" unit="kg" min="1e-12" max="1000000.0"/>
+      <Real start="2.31437" unit="kg"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable
@@ -185,7 +177,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.5" unit="m" min="0.0" max="1000.0"/>
+      <Real start="0.5" unit="m"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable
@@ -195,7 +187,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.193273" unit="kg.m2" min="0.0" max="1000000.0"/>
+      <Real start="0.193273" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable
@@ -205,7 +197,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.193273" unit="kg.m2" min="0.0" max="1000000.0"/>
+      <Real start="0.193273" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable
@@ -215,7 +207,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.000817263" unit="kg.m2" min="0.0" max="1000000.0"/>
+      <Real start="0.000817263" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable
@@ -225,7 +217,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="11.3404" unit="kg" min="1e-12" max="1000000.0"/>
+      <Real start="11.3404" unit="kg"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable
@@ -235,7 +227,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.75" unit="m" min="0.0" max="1000.0"/>
+      <Real start="0.75" unit="m"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable
@@ -245,7 +237,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.12719" unit="kg.m2" min="0.0" max="1000000.0"/>
+      <Real start="2.12719" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable
@@ -255,7 +247,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.12719" unit="kg.m2" min="0.0" max="1000000.0"/>
+      <Real start="2.12719" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable
@@ -265,7 +257,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0017365" unit="kg.m2" min="0.0" max="1000000.0"/>
+      <Real start="0.0017365" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable
@@ -275,7 +267,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="9.81" unit="m/s2" min="-1000.0" max="1000.0"/>
+      <Real start="9.81" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable
@@ -285,7 +277,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.55" unit="m" min="1e-6" max="1000.0"/>
+      <Real start="1.55" unit="m"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable
@@ -295,7 +287,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.4" unit="m" min="1e-6" max="1000.0"/>
+      <Real start="2.4" unit="m"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable
@@ -305,7 +297,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m/s" min="0.0" max="1000.0"/>
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable
@@ -315,7 +307,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable
@@ -325,7 +317,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable
@@ -335,7 +327,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable
@@ -345,7 +337,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Enumeration declaredType="Formulation" start="1" min="1" max="2"/>
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable
@@ -355,7 +347,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.352" unit="m" min="-1000.0" max="1000.0"/>
+      <Real start="0.352" unit="m"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable
@@ -365,7 +357,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.704" unit="m" min="-1000.0" max="1000.0"/>
+      <Real start="0.704" unit="m"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable
@@ -375,7 +367,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.704" unit="m" min="-1000.0" max="1000.0"/>
+      <Real start="1.704" unit="m"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable
@@ -385,7 +377,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.2056" min="-1000000.0" max="1000000.0"/>
+      <Real start="0.2056"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable
@@ -395,7 +387,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.3408" min="-1000000.0" max="1000000.0"/>
+      <Real start="0.3408"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable
@@ -405,7 +397,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.576" min="-1000000.0" max="1000000.0"/>
+      <Real start="0.576"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable
@@ -415,7 +407,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable
@@ -425,7 +417,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable
@@ -435,7 +427,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable
@@ -445,7 +437,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="1/s"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable
@@ -455,7 +447,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="1/s"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable
@@ -465,7 +457,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="1/s"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable
@@ -474,7 +466,7 @@
       description="Actuator force in leg 1, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable
@@ -483,7 +475,7 @@
       description="Actuator force in leg 2, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable
@@ -492,7 +484,7 @@
       description="Actuator force in leg 3, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable
@@ -501,7 +493,7 @@
       description="Actuator force in leg 4, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable
@@ -510,7 +502,7 @@
       description="Actuator force in leg 5, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable
@@ -519,7 +511,7 @@
       description="Actuator force in leg 6, positive extending, held over the step (or on its derivatives)"
       causality="input"
       variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real start="0.0" unit="N" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable
@@ -949,7 +941,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg" min="0.0" max="1000000.0"/>
+      <Real start="0.0" unit="kg" min="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
     <ScalarVariable
@@ -959,7 +951,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 89 -->
     <ScalarVariable
@@ -969,7 +961,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 90 -->
     <ScalarVariable
@@ -979,7 +971,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable
@@ -989,7 +981,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
+      <Real start="0.0" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable
@@ -999,7 +991,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
+      <Real start="0.0" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable
@@ -1009,7 +1001,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
+      <Real start="0.0" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable
@@ -1019,7 +1011,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
+      <Real start="0.0" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 95 -->
     <ScalarVariable
@@ -1029,7 +1021,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
+      <Real start="0.0" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable
@@ -1039,7 +1031,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
+      <Real start="0.0" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable

@@ -1,8 +1,8 @@
 //! The planned path (Section 5): each pose coordinate follows a cubic with zero end velocities, then holds.
 
 use crate::kinematics::{check_pose, legs};
-use crate::numbers::{List, Num};
-use crate::params::{check, Mechanism, Param, ParamError};
+use crate::numbers::{List, Num, SigList};
+use crate::params::{check, Mechanism, Param, ParamError, limits, within};
 use crate::scalar::{lift, Real};
 use crate::sim::Input;
 use nalgebra::Vector6;
@@ -61,7 +61,7 @@ pub fn check_target(m: &Mechanism, u: &Input<6>) -> Result<(), ParamError> {
                 List(u.value.as_slice()),
                 Num(m.stroke.min),
                 Num(m.stroke.max),
-                List(lengths.as_slice())
+                SigList(lengths.as_slice())
             ),
         ));
     }

@@ -2,12 +2,12 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="StewartPlatformPlant"
-  instantiationToken="13445866-ca21-85c2-8a84-16f1b1d49f2b"
+  instantiationToken="0e12eead-578b-869d-a9c8-2f5a16efe810"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
-  version="0.2.0"
+  version="0.1.0"
   license="MIT OR Apache-2.0"
-  generationTool="srspm fmi3 0.2.0"
+  generationTool="srspm fmi3 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="StewartPlatformPlant"
@@ -77,16 +77,10 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <EnumerationType name="Formulation" description="Which equations of motion the plant integrates">
-      <Item name="reduced" value="1" description="6 platform coordinates"/>
-      <Item name="paper" value="2" description="The paper&apos;s 18 coordinates with 12 loop closures"/>
-    </EnumerationType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages with status fmi3Error or fmi3Fatal (always sent)"/>
-    <Category name="logStatusWarning" description="Messages with status fmi3Warning (always sent when a run ends)"/>
-    <Category name="logStatusDiscard" description="Messages with status fmi3Discard (always sent)"/>
+    <Category name="logStatusWarning" description="Messages with status fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi3Discard"/>
     <Category name="logAll" description="All messages, including information"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
@@ -99,8 +93,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="1e-6"
-      max="1000.0"
       start="1.0"/>
     <Float64
       name="geometry.r_t"
@@ -110,8 +102,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="1e-6"
-      max="1000.0"
       start="0.5803"/>
     <Float64
       name="geometry.gamma_b"
@@ -121,8 +111,6 @@
       variability="fixed"
       initial="exact"
       unit="rad"
-      min="5e-7"
-      max="1.0471970511965978"
       start="0.2985"/>
     <Float64
       name="geometry.gamma_t"
@@ -132,8 +120,6 @@
       variability="fixed"
       initial="exact"
       unit="rad"
-      min="5e-7"
-      max="1.0471970511965978"
       start="0.6573"/>
     <Float64
       name="platform.mass"
@@ -143,8 +129,6 @@
       variability="fixed"
       initial="exact"
       unit="kg"
-      min="1e-12"
-      max="1000000.0"
       start="24.5846"/>
     <Float64
       name="platform.Ixx"
@@ -154,8 +138,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="1e-12"
-      max="1000000.0"
       start="1.7249"/>
     <Float64
       name="platform.Iyy"
@@ -165,8 +147,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="1e-12"
-      max="1000000.0"
       start="1.7249"/>
     <Float64
       name="platform.Izz"
@@ -176,8 +156,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="1e-12"
-      max="1000000.0"
       start="3.4494"/>
     <Float64
       name="leg.lower.mass"
@@ -187,8 +165,6 @@
       variability="fixed"
       initial="exact"
       unit="kg"
-      min="1e-12"
-      max="1000000.0"
       start="2.31437"/>
     <Float64
       name="leg.lower.com"
@@ -198,8 +174,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
-      max="1000.0"
       start="0.5"/>
     <Float64
       name="leg.lower.Ixx"
@@ -209,8 +183,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="0.0"
-      max="1000000.0"
       start="0.193273"/>
     <Float64
       name="leg.lower.Iyy"
@@ -220,8 +192,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="0.0"
-      max="1000000.0"
       start="0.193273"/>
     <Float64
       name="leg.lower.Izz"
@@ -231,8 +201,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="0.0"
-      max="1000000.0"
       start="0.000817263"/>
     <Float64
       name="leg.upper.mass"
@@ -242,8 +210,6 @@
       variability="fixed"
       initial="exact"
       unit="kg"
-      min="1e-12"
-      max="1000000.0"
       start="11.3404"/>
     <Float64
       name="leg.upper.com"
@@ -253,8 +219,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="0.0"
-      max="1000.0"
       start="0.75"/>
     <Float64
       name="leg.upper.Ixx"
@@ -264,8 +228,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="0.0"
-      max="1000000.0"
       start="2.12719"/>
     <Float64
       name="leg.upper.Iyy"
@@ -275,8 +237,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="0.0"
-      max="1000000.0"
       start="2.12719"/>
     <Float64
       name="leg.upper.Izz"
@@ -286,8 +246,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="0.0"
-      max="1000000.0"
       start="0.0017365"/>
     <Float64
       name="gravity"
@@ -297,8 +255,6 @@
       variability="fixed"
       initial="exact"
       unit="m/s2"
-      min="-1000.0"
-      max="1000.0"
       start="9.81"/>
     <Float64
       name="leg.stroke.min"
@@ -308,8 +264,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="1e-6"
-      max="1000.0"
       start="1.55"/>
     <Float64
       name="leg.stroke.max"
@@ -319,8 +273,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="1e-6"
-      max="1000.0"
       start="2.4"/>
     <Float64
       name="leg.velocity.max"
@@ -330,8 +282,6 @@
       variability="fixed"
       initial="exact"
       unit="m/s"
-      min="0.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="mrp.x"
@@ -341,8 +291,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="mrp.y"
@@ -352,8 +300,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="mrp.z"
@@ -363,13 +309,10 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
-    <Enumeration
+    <Int32
       name="model.formulation"
       valueReference="25"
-      declaredType="Formulation"
       description="1 = reduced (6 platform coordinates), 2 = the paper&apos;s 18 coordinates with 12 loop closures"
       causality="parameter"
       variability="fixed"
@@ -385,8 +328,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="-1000.0"
-      max="1000.0"
       start="0.352"/>
     <Float64
       name="initial.y"
@@ -396,8 +337,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="-1000.0"
-      max="1000.0"
       start="0.704"/>
     <Float64
       name="initial.z"
@@ -407,8 +346,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="-1000.0"
-      max="1000.0"
       start="1.704"/>
     <Float64
       name="initial.c1"
@@ -417,8 +354,6 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
-      min="-1000000.0"
-      max="1000000.0"
       start="0.2056"/>
     <Float64
       name="initial.c2"
@@ -427,8 +362,6 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
-      min="-1000000.0"
-      max="1000000.0"
       start="0.3408"/>
     <Float64
       name="initial.c3"
@@ -437,8 +370,6 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
-      min="-1000000.0"
-      max="1000000.0"
       start="0.576"/>
     <Float64
       name="initial.rate.x"
@@ -448,8 +379,6 @@
       variability="fixed"
       initial="exact"
       unit="m/s"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="initial.rate.y"
@@ -459,8 +388,6 @@
       variability="fixed"
       initial="exact"
       unit="m/s"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="initial.rate.z"
@@ -470,8 +397,6 @@
       variability="fixed"
       initial="exact"
       unit="m/s"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="initial.rate.c1"
@@ -481,8 +406,6 @@
       variability="fixed"
       initial="exact"
       unit="1/s"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="initial.rate.c2"
@@ -492,8 +415,6 @@
       variability="fixed"
       initial="exact"
       unit="1/s"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="initial.rate.c3"
@@ -503,8 +424,6 @@
       variability="fixed"
       initial="exact"
       unit="1/s"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="force[1]"
@@ -513,6 +432,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="force[2]"
@@ -521,6 +442,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="force[3]"
@@ -529,6 +452,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="force[4]"
@@ -537,6 +462,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="force[5]"
@@ -545,6 +472,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="force[6]"
@@ -553,6 +482,8 @@
       causality="input"
       variability="continuous"
       unit="N"
+      min="-1000000000.0"
+      max="1000000000.0"
       start="0.0"/>
     <Float64
       name="pose.x"
@@ -906,7 +837,6 @@
       initial="exact"
       unit="kg"
       min="0.0"
-      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.com.x"
@@ -916,8 +846,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.com.y"
@@ -927,8 +855,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.com.z"
@@ -938,8 +864,6 @@
       variability="fixed"
       initial="exact"
       unit="m"
-      min="-1000.0"
-      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixx"
@@ -949,8 +873,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="0.0"
-      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Iyy"
@@ -960,8 +882,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="0.0"
-      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Izz"
@@ -971,8 +891,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="0.0"
-      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixy"
@@ -982,8 +900,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="-1000000.0"
-      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixz"
@@ -993,8 +909,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="-1000000.0"
-      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Iyz"
@@ -1004,8 +918,6 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
-      min="-1000000.0"
-      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.force.x"

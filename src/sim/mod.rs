@@ -22,8 +22,8 @@ pub use plant::{PaperPlant, Plant, ReducedPlant};
 
 use crate::control::Control;
 use crate::kinematics::{check_pose, halfway_end, legs, paper_start, Unreachable};
-use crate::numbers::{Fixed, List, Num};
-use crate::params::{check, Mechanism, Param, ParamError, Parameters};
+use crate::numbers::{Fixed, List, Num, SigList};
+use crate::params::{check, Mechanism, Param, ParamError, Parameters, limits, within};
 use crate::stroke::Crossing;
 use crate::trajectory::Trajectory;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
@@ -99,7 +99,7 @@ fn check_start(
                 "puts a leg outside its stroke [{}, {}] m: leg lengths {}",
                 Num(s.min),
                 Num(s.max),
-                List(&lengths)
+                SigList(&lengths)
             ),
         ));
     }
