@@ -5,7 +5,7 @@
 
 use crate::linalg::procrustes;
 use crate::numbers::{List, Num, Sig};
-use crate::params::{pose_range, within, Mechanism, Param, ParamError, limits};
+use crate::params::{pose_range, within, Mechanism, Param, ParamError};
 use crate::rotation::{omega_map, omega_map_rate, rodrigues, rotation};
 use crate::scalar::Real;
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};

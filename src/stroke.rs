@@ -3,7 +3,7 @@
 
 use crate::kinematics::lengths_and_rates;
 use crate::numbers::{Fixed, Num, Sig};
-use crate::params::{check, limits, Mechanism, Param, ParamError, positive, within};
+use crate::params::{check, limits, Mechanism, Param, ParamError};
 use crate::trajectory::Trajectory;
 use nalgebra::Vector6;
 

@@ -2,7 +2,7 @@
 
 use crate::kinematics::{check_pose, legs};
 use crate::numbers::{List, Num, SigList};
-use crate::params::{check, Mechanism, Param, ParamError, limits, within};
+use crate::params::{check, Mechanism, Param, ParamError};
 use crate::scalar::{lift, Real};
 use crate::sim::Input;
 use nalgebra::Vector6;

@@ -23,7 +23,7 @@ pub use plant::{PaperPlant, Plant, ReducedPlant};
 use crate::control::Control;
 use crate::kinematics::{check_pose, halfway_end, legs, paper_start, Unreachable};
 use crate::numbers::{Fixed, List, Num, SigList};
-use crate::params::{check, Mechanism, Param, ParamError, Parameters, limits, within};
+use crate::params::{check, Mechanism, Param, ParamError, Parameters};
 use crate::stroke::Crossing;
 use crate::trajectory::Trajectory;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};

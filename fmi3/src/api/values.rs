@@ -236,7 +236,7 @@ unsafe fn get_values<S: Slave, K: CValue>(
                 .outputs()
                 .map_err(|e| Error(format!("{func}: the outputs are refused: {e}")))?;
         }
-        let read: Vec<K> = rows
+        let read: Vec<K::T> = rows
             .iter()
             .map(|row| match row {
                 Ok((v, a)) => (a.get)(&inst.data.slave, v.index),
