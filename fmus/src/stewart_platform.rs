@@ -413,10 +413,7 @@ impl ModelExchange for StewartPlatform {
         du: &[f64],
         out: &mut [f64],
     ) -> Result<(), String> {
-        if let Some(e) = self.refusal() {
-            return Err(e);
-        }
-        let change = input_change(du)?;
+        let change = self.input_change(du)?;
         let d = self
             .running()?
             .directional(dx, &change)
@@ -432,10 +429,7 @@ impl ModelExchange for StewartPlatform {
         du: &[f64],
         out: &mut [f64],
     ) -> Result<(), String> {
-        if let Some(e) = self.refusal() {
-            return Err(e);
-        }
-        let change = input_change(du)?;
+        let change = self.input_change(du)?;
         let changes = self
             .running()?
             .output_changes(dx, &change)
@@ -444,7 +438,17 @@ impl ModelExchange for StewartPlatform {
     }
 }
 
-/// The Real inputs' change, in table order: the target's pose, rate and acceleration, the wrench.
+impl StewartPlatform {
+    /// The Real inputs' change, in table order: the target's pose, rate and acceleration, the
+    /// wrench; refused where the inputs as set are.
+    fn input_change(&self, du: &[f64]) -> Result<InputChange, String> {
+        if let Some(e) = self.refusal() {
+            return Err(e);
+        }
+        input_change(du)
+    }
+}
+
 fn input_change(du: &[f64]) -> Result<InputChange, String> {
     let mut change = InputChange::default();
     if du.iter().any(|v| *v != 0.0) {
