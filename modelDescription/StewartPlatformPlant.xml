@@ -2,12 +2,12 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StewartPlatformPlant"
-  guid="{0e12eead-578b-869d-a9c8-2f5a16efe810}"
+  guid="{8eccadc4-e428-858a-b81a-4fe262dfb837}"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
-  version="0.1.0"
+  version="0.2.0"
   license="MIT OR Apache-2.0"
-  generationTool="srspm fmi2 0.1.0"
+  generationTool="srspm fmi2 0.2.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="3">
   <ModelExchange
@@ -71,10 +71,18 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Formulation" description="Which equations of motion the plant integrates">
+      <Enumeration>
+        <Item name="reduced" value="1" description="6 platform coordinates"/>
+        <Item name="paper" value="2" description="The paper&apos;s 18 coordinates with 12 loop closures"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always sent)"/>
-    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning (always sent when a run ends)"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard (always sent)"/>
     <Category name="logAll" description="All messages, including information"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
@@ -87,7 +95,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.0" unit="m"/>
+      <Real start="1.0" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable
@@ -97,7 +105,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.5803" unit="m"/>
+      <Real start="0.5803" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable
@@ -107,7 +115,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.2985" unit="rad"/>
+      <Real start="0.2985" unit="rad" min="5e-7" max="1.0471970511965978"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable
@@ -117,7 +125,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.6573" unit="rad"/>
+      <Real start="0.6573" unit="rad" min="5e-7" max="1.0471970511965978"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable
@@ -127,7 +135,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="24.5846" unit="kg"/>
+      <Real start="24.5846" unit="kg" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable
@@ -137,7 +145,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.7249" unit="kg.m2"/>
+      <Real start="1.7249" unit="kg.m2" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable
@@ -147,7 +155,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.7249" unit="kg.m2"/>
+      <Real start="1.7249" unit="kg.m2" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable
@@ -157,7 +165,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="3.4494" unit="kg.m2"/>
+      <Real start="3.4494" unit="kg.m2" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable
@@ -167,7 +175,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.31437" unit="kg"/>
+      <Real start="2.31437" unit="kg" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable
@@ -177,7 +185,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.5" unit="m"/>
+      <Real start="0.5" unit="m" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable
@@ -187,7 +195,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.193273" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable
@@ -197,7 +205,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.193273" unit="kg.m2"/>
+      <Real start="0.193273" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable
@@ -207,7 +215,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.000817263" unit="kg.m2"/>
+      <Real start="0.000817263" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable
@@ -217,7 +225,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="11.3404" unit="kg"/>
+      <Real start="11.3404" unit="kg" min="1e-12" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable
@@ -227,7 +235,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.75" unit="m"/>
+      <Real start="0.75" unit="m" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable
@@ -237,7 +245,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.12719" unit="kg.m2"/>
+      <Real start="2.12719" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable
@@ -247,7 +255,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.12719" unit="kg.m2"/>
+      <Real start="2.12719" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable
@@ -257,7 +265,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0017365" unit="kg.m2"/>
+      <Real start="0.0017365" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable
@@ -267,7 +275,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="9.81" unit="m/s2"/>
+      <Real start="9.81" unit="m/s2" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable
@@ -277,7 +285,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.55" unit="m"/>
+      <Real start="1.55" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable
@@ -287,7 +295,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="2.4" unit="m"/>
+      <Real start="2.4" unit="m" min="1e-6" max="1000.0"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable
@@ -297,7 +305,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m/s"/>
+      <Real start="0.0" unit="m/s" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable
@@ -307,7 +315,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable
@@ -317,7 +325,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable
@@ -327,7 +335,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable
@@ -337,7 +345,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Integer start="1" min="1" max="2"/>
+      <Enumeration declaredType="Formulation" start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable
@@ -347,7 +355,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.352" unit="m"/>
+      <Real start="0.352" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable
@@ -357,7 +365,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.704" unit="m"/>
+      <Real start="0.704" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable
@@ -367,7 +375,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="1.704" unit="m"/>
+      <Real start="1.704" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable
@@ -377,7 +385,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.2056"/>
+      <Real start="0.2056" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable
@@ -387,7 +395,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.3408"/>
+      <Real start="0.3408" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable
@@ -397,7 +405,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.576"/>
+      <Real start="0.576" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable
@@ -407,7 +415,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m/s"/>
+      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable
@@ -417,7 +425,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m/s"/>
+      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable
@@ -427,7 +435,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m/s"/>
+      <Real start="0.0" unit="m/s" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable
@@ -437,7 +445,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="1/s"/>
+      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable
@@ -447,7 +455,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="1/s"/>
+      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable
@@ -457,7 +465,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="1/s"/>
+      <Real start="0.0" unit="1/s" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable
@@ -941,7 +949,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg" min="0.0"/>
+      <Real start="0.0" unit="kg" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 88 -->
     <ScalarVariable
@@ -951,7 +959,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 89 -->
     <ScalarVariable
@@ -961,7 +969,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 90 -->
     <ScalarVariable
@@ -971,7 +979,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="m"/>
+      <Real start="0.0" unit="m" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable
@@ -981,7 +989,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable
@@ -991,7 +999,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable
@@ -1001,7 +1009,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable
@@ -1011,7 +1019,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 95 -->
     <ScalarVariable
@@ -1021,7 +1029,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable
@@ -1031,7 +1039,7 @@
       causality="parameter"
       variability="fixed"
       initial="exact">
-      <Real start="0.0" unit="kg.m2"/>
+      <Real start="0.0" unit="kg.m2" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable

@@ -2,12 +2,12 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="StewartPlatformPlant"
-  instantiationToken="0e12eead-578b-869d-a9c8-2f5a16efe810"
+  instantiationToken="8eccadc4-e428-858a-b81a-4fe262dfb837"
   description="Semi-regular Stewart platform (Anwar &amp; Bandyopadhyay) driven by six leg forces: the paper&apos;s constrained-Lagrangian 18-coordinate dynamics or the reduced 6-coordinate form"
   author="SRSPM contributors"
-  version="0.1.0"
+  version="0.2.0"
   license="MIT OR Apache-2.0"
-  generationTool="srspm fmi3 0.1.0"
+  generationTool="srspm fmi3 0.2.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="StewartPlatformPlant"
@@ -77,10 +77,16 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="Formulation" description="Which equations of motion the plant integrates">
+      <Item name="reduced" value="1" description="6 platform coordinates"/>
+      <Item name="paper" value="2" description="The paper&apos;s 18 coordinates with 12 loop closures"/>
+    </EnumerationType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages with status fmi3Error or fmi3Fatal (always sent)"/>
-    <Category name="logStatusWarning" description="Messages with status fmi3Warning"/>
-    <Category name="logStatusDiscard" description="Messages with status fmi3Discard"/>
+    <Category name="logStatusWarning" description="Messages with status fmi3Warning (always sent when a run ends)"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi3Discard (always sent)"/>
     <Category name="logAll" description="All messages, including information"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
@@ -93,6 +99,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="1.0"/>
     <Float64
       name="geometry.r_t"
@@ -102,6 +110,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="0.5803"/>
     <Float64
       name="geometry.gamma_b"
@@ -111,6 +121,8 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      min="5e-7"
+      max="1.0471970511965978"
       start="0.2985"/>
     <Float64
       name="geometry.gamma_t"
@@ -120,6 +132,8 @@
       variability="fixed"
       initial="exact"
       unit="rad"
+      min="5e-7"
+      max="1.0471970511965978"
       start="0.6573"/>
     <Float64
       name="platform.mass"
@@ -129,6 +143,8 @@
       variability="fixed"
       initial="exact"
       unit="kg"
+      min="1e-12"
+      max="1000000.0"
       start="24.5846"/>
     <Float64
       name="platform.Ixx"
@@ -138,6 +154,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="1e-12"
+      max="1000000.0"
       start="1.7249"/>
     <Float64
       name="platform.Iyy"
@@ -147,6 +165,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="1e-12"
+      max="1000000.0"
       start="1.7249"/>
     <Float64
       name="platform.Izz"
@@ -156,6 +176,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="1e-12"
+      max="1000000.0"
       start="3.4494"/>
     <Float64
       name="leg.lower.mass"
@@ -165,6 +187,8 @@
       variability="fixed"
       initial="exact"
       unit="kg"
+      min="1e-12"
+      max="1000000.0"
       start="2.31437"/>
     <Float64
       name="leg.lower.com"
@@ -174,6 +198,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="0.0"
+      max="1000.0"
       start="0.5"/>
     <Float64
       name="leg.lower.Ixx"
@@ -183,6 +209,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.193273"/>
     <Float64
       name="leg.lower.Iyy"
@@ -192,6 +220,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.193273"/>
     <Float64
       name="leg.lower.Izz"
@@ -201,6 +231,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.000817263"/>
     <Float64
       name="leg.upper.mass"
@@ -210,6 +242,8 @@
       variability="fixed"
       initial="exact"
       unit="kg"
+      min="1e-12"
+      max="1000000.0"
       start="11.3404"/>
     <Float64
       name="leg.upper.com"
@@ -219,6 +253,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="0.0"
+      max="1000.0"
       start="0.75"/>
     <Float64
       name="leg.upper.Ixx"
@@ -228,6 +264,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="2.12719"/>
     <Float64
       name="leg.upper.Iyy"
@@ -237,6 +275,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="2.12719"/>
     <Float64
       name="leg.upper.Izz"
@@ -246,6 +286,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0017365"/>
     <Float64
       name="gravity"
@@ -255,6 +297,8 @@
       variability="fixed"
       initial="exact"
       unit="m/s2"
+      min="-1000.0"
+      max="1000.0"
       start="9.81"/>
     <Float64
       name="leg.stroke.min"
@@ -264,6 +308,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="1.55"/>
     <Float64
       name="leg.stroke.max"
@@ -273,6 +319,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="1e-6"
+      max="1000.0"
       start="2.4"/>
     <Float64
       name="leg.velocity.max"
@@ -282,6 +330,8 @@
       variability="fixed"
       initial="exact"
       unit="m/s"
+      min="0.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="mrp.x"
@@ -291,6 +341,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="mrp.y"
@@ -300,6 +352,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="mrp.z"
@@ -309,10 +363,13 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
-    <Int32
+    <Enumeration
       name="model.formulation"
       valueReference="25"
+      declaredType="Formulation"
       description="1 = reduced (6 platform coordinates), 2 = the paper&apos;s 18 coordinates with 12 loop closures"
       causality="parameter"
       variability="fixed"
@@ -328,6 +385,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.352"/>
     <Float64
       name="initial.y"
@@ -337,6 +396,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.704"/>
     <Float64
       name="initial.z"
@@ -346,6 +407,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="1.704"/>
     <Float64
       name="initial.c1"
@@ -354,6 +417,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.2056"/>
     <Float64
       name="initial.c2"
@@ -362,6 +427,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.3408"/>
     <Float64
       name="initial.c3"
@@ -370,6 +437,8 @@
       causality="parameter"
       variability="fixed"
       initial="exact"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.576"/>
     <Float64
       name="initial.rate.x"
@@ -379,6 +448,8 @@
       variability="fixed"
       initial="exact"
       unit="m/s"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="initial.rate.y"
@@ -388,6 +459,8 @@
       variability="fixed"
       initial="exact"
       unit="m/s"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="initial.rate.z"
@@ -397,6 +470,8 @@
       variability="fixed"
       initial="exact"
       unit="m/s"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="initial.rate.c1"
@@ -406,6 +481,8 @@
       variability="fixed"
       initial="exact"
       unit="1/s"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="initial.rate.c2"
@@ -415,6 +492,8 @@
       variability="fixed"
       initial="exact"
       unit="1/s"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="initial.rate.c3"
@@ -424,6 +503,8 @@
       variability="fixed"
       initial="exact"
       unit="1/s"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="force[1]"
@@ -837,6 +918,7 @@
       initial="exact"
       unit="kg"
       min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.com.x"
@@ -846,6 +928,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.com.y"
@@ -855,6 +939,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.com.z"
@@ -864,6 +950,8 @@
       variability="fixed"
       initial="exact"
       unit="m"
+      min="-1000.0"
+      max="1000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixx"
@@ -873,6 +961,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Iyy"
@@ -882,6 +972,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Izz"
@@ -891,6 +983,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="0.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixy"
@@ -900,6 +994,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Ixz"
@@ -909,6 +1005,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.Iyz"
@@ -918,6 +1016,8 @@
       variability="fixed"
       initial="exact"
       unit="kg.m2"
+      min="-1000000.0"
+      max="1000000.0"
       start="0.0"/>
     <Float64
       name="payload.force.x"
