@@ -764,6 +764,11 @@ mod tests {
             else {
                 continue;
             };
+            // The plant's forces are inputs of no parameter: their one range is the row's, which
+            // the layer's setter enforces (fmus/tests/ranges.rs sets every declared bound).
+            if v.name.starts_with("force[") {
+                continue;
+            }
             let outside = [v.min.map(f64::next_down), v.max.map(f64::next_up)];
             for x in outside.into_iter().flatten() {
                 let mut t = s.clone();

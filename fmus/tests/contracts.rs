@@ -23,6 +23,18 @@ fn outputs<S: Slave>() -> Vec<&'static str> {
         .collect()
 }
 
+/// One step of 1 ms that the model discards: fmi2Discard in FMI 2.0; in FMI 3.0 fmi3OK with
+/// terminateSimulation (docs/model.md, "What the FMUs answer at a singularity").
+fn step_is_discarded<S: Slave>(i: &mut Instance<S>) -> bool {
+    let mut trace = Vec::new();
+    i.step(1e-3, &mut trace);
+    match trace[..] {
+        [s] => s == DISCARD as u64,
+        [terminate, _, s] => terminate == 1 && s == OK as u64,
+        _ => false,
+    }
+}
+
 /// An initialized instance following the target inputs (`trajectory.source` = 2).
 fn following<S: Slave>(version: Version, me: bool) -> Instance<S> {
     let mut i = Instance::<S>::new(version, me);
@@ -59,7 +71,7 @@ fn an_unreachable_target_is_refused_everywhere_naming_it() {
                 let mut trace = Vec::new();
                 assert!(i.derivatives(&mut trace).is_none());
             } else {
-                assert_eq!(i.step_status(1e-3), DISCARD);
+                assert!(step_is_discarded(&mut i), "{version:?}");
                 assert!(i.messages().contains("target.z = 5"));
             }
             // The start pose again: the same outputs as before, at the same time.
@@ -300,7 +312,7 @@ fn the_controller_refuses_a_measured_pose_outside_the_stroke() {
             text.contains("pose.z = 999") && text.contains("stroke"),
             "{text}"
         );
-        assert_eq!(c.step_status(1e-3), DISCARD);
+        assert!(step_is_discarded(&mut c), "{version:?}");
         c.free();
     }
 }

@@ -38,6 +38,10 @@ fn help_prints_the_usage_and_writes_nothing() {
             "--linux64",
             "--win64",
             "--aarch64-linux",
+            "--darwin64-x86_64",
+            "--darwin64-aarch64",
+            "--x86_64-darwin",
+            "--aarch64-darwin",
             "--update",
             "--c-header",
         ] {
@@ -52,7 +56,7 @@ fn a_bad_argument_exits_2_naming_it() {
     for (args, message) in [
         (
             vec!["--frob", "x"],
-            "unknown argument --frob: --out, --linux64, --win64, --x86_64-linux, --x86_64-windows, --aarch64-linux, --update, --c-header, --help",
+            "unknown argument --frob: --out, --linux64, --win64, --x86_64-linux, --x86_64-windows, --aarch64-linux, --darwin64-x86_64, --darwin64-aarch64, --x86_64-darwin, --aarch64-darwin, --update, --c-header, --help",
         ),
         (vec!["--out"], "--out needs a value"),
         (vec!["--out", "--linux64", "x"], "--out needs a value"),

@@ -190,13 +190,7 @@ impl<S: Slave> Instance<S> {
                 assert_eq!(self.set(vr::<S>(n), *v), 0, "{n}");
             }
             for (n, v) in ints {
-                let r = vr::<S>(n);
-                let s = if self.two() {
-                    fmi2::api::set_integer::<S>(self.c, &r, 1, v).0
-                } else {
-                    fmi3::api::set_int32::<S>(self.c, &r, 1, v, 1).0
-                };
-                assert_eq!(s, 0, "{n}");
+                assert_eq!(self.set_int(n, *v), 0, "{n}");
             }
             let s = if self.two() {
                 fmi2::api::exit_initialization_mode::<S>(self.c).0
@@ -492,11 +486,15 @@ impl<S: Slave> Instance<S> {
 
 impl<S: Slave> Instance<S> {
     /// Integer parameters, before initialization.
+    /// fmi2SetInteger, or fmi3SetInt32 (fmi3SetInt64 for an enumeration, as FMI 3.0 maps them).
     pub fn set_int(&self, name: &str, v: i32) -> i32 {
         let r = vr::<S>(name);
+        let enumeration = S::variables()[r as usize].enumeration.is_some();
         unsafe {
             if self.two() {
                 fmi2::api::set_integer::<S>(self.c, &r, 1, &v).0
+            } else if enumeration {
+                fmi3::api::set_int64::<S>(self.c, &r, 1, &i64::from(v), 1).0
             } else {
                 fmi3::api::set_int32::<S>(self.c, &r, 1, &v, 1).0
             }
