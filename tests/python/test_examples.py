@@ -63,7 +63,12 @@ def test_simulate_prints_the_fmus_error_force_and_stop(packaged):
     if stop.group(2) == "(no message)":
         # before issue 23 (defect 11) a discard reached the logger only with debug logging on
         pytest.xfail("this FMU sends its Discard message only with logging on")
-    assert stop.group(2) == reason
+    # the same message, but for the step's start time, which each master sums in its own rounding
+    head, _, tail = stop.group(2).partition(" discarded: ")
+    own_head, _, own_tail = reason.partition(" discarded: ")
+    assert tail == own_tail
+    t, own_t = (float(re.search(r"t = (\S+)$", h).group(1)) for h in (head, own_head))
+    assert t == pytest.approx(own_t, abs=1e-12)
 
 
 def test_sweep_prints_each_runs_status_as_stepping_gives_it(packaged):

@@ -114,7 +114,7 @@ class Plan:
         for s, (name, value) in zip(out, start.items()):
             v = self.variables[name]
             s.vr = v.valueReference
-            if v.type == "Integer":
+            if v.type in ("Integer", "Enumeration"):
                 s.kind, s.integer = 1, int(value)
             elif v.type == "Boolean":
                 s.kind, s.integer = 2, int(bool(value))
