@@ -152,7 +152,7 @@ fn norm(v: &[Dual64]) -> Dual64 {
 }
 
 /// The directional derivatives of the outputs (the fields of `Outputs` and `PlantOutputs`, the
-/// cues, ẍ) along the change of one [`DualPass`], each exact: the dual parts of the same formulas.
+/// cues, ẍ) along the change of one `DualPass`, each exact: the dual parts of the same formulas.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct OutputChanges {
     pub pose: Vector6<f64>,
