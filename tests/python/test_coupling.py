@@ -94,7 +94,8 @@ def couple(
     """The fixed-step master: read the plant, feed the controller, feed its forces back, step both.
 
     ``late=True`` is libcosim's timing instead (see ``test_libcosim_runs_the_pair_one_pose_late``): the
-    controller at t_k is given the plant's outputs of t_{k-1}; at t_0, its own start values.
+    controller at t_k is given the plant's outputs of t_{k-1}; at t_0, those of t_0 (libcosim's initial
+    exchange).
     ``zeroed=True`` (with late) is fmpy.ssp's start (see test_ssp.py): every connection starts at 0.0 and
     nothing is exchanged before the first step, so the plant's first step has zero forces and the
     controller is given zeros in place of the plant's outputs of t_0.
@@ -109,9 +110,11 @@ def couple(
     n = int(round(stop_time / h))
     times, plant_rows, controller_rows = [], [], []
     zeros = [0.0] * len(PLANT_OUT)
-    previous = zeros if zeroed else c.fmu.getReal(c_in)  # at t_0: the controller's start values
+    previous = zeros if zeroed else None
     for k in range(n + 1):
         y = p.fmu.getReal(p_out)
+        if previous is None:  # at t_0: y(t_0), as libcosim's initial exchange gives it
+            previous = y
         c.fmu.setReal(c_in, (previous if late else y)[:12])
         forces = c.fmu.getReal(c_forces)
         p.fmu.setReal(p_in, zeros[:6] if (zeroed and k == 0) else forces)
@@ -265,9 +268,10 @@ def test_libcosim_runs_the_pair_one_pose_late(component, plant_fmu, controller_f
     its step to t_k were computed from the pose it was given before that step, y(t_{k-1}), with its clock
     already at t_k; they drive the plant over [t_k, t_{k+1}]. So for k >= 1 the plant is driven by
     f(t_k, y(t_{k-1})): the pose reaches the controller one step late, the reference is on time.
-    The first step is driven by f(t_0, u0), u0 the controller's own start values of pose.* and
-    pose_rate.*: initialization copies every connection once, the forces having been read from the
-    controller before y(t_0) reached it (y(t_0) then reaches it for its first step). couple(late=True)
+    The first step is driven by f(t_0, y(t_0)), as in the synchronous master: in Initialization Mode
+    libcosim reads every slave and copies the connections once per slave (two rounds here), then once
+    more after fmi2ExitInitializationMode; there the plant's outputs are those of the start values set
+    (MOVING_START), and the controller's forces answer the pose set, y(t_0). couple(late=True)
     reproduces this to rounding; the synchronous master does not (2.5e-4 apart: see the next test)."""
     values, _ = PATHS[path]
     times, pose = libcosim_pair(plant_fmu, controller_fmu, h, plant=MOVING_START, controller=values)
