@@ -384,6 +384,7 @@ impl Controller {
     /// derivative dF/dt along a measured motion with ẋ = `d_x`, ẍ = `d_x_dot` (which need not be
     /// the `x_dot` given): one pass of the law in dual numbers seeded with (d_x, d_x_dot, ∂t = 1).
     /// A saturated force has dF/dt = 0.
+    #[inline]
     pub fn forces_rate(
         &self,
         t: f64,

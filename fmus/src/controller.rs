@@ -170,7 +170,7 @@ pub fn force_rate(
     d_pose: &Vector6<f64>,
     d_pose_rate: &Vector6<f64>,
 ) -> Result<Vector6<f64>, String> {
-    c.forces_rate(t, pose, pose_rate, d_pose, d_pose_rate)
+    srspm_derivatives::forces_rate(c, t, pose, pose_rate, d_pose, d_pose_rate)
         .map(|(_, rate)| rate)
         .map_err(|e| e.to_string())
 }

@@ -436,10 +436,8 @@ impl ModelExchange for StewartPlatformPlant {
         out: &mut [f64],
     ) -> Result<(), String> {
         let change = input_change(du)?;
-        let d = self
-            .running()?
-            .directional(dx, &change)
-            .map_err(|e| e.to_string())?;
+        let run = self.running()?;
+        let d = srspm_derivatives::open_loop(&run, dx, &change).map_err(|e| e.to_string())?;
         exchange::copy(out, &d)
     }
 
@@ -452,10 +450,9 @@ impl ModelExchange for StewartPlatformPlant {
         out: &mut [f64],
     ) -> Result<(), String> {
         let change = input_change(du)?;
-        let changes = self
-            .running()?
-            .output_changes(dx, &change)
-            .map_err(|e| e.to_string())?;
+        let run = self.running()?;
+        let changes =
+            srspm_derivatives::open_loop_outputs(&run, dx, &change).map_err(|e| e.to_string())?;
         exchange::output_changes(Self::variables(), &changes, outputs, out)
     }
 }

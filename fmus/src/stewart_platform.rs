@@ -414,10 +414,8 @@ impl ModelExchange for StewartPlatform {
         out: &mut [f64],
     ) -> Result<(), String> {
         let change = self.input_change(du)?;
-        let d = self
-            .running()?
-            .directional(dx, &change)
-            .map_err(|e| e.to_string())?;
+        let run = self.running()?;
+        let d = srspm_derivatives::closed_loop(&run, dx, &change).map_err(|e| e.to_string())?;
         exchange::copy(out, &d)
     }
 
@@ -430,10 +428,9 @@ impl ModelExchange for StewartPlatform {
         out: &mut [f64],
     ) -> Result<(), String> {
         let change = self.input_change(du)?;
-        let changes = self
-            .running()?
-            .output_changes(dx, &change)
-            .map_err(|e| e.to_string())?;
+        let run = self.running()?;
+        let changes =
+            srspm_derivatives::closed_loop_outputs(&run, dx, &change).map_err(|e| e.to_string())?;
         exchange::output_changes(Self::variables(), &changes, outputs, out)
     }
 }

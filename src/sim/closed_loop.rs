@@ -495,6 +495,7 @@ impl ClosedLoop {
 
     /// (∂ẏ/∂y) d + (∂ẏ/∂u) du (the target and the wrench), exactly (see `exchange::directional`;
     /// the held sample stays held).
+    #[inline]
     pub fn directional(&self, d: &[f64], du: &InputChange) -> Result<Vec<f64>, SimError> {
         let m = &self.params.mechanism;
         super::exchange::directional(m, &self.motion, &self.drive(), d, du)
@@ -502,6 +503,7 @@ impl ClosedLoop {
 
     /// The outputs' directional derivatives along d and du (the target and the wrench), exactly (see
     /// `exchange::output_changes`).
+    #[inline]
     pub fn output_changes(&self, d: &[f64], du: &InputChange) -> Result<OutputChanges, SimError> {
         let m = &self.params.mechanism;
         super::exchange::output_changes(m, &self.motion, &self.drive(), d, du, &self.params.mrp)

@@ -59,6 +59,7 @@ pub struct DualPass {
 /// the right-hand side in dual numbers seeded with (dy, du). The leg forces change only a
 /// `Drive::Forces`; the target only a law that follows one; the wrench acts on the plant, and on the
 /// law's model if it feeds the wrench forward. A saturated leg force of the law is constant.
+#[inline]
 pub fn reduced_directional(
     m: &Mechanism,
     drive: &Drive,
@@ -79,6 +80,7 @@ pub fn reduced_directional(
 }
 
 /// The [`DualPass`] of [`reduced_directional`].
+#[inline]
 pub fn dual_pass(
     m: &Mechanism,
     drive: &Drive,
@@ -176,6 +178,7 @@ pub struct OutputChanges {
 
 impl OutputChanges {
     /// The changes at `pass` on mechanism `m`, for the motion reference point `mrp`.
+    #[inline]
     pub fn of(m: &Mechanism, pass: &DualPass, mrp: &Vector3<f64>) -> Self {
         let d = &pass.dynamics;
         let eps6 = |v: &Vector6<Dual64>| v.map(|a| a.eps);
@@ -261,6 +264,7 @@ impl OutputChanges {
 
 /// The [`OutputChanges`] of `motion` under `drive` along (d, du): the reduced formulation only (the
 /// paper's, which Model Exchange refuses, has no dual form).
+#[inline]
 pub fn output_changes(
     m: &Mechanism,
     motion: &Motion,
@@ -284,6 +288,7 @@ pub fn output_changes(
 
 /// (∂ẏ/∂y) d + (∂ẏ/∂u) du of `motion` under `drive`: exact in the reduced formulation; in the
 /// paper's (see the module's text) by `state_directional`, with no input part.
+#[inline]
 pub fn directional(
     m: &Mechanism,
     motion: &Motion,

@@ -196,6 +196,7 @@ impl OpenLoop {
     }
 
     /// (∂ẏ/∂y) d + (∂ẏ/∂u) du (the leg forces and the wrench), exactly (see `exchange::directional`).
+    #[inline]
     pub fn directional(&self, d: &[f64], du: &InputChange) -> Result<Vec<f64>, SimError> {
         let m = &self.params.mechanism;
         super::exchange::directional(m, &self.motion, &self.drive(), d, du)
@@ -203,6 +204,7 @@ impl OpenLoop {
 
     /// The outputs' directional derivatives along d and du (the leg forces and the wrench), exactly (see
     /// `exchange::output_changes`).
+    #[inline]
     pub fn output_changes(&self, d: &[f64], du: &InputChange) -> Result<OutputChanges, SimError> {
         let m = &self.params.mechanism;
         super::exchange::output_changes(m, &self.motion, &self.drive(), d, du, &self.params.mrp)
